@@ -1,0 +1,73 @@
+#include "engine/core/atomic_file.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace sks {
+
+namespace {
+std::runtime_error file_error(const std::filesystem::path& path, const std::string& what, int error_number) {
+  return std::runtime_error(path.string() + ": " + what + ": " + std::strerror(error_number));
+}
+}  // namespace
+
+std::filesystem::path temporary_sibling(const std::filesystem::path& target) {
+  static std::atomic<unsigned> counter{0};
+  std::filesystem::path temp = target;
+  temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  return temp;
+}
+
+void write_file_atomically(const std::filesystem::path& target, std::span<const std::uint8_t> bytes) {
+  const std::filesystem::path temp = temporary_sibling(target);
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw file_error(target, "cannot create a temporary file beside it", errno);
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int saved = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      ::unlink(temp.c_str());
+      throw file_error(target, "write failed, the old file is kept", saved);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const int saved = errno;
+    ::unlink(temp.c_str());
+    throw file_error(target, "flush failed, the old file is kept", saved);
+  }
+  if (::rename(temp.c_str(), target.c_str()) != 0) {
+    const int saved = errno;
+    ::unlink(temp.c_str());
+    throw file_error(target, "rename failed, the old file is kept", saved);
+  }
+}
+
+std::vector<std::uint8_t> read_whole_file(const std::filesystem::path& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw std::runtime_error(path.string() + ": is a folder, not a file");
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw file_error(path, "cannot open", errno);
+  std::vector<std::uint8_t> bytes;
+  std::uint8_t buffer[1 << 16];
+  for (;;) {
+    const std::size_t n = std::fread(buffer, 1, sizeof buffer, file);
+    bytes.insert(bytes.end(), buffer, buffer + n);
+    if (n < sizeof buffer) break;
+  }
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) throw std::runtime_error(path.string() + ": read error");
+  return bytes;
+}
+
+}  // namespace sks

@@ -1,0 +1,22 @@
+#pragma once
+// Whole-file writes that never leave a partial file over a good one: the bytes go to a temporary
+// file beside the target, are flushed to disk, and the temporary is renamed over the target.
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace sks {
+
+// Throws std::runtime_error naming the file and the system's reason; the target is untouched then.
+void write_file_atomically(const std::filesystem::path& target, std::span<const std::uint8_t> bytes);
+
+// Throws std::runtime_error naming the file when it cannot be opened or read.
+std::vector<std::uint8_t> read_whole_file(const std::filesystem::path& path);
+
+// A temporary path in the target's folder, unique to this process and call.
+std::filesystem::path temporary_sibling(const std::filesystem::path& target);
+
+}  // namespace sks

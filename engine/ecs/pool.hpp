@@ -1,0 +1,129 @@
+#pragma once
+// One pool per component type: a sparse set plus the packed component values, their cached
+// field-wise hashes and a dirty flag per value. Mutable access marks a value dirty, so the state
+// hash of a tick rehashes only what changed; hash(HashMode::full) recomputes everything and must
+// give the same value (tests check this every tick).
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/ecs/fields.hpp"
+#include "engine/ecs/sparse_set.hpp"
+
+namespace sks::ecs {
+
+enum class HashMode : std::uint8_t { incremental, full };
+
+class PoolBase : public SparseSet {
+ public:
+  PoolBase() = default;
+  virtual ~PoolBase() = default;
+  virtual std::uint16_t component_id() const = 0;
+  virtual const char* component_name() const = 0;
+  virtual const void* type_tag() const = 0;
+  virtual void remove(Entity e) = 0;
+  virtual void clear() = 0;
+  virtual std::unique_ptr<PoolBase> clone() const = 0;
+  virtual void assign_from(const PoolBase& other) = 0;
+  virtual std::uint64_t hash(HashMode mode) = 0;
+
+  bool locked() const { return lock_count_ > 0; }
+  void lock() { ++lock_count_; }
+  void unlock() { --lock_count_; }
+
+ protected:
+  PoolBase(const PoolBase&) = default;
+  PoolBase& operator=(const PoolBase&) = default;
+
+  void require_unlocked(const char* what) const {
+    if (locked())
+      throw std::logic_error(std::string("cannot ") + what + " a " + component_name() +
+                             " while a view over that pool iterates; defer it with World::defer");
+  }
+
+ private:
+  int lock_count_ = 0;
+};
+
+template <Component T>
+class Pool final : public PoolBase {
+ public:
+  std::uint16_t component_id() const override { return T::component_id; }
+  const char* component_name() const override { return T::component_name; }
+  const void* type_tag() const override { return tag(); }
+  static const void* tag() {
+    static const char unique = 0;
+    return &unique;
+  }
+
+  template <class... Args>
+  T& emplace(Entity e, Args&&... args) {
+    require_unlocked("add");
+    if (contains(e)) throw std::logic_error(std::string("entity already has a ") + T::component_name);
+    insert_entity(e);
+    values_.emplace_back(std::forward<Args>(args)...);
+    value_hashes_.push_back(0);
+    dirty_.push_back(1);
+    return values_.back();
+  }
+
+  void remove(Entity e) override {
+    const std::uint32_t pos = position(e);
+    if (pos == npos) return;
+    require_unlocked("remove");
+    if (pos + 1 != values_.size()) {
+      values_[pos] = std::move(values_.back());
+      value_hashes_[pos] = value_hashes_.back();
+      dirty_[pos] = dirty_.back();
+    }
+    values_.pop_back();
+    value_hashes_.pop_back();
+    dirty_.pop_back();
+    erase_entity_at(pos);
+  }
+
+  void clear() override {
+    require_unlocked("clear");
+    clear_entities();
+    values_.clear();
+    value_hashes_.clear();
+    dirty_.clear();
+  }
+
+  T& at(std::uint32_t pos) {
+    dirty_[pos] = 1;
+    return values_[pos];
+  }
+  const T& read_at(std::uint32_t pos) const { return values_[pos]; }
+
+  std::unique_ptr<PoolBase> clone() const override { return std::make_unique<Pool>(*this); }
+  void assign_from(const PoolBase& other) override { *this = static_cast<const Pool&>(other); }
+
+  std::uint64_t hash(HashMode mode) override {
+    StateHasher pool_hasher(T::component_id);
+    const std::vector<Entity>& owners = entities();
+    for (std::size_t pos = 0; pos < values_.size(); ++pos) {
+      if (mode == HashMode::full || dirty_[pos]) {
+        StateHasher value_hasher;
+        hash_value(value_hasher, values_[pos]);
+        value_hashes_[pos] = value_hasher.finish();
+        dirty_[pos] = 0;
+      }
+      pool_hasher.add_u32(owners[pos].index);
+      pool_hasher.add_u32(owners[pos].generation);
+      pool_hasher.add_u64(value_hashes_[pos]);
+    }
+    return pool_hasher.finish();
+  }
+
+ private:
+  std::vector<T> values_;
+  std::vector<std::uint64_t> value_hashes_;
+  std::vector<std::uint8_t> dirty_;
+};
+
+}  // namespace sks::ecs

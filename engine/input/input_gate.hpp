@@ -1,0 +1,53 @@
+#pragma once
+// Every outside event reaches the simulation through InputGate::take, and nowhere else. Live, the
+// platform submits quantized events as they happen and take() stamps them with the consuming
+// tick; replaying, take() hands over a track's events for that tick. Either way the recorder, if
+// one is attached, writes them before the simulation sees them (Quake III's journal).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/input/event.hpp"
+#include "engine/input/input_track.hpp"
+
+namespace sks::input {
+
+class InputRecorder {
+ public:
+  virtual ~InputRecorder() = default;
+  virtual void record_events(std::uint32_t tick, std::span<const InputEvent> events) = 0;
+};
+
+class InputGate {
+ public:
+  void submit(const InputEvent& live_event) { pending_.push_back(live_event); }
+  void play(const InputTrack& track) {
+    track_ = &track;
+    cursor_ = 0;
+  }
+  void attach_recorder(InputRecorder* recorder) { recorder_ = recorder; }
+  bool replaying() const { return track_ != nullptr; }
+
+  std::span<const InputEvent> take(std::uint32_t tick) {
+    current_.clear();
+    if (track_ != nullptr) {
+      const auto recorded = track_->events_at(tick, cursor_);
+      current_.assign(recorded.begin(), recorded.end());
+    } else {
+      current_.swap(pending_);
+      for (InputEvent& e : current_) e.tick = tick;
+    }
+    if (recorder_ != nullptr) recorder_->record_events(tick, current_);
+    return current_;
+  }
+
+ private:
+  std::vector<InputEvent> pending_;
+  std::vector<InputEvent> current_;
+  const InputTrack* track_ = nullptr;
+  std::size_t cursor_ = 0;
+  InputRecorder* recorder_ = nullptr;
+};
+
+}  // namespace sks::input

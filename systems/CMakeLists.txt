@@ -1,0 +1,11 @@
+add_library(sketchstage_systems STATIC
+  pointer/pointer_system.cpp
+  strokes/stroke_capture_system.cpp
+  history/history_system.cpp
+  history/edit_history_ops.cpp
+)
+target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()

@@ -1,0 +1,19 @@
+#pragma once
+// Operations on the EditHistory component, shared by the systems that make edits and the one
+// that undoes them. They act on components only.
+
+#include "components/edit_history.hpp"
+#include "components/stroke.hpp"
+#include "engine/ecs/world.hpp"
+
+namespace sks::systems {
+
+// Records a finished edit. Edits that were undone can no longer be redone: strokes they added
+// are destroyed, since nothing can bring them back.
+void push_edit(ecs::World& world, EditAction action);
+
+// Step back or forward through the history; false when there is nothing to undo or redo.
+bool undo_edit(ecs::World& world);
+bool redo_edit(ecs::World& world);
+
+}  // namespace sks::systems

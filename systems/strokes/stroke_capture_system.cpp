@@ -1,0 +1,128 @@
+#include "systems/strokes/stroke_capture_system.hpp"
+
+#include <glm/geometric.hpp>
+
+#include "components/edit_history.hpp"
+#include "components/stroke.hpp"
+#include "engine/input/input_frame.hpp"
+#include "engine/input/quantize.hpp"
+#include "systems/history/edit_history_ops.hpp"
+#include "systems/pointer/pointer_system.hpp"
+#include "systems/strokes/stroke_geometry.hpp"
+
+namespace sks::systems {
+
+namespace {
+
+using input::EventKind;
+using input::InputEvent;
+
+enum class Phase { press, drag, release, none };
+
+struct Sample {
+  Phase phase = Phase::none;
+  bool eraser = false;
+  StrokePoint point;
+};
+
+// Pen and left-mouse events become one kind of sample; everything else is ignored here.
+Sample to_sample(const InputEvent& e) {
+  Sample s;
+  s.point.position = {input::position_pixels(e.x), input::position_pixels(e.y)};
+  s.point.tilt = {input::tilt_degrees(e.tilt_x), input::tilt_degrees(e.tilt_y)};
+  s.point.time_us = e.time_us;
+  if (input::is_pen(e.kind)) {
+    s.point.pressure = input::pressure_unit(e.pressure);
+    s.eraser = (e.pen_flags & input::pen_flag::eraser) != 0;
+    if (e.kind == EventKind::pen_down) s.phase = Phase::press;
+    else if (e.kind == EventKind::pen_move) s.phase = Phase::drag;
+    else if (e.kind == EventKind::pen_up || e.kind == EventKind::pen_leave) s.phase = Phase::release;
+    return s;
+  }
+  const bool left = e.button == static_cast<std::uint8_t>(input::MouseButton::left);
+  s.point.pressure = mouse_pressure;
+  if (e.kind == EventKind::mouse_down && left) s.phase = Phase::press;
+  else if (e.kind == EventKind::mouse_move) s.phase = Phase::drag;
+  else if (e.kind == EventKind::mouse_up && left) s.phase = Phase::release;
+  return s;
+}
+
+bool drawing(const StrokeCapture& capture) { return !capture.active.is_null(); }
+
+void erase_at(ecs::World& world, StrokeCapture& capture, glm::vec2 at) {
+  world.view<Stroke>().each([&](ecs::Entity e, Stroke& stroke) {
+    if (stroke.hidden || stroke.kind != StrokeKind::ink) return;
+    if (!disc_touches_stroke(stroke, at, eraser_radius)) return;
+    stroke.hidden = true;
+    capture.erased.push_back(e);
+  });
+}
+
+void begin(ecs::World& world, StrokeCapture& capture, const Sample& s) {
+  capture.kind = s.eraser ? StrokeKind::eraser : StrokeKind::ink;
+  capture.erased.clear();
+  const ecs::Entity e = world.create();
+  Stroke& stroke = world.emplace<Stroke>(e);
+  stroke.kind = capture.kind;
+  stroke.sequence = capture.next_sequence++;
+  stroke.points.push_back(s.point);
+  capture.active = e;
+  if (capture.kind == StrokeKind::eraser) erase_at(world, capture, s.point.position);
+}
+
+void extend(ecs::World& world, StrokeCapture& capture, const Sample& s) {
+  Stroke& stroke = world.get<Stroke>(capture.active);
+  const glm::vec2 last = stroke.points.back().position;
+  if (glm::length(s.point.position - last) < min_sample_spacing) {
+    stroke.points.back().pressure = s.point.pressure;
+    return;
+  }
+  stroke.points.push_back(s.point);
+  if (capture.kind == StrokeKind::eraser) {
+    // A fast eraser moves more than its size between samples: sweep the gap.
+    const float gap = glm::length(s.point.position - last);
+    const int steps = static_cast<int>(gap / (0.5f * eraser_radius)) + 1;
+    for (int i = 1; i <= steps; ++i)
+      erase_at(world, capture, last + (s.point.position - last) * (static_cast<float>(i) / static_cast<float>(steps)));
+  }
+}
+
+void finish(ecs::World& world, StrokeCapture& capture) {
+  const ecs::Entity e = capture.active;
+  capture.active = ecs::null_entity;
+  Stroke& stroke = world.get<Stroke>(e);
+  stroke.finished = true;
+  if (capture.kind == StrokeKind::ink) {
+    push_edit(world, EditAction{EditKind::add_stroke, {e}});
+    return;
+  }
+  // The eraser's own path is not part of the drawing.
+  world.destroy(e);
+  if (!capture.erased.empty()) push_edit(world, EditAction{EditKind::erase_strokes, capture.erased});
+  capture.erased.clear();
+}
+
+}  // namespace
+
+void capture_strokes(ecs::World& world) {
+  const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
+  if (frame == nullptr || frame->events.empty()) return;
+  StrokeCapture& capture = world.singleton<StrokeCapture>();
+  for (const InputEvent& e : frame->events) {
+    if (!input::is_pen(e.kind) && !input::is_mouse(e.kind)) continue;
+    const Sample s = to_sample(e);
+    if (s.phase == Phase::press) {
+      if (drawing(capture)) finish(world, capture);  // a lost release: close the old stroke first
+      begin(world, capture, s);
+    } else if (s.phase == Phase::drag && drawing(capture)) {
+      extend(world, capture, s);
+    } else if (s.phase == Phase::release && drawing(capture)) {
+      if (s.point.position != world.read<Stroke>(capture.active).points.back().position &&
+          e.kind != EventKind::pen_leave)
+        extend(world, capture, s);
+      finish(world, capture);
+    }
+  }
+}
+
+}  // namespace sks::systems

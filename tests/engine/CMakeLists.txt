@@ -1,0 +1,20 @@
+sketchstage_test(engine_tests
+  SOURCES
+    ecs/world_test.cpp
+    ecs/view_test.cpp
+    ecs/snapshot_test.cpp
+    core/state_hasher_test.cpp
+    core/prng_test.cpp
+    core/atomic_file_test.cpp
+    time/fixed_timestep_test.cpp
+    input/quantize_test.cpp
+    input/keys_test.cpp
+    input/input_gate_test.cpp
+    input/script_test.cpp
+    journal/journal_round_trip_test.cpp
+    journal/journal_damage_test.cpp
+  LIBS sketchstage_engine)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/platform/CMakeLists.txt)
+  add_subdirectory(platform)
+endif()
