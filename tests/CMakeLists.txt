@@ -13,6 +13,4 @@ endfunction()
 
 add_subdirectory(engine)
 add_subdirectory(systems)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/game/CMakeLists.txt)
-  add_subdirectory(game)
-endif()
+add_subdirectory(game)

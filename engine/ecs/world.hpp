@@ -26,6 +26,8 @@ class World {
   World() = default;
   World(const World&) = delete;
   World& operator=(const World&) = delete;
+  World(World&&) = default;
+  World& operator=(World&&) = default;
 
   // Entities -----------------------------------------------------------------------------------
   Entity create();

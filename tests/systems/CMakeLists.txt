@@ -1,3 +1,10 @@
+sketchstage_test(systems_tests
+  SOURCES
+    pointer/pointer_system_test.cpp
+    strokes/stroke_capture_system_test.cpp
+    history/history_system_test.cpp
+  LIBS sketchstage_systems)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()

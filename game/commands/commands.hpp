@@ -1,0 +1,41 @@
+#pragma once
+// The subcommands of `sketchstage`. Each returns the process exit code and prints its one-line
+// summary on success; errors are thrown as std::runtime_error and reported by main.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace sks::game {
+
+struct DrawOptions {
+  std::optional<std::string> record_path;  // default: a new file in the user data folder
+};
+
+struct ReplayOptions {
+  std::string input_path;
+  bool headless = false;
+  std::optional<std::string> frames_dir;
+  int width = 1280;
+  int height = 720;
+  std::uint32_t every = 1;  // write a frame every N ticks
+  double speed = 1.0;
+};
+
+struct RecordOptions {
+  std::string script_path;
+  std::string out_path;
+};
+
+struct HashOptions {
+  std::string input_path;
+  std::uint32_t every = 1;
+};
+
+int run_draw(const DrawOptions& options);
+int run_replay(const ReplayOptions& options);
+int run_verify(const std::string& input_path);
+int run_record(const RecordOptions& options);
+int run_hash(const HashOptions& options);
+
+}  // namespace sks::game

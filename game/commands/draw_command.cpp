@@ -1,0 +1,52 @@
+#include <cstdio>
+
+#include "engine/input/input_gate.hpp"
+#include "engine/journal/journal_writer.hpp"
+#include "engine/platform/glfw_window.hpp"
+#include "engine/time/fixed_timestep.hpp"
+#include "game/commands/commands.hpp"
+#include "game/recording.hpp"
+#include "game/session.hpp"
+#include "game/user_data.hpp"
+#include "systems/render/stroke_renderer.hpp"
+
+namespace sks::game {
+
+int run_draw(const DrawOptions& options) {
+  const std::filesystem::path journal_path = options.record_path ? std::filesystem::path(*options.record_path) : new_session_path();
+  platform::WindowOptions window_options;
+  window_options.title = "sketchstage draw (Ctrl+Z undo, Ctrl+Shift+Z redo)";
+  platform::GlfwWindow window(window_options);
+  window.make_current();
+  render::StrokeRenderer renderer(window.gl());
+
+  journal::JournalWriter writer(journal_path, make_journal_header("live", 0));
+  input::InputGate gate;
+  gate.attach_recorder(&writer);
+  window.set_event_sink([&gate](const input::InputEvent& e) { gate.submit(e); });
+  std::fprintf(stderr, "recording to %s\n", journal_path.c_str());
+
+  Simulation simulation = make_drawing_simulation(0);
+  FixedTimestep timestep(tick_rate);
+  std::uint64_t last_us = window.time_us();
+  while (!window.should_close()) {
+    window.poll_events();
+    const std::uint64_t now_us = window.time_us();
+    const std::uint32_t due = timestep.advance(static_cast<double>(now_us - last_us) * 1e-6);
+    last_us = now_us;
+    for (std::uint32_t i = 0; i < due; ++i) {
+      const std::uint32_t tick = simulation.next_tick();
+      simulation.step(gate.take(tick));
+      writer.end_tick(tick, simulation.world().state_hash());
+    }
+    const platform::PixelSize size = window.framebuffer_size();
+    renderer.render(simulation.world(), size.width, size.height);
+    window.swap_buffers();
+  }
+  writer.close();
+  std::printf("recorded %u ticks to %s (replay: sketchstage replay %s)\n", writer.ticks_written(), journal_path.c_str(),
+              journal_path.c_str());
+  return 0;
+}
+
+}  // namespace sks::game

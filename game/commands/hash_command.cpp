@@ -1,0 +1,27 @@
+#include <cstdio>
+
+#include "engine/core/hex.hpp"
+#include "engine/input/input_gate.hpp"
+#include "game/commands/commands.hpp"
+#include "game/session.hpp"
+#include "game/session_input.hpp"
+
+namespace sks::game {
+
+int run_hash(const HashOptions& options) {
+  const SessionInput input = load_session_input(options.input_path);
+  if (input.journal && input.journal->damage)
+    std::fprintf(stderr, "warning: %s\n", journal::describe_damage(*input.journal, options.input_path).c_str());
+  Simulation simulation = make_drawing_simulation(input.seed);
+  input::InputGate gate;
+  gate.play(input.track);
+  const std::uint32_t every = options.every == 0 ? 1 : options.every;
+  for (std::uint32_t tick = 0; tick < input.track.tick_count; ++tick) {
+    simulation.step(gate.take(tick));
+    const ecs::StateHash hash = simulation.world().state_hash();
+    if (tick % every == 0 || tick + 1 == input.track.tick_count) std::printf("%u %s\n", tick, hex64(hash.combined).c_str());
+  }
+  return 0;
+}
+
+}  // namespace sks::game

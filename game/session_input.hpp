@@ -1,0 +1,24 @@
+#pragma once
+// Opens what `replay`, `verify`, `record` and `hash` are given: a journal (by its magic bytes)
+// or a text input script.
+
+#include <optional>
+#include <string>
+
+#include "engine/input/input_track.hpp"
+#include "engine/journal/journal_reader.hpp"
+
+namespace sks::game {
+
+struct SessionInput {
+  std::string path;
+  input::InputTrack track;
+  std::optional<journal::JournalContents> journal;  // set when the file is a journal
+  std::uint64_t seed = 0;
+};
+
+// Throws std::runtime_error with a message naming the file and the fault. A damaged journal is
+// not an error here: its complete chunks are used and `journal->damage` says what was lost.
+SessionInput load_session_input(const std::string& path);
+
+}  // namespace sks::game

@@ -1,0 +1,44 @@
+sketchstage_test(game_tests
+  SOURCES
+    replay_determinism_test.cpp
+    verify_test.cpp
+    headless_replay_test.cpp
+  LIBS sketchstage_game)
+
+# A real window needs a display: under ctest it runs inside Xvfb.
+add_executable(game_window_tests window_replay_test.cpp)
+target_link_libraries(game_window_tests PRIVATE sketchstage_game GTest::gtest GTest::gtest_main)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME game_window_tests
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:game_window_tests>)
+else()
+  add_test(NAME game_window_tests COMMAND game_window_tests)
+endif()
+
+# The command line as a user meets it: exit codes and the messages that name the fault.
+set(cli $<TARGET_FILE:sketchstage>)
+set(demo ${CMAKE_SOURCE_DIR}/assets/scripts/demo.txt)
+set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${cli_dir})
+file(WRITE ${cli_dir}/bad_script.txt "at 1 pen down 10 10\nat 2 pen wobble 3 3\n")
+add_test(NAME cli_record_demo COMMAND ${cli} record --script ${demo} --out ${cli_dir}/demo.ssrec)
+set_tests_properties(cli_record_demo PROPERTIES FIXTURES_SETUP demo_journal
+                     PASS_REGULAR_EXPRESSION "recorded 525 ticks")
+add_test(NAME cli_verify_demo COMMAND ${cli} verify ${cli_dir}/demo.ssrec)
+set_tests_properties(cli_verify_demo PROPERTIES FIXTURES_REQUIRED demo_journal
+                     PASS_REGULAR_EXPRESSION "verified 525 ticks, final hash [0-9a-f]+")
+add_test(NAME cli_hash_agrees_for_script_and_journal
+         COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DSCRIPT=${demo} -DJOURNAL=${cli_dir}/demo.ssrec
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_hash_streams.cmake)
+set_tests_properties(cli_hash_agrees_for_script_and_journal PROPERTIES FIXTURES_REQUIRED demo_journal)
+add_test(NAME cli_record_names_the_bad_line COMMAND ${cli} record --script ${cli_dir}/bad_script.txt --out ${cli_dir}/bad.ssrec)
+set_tests_properties(cli_record_names_the_bad_line PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_record_message COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DSCRIPT=${cli_dir}/bad_script.txt
+         -DOUT=${cli_dir}/bad.ssrec -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_record_error.cmake)
+add_test(NAME cli_verify_a_script_is_refused COMMAND ${cli} verify ${demo})
+set_tests_properties(cli_verify_a_script_is_refused PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_replay_bad_size COMMAND ${cli} replay ${demo} --headless --size 12by7)
+set_tests_properties(cli_replay_bad_size PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_help COMMAND ${cli} --help)
+set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "verify")

@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include "engine/ecs/snapshot.hpp"
+#include "engine/input/input_gate.hpp"
+#include "game/session.hpp"
+#include "tests/game/game_test_support.hpp"
+
+namespace sks::game {
+namespace {
+
+std::vector<std::uint64_t> hash_stream(const input::InputTrack& track) {
+  Simulation sim = make_drawing_simulation(0);
+  input::InputGate gate;
+  gate.play(track);
+  std::vector<std::uint64_t> hashes;
+  for (std::uint32_t t = 0; t < track.tick_count; ++t) {
+    sim.step(gate.take(t));
+    hashes.push_back(sim.world().state_hash().combined);
+  }
+  return hashes;
+}
+
+TEST(ReplayDeterminism, TheSameScriptGivesTheSameHashAtEveryTick) {
+  const input::InputTrack track = test::demo_track();
+  const auto first = hash_stream(track);
+  const auto second = hash_stream(track);
+  ASSERT_EQ(first.size(), track.tick_count);
+  for (std::size_t t = 0; t < first.size(); ++t) ASSERT_EQ(first[t], second[t]) << "tick " << t;
+}
+
+TEST(ReplayDeterminism, IncrementalHashEqualsAFullRehashAtEveryTick) {
+  const input::InputTrack track = test::demo_track();
+  Simulation sim = make_drawing_simulation(0);
+  input::InputGate gate;
+  gate.play(track);
+  for (std::uint32_t t = 0; t < track.tick_count; ++t) {
+    sim.step(gate.take(t));
+    const std::uint64_t incremental = sim.world().state_hash().combined;
+    ASSERT_EQ(incremental, sim.world().state_hash(ecs::HashMode::full).combined) << "tick " << t;
+  }
+}
+
+TEST(ReplayDeterminism, ResumingFromAMidwaySnapshotGivesTheSameHashes) {
+  const input::InputTrack track = test::demo_track();
+  const auto reference = hash_stream(track);
+  for (const std::uint32_t split : {1u, 95u, 250u, track.tick_count - 2}) {
+    Simulation sim = make_drawing_simulation(0);
+    input::InputGate gate;
+    gate.play(track);
+    for (std::uint32_t t = 0; t < split; ++t) sim.step(gate.take(t));
+    const ecs::WorldSnapshot saved = sim.world().snapshot();
+    // Run on to the end, then go back and replay the rest from the snapshot.
+    for (std::uint32_t t = split; t < track.tick_count; ++t) sim.step(gate.take(t));
+    sim.world().restore(saved);
+    input::InputGate again;
+    again.play(track);
+    for (std::uint32_t t = split; t < track.tick_count; ++t) {
+      sim.step(again.take(t));
+      ASSERT_EQ(sim.world().state_hash().combined, reference[t]) << "split " << split << " tick " << t;
+    }
+  }
+}
+
+TEST(ReplayDeterminism, ADifferentInputGivesADifferentHash) {
+  input::InputTrack track = test::demo_track();
+  const auto reference = hash_stream(track);
+  track.events[40].x += 1;  // 1/256 pixel
+  const auto changed = hash_stream(track);
+  const std::uint32_t tick = track.events[40].tick;
+  EXPECT_EQ(changed[tick - 1], reference[tick - 1]);
+  EXPECT_NE(changed[tick], reference[tick]);
+  EXPECT_NE(changed.back(), reference.back());
+}
+
+}  // namespace
+}  // namespace sks::game
