@@ -23,13 +23,21 @@ class StateHasher {
   }
 
   constexpr void add_u64(std::uint64_t value) {
+    if (!has_half_) {
+      mix(value);
+      return;
+    }
     add_u32(static_cast<std::uint32_t>(value));
     add_u32(static_cast<std::uint32_t>(value >> 32));
   }
 
   // NaNs have many bit patterns that compare equal in meaning; hash them as one.
-  void add_f32(float value) {
-    add_u32(value != value ? 0x7FC00000u : std::bit_cast<std::uint32_t>(value));
+  static std::uint32_t canonical_bits(float value) {
+    return value != value ? 0x7FC00000u : std::bit_cast<std::uint32_t>(value);
+  }
+  void add_f32(float value) { add_u32(canonical_bits(value)); }
+  void add_f32_pair(float a, float b) {
+    add_u64(canonical_bits(a) | (std::uint64_t{canonical_bits(b)} << 32));
   }
   void add_f64(double value) {
     add_u64(value != value ? 0x7FF8000000000000ull : std::bit_cast<std::uint64_t>(value));
@@ -41,8 +49,21 @@ class StateHasher {
     return avalanche(h);
   }
 
+  // Without the final avalanche: for a value hash that is mixed again before it is used.
+  constexpr std::uint64_t finish_unmixed() const {
+    return has_half_ ? step(state_, std::uint64_t{half_} | (1ull << 63)) : state_;
+  }
+
   static constexpr std::uint64_t combine(std::uint64_t a, std::uint64_t b) {
     return avalanche(step(a, b));
+  }
+
+  // The full 128-bit product folded to 64 bits (wyhash's "mum"): one multiply that spreads every
+  // input bit over the whole result. Exact integer arithmetic: the same on every compiler.
+  static constexpr std::uint64_t fold_multiply(std::uint64_t a, std::uint64_t b) {
+    __extension__ using u128 = unsigned __int128;
+    const u128 product = static_cast<u128>(a) * b;
+    return static_cast<std::uint64_t>(product) ^ static_cast<std::uint64_t>(product >> 64);
   }
 
  private:
@@ -51,8 +72,7 @@ class StateHasher {
     ++count_;
   }
   static constexpr std::uint64_t step(std::uint64_t h, std::uint64_t word) {
-    h = (h ^ word) * 0x9E3779B97F4A7C15ull;
-    return h ^ (h >> 29);
+    return fold_multiply(h ^ word, 0x9E3779B97F4A7C15ull);
   }
   // MurmurHash3's fmix64: every input bit reaches every output bit.
   static constexpr std::uint64_t avalanche(std::uint64_t h) {

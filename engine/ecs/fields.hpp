@@ -21,27 +21,30 @@
 #include "engine/core/state_hasher.hpp"
 #include "engine/ecs/entity.hpp"
 
+// Hashing runs once per value per tick; a call per field would cost more than the mixing.
+#define SKS_HASH_INLINE __attribute__((always_inline)) inline
+
 namespace sks::ecs {
 
 template <class T>
 concept HasFields = requires { T::fields(); };
 
 template <class T>
-void hash_value(StateHasher& h, const T& value);
+SKS_HASH_INLINE void hash_value(StateHasher& h, const T& value);
 template <glm::length_t L, class V, glm::qualifier Q>
-void hash_container(StateHasher& h, const glm::vec<L, V, Q>& v);
+SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::vec<L, V, Q>& v);
 template <class V, glm::qualifier Q>
-void hash_container(StateHasher& h, const glm::qua<V, Q>& q);
+SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::qua<V, Q>& q);
 template <class V>
-void hash_container(StateHasher& h, const std::vector<V>& items);
+SKS_HASH_INLINE void hash_container(StateHasher& h, const std::vector<V>& items);
 template <class V, std::size_t N>
-void hash_container(StateHasher& h, const std::array<V, N>& items);
-void hash_container(StateHasher& h, const std::string& text);
+SKS_HASH_INLINE void hash_container(StateHasher& h, const std::array<V, N>& items);
+SKS_HASH_INLINE void hash_container(StateHasher& h, const std::string& text);
 
 namespace detail {
 
 template <class T>
-void hash_scalar(StateHasher& h, T value) {
+SKS_HASH_INLINE void hash_scalar(StateHasher& h, T value) {
   if constexpr (std::is_same_v<T, bool>) {
     h.add_u32(value ? 1u : 0u);
   } else if constexpr (std::is_enum_v<T>) {
@@ -62,7 +65,7 @@ void hash_scalar(StateHasher& h, T value) {
 }  // namespace detail
 
 template <class T>
-void hash_value(StateHasher& h, const T& value) {
+SKS_HASH_INLINE void hash_value(StateHasher& h, const T& value) {
   if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
     detail::hash_scalar(h, value);
   } else if constexpr (std::is_same_v<T, Entity>) {
@@ -76,27 +79,30 @@ void hash_value(StateHasher& h, const T& value) {
 }
 
 template <glm::length_t L, class V, glm::qualifier Q>
-void hash_container(StateHasher& h, const glm::vec<L, V, Q>& v) {
-  for (glm::length_t i = 0; i < L; ++i) hash_value(h, v[i]);
+SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::vec<L, V, Q>& v) {
+  glm::length_t i = 0;
+  if constexpr (std::is_same_v<V, float>)
+    for (; i + 1 < L; i += 2) h.add_f32_pair(v[i], v[i + 1]);
+  for (; i < L; ++i) hash_value(h, v[i]);
 }
 
 template <class V, glm::qualifier Q>
-void hash_container(StateHasher& h, const glm::qua<V, Q>& q) {
+SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::qua<V, Q>& q) {
   for (glm::length_t i = 0; i < 4; ++i) hash_value(h, q[i]);
 }
 
 template <class V>
-void hash_container(StateHasher& h, const std::vector<V>& items) {
+SKS_HASH_INLINE void hash_container(StateHasher& h, const std::vector<V>& items) {
   h.add_u64(items.size());
   for (const V& item : items) hash_value(h, item);
 }
 
 template <class V, std::size_t N>
-void hash_container(StateHasher& h, const std::array<V, N>& items) {
+SKS_HASH_INLINE void hash_container(StateHasher& h, const std::array<V, N>& items) {
   for (const V& item : items) hash_value(h, item);
 }
 
-inline void hash_container(StateHasher& h, const std::string& text) {
+SKS_HASH_INLINE void hash_container(StateHasher& h, const std::string& text) {
   h.add_u64(text.size());
   for (char c : text) h.add_u32(static_cast<unsigned char>(c));
 }

@@ -103,21 +103,31 @@ class Pool final : public PoolBase {
   std::unique_ptr<PoolBase> clone() const override { return std::make_unique<Pool>(*this); }
   void assign_from(const PoolBase& other) override { *this = static_cast<const Pool&>(other); }
 
+  // Each (position, owner, value) triple is mixed on its own and the results are summed: no
+  // serial dependency from one element to the next, so the loop runs at the multiplier's
+  // throughput rather than its latency. Positions take part, so the dense order is hashed too.
   std::uint64_t hash(HashMode mode) override {
-    StateHasher pool_hasher(T::component_id);
-    const std::vector<Entity>& owners = entities();
-    for (std::size_t pos = 0; pos < values_.size(); ++pos) {
-      if (mode == HashMode::full || dirty_[pos]) {
+    // Raw pointers: the byte stores to dirty flags would otherwise make the compiler reload
+    // every vector's bounds on each element.
+    const Entity* owners = entities().data();
+    const T* values = values_.data();
+    std::uint64_t* value_hashes = value_hashes_.data();
+    std::uint8_t* dirty = dirty_.data();
+    const std::size_t count = values_.size();
+    const bool full = mode == HashMode::full;
+    std::uint64_t sum = 0;
+    std::uint64_t salt = 0xD6E8FEB86659FD93ull;  // advances per position: the order is part of the state
+    for (std::size_t pos = 0; pos < count; ++pos, salt += 0x9E3779B97F4A7C15ull) {
+      if (full || dirty[pos]) {
         StateHasher value_hasher;
-        hash_value(value_hasher, values_[pos]);
-        value_hashes_[pos] = value_hasher.finish();
-        dirty_[pos] = 0;
+        hash_value(value_hasher, values[pos]);
+        value_hashes[pos] = value_hasher.finish_unmixed();
+        dirty[pos] = 0;
       }
-      pool_hasher.add_u32(owners[pos].index);
-      pool_hasher.add_u32(owners[pos].generation);
-      pool_hasher.add_u64(value_hashes_[pos]);
+      const std::uint64_t owner = (std::uint64_t{owners[pos].generation} << 32) | owners[pos].index;
+      sum += StateHasher::fold_multiply(owner ^ salt, value_hashes[pos] ^ 0xA0761D6478BD642Full);
     }
-    return pool_hasher.finish();
+    return StateHasher::combine((std::uint64_t{T::component_id} << 48) ^ count, sum);
   }
 
  private:

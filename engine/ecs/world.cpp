@@ -81,13 +81,17 @@ void World::throw_missing(Entity e, const char* what) const {
   throw std::logic_error("entity " + std::to_string(e.index) + "v" + std::to_string(e.generation) + reason + what);
 }
 
+// Summed per-index mixes, as in Pool::hash; the free list is short and hashed in order.
 std::uint64_t World::entity_table_hash() const {
+  std::uint64_t sum = 0;
+  std::uint64_t salt = 0xD6E8FEB86659FD93ull;
+  for (std::size_t i = 0; i < generations_.size(); ++i, salt += 0x9E3779B97F4A7C15ull) {
+    const std::uint64_t slot = (std::uint64_t{generations_[i]} << 1) | alive_[i];
+    sum += StateHasher::fold_multiply(salt, slot ^ 0xA0761D6478BD642Full);
+  }
   StateHasher h(entity_table_part);
   h.add_u64(generations_.size());
-  for (std::size_t i = 0; i < generations_.size(); ++i) {
-    h.add_u32(generations_[i]);
-    h.add_u32(alive_[i]);
-  }
+  h.add_u64(sum);
   h.add_u64(free_list_.size());
   for (const std::uint32_t index : free_list_) h.add_u32(index);
   return h.finish();

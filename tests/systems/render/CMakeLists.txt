@@ -2,4 +2,5 @@ sketchstage_test(render_tests
   SOURCES
     stroke_geometry_test.cpp
     stroke_renderer_test.cpp
-  LIBS sketchstage_render sketchstage_platform)
+  LIBS sketchstage_render sketchstage_platform
+  PROPERTIES LABELS render)

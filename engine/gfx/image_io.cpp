@@ -1,0 +1,171 @@
+#include "engine/gfx/image_io.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "engine/core/atomic_file.hpp"
+
+namespace sks::gfx {
+
+namespace {
+
+std::runtime_error file_error(const std::filesystem::path& path, const std::string& what) {
+  return std::runtime_error(path.string() + ": " + what);
+}
+
+std::size_t pixel_count(int width, int height) {
+  return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+}
+
+void check_pixels(const std::filesystem::path& path, int width, int height, std::size_t values) {
+  if (width <= 0 || height <= 0)
+    throw file_error(path, "cannot write an image of " + std::to_string(width) + "x" + std::to_string(height) +
+                               " pixels, the old file is kept");
+  if (values != pixel_count(width, height) * 4)
+    throw file_error(path, "the pixel data holds " + std::to_string(values) + " values, " +
+                               std::to_string(width) + "x" + std::to_string(height) + " RGBA needs " +
+                               std::to_string(pixel_count(width, height) * 4) + "; the old file is kept");
+}
+
+// Removes the temporary file unless the write got as far as renaming it over the target.
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(std::filesystem::path path) : path_(std::move(path)) {}
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  ~TemporaryFile() {
+    std::error_code ignored;
+    if (!committed_) std::filesystem::remove(path_, ignored);
+  }
+  const std::filesystem::path& path() const { return path_; }
+  void commit_as(const std::filesystem::path& target) {
+    flush_to_disk(target);
+    std::error_code error;
+    std::filesystem::rename(path_, target, error);
+    if (error) throw file_error(target, "cannot rename the finished temporary file over it: " + error.message());
+    committed_ = true;
+  }
+
+ private:
+  // OIIO closes the file without fsync; without one, a crash soon after the rename could leave
+  // an empty file where the good one was.
+  void flush_to_disk(const std::filesystem::path& target) const {
+    const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+    const bool flushed = fd >= 0 && ::fsync(fd) == 0;
+    if (fd >= 0) ::close(fd);
+    if (!flushed) throw file_error(target, "cannot flush the temporary file to disk, the old file is kept");
+  }
+
+  std::filesystem::path path_;
+  bool committed_ = false;
+};
+
+std::string oiio_message(const std::string& message) {
+  return message.empty() ? std::string("no reason given by OpenImageIO") : message;
+}
+
+// `format`: an OIIO format name, so the file format never depends on the (temporary) file's name.
+void write_image(const std::filesystem::path& path, const char* format, int width, int height, OIIO::TypeDesc type,
+                 const void* data) {
+  std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(format);
+  if (!output)
+    throw file_error(path, std::string("OpenImageIO cannot write ") + format + ": " + oiio_message(OIIO::geterror()));
+  TemporaryFile temp(temporary_sibling(path));
+  OIIO::ImageSpec spec(width, height, 4, type);
+  // Our alpha is straight; without this OIIO takes it as premultiplied and divides it out on
+  // the way to PNG, which changes the colour of every translucent pixel.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  if (!output->open(temp.path().string(), spec))
+    throw file_error(path, "cannot create a temporary file beside it: " + oiio_message(output->geterror()));
+  const bool written = output->write_image(type, data);
+  const bool closed = output->close();
+  if (!written || !closed)
+    throw file_error(path, "writing failed, the old file is kept: " + oiio_message(output->geterror()));
+  temp.commit_as(path);
+}
+
+struct OpenedImage {
+  std::unique_ptr<OIIO::ImageInput> input;
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+};
+
+OpenedImage open_image(const std::filesystem::path& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw file_error(path, std::filesystem::exists(path, error) ? "is not a regular file" : "no such file");
+  OpenedImage image;
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // give straight alpha back as stored, not premultiplied
+  image.input = OIIO::ImageInput::open(path.string(), &config);
+  if (!image.input) throw file_error(path, "cannot read the image: " + oiio_message(OIIO::geterror()));
+  const OIIO::ImageSpec& spec = image.input->spec();
+  image.width = spec.width;
+  image.height = spec.height;
+  image.channels = spec.nchannels;
+  if (image.width <= 0 || image.height <= 0 || image.channels <= 0)
+    throw file_error(path, "the image has no pixels");
+  return image;
+}
+
+template <class T>
+std::vector<T> read_channels(const std::filesystem::path& path, OpenedImage& image, OIIO::TypeDesc type) {
+  std::vector<T> values(pixel_count(image.width, image.height) * static_cast<std::size_t>(image.channels));
+  if (!image.input->read_image(0, 0, 0, image.channels, type, values.data()))
+    throw file_error(path, "cannot read the pixels: " + oiio_message(image.input->geterror()));
+  return values;
+}
+
+// 1 channel: grey; 2: grey and alpha; 3: RGB; 4 or more: RGBA and the rest dropped.
+template <class T>
+std::vector<T> expand_to_rgba(const std::vector<T>& values, std::size_t pixels, int channels, T opaque) {
+  const std::size_t stride = static_cast<std::size_t>(channels);
+  std::vector<T> rgba(pixels * 4);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const T* in = values.data() + i * stride;
+    T* out = rgba.data() + i * 4;
+    const bool grey = channels <= 2;
+    out[0] = in[0];
+    out[1] = grey ? in[0] : in[1];
+    out[2] = grey ? in[0] : in[2];
+    out[3] = channels == 2 ? in[1] : (channels >= 4 ? in[3] : opaque);
+  }
+  return rgba;
+}
+
+}  // namespace
+
+void write_png(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> pixels) {
+  check_pixels(path, width, height, pixels.size());
+  write_image(path, "png", width, height, OIIO::TypeDesc::UINT8, pixels.data());
+}
+
+void write_exr(const std::filesystem::path& path, int width, int height, std::span<const float> pixels) {
+  check_pixels(path, width, height, pixels.size());
+  write_image(path, "openexr", width, height, OIIO::TypeDesc::FLOAT, pixels.data());
+}
+
+Rgba8Image read_image_rgba8(const std::filesystem::path& path) {
+  OpenedImage image = open_image(path);
+  const std::vector<std::uint8_t> values = read_channels<std::uint8_t>(path, image, OIIO::TypeDesc::UINT8);
+  return {image.width, image.height,
+          expand_to_rgba<std::uint8_t>(values, pixel_count(image.width, image.height), image.channels, 255)};
+}
+
+RgbaFloatImage read_image_rgba_float(const std::filesystem::path& path) {
+  OpenedImage image = open_image(path);
+  const std::vector<float> values = read_channels<float>(path, image, OIIO::TypeDesc::FLOAT);
+  return {image.width, image.height,
+          expand_to_rgba<float>(values, pixel_count(image.width, image.height), image.channels, 1.0f)};
+}
+
+}  // namespace sks::gfx

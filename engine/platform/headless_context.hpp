@@ -1,0 +1,47 @@
+#pragma once
+// An OpenGL 3.3+ core context with no window: OSMesa (llvmpipe) rendering into a buffer of its
+// own. Used by headless frame rendering, golden images and every GL test, so it must work on a
+// machine with no display and no GPU.
+
+#include <memory>
+
+#include "engine/gfx/gl.hpp"
+#include "engine/gfx/image.hpp"
+
+namespace sks::platform {
+
+struct HeadlessOptions {
+  int width = 1280;
+  int height = 720;
+  int depth_bits = 24;
+  int stencil_bits = 8;
+};
+
+class HeadlessContext {
+ public:
+  // Creates the context, makes it current on this thread and loads its GL table.
+  // Throws std::runtime_error saying which step failed (size, context creation, make-current,
+  // GL version or a missing entry point).
+  explicit HeadlessContext(const HeadlessOptions& options = {});
+  ~HeadlessContext();
+  HeadlessContext(const HeadlessContext&) = delete;
+  HeadlessContext& operator=(const HeadlessContext&) = delete;
+
+  // Makes this context current on the calling thread and installs its table as gl::current().
+  void make_current();
+
+  int width() const;
+  int height() const;
+  const gl::Api& gl() const;
+
+  // The framebuffer as top-down RGBA8, after all drawing so far has finished.
+  gfx::Rgba8Image read_pixels() const;
+
+ private:
+  void destroy();
+
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace sks::platform

@@ -1,0 +1,27 @@
+#pragma once
+// The look of the canvas. Linear 0..1 RGB(A).
+
+namespace sks::render::style {
+
+struct Rgb {
+  float r, g, b;
+};
+struct Rgba {
+  float r, g, b, a;
+};
+
+inline constexpr Rgb paper{0.97f, 0.96f, 0.93f};
+inline constexpr Rgb ink{0.10f, 0.12f, 0.16f};
+inline constexpr Rgb letterbox{0.80f, 0.80f, 0.79f};  // framebuffer outside the canvas
+
+inline constexpr Rgba pointer_ring{0.16f, 0.42f, 0.82f, 0.90f};
+inline constexpr float pointer_ring_radius = 6.0f;  // canvas pixels
+inline constexpr Rgba eraser_ring{0.82f, 0.30f, 0.22f, 0.90f};
+inline constexpr float eraser_ring_radius = 14.0f;
+inline constexpr float ring_half_thickness = 0.75f;
+
+// Strokes are drawn with GL_MIN blending, which composes exactly only for ink darker than paper
+// in every channel.
+static_assert(ink.r <= paper.r && ink.g <= paper.g && ink.b <= paper.b);
+
+}  // namespace sks::render::style

@@ -1,0 +1,145 @@
+#include "systems/render/stroke_renderer.hpp"
+
+#include <algorithm>
+#include <cstddef>
+
+#include "components/pointer.hpp"
+#include "engine/input/event.hpp"
+#include "systems/render/render_style.hpp"
+#include "systems/render/stroke_shaders.hpp"
+
+namespace sks::render {
+
+namespace {
+
+static_assert(sizeof(ShapeVertex) == 8 * sizeof(float), "ShapeVertex must be tightly packed floats");
+
+void set_vertex_attribute(const gl::Api& api, GLuint location, std::size_t offset) {
+  api.EnableVertexAttribArray(location);
+  api.VertexAttribPointer(location, 2, GL_FLOAT, GL_FALSE, sizeof(ShapeVertex), reinterpret_cast<const void*>(offset));
+}
+
+bool pointer_is_shown(const PointerState& pointer) { return pointer.in_range || !pointer.from_pen; }
+
+}  // namespace
+
+StrokeRenderer::StrokeRenderer() : StrokeRenderer(gl::current()) {}
+
+StrokeRenderer::StrokeRenderer(const gl::Api& api)
+    : api_(api),
+      capsule_program_(api, "stroke capsules", shaders::shape_vertex, shaders::capsule_fragment),
+      ring_program_(api, "pointer ring", shaders::shape_vertex, shaders::ring_fragment),
+      vertex_array_(api),
+      vertex_buffer_(api) {
+  bind_vertex_layout();
+  gl::check_error(api_, "StrokeRenderer set-up");
+}
+
+void StrokeRenderer::bind_vertex_layout() {
+  api_.BindVertexArray(vertex_array_.id());
+  api_.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.id());
+  set_vertex_attribute(api_, 0, offsetof(ShapeVertex, position));
+  set_vertex_attribute(api_, 1, offsetof(ShapeVertex, start));
+  set_vertex_attribute(api_, 2, offsetof(ShapeVertex, end));
+  set_vertex_attribute(api_, 3, offsetof(ShapeVertex, radii));
+  api_.BindVertexArray(0);
+  api_.BindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void StrokeRenderer::render(const ecs::World& world, int framebuffer_width, int framebuffer_height) {
+  const gfx::CanvasFit fit = gfx::fit_canvas(framebuffer_width, framebuffer_height);
+  if (fit.width <= 0 || fit.height <= 0) return;  // a minimised window has nothing to draw into
+  // Canvas pixels per framebuffer pixel: edges fade over one framebuffer pixel at any scale.
+  const float feather = static_cast<float>(gfx::canvas_width) / static_cast<float>(fit.width);
+
+  clear(fit, framebuffer_width, framebuffer_height);
+  vertices_.clear();
+  const DrawRange strokes = build_strokes(world, feather);
+  const PointerDraw pointer = build_pointer(world, feather);
+  if (vertices_.empty()) return;
+
+  api_.Viewport(fit.x, framebuffer_height - fit.y - fit.height, fit.width, fit.height);
+  api_.BindVertexArray(vertex_array_.id());
+  upload();
+  draw_strokes(strokes, feather);
+  draw_pointer(pointer, feather);
+  api_.BindVertexArray(0);
+  api_.UseProgram(0);
+  api_.Disable(GL_BLEND);
+  gl::check_error(api_, "StrokeRenderer::render");
+}
+
+void StrokeRenderer::clear(const gfx::CanvasFit& fit, int framebuffer_width, int framebuffer_height) const {
+  api_.Disable(GL_DEPTH_TEST);
+  api_.Disable(GL_CULL_FACE);
+  api_.Disable(GL_BLEND);
+  api_.Viewport(0, 0, framebuffer_width, framebuffer_height);
+  api_.ClearColor(style::letterbox.r, style::letterbox.g, style::letterbox.b, 1.0f);
+  api_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  api_.Enable(GL_SCISSOR_TEST);
+  api_.Scissor(fit.x, framebuffer_height - fit.y - fit.height, fit.width, fit.height);
+  api_.ClearColor(style::paper.r, style::paper.g, style::paper.b, 1.0f);
+  api_.Clear(GL_COLOR_BUFFER_BIT);
+  api_.Disable(GL_SCISSOR_TEST);
+}
+
+StrokeRenderer::DrawRange StrokeRenderer::build_strokes(const ecs::World& world, float feather) {
+  const int first = static_cast<int>(vertices_.size());
+  // Subdivide finer when the canvas is magnified, so curves stay smooth on large framebuffers.
+  const float max_step = std::clamp(2.0f * feather, 0.5f, 4.0f);
+  for (const Stroke* stroke : visible_ink_strokes(world))
+    append_capsule_quads(smooth_centre_line(*stroke, max_step), feather, vertices_);
+  return {first, static_cast<int>(vertices_.size()) - first};
+}
+
+StrokeRenderer::PointerDraw StrokeRenderer::build_pointer(const ecs::World& world, float feather) {
+  const int first = static_cast<int>(vertices_.size());
+  const PointerState* pointer = world.read_singleton<PointerState>();
+  if (pointer == nullptr || !pointer_is_shown(*pointer)) return {{first, 0}, false};
+  const bool eraser = (pointer->pen_flags & input::pen_flag::eraser) != 0;
+  const float radius = eraser ? style::eraser_ring_radius : style::pointer_ring_radius;
+  // At least one framebuffer pixel thick, or a shrunken canvas would lose the ring.
+  const float half_thickness = std::max(style::ring_half_thickness, 0.5f * feather);
+  append_ring_quad(pointer->position, radius, half_thickness, feather, vertices_);
+  return {{first, static_cast<int>(vertices_.size()) - first}, eraser};
+}
+
+void StrokeRenderer::upload() const {
+  api_.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.id());
+  api_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(ShapeVertex)), vertices_.data(),
+                  GL_STREAM_DRAW);
+  api_.BindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void StrokeRenderer::draw_strokes(DrawRange range, float feather) const {
+  if (range.count == 0) return;
+  // Each fragment is paper moved towards ink by its coverage; keeping the darker of it and the
+  // framebuffer gives the union of all the overlapping quads exactly, in any order, where
+  // ordinary alpha blending would darken every join and every self-crossing at the edges.
+  api_.Enable(GL_BLEND);
+  api_.BlendEquation(GL_MIN);
+  capsule_program_.use();
+  api_.Uniform2f(capsule_program_.uniform("u_canvas_size"), static_cast<float>(gfx::canvas_width),
+                 static_cast<float>(gfx::canvas_height));
+  api_.Uniform1f(capsule_program_.uniform("u_feather"), feather);
+  api_.Uniform3f(capsule_program_.uniform("u_paper"), style::paper.r, style::paper.g, style::paper.b);
+  api_.Uniform3f(capsule_program_.uniform("u_ink"), style::ink.r, style::ink.g, style::ink.b);
+  api_.DrawArrays(GL_TRIANGLES, range.first, range.count);
+}
+
+void StrokeRenderer::draw_pointer(const PointerDraw& pointer, float feather) const {
+  if (pointer.range.count == 0) return;
+  const style::Rgba colour = pointer.eraser ? style::eraser_ring : style::pointer_ring;
+  api_.Enable(GL_BLEND);
+  api_.BlendEquation(GL_FUNC_ADD);
+  // Alpha accumulates as "over" too, so the framebuffer stays opaque for read-back.
+  api_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  ring_program_.use();
+  api_.Uniform2f(ring_program_.uniform("u_canvas_size"), static_cast<float>(gfx::canvas_width),
+                 static_cast<float>(gfx::canvas_height));
+  api_.Uniform1f(ring_program_.uniform("u_feather"), feather);
+  api_.Uniform4f(ring_program_.uniform("u_colour"), colour.r, colour.g, colour.b, colour.a);
+  api_.DrawArrays(GL_TRIANGLES, pointer.range.first, pointer.range.count);
+}
+
+}  // namespace sks::render

@@ -1,0 +1,56 @@
+#pragma once
+// Draws the World's ink strokes and the pointer onto the 1280x720 canvas, fitted into a
+// framebuffer of any size. Reads the World, never writes it; the same World and size give the
+// same pixels every time.
+
+#include <vector>
+
+#include "engine/ecs/world.hpp"
+#include "engine/gfx/canvas_fit.hpp"
+#include "engine/gfx/gl.hpp"
+#include "engine/gfx/gl_objects.hpp"
+#include "engine/gfx/shader_program.hpp"
+#include "systems/render/stroke_geometry.hpp"
+
+namespace sks::render {
+
+class StrokeRenderer {
+ public:
+  // Uses the GL table of the current context (gl::current()), which must stay current, or be
+  // made current again, for every later call and for the destructor. Throws if there is none or
+  // a shader does not build.
+  StrokeRenderer();
+  explicit StrokeRenderer(const gl::Api& api);
+  StrokeRenderer(const StrokeRenderer&) = delete;
+  StrokeRenderer& operator=(const StrokeRenderer&) = delete;
+
+  // Renders one frame into the current framebuffer of that size (pixels).
+  void render(const ecs::World& world, int framebuffer_width, int framebuffer_height);
+
+ private:
+  struct DrawRange {
+    int first = 0;
+    int count = 0;
+  };
+  struct PointerDraw {
+    DrawRange range;
+    bool eraser = false;
+  };
+
+  void bind_vertex_layout();
+  void clear(const gfx::CanvasFit& fit, int framebuffer_width, int framebuffer_height) const;
+  DrawRange build_strokes(const ecs::World& world, float feather);
+  PointerDraw build_pointer(const ecs::World& world, float feather);
+  void upload() const;
+  void draw_strokes(DrawRange range, float feather) const;
+  void draw_pointer(const PointerDraw& pointer, float feather) const;
+
+  const gl::Api& api_;
+  gfx::ShaderProgram capsule_program_;
+  gfx::ShaderProgram ring_program_;
+  gfx::VertexArray vertex_array_;
+  gfx::Buffer vertex_buffer_;
+  std::vector<ShapeVertex> vertices_;  // rebuilt every frame; kept to reuse its memory
+};
+
+}  // namespace sks::render

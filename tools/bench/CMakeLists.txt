@@ -1,0 +1,9 @@
+# Benchmarks (Google Benchmark). Run: build/gcc-release/tools/bench/sketchstage_bench
+find_package(benchmark REQUIRED)
+add_executable(sketchstage_bench
+  ecs_bench.cpp
+  hash_bench.cpp
+  journal_bench.cpp
+  replay_bench.cpp
+)
+target_link_libraries(sketchstage_bench PRIVATE sketchstage_game benchmark::benchmark benchmark::benchmark_main)

@@ -1,0 +1,54 @@
+#include <benchmark/benchmark.h>
+
+#include "engine/ecs/world.hpp"
+#include "tools/bench/bench_components.hpp"
+
+namespace sks::bench {
+namespace {
+
+constexpr std::int64_t million = 1 << 20;
+
+void fill(ecs::World& world, std::int64_t count) {
+  for (std::int64_t i = 0; i < count; ++i) {
+    const ecs::Entity e = world.create();
+    world.emplace<Position>(e, Position{{static_cast<float>(i), 0.0f}});
+    world.emplace<Velocity>(e);
+  }
+}
+
+void BM_CreateEntitiesWithTwoComponents(benchmark::State& state) {
+  for (auto _ : state) {
+    ecs::World world;
+    fill(world, state.range(0));
+    benchmark::DoNotOptimize(world.alive_count());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_CreateEntitiesWithTwoComponents)->Arg(million)->Unit(benchmark::kMillisecond);
+
+void BM_ViewIteratePositionPlusVelocity(benchmark::State& state) {
+  ecs::World world;
+  fill(world, state.range(0));
+  const float dt = 1.0f / 60.0f;
+  for (auto _ : state) {
+    world.view<Position, const Velocity>().each([dt](Position& p, const Velocity& v) { p.value += v.value * dt; });
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ViewIteratePositionPlusVelocity)->Arg(million)->Unit(benchmark::kMillisecond);
+
+void BM_RemoveAndAddOneComponent(benchmark::State& state) {
+  ecs::World world;
+  fill(world, state.range(0));
+  std::vector<ecs::Entity> entities = world.pool<Velocity>().entities();
+  for (auto _ : state) {
+    for (const ecs::Entity e : entities) world.remove<Position>(e);
+    for (const ecs::Entity e : entities) world.emplace<Position>(e);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_RemoveAndAddOneComponent)->Arg(million)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sks::bench
