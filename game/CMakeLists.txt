@@ -1,8 +1,13 @@
-# The application: session assembly, input loading, recording and the command line.
-add_library(sketchstage_game STATIC
+# The drawing session without any GPU or window: what record, verify, hash and the fuzzers need.
+add_library(sketchstage_session STATIC
   session.cpp
   session_input.cpp
   recording.cpp
+)
+target_link_libraries(sketchstage_session PUBLIC sketchstage_systems)
+
+# The application: the subcommands and the command line.
+add_library(sketchstage_game STATIC
   user_data.cpp
   commands/verify_command.cpp
   commands/record_command.cpp
@@ -10,7 +15,7 @@ add_library(sketchstage_game STATIC
   commands/replay_command.cpp
   commands/draw_command.cpp
 )
-target_link_libraries(sketchstage_game PUBLIC sketchstage_systems sketchstage_render sketchstage_platform)
+target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_render sketchstage_platform)
 
 add_executable(sketchstage main.cpp)
 target_link_libraries(sketchstage PRIVATE sketchstage_game CLI11::CLI11)

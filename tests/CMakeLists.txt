@@ -11,6 +11,23 @@ function(sketchstage_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ${ARG_PROPERTIES})
 endfunction()
 
+# sketchstage_window_test(TARGET LABELS...): a test that opens real windows. ctest runs it under
+# its own Xvfb, so it never depends on (or disturbs) the user's display; one at a time, because
+# parallel `xvfb-run -a` can race for the same display number. Without xvfb-run it runs as it is
+# and its cases skip when GLFW finds no display. -noreset: an X server that resets when its last
+# client leaves refuses the next test's connection while it does.
+find_program(XVFB_RUN xvfb-run)
+function(sketchstage_window_test target)
+  target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
+  if(XVFB_RUN)
+    add_test(NAME ${target} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" $<TARGET_FILE:${target}>)
+  else()
+    message(STATUS "xvfb-run not found: ${target} will skip unless a display is available")
+    add_test(NAME ${target} COMMAND ${target})
+  endif()
+  set_tests_properties(${target} PROPERTIES TIMEOUT 120 RESOURCE_LOCK x_display LABELS "${ARGN}")
+endfunction()
+
 add_subdirectory(engine)
 add_subdirectory(systems)
 add_subdirectory(game)

@@ -65,7 +65,8 @@ class View {
       const Entity e = entities[i];
       std::array<std::uint32_t, sizeof...(Ts)> pos{
           (I == Lead ? static_cast<std::uint32_t>(i) : std::get<I>(pools_)->position(e))...};
-      if (((pos[I] == SparseSet::npos) || ...)) continue;
+      const bool missing = (... || (pos[I] == SparseSet::npos));
+      if (missing) continue;
       invoke(f, e, access<I>(pos[I])...);
     }
   }

@@ -101,7 +101,13 @@ void write_frame_checksum(std::vector<std::uint8_t>& frame) {
 void verify_checksum(std::span<const std::uint8_t> bytes, std::size_t body_end, std::uint64_t file_offset, const char* what) {
   ByteReader r(bytes.subspan(body_end), file_offset + body_end);
   const std::uint64_t stored = r.u64();
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+  // Fuzz builds only: mutated inputs must reach the decoder behind the checksum.
+  (void)stored;
+  (void)what;
+#else
   if (stored != checksum(bytes.first(body_end))) throw DecodeError(file_offset, std::string(what) + " checksum mismatch");
+#endif
 }
 
 }  // namespace

@@ -5,16 +5,9 @@ sketchstage_test(game_tests
     headless_replay_test.cpp
   LIBS sketchstage_game)
 
-# A real window needs a display: under ctest it runs inside Xvfb.
 add_executable(game_window_tests window_replay_test.cpp)
-target_link_libraries(game_window_tests PRIVATE sketchstage_game GTest::gtest GTest::gtest_main)
-find_program(XVFB_RUN xvfb-run)
-if(XVFB_RUN)
-  add_test(NAME game_window_tests
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:game_window_tests>)
-else()
-  add_test(NAME game_window_tests COMMAND game_window_tests)
-endif()
+target_link_libraries(game_window_tests PRIVATE sketchstage_game)
+sketchstage_window_test(game_window_tests game window)
 
 # The command line as a user meets it: exit codes and the messages that name the fault.
 set(cli $<TARGET_FILE:sketchstage>)

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Determinism across compilers and optimisation levels: a journal recorded by the g++ -O2 build
+# must verify with the clang++ -O0 build and the other way round, and both must print the same
+# hash at every tick. Expects both presets built (tools/test.sh does that).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+gcc_bin=build/gcc-release/game/sketchstage
+clang_bin=build/clang-debug/game/sketchstage
+work=build/cross-build
+mkdir -p "$work"
+for script in assets/scripts/*.txt; do
+  name=$(basename "$script" .txt)
+  "$gcc_bin" record --script "$script" --out "$work/$name.gcc.ssrec" > /dev/null
+  "$clang_bin" record --script "$script" --out "$work/$name.clang.ssrec" > /dev/null
+  echo "$name: recorded by g++ -O2, verified by clang++ -O0: $("$clang_bin" verify "$work/$name.gcc.ssrec" 2> /dev/null)"
+  echo "$name: recorded by clang++ -O0, verified by g++ -O2: $("$gcc_bin" verify "$work/$name.clang.ssrec" 2> /dev/null)"
+  if ! cmp -s <("$gcc_bin" hash "$script") <("$clang_bin" hash "$script"); then
+    echo "$name: the two builds' hash streams differ" >&2
+    exit 1
+  fi
+done
