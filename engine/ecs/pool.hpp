@@ -20,11 +20,12 @@ enum class HashMode : std::uint8_t { incremental, full };
 
 class PoolBase : public SparseSet {
  public:
-  PoolBase() = default;
+  explicit PoolBase(const void* type_tag) : type_tag_(type_tag) {}
   virtual ~PoolBase() = default;
   virtual std::uint16_t component_id() const = 0;
   virtual const char* component_name() const = 0;
-  virtual const void* type_tag() const = 0;
+  // Identifies the component type behind the pool without a virtual call on every access.
+  const void* type_tag() const { return type_tag_; }
   virtual void remove(Entity e) = 0;
   virtual void clear() = 0;
   virtual std::unique_ptr<PoolBase> clone() const = 0;
@@ -46,15 +47,17 @@ class PoolBase : public SparseSet {
   }
 
  private:
+  const void* type_tag_;
   int lock_count_ = 0;
 };
 
 template <Component T>
 class Pool final : public PoolBase {
  public:
+  Pool() : PoolBase(tag()) {}
+
   std::uint16_t component_id() const override { return T::component_id; }
   const char* component_name() const override { return T::component_name; }
-  const void* type_tag() const override { return tag(); }
   static const void* tag() {
     static const char unique = 0;
     return &unique;
