@@ -34,7 +34,8 @@ pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
-# Determinism rules (DESIGN.md): no contraction into FMA, no fast-math, no -march=native.
+# Determinism rules (DESIGN.md): no contraction into FMA, no fast math, no tuning for the build
+# machine's CPU.
 # Warnings are errors on project code only.
 add_library(sketchstage_flags INTERFACE)
 target_compile_options(sketchstage_flags INTERFACE

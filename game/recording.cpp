@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "engine/core/atomic_file.hpp"
-#include "engine/input/input_gate.hpp"
+#include "engine/sim/track_player.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "game/session.hpp"
 
@@ -44,11 +44,10 @@ RecordingSummary record_track(const input::InputTrack& track, const std::string&
     options.sync_to_disk = false;  // one fsync at the end: the file only counts once renamed
     journal::JournalWriter writer(temp, make_journal_header(source, 0), options);
     Simulation simulation = make_drawing_simulation(0);
-    input::InputGate gate;
-    gate.play(track);
-    gate.attach_recorder(&writer);
-    for (std::uint32_t tick = 0; tick < track.tick_count; ++tick) {
-      simulation.step(gate.take(tick));
+    TrackPlayer player(simulation, track);
+    player.attach_recorder(&writer);
+    while (!player.finished()) {
+      const std::uint32_t tick = player.step();
       const ecs::StateHash hash = simulation.world().state_hash();
       writer.end_tick(tick, hash);
       summary.final_hash = hash.combined;

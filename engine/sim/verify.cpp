@@ -1,7 +1,7 @@
 #include "engine/sim/verify.hpp"
 
 #include "engine/core/hex.hpp"
-#include "engine/input/input_gate.hpp"
+#include "engine/sim/track_player.hpp"
 
 namespace sks {
 
@@ -33,13 +33,11 @@ std::vector<std::string> differing_parts(const journal::Chunk& chunk, std::uint3
 VerifyReport verify_journal(const journal::JournalContents& journal, Simulation& simulation, const ProgressCallback& progress) {
   VerifyReport report;
   const input::InputTrack track = journal.to_track();
-  input::InputGate gate;
-  gate.play(track);
+  TrackPlayer player(simulation, track);
   const std::uint32_t total = track.tick_count;
   for (const journal::Chunk& chunk : journal.chunks) {
     for (std::uint32_t i = 0; i < chunk.tick_count; ++i) {
-      const std::uint32_t tick = chunk.first_tick + i;
-      simulation.step(gate.take(tick));
+      const std::uint32_t tick = player.step();
       const ecs::StateHash hash = simulation.world().state_hash();
       if (hash.combined != chunk.tick_hashes[i]) {
         report.divergence = Divergence{tick, chunk.tick_hashes[i], hash.combined,

@@ -1,3 +1,4 @@
+#include <csignal>
 #include <cstdio>
 
 #include "engine/input/input_gate.hpp"
@@ -11,6 +12,12 @@
 #include "systems/render/stroke_renderer.hpp"
 
 namespace sks::game {
+
+namespace {
+// Ctrl+C in the terminal ends the session like closing the window: the journal is closed whole.
+volatile std::sig_atomic_t stop_requested = 0;
+void request_stop(int) { stop_requested = 1; }
+}  // namespace
 
 int run_draw(const DrawOptions& options) {
   const std::filesystem::path journal_path = options.record_path ? std::filesystem::path(*options.record_path) : new_session_path();
@@ -29,7 +36,9 @@ int run_draw(const DrawOptions& options) {
   Simulation simulation = make_drawing_simulation(0);
   FixedTimestep timestep(tick_rate);
   std::uint64_t last_us = window.time_us();
-  while (!window.should_close()) {
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  while (!window.should_close() && stop_requested == 0) {
     window.poll_events();
     const std::uint64_t now_us = window.time_us();
     const std::uint32_t due = timestep.advance(static_cast<double>(now_us - last_us) * 1e-6);

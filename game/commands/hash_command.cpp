@@ -1,7 +1,7 @@
 #include <cstdio>
 
 #include "engine/core/hex.hpp"
-#include "engine/input/input_gate.hpp"
+#include "engine/sim/track_player.hpp"
 #include "game/commands/commands.hpp"
 #include "game/session.hpp"
 #include "game/session_input.hpp"
@@ -13,11 +13,10 @@ int run_hash(const HashOptions& options) {
   if (input.journal && input.journal->damage)
     std::fprintf(stderr, "warning: %s\n", journal::describe_damage(*input.journal, options.input_path).c_str());
   Simulation simulation = make_drawing_simulation(input.seed);
-  input::InputGate gate;
-  gate.play(input.track);
+  TrackPlayer player(simulation, input.track);
   const std::uint32_t every = options.every == 0 ? 1 : options.every;
-  for (std::uint32_t tick = 0; tick < input.track.tick_count; ++tick) {
-    simulation.step(gate.take(tick));
+  while (!player.finished()) {
+    const std::uint32_t tick = player.step();
     const ecs::StateHash hash = simulation.world().state_hash();
     if (tick % every == 0 || tick + 1 == input.track.tick_count) std::printf("%u %s\n", tick, hex64(hash.combined).c_str());
   }

@@ -5,7 +5,7 @@
 
 #include "engine/core/hex.hpp"
 #include "engine/gfx/image_io.hpp"
-#include "engine/input/input_gate.hpp"
+#include "engine/sim/track_player.hpp"
 #include "engine/platform/glfw_window.hpp"
 #include "engine/platform/headless_context.hpp"
 #include "engine/time/fixed_timestep.hpp"
@@ -63,12 +63,11 @@ int replay_headless(const ReplayOptions& options, const SessionInput& input) {
   render::StrokeRenderer renderer(context.gl());
   FrameWriter frames(options.frames_dir, options.every);
   Simulation simulation = make_drawing_simulation(input.seed);
-  input::InputGate gate;
-  gate.play(input.track);
+  TrackPlayer player(simulation, input.track);
   ProgressBar progress("replay");
-  const std::uint32_t ticks = input.track.tick_count;
-  for (std::uint32_t tick = 0; tick < ticks; ++tick) {
-    simulation.step(gate.take(tick));
+  const std::uint32_t ticks = player.tick_count();
+  while (!player.finished()) {
+    const std::uint32_t tick = player.step();
     if (frames.wants(tick, ticks)) {
       renderer.render(simulation.world(), options.width, options.height);
       frames.write(tick, context.read_pixels());
@@ -89,10 +88,9 @@ int replay_in_window(const ReplayOptions& options, const SessionInput& input) {
   render::StrokeRenderer renderer(window.gl());
   FrameWriter frames(options.frames_dir, options.every);
   Simulation simulation = make_drawing_simulation(input.seed);
-  input::InputGate gate;
-  gate.play(input.track);
+  TrackPlayer player(simulation, input.track);
   FixedTimestep timestep(tick_rate);
-  const std::uint32_t ticks = input.track.tick_count;
+  const std::uint32_t ticks = player.tick_count();
   std::uint64_t last_us = window.time_us();
   // Hold the last frame for a moment so the end of the session can be seen.
   const std::uint32_t hold_ticks = tick_rate;
@@ -103,12 +101,11 @@ int replay_in_window(const ReplayOptions& options, const SessionInput& input) {
     const std::uint32_t due = timestep.advance(static_cast<double>(now_us - last_us) * 1e-6, options.speed);
     last_us = now_us;
     for (std::uint32_t i = 0; i < due; ++i) {
-      const std::uint32_t tick = simulation.next_tick();
-      if (tick >= ticks) {
+      if (player.finished()) {
         ++held;
         continue;
       }
-      simulation.step(gate.take(tick));
+      const std::uint32_t tick = player.step();
       if (frames.wants(tick, ticks)) {
         const platform::PixelSize size = window.framebuffer_size();
         renderer.render(simulation.world(), size.width, size.height);

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/ecs/snapshot.hpp"
-#include "engine/input/input_gate.hpp"
+#include "engine/sim/track_player.hpp"
 #include "game/session.hpp"
 #include "tests/game/game_test_support.hpp"
 
@@ -10,11 +10,10 @@ namespace {
 
 std::vector<std::uint64_t> hash_stream(const input::InputTrack& track) {
   Simulation sim = make_drawing_simulation(0);
-  input::InputGate gate;
-  gate.play(track);
+  TrackPlayer player(sim, track);
   std::vector<std::uint64_t> hashes;
-  for (std::uint32_t t = 0; t < track.tick_count; ++t) {
-    sim.step(gate.take(t));
+  while (!player.finished()) {
+    player.step();
     hashes.push_back(sim.world().state_hash().combined);
   }
   return hashes;
@@ -31,10 +30,9 @@ TEST(ReplayDeterminism, TheSameScriptGivesTheSameHashAtEveryTick) {
 TEST(ReplayDeterminism, IncrementalHashEqualsAFullRehashAtEveryTick) {
   const input::InputTrack track = test::demo_track();
   Simulation sim = make_drawing_simulation(0);
-  input::InputGate gate;
-  gate.play(track);
-  for (std::uint32_t t = 0; t < track.tick_count; ++t) {
-    sim.step(gate.take(t));
+  TrackPlayer player(sim, track);
+  while (!player.finished()) {
+    const std::uint32_t t = player.step();
     const std::uint64_t incremental = sim.world().state_hash().combined;
     ASSERT_EQ(incremental, sim.world().state_hash(ecs::HashMode::full).combined) << "tick " << t;
   }
@@ -45,17 +43,15 @@ TEST(ReplayDeterminism, ResumingFromAMidwaySnapshotGivesTheSameHashes) {
   const auto reference = hash_stream(track);
   for (const std::uint32_t split : {1u, 95u, 250u, track.tick_count - 2}) {
     Simulation sim = make_drawing_simulation(0);
-    input::InputGate gate;
-    gate.play(track);
-    for (std::uint32_t t = 0; t < split; ++t) sim.step(gate.take(t));
+    TrackPlayer player(sim, track);
+    while (sim.next_tick() < split) player.step();
     const ecs::WorldSnapshot saved = sim.world().snapshot();
     // Run on to the end, then go back and replay the rest from the snapshot.
-    for (std::uint32_t t = split; t < track.tick_count; ++t) sim.step(gate.take(t));
+    while (!player.finished()) player.step();
     sim.world().restore(saved);
-    input::InputGate again;
-    again.play(track);
-    for (std::uint32_t t = split; t < track.tick_count; ++t) {
-      sim.step(again.take(t));
+    TrackPlayer again(sim, track);
+    while (!again.finished()) {
+      const std::uint32_t t = again.step();
       ASSERT_EQ(sim.world().state_hash().combined, reference[t]) << "split " << split << " tick " << t;
     }
   }

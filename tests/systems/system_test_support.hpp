@@ -6,7 +6,7 @@
 #include "components/edit_history.hpp"
 #include "components/pointer.hpp"
 #include "components/stroke.hpp"
-#include "engine/input/input_gate.hpp"
+#include "engine/sim/track_player.hpp"
 #include "engine/input/script.hpp"
 #include "engine/sim/simulation.hpp"
 #include "systems/history/history_system.hpp"
@@ -24,9 +24,8 @@ inline Simulation drawing_systems() {
 
 inline void run_script(Simulation& sim, const std::string& script) {
   const input::InputTrack track = input::parse_script(script, "test script");
-  input::InputGate gate;
-  gate.play(track);
-  for (std::uint32_t t = sim.next_tick(); t < track.tick_count; ++t) sim.step(gate.take(t));
+  TrackPlayer player(sim, track);
+  while (!player.finished()) player.step();
 }
 
 inline std::vector<const Stroke*> visible_strokes(ecs::World& w) {

@@ -1,6 +1,6 @@
 #include <benchmark/benchmark.h>
 
-#include "engine/input/input_gate.hpp"
+#include "engine/sim/track_player.hpp"
 #include "engine/input/script.hpp"
 #include "game/session.hpp"
 #include "tests/support/synthetic_pen_session.hpp"
@@ -20,10 +20,9 @@ input::InputTrack pen_track(std::uint32_t ticks) {
 void replay(benchmark::State& state, const input::InputTrack& track) {
   for (auto _ : state) {
     Simulation sim = game::make_drawing_simulation(0);
-    input::InputGate gate;
-    gate.play(track);
-    for (std::uint32_t t = 0; t < track.tick_count; ++t) {
-      sim.step(gate.take(t));
+    TrackPlayer player(sim, track);
+    while (!player.finished()) {
+      player.step();
       benchmark::DoNotOptimize(sim.world().state_hash().combined);
     }
   }

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/input/input_gate.hpp"
+#include "engine/sim/track_player.hpp"
 #include "engine/journal/journal_reader.hpp"
 #include "game/session.hpp"
 
@@ -18,12 +18,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const sks::input::InputTrack track = contents.to_track();
   sks::Simulation simulation = sks::game::make_drawing_simulation(contents.header.seed);
-  sks::input::InputGate gate;
-  gate.play(track);
-  // Bounded: a crafted header may claim a long session.
-  const std::uint32_t ticks = track.tick_count < 4096 ? track.tick_count : 4096;
-  for (std::uint32_t tick = 0; tick < ticks; ++tick) {
-    simulation.step(gate.take(tick));
+  sks::TrackPlayer player(simulation, track);
+  // Bounded: a crafted file may claim a long session.
+  for (int tick = 0; tick < 4096 && !player.finished(); ++tick) {
+    player.step();
     simulation.world().state_hash();
   }
   return 0;
