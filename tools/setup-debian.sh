@@ -8,7 +8,7 @@ packages=(
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools libhidapi-dev libosmesa6-dev mesa-common-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libxxhash-dev
-  xvfb xauth
+  xvfb xauth xdotool
 )
 
 missing=()

@@ -52,6 +52,12 @@ int run_draw(const DrawOptions& options) {
     renderer.render(simulation.world(), size.width, size.height);
     window.swap_buffers();
   }
+  // One last tick takes what arrived since the previous one (the last key, the close itself),
+  // so the journal ends with everything the user did.
+  window.poll_events();
+  const std::uint32_t last_tick = simulation.next_tick();
+  simulation.step(gate.take(last_tick));
+  writer.end_tick(last_tick, simulation.world().state_hash());
   writer.close();
   std::printf("recorded %u ticks to %s (replay: sketchstage replay %s)\n", writer.ticks_written(), journal_path.c_str(),
               journal_path.c_str());

@@ -9,6 +9,12 @@ add_executable(game_window_tests window_replay_test.cpp)
 target_link_libraries(game_window_tests PRIVATE sketchstage_game)
 sketchstage_window_test(game_window_tests game window)
 
+add_executable(draw_live_tests draw_live_test.cpp)
+target_link_libraries(draw_live_tests PRIVATE sketchstage_session)
+target_compile_definitions(draw_live_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
+add_dependencies(draw_live_tests sketchstage)
+sketchstage_window_test(draw_live_tests game window)
+
 # The command line as a user meets it: exit codes and the messages that name the fault.
 set(cli $<TARGET_FILE:sketchstage>)
 set(demo ${CMAKE_SOURCE_DIR}/assets/scripts/demo.txt)
