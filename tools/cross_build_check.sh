@@ -18,4 +18,11 @@ for script in assets/scripts/*.txt; do
     echo "$name: the two builds' hash streams differ" >&2
     exit 1
   fi
+  # glibc picks FMA or plain variants of its maths at run time; a CPU without FMA must agree.
+  if ! cmp -s <("$gcc_bin" hash "$script") \
+              <(GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2_Usable,-FMA_Usable,-AVX2,-FMA,-FMA4,-AVX "$gcc_bin" hash "$script"); then
+    echo "$name: the hash stream changes when glibc may not use FMA or AVX2" >&2
+    exit 1
+  fi
+  echo "$name: the same hash at every tick with g++ -O2, clang++ -O0, and glibc without FMA/AVX2"
 done
