@@ -30,14 +30,17 @@ StrokeRenderer::StrokeRenderer(const gl::Api& api)
       capsule_program_(api, "stroke capsules", shaders::shape_vertex, shaders::capsule_fragment),
       ring_program_(api, "pointer ring", shaders::shape_vertex, shaders::ring_fragment),
       vertex_array_(api),
-      vertex_buffer_(api) {
-  bind_vertex_layout();
+      vertex_buffer_(api),
+      finished_array_(api),
+      finished_buffer_(api) {
+  bind_vertex_layout(vertex_array_, vertex_buffer_);
+  bind_vertex_layout(finished_array_, finished_buffer_);
   gl::check_error(api_, "StrokeRenderer set-up");
 }
 
-void StrokeRenderer::bind_vertex_layout() {
-  api_.BindVertexArray(vertex_array_.id());
-  api_.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.id());
+void StrokeRenderer::bind_vertex_layout(const gfx::VertexArray& array, const gfx::Buffer& buffer) {
+  api_.BindVertexArray(array.id());
+  api_.BindBuffer(GL_ARRAY_BUFFER, buffer.id());
   set_vertex_attribute(api_, 0, offsetof(ShapeVertex, position));
   set_vertex_attribute(api_, 1, offsetof(ShapeVertex, start));
   set_vertex_attribute(api_, 2, offsetof(ShapeVertex, end));
@@ -56,11 +59,15 @@ void StrokeRenderer::render(const ecs::World& world, int framebuffer_width, int 
   vertices_.clear();
   const DrawRange strokes = build_strokes(world, feather);
   const PointerDraw pointer = build_pointer(world, feather);
-  if (vertices_.empty()) return;
+  const int finished_count = static_cast<int>(finished_cache_.vertices().size());
+  if (vertices_.empty() && finished_count == 0) return;
 
   api_.Viewport(fit.x, framebuffer_height - fit.y - fit.height, fit.width, fit.height);
+  // GL_MIN blending composes in any order, so the cached strokes may go first.
+  api_.BindVertexArray(finished_array_.id());
+  draw_strokes({0, finished_count}, feather);
   api_.BindVertexArray(vertex_array_.id());
-  upload();
+  upload(vertex_buffer_, vertices_);
   draw_strokes(strokes, feather);
   draw_pointer(pointer, feather);
   api_.BindVertexArray(0);
@@ -87,8 +94,12 @@ StrokeRenderer::DrawRange StrokeRenderer::build_strokes(const ecs::World& world,
   const int first = static_cast<int>(vertices_.size());
   // Subdivide finer when the canvas is magnified, so curves stay smooth on large framebuffers.
   const float max_step = std::clamp(2.0f * feather, 0.5f, 4.0f);
-  for (const Stroke* stroke : visible_ink_strokes(world))
-    append_capsule_quads(smooth_centre_line(*stroke, max_step), feather, vertices_);
+  std::vector<const Stroke*> finished;
+  for (const Stroke* stroke : visible_ink_strokes(world)) {
+    if (stroke->finished) finished.push_back(stroke);
+    else append_capsule_quads(smooth_centre_line(*stroke, max_step), feather, vertices_);
+  }
+  if (finished_cache_.update(finished, feather, max_step)) upload(finished_buffer_, finished_cache_.vertices());
   return {first, static_cast<int>(vertices_.size()) - first};
 }
 
@@ -104,9 +115,9 @@ StrokeRenderer::PointerDraw StrokeRenderer::build_pointer(const ecs::World& worl
   return {{first, static_cast<int>(vertices_.size()) - first}, eraser};
 }
 
-void StrokeRenderer::upload() const {
-  api_.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.id());
-  api_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(ShapeVertex)), vertices_.data(),
+void StrokeRenderer::upload(const gfx::Buffer& buffer, const std::vector<ShapeVertex>& vertices) const {
+  api_.BindBuffer(GL_ARRAY_BUFFER, buffer.id());
+  api_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(ShapeVertex)), vertices.data(),
                   GL_STREAM_DRAW);
   api_.BindBuffer(GL_ARRAY_BUFFER, 0);
 }

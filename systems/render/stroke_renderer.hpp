@@ -10,6 +10,7 @@
 #include "engine/gfx/gl.hpp"
 #include "engine/gfx/gl_objects.hpp"
 #include "engine/gfx/shader_program.hpp"
+#include "systems/render/finished_stroke_cache.hpp"
 #include "systems/render/stroke_geometry.hpp"
 
 namespace sks::render {
@@ -37,11 +38,13 @@ class StrokeRenderer {
     bool eraser = false;
   };
 
-  void bind_vertex_layout();
+  void bind_vertex_layout(const gfx::VertexArray& array, const gfx::Buffer& buffer);
   void clear(const gfx::CanvasFit& fit, int framebuffer_width, int framebuffer_height) const;
+  // Finished strokes go to the cache (uploaded when it changes); strokes still being drawn are
+  // tessellated into the per-frame vertices.
   DrawRange build_strokes(const ecs::World& world, float feather);
   PointerDraw build_pointer(const ecs::World& world, float feather);
-  void upload() const;
+  void upload(const gfx::Buffer& buffer, const std::vector<ShapeVertex>& vertices) const;
   void draw_strokes(DrawRange range, float feather) const;
   void draw_pointer(const PointerDraw& pointer, float feather) const;
 
@@ -51,6 +54,9 @@ class StrokeRenderer {
   gfx::VertexArray vertex_array_;
   gfx::Buffer vertex_buffer_;
   std::vector<ShapeVertex> vertices_;  // rebuilt every frame; kept to reuse its memory
+  FinishedStrokeCache finished_cache_;
+  gfx::VertexArray finished_array_;
+  gfx::Buffer finished_buffer_;
 };
 
 }  // namespace sks::render

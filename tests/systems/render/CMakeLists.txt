@@ -2,5 +2,6 @@ sketchstage_test(render_tests
   SOURCES
     stroke_geometry_test.cpp
     stroke_renderer_test.cpp
+    finished_stroke_cache_test.cpp
   LIBS sketchstage_render sketchstage_platform
   PROPERTIES LABELS render)

@@ -214,3 +214,37 @@ TEST_F(StrokeRendering, EmptyFramebufferDrawsNothingAndDoesNotFail) {
 
 }  // namespace
 }  // namespace sks::render
+
+namespace sks::render {
+namespace {
+
+// One renderer kept across frames, as the window keeps it, must draw what a fresh one draws.
+TEST_F(StrokeRendering, AKeptRendererDrawsWhatAFreshOneDraws) {
+  platform::HeadlessContext context({640, 360});
+  StrokeRenderer kept;
+  auto fresh_frame = [&] {
+    StrokeRenderer fresh;
+    fresh.render(world_, 640, 360);
+    return context.read_pixels().pixels;
+  };
+  auto kept_frame = [&] {
+    kept.render(world_, 640, 360);
+    return context.read_pixels().pixels;
+  };
+  add(straight_stroke({100, 100}, {600, 120}, 0.8f, 1));
+  EXPECT_EQ(kept_frame(), fresh_frame());
+  // A stroke still being drawn grows every frame.
+  Stroke active = straight_stroke({100, 400}, {300, 420}, 0.5f, 2);
+  active.finished = false;
+  const ecs::Entity drawing = world_.create();
+  world_.emplace<Stroke>(drawing, active);
+  EXPECT_EQ(kept_frame(), fresh_frame());
+  world_.get<Stroke>(drawing).points.push_back({{500, 500}, 0.9f, {0, 0}, 99000});
+  world_.get<Stroke>(drawing).finished = true;
+  EXPECT_EQ(kept_frame(), fresh_frame()) << "finished: it joins the cache";
+  world_.get<Stroke>(drawing).hidden = true;
+  EXPECT_EQ(kept_frame(), fresh_frame()) << "undone: the cache is rebuilt without it";
+}
+
+}  // namespace
+}  // namespace sks::render
