@@ -18,6 +18,16 @@ namespace sks::ecs {
 
 enum class HashMode : std::uint8_t { incremental, full };
 
+// An owning group (group.hpp) keeps the entities that have all of its pools' components at the
+// front of each of them, in the same order; the pools tell it of every change.
+class GroupLink {
+ public:
+  virtual ~GroupLink() = default;
+  virtual void on_added(Entity e) = 0;     // e was just added to an owned pool
+  virtual void on_removing(Entity e) = 0;  // e is about to leave an owned pool
+  virtual void on_cleared() = 0;           // an owned pool is about to be emptied
+};
+
 class PoolBase : public SparseSet {
  public:
   explicit PoolBase(const void* type_tag) : type_tag_(type_tag) {}
@@ -31,14 +41,24 @@ class PoolBase : public SparseSet {
   virtual std::unique_ptr<PoolBase> clone() const = 0;
   virtual void assign_from(const PoolBase& other) = 0;
   virtual std::uint64_t hash(HashMode mode) = 0;
+  // Exchanges two dense positions with their values: how an owning group sorts its pools.
+  virtual void swap_positions(std::uint32_t a, std::uint32_t b) = 0;
+
+  GroupLink* group() const { return group_; }
+  void set_group(GroupLink* group) { group_ = group; }
 
   bool locked() const { return lock_count_ > 0; }
   void lock() { ++lock_count_; }
   void unlock() { --lock_count_; }
 
  protected:
-  PoolBase(const PoolBase&) = default;
-  PoolBase& operator=(const PoolBase&) = default;
+  // A copy (a snapshot) belongs to no group; assigning a snapshot back keeps this pool's group.
+  PoolBase(const PoolBase& other) : SparseSet(other), type_tag_(other.type_tag_) {}
+  PoolBase& operator=(const PoolBase& other) {
+    SparseSet::operator=(other);
+    type_tag_ = other.type_tag_;
+    return *this;
+  }
 
   void require_unlocked(const char* what) const {
     if (locked())
@@ -48,6 +68,7 @@ class PoolBase : public SparseSet {
 
  private:
   const void* type_tag_;
+  GroupLink* group_ = nullptr;
   int lock_count_ = 0;
 };
 
@@ -71,13 +92,19 @@ class Pool final : public PoolBase {
     values_.emplace_back(std::forward<Args>(args)...);
     value_hashes_.push_back(0);
     dirty_.push_back(1);
-    return values_.back();
+    if (group() == nullptr) return values_.back();
+    group()->on_added(e);  // may move e towards the front
+    return values_[position(e)];
   }
 
   void remove(Entity e) override {
-    const std::uint32_t pos = position(e);
+    std::uint32_t pos = position(e);
     if (pos == npos) return;
     require_unlocked("remove");
+    if (group() != nullptr) {
+      group()->on_removing(e);
+      pos = position(e);
+    }
     if (pos + 1 != values_.size()) {
       values_[pos] = std::move(values_.back());
       value_hashes_[pos] = value_hashes_.back();
@@ -91,6 +118,7 @@ class Pool final : public PoolBase {
 
   void clear() override {
     require_unlocked("clear");
+    if (group() != nullptr) group()->on_cleared();
     clear_entities();
     values_.clear();
     value_hashes_.clear();
@@ -102,6 +130,14 @@ class Pool final : public PoolBase {
     return values_[pos];
   }
   const T& read_at(std::uint32_t pos) const { return values_[pos]; }
+
+  void swap_positions(std::uint32_t a, std::uint32_t b) override {
+    if (a == b) return;
+    swap_entities(a, b);
+    std::swap(values_[a], values_[b]);
+    std::swap(value_hashes_[a], value_hashes_[b]);
+    std::swap(dirty_[a], dirty_[b]);
+  }
 
   std::unique_ptr<PoolBase> clone() const override { return std::make_unique<Pool>(*this); }
   void assign_from(const PoolBase& other) override { *this = static_cast<const Pool&>(other); }

@@ -25,6 +25,7 @@ class WorldSnapshot {
   std::vector<std::uint32_t> free_list_;
   std::size_t retired_count_ = 0;
   std::vector<std::unique_ptr<PoolBase>> pools_;
+  std::vector<std::size_t> group_sizes_;
   std::uint64_t tick_ = 0;
   Prng prng_;
 };

@@ -4,6 +4,7 @@
 // hole, so dense order is a deterministic function of the operations applied, not of addresses.
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "engine/ecs/entity.hpp"
@@ -40,6 +41,11 @@ class SparseSet {
     sparse_[last.index] = pos;
     dense_.pop_back();
     sparse_[removed.index] = npos;
+  }
+  void swap_entities(std::uint32_t a, std::uint32_t b) {
+    std::swap(dense_[a], dense_[b]);
+    sparse_[dense_[a].index] = a;
+    sparse_[dense_[b].index] = b;
   }
   void clear_entities() {
     for (const Entity e : dense_) sparse_[e.index] = npos;

@@ -142,11 +142,14 @@ WorldSnapshot World::snapshot() const {
   s.pools_.resize(pools_.size());
   for (std::size_t id = 0; id < pools_.size(); ++id)
     if (pools_[id]) s.pools_[id] = pools_[id]->clone();
+  for (const auto& group : groups_) s.group_sizes_.push_back(group->size());
   return s;
 }
 
 void World::restore(const WorldSnapshot& s) {
   if (iteration_depth_ > 0) throw std::logic_error("cannot restore a World while a view iterates");
+  if (s.group_sizes_.size() != groups_.size())
+    throw std::logic_error("cannot restore a snapshot taken before this World's groups were made");
   generations_ = s.generations_;
   alive_ = s.alive_;
   free_list_ = s.free_list_;
@@ -164,6 +167,7 @@ void World::restore(const WorldSnapshot& s) {
       pools_[id] = saved->clone();
     }
   }
+  for (std::size_t i = 0; i < groups_.size(); ++i) groups_[i]->set_size(s.group_sizes_[i]);
 }
 
 }  // namespace sks::ecs

@@ -12,6 +12,7 @@
 
 #include "engine/core/prng.hpp"
 #include "engine/ecs/entity.hpp"
+#include "engine/ecs/owning_group.hpp"
 #include "engine/ecs/pool.hpp"
 #include "engine/ecs/state_hash.hpp"
 
@@ -19,6 +20,8 @@ namespace sks::ecs {
 
 template <class... Ts>
 class View;
+template <class... Ts>
+class Group;
 class WorldSnapshot;
 
 class World {
@@ -28,6 +31,7 @@ class World {
   World& operator=(const World&) = delete;
   World(World&&) = default;
   World& operator=(World&&) = default;
+  ~World() = default;
 
   // Entities -----------------------------------------------------------------------------------
   Entity create();
@@ -103,6 +107,10 @@ class World {
 
   template <class... Ts>
   View<Ts...> view();
+  // Owning groups: include engine/ecs/group.hpp. Make them at set-up: a snapshot taken before a
+  // group existed cannot be restored into the World.
+  template <class... Ts>
+  Group<Ts...> group();
 
   // Runs `work` now, or when the outermost iteration ends if a view is iterating.
   void defer(std::function<void(World&)> work);
@@ -149,6 +157,8 @@ class World {
  private:
   template <class... Ts>
   friend class View;
+  template <class... Ts>
+  friend class Group;
   friend class WorldSnapshot;
 
   void begin_iteration() { ++iteration_depth_; }
@@ -164,6 +174,7 @@ class World {
   std::vector<std::uint32_t> free_list_;
   std::size_t retired_count_ = 0;
   std::vector<std::unique_ptr<PoolBase>> pools_;
+  std::vector<std::unique_ptr<OwningGroup>> groups_;  // after pools_: destroyed first
   std::vector<std::function<void(World&)>> deferred_;
   int iteration_depth_ = 0;
   std::uint64_t tick_ = 0;

@@ -1,5 +1,6 @@
 #include <benchmark/benchmark.h>
 
+#include "engine/ecs/group.hpp"
 #include "engine/ecs/world.hpp"
 #include "tools/bench/bench_components.hpp"
 
@@ -49,6 +50,29 @@ void BM_RemoveAndAddOneComponent(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_RemoveAndAddOneComponent)->Arg(million)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sks::bench
+
+namespace sks::bench {
+namespace {
+
+void BM_GroupIteratePositionPlusVelocity(benchmark::State& state) {
+  ecs::World world;
+  world.group<Position, Velocity>();
+  for (std::int64_t i = 0; i < state.range(0); ++i) {
+    const ecs::Entity e = world.create();
+    world.emplace<Position>(e, Position{{static_cast<float>(i), 0.0f}});
+    world.emplace<Velocity>(e);
+  }
+  const float dt = 1.0f / 60.0f;
+  for (auto _ : state) {
+    world.group<Position, const Velocity>().each([dt](Position& p, const Velocity& v) { p.value += v.value * dt; });
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_GroupIteratePositionPlusVelocity)->Arg(1 << 20)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sks::bench
