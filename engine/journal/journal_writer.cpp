@@ -75,6 +75,7 @@ void JournalWriter::end_tick(std::uint32_t tick, const ecs::StateHash& hash) {
     }
     flush();
     chunk_.events = std::move(this_tick);
+    for (const input::InputEvent& e : chunk_.events) release_seen_ = release_seen_ || is_release(e.kind);
   }
   if (!chunk_open_) start_chunk(tick, hash);
   if (tick != chunk_.first_tick + chunk_.tick_count)

@@ -41,3 +41,5 @@ add_test(NAME cli_replay_bad_size COMMAND ${cli} replay ${demo} --headless --siz
 set_tests_properties(cli_replay_bad_size PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_help COMMAND ${cli} --help)
 set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "verify")
+add_test(NAME cli_draw_without_display COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DOUT=${cli_dir}/nodisplay.ssrec
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_draw_without_display.cmake)
