@@ -11,6 +11,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "engine/ecs/iteration.hpp"
 #include "engine/ecs/owning_group.hpp"
 #include "engine/ecs/world.hpp"
 
@@ -26,15 +27,9 @@ class Group {
 
   template <class F>
   void each(F&& f) {
-    world_->begin_iteration();
-    std::apply([](auto*... p) { (p->lock(), ...); }, pools_);
-    struct Unlock {
-      Group& group;
-      ~Unlock() {
-        std::apply([](auto*... p) { (p->unlock(), ...); }, group.pools_);
-        group.world_->end_iteration();
-      }
-    } unlock{*this};
+    const IterationLock<sizeof...(Ts)> lock(*world_, std::apply([](auto*... p) {
+      return std::array<PoolBase*, sizeof...(Ts)>{p...};
+    }, pools_));
     walk(f, std::index_sequence_for<Ts...>{});
   }
 
@@ -46,20 +41,10 @@ class Group {
     for (std::size_t i = 0; i < count; ++i) {
       const auto pos = static_cast<std::uint32_t>(i);
       if constexpr (std::is_invocable_v<F&, Entity, Ts&...>) {
-        f(entities[i], access<I>(pos)...);
+        f(entities[i], value_at<Ts>(std::get<I>(pools_), pos)...);
       } else {
-        f(access<I>(pos)...);
+        f(value_at<Ts>(std::get<I>(pools_), pos)...);
       }
-    }
-  }
-
-  template <std::size_t I>
-  decltype(auto) access(std::uint32_t pos) {
-    using T = std::tuple_element_t<I, std::tuple<Ts...>>;
-    if constexpr (std::is_const_v<T>) {
-      return std::get<I>(pools_)->read_at(pos);
-    } else {
-      return std::get<I>(pools_)->at(pos);
     }
   }
 

@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "engine/ecs/iteration.hpp"
 #include "engine/ecs/world.hpp"
 
 namespace sks::ecs {
@@ -24,25 +25,15 @@ class View {
   template <class F>
   void each(F&& f) {
     const std::size_t lead = smallest_pool();
-    Guard guard(*this);
+    const IterationLock<sizeof...(Ts)> lock(*world_, std::apply([](auto*... p) {
+      return std::array<PoolBase*, sizeof...(Ts)>{p...};
+    }, pools_));
     dispatch(lead, f, std::index_sequence_for<Ts...>{});
   }
 
   std::size_t size_hint() const { return std::get<0>(pools_)->size(); }
 
  private:
-  struct Guard {
-    explicit Guard(View& v) : view(v) {
-      view.world_->begin_iteration();
-      std::apply([](auto*... p) { (p->lock(), ...); }, view.pools_);
-    }
-    ~Guard() {
-      std::apply([](auto*... p) { (p->unlock(), ...); }, view.pools_);
-      view.world_->end_iteration();
-    }
-    View& view;
-  };
-
   std::size_t smallest_pool() const {
     const std::array<std::size_t, sizeof...(Ts)> sizes{std::get<Pool<std::remove_const_t<Ts>>*>(pools_)->size()...};
     std::size_t best = 0;
@@ -67,17 +58,7 @@ class View {
           (I == Lead ? static_cast<std::uint32_t>(i) : std::get<I>(pools_)->position(e))...};
       const bool missing = (... || (pos[I] == SparseSet::npos));
       if (missing) continue;
-      invoke(f, e, access<I>(pos[I])...);
-    }
-  }
-
-  template <std::size_t I>
-  decltype(auto) access(std::uint32_t pos) {
-    using T = std::tuple_element_t<I, std::tuple<Ts...>>;
-    if constexpr (std::is_const_v<T>) {
-      return std::get<I>(pools_)->read_at(pos);
-    } else {
-      return std::get<I>(pools_)->at(pos);
+      invoke(f, e, value_at<Ts>(std::get<I>(pools_), pos[I])...);
     }
   }
 
@@ -97,6 +78,18 @@ class View {
 template <class... Ts>
 View<Ts...> World::view() {
   return View<Ts...>(*this);
+}
+
+template <std::size_t N>
+IterationLock<N>::IterationLock(World& world, std::array<PoolBase*, N> pools) : world_(world), pools_(pools) {
+  world_.begin_iteration();
+  for (PoolBase* p : pools_) p->lock();
+}
+
+template <std::size_t N>
+IterationLock<N>::~IterationLock() {
+  for (PoolBase* p : pools_) p->unlock();
+  world_.end_iteration();
 }
 
 }  // namespace sks::ecs

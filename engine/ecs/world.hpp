@@ -155,10 +155,8 @@ class World {
   }
 
  private:
-  template <class... Ts>
-  friend class View;
-  template <class... Ts>
-  friend class Group;
+  template <std::size_t N>
+  friend class IterationLock;
   friend class WorldSnapshot;
 
   void begin_iteration() { ++iteration_depth_; }
