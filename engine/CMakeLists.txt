@@ -12,7 +12,6 @@ add_library(sketchstage_engine STATIC
 )
 target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgConfig::XXHASH)
 
-# Platform and GPU back ends (GLFW window, OSMesa headless context, GL loader, image I/O).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/platform/CMakeLists.txt)
-  add_subdirectory(platform)
-endif()
+# GPU back end (GL loader, shaders, image files) and platform back ends (GLFW window, OSMesa).
+add_subdirectory(gfx)
+add_subdirectory(platform)

@@ -6,6 +6,4 @@ add_library(sketchstage_systems STATIC
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)

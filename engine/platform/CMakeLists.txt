@@ -1,6 +1,3 @@
-# engine/gfx has no hook of its own in engine/CMakeLists.txt; the platform owns it.
-add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../gfx ${CMAKE_CURRENT_BINARY_DIR}/../gfx)
-
 # Window (GLFW) and headless (OSMesa) contexts. GLFW loads libGL itself at run time; OSMesa is
 # its own library. The GL loader is filled from the context's get-proc-address, never by
 # linking GL symbols, so the two can live in one process.

@@ -16,6 +16,4 @@ sketchstage_test(engine_tests
     journal/journal_damage_test.cpp
   LIBS sketchstage_engine)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/platform/CMakeLists.txt)
-  add_subdirectory(platform)
-endif()
+add_subdirectory(platform)

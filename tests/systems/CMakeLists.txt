@@ -5,6 +5,4 @@ sketchstage_test(systems_tests
     history/history_system_test.cpp
   LIBS sketchstage_systems)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)
