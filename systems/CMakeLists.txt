@@ -3,6 +3,12 @@ add_library(sketchstage_systems STATIC
   strokes/stroke_capture_system.cpp
   history/history_system.cpp
   history/edit_history_ops.cpp
+  contour/scalis_edge.cpp
+  contour/skeleton_field.cpp
+  contour/marching_squares.cpp
+  contour/contour_extraction.cpp
+  contour/curvature_word.cpp
+  contour/contour_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine)
 

@@ -6,3 +6,4 @@ sketchstage_test(systems_tests
   LIBS sketchstage_systems)
 
 add_subdirectory(render)
+add_subdirectory(contour)

@@ -1,0 +1,89 @@
+#include "systems/contour/contour_extraction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "systems/contour/marching_squares.hpp"
+
+namespace sks::contour {
+
+namespace {
+
+constexpr int newton_steps_before_resampling = 1;
+constexpr int newton_steps_after_resampling = 2;
+constexpr std::size_t min_samples_per_loop = 8;
+
+std::vector<glm::dvec2> resample_by_arc_length(const std::vector<glm::dvec2>& loop, double spacing) {
+  const std::size_t n = loop.size();
+  std::vector<double> cumulative(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) cumulative[i + 1] = cumulative[i] + glm::length(loop[(i + 1) % n] - loop[i]);
+  const double perimeter = cumulative[n];
+  const std::size_t count = std::max(min_samples_per_loop, static_cast<std::size_t>(std::ceil(perimeter / spacing)));
+  const double step = perimeter / static_cast<double>(count);
+  std::vector<glm::dvec2> out;
+  out.reserve(count);
+  std::size_t segment = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double s = step * static_cast<double>(k);
+    while (segment + 1 < n && cumulative[segment + 1] < s) ++segment;
+    const double length = cumulative[segment + 1] - cumulative[segment];
+    const double t = length > 0.0 ? (s - cumulative[segment]) / length : 0.0;
+    out.push_back(loop[segment] + t * (loop[(segment + 1) % n] - loop[segment]));
+  }
+  return out;
+}
+
+}  // namespace
+
+double sample_spacing(const SkeletonField& field, const ExtractionSettings& settings) {
+  return std::max(0.25, std::min(settings.max_spacing, settings.spacing_per_weight * field.min_weight()));
+}
+
+glm::dvec2 project_onto_contour(const SkeletonField& field, glm::dvec2 p, int steps, double max_step) {
+  for (int i = 0; i < steps; ++i) {
+    const FieldSample s = field.sample(p);
+    const double g2 = glm::dot(s.gradient, s.gradient);
+    if (g2 < 1e-18) break;
+    glm::dvec2 move = -(s.value - iso_value) / g2 * s.gradient;
+    const double length = glm::length(move);
+    if (length > max_step) move *= max_step / length;
+    p += move;
+  }
+  return p;
+}
+
+std::vector<ContourLoop> extract_contour(const SkeletonField& field, float& spacing, const ExtractionSettings& settings) {
+  std::vector<ContourLoop> loops;
+  spacing = static_cast<float>(sample_spacing(field, settings));
+  if (field.empty()) return loops;
+  // Half the smallest weight, grown if the lattice would exceed its bound.
+  const glm::dvec2 extent = field.upper_corner() - field.lower_corner();
+  const double area_cell = std::sqrt(extent.x * extent.y / settings.max_lattice_nodes);
+  const double cell = std::max({0.5 * field.min_weight(), area_cell, 0.25});
+  const double max_step = 0.5 * field.min_weight();
+  for (std::vector<glm::dvec2>& coarse : march_squares(field, cell)) {
+    for (glm::dvec2& p : coarse) p = project_onto_contour(field, p, newton_steps_before_resampling, max_step);
+    std::vector<glm::dvec2> fine = resample_by_arc_length(coarse, spacing);
+    ContourLoop loop;
+    loop.points.reserve(fine.size());
+    for (const glm::dvec2& p : fine)
+      loop.points.emplace_back(project_onto_contour(field, p, newton_steps_after_resampling, max_step));
+    loop.hole = signed_area(loop.points) < 0.0;
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+double signed_area(const std::vector<glm::vec2>& loop) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const glm::dvec2 a(loop[i]);
+    const glm::dvec2 b(loop[(i + 1) % loop.size()]);
+    twice += a.x * b.y - b.x * a.y;
+  }
+  return 0.5 * twice;
+}
+
+}  // namespace sks::contour

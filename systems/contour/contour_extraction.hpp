@@ -1,0 +1,31 @@
+#pragma once
+// Full extraction of the contour from the field: coarse marching squares (cells of half the
+// smallest weight) for topology, damped Newton projection onto F = 1, arc-length resampling at a
+// spacing that follows the smallest feature, and a last Newton step.
+
+#include <vector>
+
+#include "components/contour.hpp"
+#include "systems/contour/skeleton_field.hpp"
+
+namespace sks::contour {
+
+struct ExtractionSettings {
+  double max_spacing = 2.0;        // pixels between samples, at most
+  double spacing_per_weight = 0.3;  // and at most this fraction of the smallest weight
+  double max_lattice_nodes = 4.0e6;  // a bound on the work for absurd documents
+};
+
+double sample_spacing(const SkeletonField& field, const ExtractionSettings& settings = {});
+
+// Moves p onto F = 1 by `steps` Newton steps, each at most `max_step` pixels long.
+glm::dvec2 project_onto_contour(const SkeletonField& field, glm::dvec2 p, int steps, double max_step);
+
+// Loops in marching-squares order; `spacing` receives the arc length between samples.
+std::vector<ContourLoop> extract_contour(const SkeletonField& field, float& spacing,
+                                         const ExtractionSettings& settings = {});
+
+// Signed area, positive for outer loops (inside on the left), negative for holes.
+double signed_area(const std::vector<glm::vec2>& loop);
+
+}  // namespace sks::contour

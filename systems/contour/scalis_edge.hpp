@@ -1,0 +1,40 @@
+#pragma once
+// One skeleton edge's contribution to the SCALIS homothetic convolution field (Zanni et al. 2013):
+//   F_edge(p) = NF * integral over the edge of (1/s(t)) K(|p - c(t)| / s(t)) dt,
+//   K(u) = (1 - u^2/4)^3 for u < 2 (support 2s), s(t) linear between the end weights.
+// With NF = 1/((32/35) * 2 * (3/4)^(7/2)) a straight edge of constant weight s has its iso-line
+// F = 1 at distance exactly s: a node's weight is the shape's radius there, at every scale.
+// The integral is 6-point Gauss-Legendre over the exactly clipped support, split so that the
+// weight varies by at most 25% over each piece (relative error about 2e-7, notes/contour.md);
+// splitting instead of the usual ln(s) substitution keeps transcendentals out of the simulation:
+// only + - * / and sqrt, which IEEE 754 rounds the same everywhere.
+
+#include <glm/vec2.hpp>
+
+namespace sks::contour {
+
+inline constexpr double kernel_support = 2.0;  // k: a point of weight s reaches k*s
+inline constexpr double iso_value = 1.0;
+inline constexpr double field_normalisation = 1.4968340312323631;  // 1/((32/35) k (1 - 1/k^2)^(7/2)), k = 2
+
+struct EdgeGeometry {
+  glm::dvec2 a{0.0};
+  glm::dvec2 b{0.0};
+  double weight_a = 1.0;
+  double weight_b = 1.0;
+};
+
+struct FieldSample {
+  double value = 0.0;
+  glm::dvec2 gradient{0.0};
+};
+
+// Adds the edge's value and gradient at p into `sample`.
+void accumulate_edge(const EdgeGeometry& edge, glm::dvec2 p, FieldSample& sample);
+// The value alone.
+double edge_value(const EdgeGeometry& edge, glm::dvec2 p);
+// The value with 4-point quadrature (relative error about 2e-3): marching squares only needs the
+// side of the iso-line, and Newton projection with the full field corrects the positions.
+double coarse_edge_value(const EdgeGeometry& edge, glm::dvec2 p);
+
+}  // namespace sks::contour

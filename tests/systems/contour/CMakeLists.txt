@@ -1,0 +1,10 @@
+sketchstage_test(contour_tests
+  SOURCES
+    scalis_edge_test.cpp
+    skeleton_field_test.cpp
+    marching_squares_test.cpp
+    contour_extraction_test.cpp
+    curvature_word_test.cpp
+    contour_system_test.cpp
+  LIBS sketchstage_systems
+  PROPERTIES LABELS contour)

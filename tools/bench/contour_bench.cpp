@@ -1,0 +1,46 @@
+#include <benchmark/benchmark.h>
+
+#include "engine/core/prng.hpp"
+#include "systems/contour/contour_extraction.hpp"
+#include "tests/support/random_skeleton.hpp"
+
+namespace sks::bench {
+namespace {
+
+// Value and gradient at random points of the skeleton's bounding box; about the same cost at
+// 10, 100 and 1000 edges thanks to the grid.
+void BM_FieldValueAndGradient(benchmark::State& state) {
+  const Skeleton skeleton = test::random_tree_skeleton(static_cast<std::uint32_t>(state.range(0)));
+  const contour::SkeletonField field(skeleton);
+  Prng prng(11);
+  std::vector<glm::dvec2> points(4096);
+  const glm::dvec2 lo = field.lower_corner();
+  const glm::dvec2 hi = field.upper_corner();
+  for (glm::dvec2& p : points) p = {lo.x + (hi.x - lo.x) * prng.next_unit_float(), lo.y + (hi.y - lo.y) * prng.next_unit_float()};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(field.sample(points[i]));
+    i = (i + 1) % points.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_FieldValueAndGradient)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kNanosecond);
+
+// Field build, marching squares, Newton projection and resampling of the whole contour.
+void BM_FullContourExtraction(benchmark::State& state) {
+  const Skeleton skeleton = test::random_tree_skeleton(static_cast<std::uint32_t>(state.range(0)));
+  std::size_t samples = 0;
+  for (auto _ : state) {
+    const contour::SkeletonField field(skeleton);
+    float spacing = 0.0f;
+    const auto loops = contour::extract_contour(field, spacing);
+    samples = 0;
+    for (const ContourLoop& loop : loops) samples += loop.points.size();
+    benchmark::DoNotOptimize(samples);
+  }
+  state.counters["samples"] = static_cast<double>(samples);
+}
+BENCHMARK(BM_FullContourExtraction)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sks::bench
