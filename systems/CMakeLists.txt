@@ -9,7 +9,8 @@ add_library(sketchstage_systems STATIC
   contour/contour_extraction.cpp
   contour/curvature_word.cpp
   contour/contour_system.cpp
+  contour/contour_document.cpp
 )
-target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine)
+target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 
 add_subdirectory(render)

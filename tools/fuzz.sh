@@ -11,20 +11,24 @@ cmake --build --preset gcc-release --target sketchstage > /dev/null
 
 work=build/fuzz-corpus
 artifacts=build/fuzz-artifacts
-mkdir -p "$work/script" "$work/journal" "$artifacts"
+mkdir -p "$work/script" "$work/journal" "$work/contour_document" "$artifacts"
+cp tools/fuzz/corpus/contour_document/* "$work/contour_document/"
 cp tools/fuzz/corpus/script/* assets/scripts/*.txt "$work/script/"
 # Journal seeds are recorded from the shipped scripts, so they always match the current format.
 for script in tools/fuzz/corpus/script/*.txt assets/scripts/*.txt; do
   build/gcc-release/game/sketchstage record --script "$script" --out "$work/journal/$(basename "$script" .txt).ssrec" > /dev/null
 done
 
-for target in fuzz_script fuzz_journal; do
+for target in fuzz_script fuzz_journal fuzz_contour_document; do
   corpus="$work/${target#fuzz_}"
+  log="$artifacts/$target.log"
   echo "fuzz: $target for ${seconds}s"
+  status=0
   "build/clang-fuzz/tools/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -artifact_prefix="$artifacts/$target-" -print_final_stats=1 "$corpus" 2>&1 | grep -E 'stat::number_of_executed_units|ERROR|SUMMARY' || true
-  if ls "$artifacts/$target-"* > /dev/null 2>&1; then
-    echo "fuzz: $target found a failing input: $(ls "$artifacts/$target-"*)" >&2
+    -artifact_prefix="$artifacts/$target-" -print_final_stats=1 "$corpus" > "$log" 2>&1 || status=$?
+  grep -E 'stat::number_of_executed_units|ERROR|SUMMARY' "$log" || true
+  if [ "$status" -ne 0 ]; then
+    echo "fuzz: $target failed (exit $status); its log is $log, failing inputs: $(ls "$artifacts/$target-"* 2> /dev/null)" >&2
     exit 1
   fi
 done

@@ -15,12 +15,13 @@ constexpr int newton_steps_before_resampling = 1;
 constexpr int newton_steps_after_resampling = 2;
 constexpr std::size_t min_samples_per_loop = 8;
 
-std::vector<glm::dvec2> resample_by_arc_length(const std::vector<glm::dvec2>& loop, double spacing) {
+std::vector<glm::dvec2> resample_by_arc_length(const std::vector<glm::dvec2>& loop, double spacing, std::size_t max_count) {
   const std::size_t n = loop.size();
   std::vector<double> cumulative(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) cumulative[i + 1] = cumulative[i] + glm::length(loop[(i + 1) % n] - loop[i]);
   const double perimeter = cumulative[n];
-  const std::size_t count = std::max(min_samples_per_loop, static_cast<std::size_t>(std::ceil(perimeter / spacing)));
+  const std::size_t count = std::clamp(static_cast<std::size_t>(std::ceil(perimeter / spacing)), min_samples_per_loop,
+                                       std::max(max_count, min_samples_per_loop));
   const double step = perimeter / static_cast<double>(count);
   std::vector<glm::dvec2> out;
   out.reserve(count);
@@ -65,7 +66,7 @@ std::vector<ContourLoop> extract_contour(const SkeletonField& field, float& spac
   const double max_step = 0.5 * field.min_weight();
   for (std::vector<glm::dvec2>& coarse : march_squares(field, cell)) {
     for (glm::dvec2& p : coarse) p = project_onto_contour(field, p, newton_steps_before_resampling, max_step);
-    std::vector<glm::dvec2> fine = resample_by_arc_length(coarse, spacing);
+    std::vector<glm::dvec2> fine = resample_by_arc_length(coarse, spacing, settings.max_samples_per_loop);
     ContourLoop loop;
     loop.points.reserve(fine.size());
     for (const glm::dvec2& p : fine)

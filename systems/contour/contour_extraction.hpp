@@ -13,7 +13,8 @@ namespace sks::contour {
 struct ExtractionSettings {
   double max_spacing = 2.0;        // pixels between samples, at most
   double spacing_per_weight = 0.3;  // and at most this fraction of the smallest weight
-  double max_lattice_nodes = 4.0e6;  // a bound on the work for absurd documents
+  double max_lattice_nodes = 4.0e6;    // bounds on the work for absurd documents
+  std::size_t max_samples_per_loop = 200000;
 };
 
 double sample_spacing(const SkeletonField& field, const ExtractionSettings& settings = {});

@@ -6,5 +6,6 @@ sketchstage_test(contour_tests
     contour_extraction_test.cpp
     curvature_word_test.cpp
     contour_system_test.cpp
+    contour_document_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS contour)

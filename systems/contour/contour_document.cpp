@@ -1,0 +1,215 @@
+#include "systems/contour/contour_document.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/atomic_file.hpp"
+#include "systems/contour/contour_extraction.hpp"
+
+namespace sks::contour {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* format_name = "sketchstage-contour";
+constexpr int format_version = 1;
+constexpr double max_coordinate = 1.0e5;
+constexpr double max_weight = 1.0e4;
+constexpr std::size_t max_nodes = 100000;
+constexpr int max_rank = 1000;
+
+// Reads fields with checks; every fault names the document and the JSON pointer.
+class Reader {
+ public:
+  explicit Reader(const std::string& name) : name_(name) {}
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    throw DocumentError(name_ + ": " + (pointer.empty() ? "/" : pointer) + ": " + what);
+  }
+
+  const json& member(const json& object, const std::string& pointer, const char* key) const {
+    if (!object.is_object()) fail(pointer, "expected an object");
+    const auto it = object.find(key);
+    if (it == object.end()) fail(pointer + "/" + key, "missing");
+    return *it;
+  }
+
+  const json& array(const json& value, const std::string& pointer, std::size_t max_size) const {
+    if (!value.is_array()) fail(pointer, "expected an array");
+    if (value.size() > max_size) fail(pointer, "more than " + std::to_string(max_size) + " entries");
+    return value;
+  }
+
+  double number(const json& value, const std::string& pointer, double lo, double hi) const {
+    if (!value.is_number()) fail(pointer, "expected a number");
+    const double v = value.get<double>();
+    if (!std::isfinite(v) || v < lo || v > hi)
+      fail(pointer, "value " + value.dump() + " is outside " + trim(lo) + " to " + trim(hi));
+    return v;
+  }
+
+  std::int64_t integer(const json& value, const std::string& pointer, std::int64_t lo, std::int64_t hi) const {
+    if (!value.is_number_integer()) fail(pointer, "expected an integer");
+    const std::int64_t v = value.get<std::int64_t>();
+    if (v < lo || v > hi) fail(pointer, "value " + std::to_string(v) + " is outside " + std::to_string(lo) + " to " + std::to_string(hi));
+    return v;
+  }
+
+ private:
+  static std::string trim(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+  }
+  const std::string& name_;
+};
+
+Skeleton read_skeleton(const Reader& r, const json& root) {
+  Skeleton s;
+  const json& skeleton = r.member(root, "", "skeleton");
+  const json& nodes = r.array(r.member(skeleton, "/skeleton", "nodes"), "/skeleton/nodes", max_nodes);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string at = "/skeleton/nodes/" + std::to_string(i);
+    SkeletonNode n;
+    n.position.x = static_cast<float>(r.number(r.member(nodes[i], at, "x"), at + "/x", -max_coordinate, max_coordinate));
+    n.position.y = static_cast<float>(r.number(r.member(nodes[i], at, "y"), at + "/y", -max_coordinate, max_coordinate));
+    n.weight = static_cast<float>(r.number(r.member(nodes[i], at, "w"), at + "/w", 1e-3, max_weight));
+    s.nodes.push_back(n);
+  }
+  const json& edges = r.array(r.member(skeleton, "/skeleton", "edges"), "/skeleton/edges", 4 * max_nodes);
+  const auto last = static_cast<std::int64_t>(s.nodes.size()) - 1;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const std::string at = "/skeleton/edges/" + std::to_string(i);
+    if (last < 0) r.fail(at, "an edge needs nodes");
+    SkeletonEdge e;
+    e.a = static_cast<std::uint32_t>(r.integer(r.member(edges[i], at, "a"), at + "/a", 0, last));
+    e.b = static_cast<std::uint32_t>(r.integer(r.member(edges[i], at, "b"), at + "/b", 0, last));
+    if (e.a == e.b) r.fail(at, "an edge joins node " + std::to_string(e.a) + " to itself");
+    e.rank = static_cast<std::int32_t>(r.integer(r.member(edges[i], at, "rank"), at + "/rank", -max_rank, max_rank));
+    s.edges.push_back(e);
+  }
+  s.revision = 1;
+  return s;
+}
+
+// The stored contours are checked (a bad file is refused whole) but not trusted: the shape is
+// extracted again from the skeleton.
+void check_contours(const Reader& r, const json& root) {
+  const json& contours = r.array(r.member(root, "", "contours"), "/contours", max_nodes);
+  for (std::size_t i = 0; i < contours.size(); ++i) {
+    const std::string at = "/contours/" + std::to_string(i);
+    const json& loop = r.array(contours[i], at, 10 * max_nodes);
+    for (std::size_t j = 0; j < loop.size(); ++j) {
+      const std::string point = at + "/" + std::to_string(j);
+      const json& xy = r.array(loop[j], point, 2);
+      if (xy.size() != 2) r.fail(point, "expected [x, y]");
+      r.number(xy[0], point + "/0", -max_coordinate, max_coordinate);
+      r.number(xy[1], point + "/1", -max_coordinate, max_coordinate);
+    }
+  }
+}
+
+json loops_to_json(const Contour& contour) {
+  json loops = json::array();
+  for (const ContourLoop& loop : contour.loops) {
+    json points = json::array();
+    for (const glm::vec2& p : loop.points) points.push_back({p.x, p.y});
+    loops.push_back(std::move(points));
+  }
+  return loops;
+}
+
+bool point_in_loop(glm::vec2 p, const std::vector<glm::vec2>& loop) {
+  bool inside = false;
+  for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+    const glm::vec2 a = loop[i];
+    const glm::vec2 b = loop[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+  }
+  return inside;
+}
+
+void append_subpath(std::string& d, const std::vector<glm::vec2>& points) {
+  char text[64];
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::snprintf(text, sizeof text, "%s%.2f %.2f ", i == 0 ? "M" : "L", static_cast<double>(points[i].x),
+                  static_cast<double>(points[i].y));
+    d += text;
+  }
+  d += "Z ";
+}
+
+}  // namespace
+
+ContourDocument parse_document(std::string_view json_text, const std::string& name) {
+  json root;
+  try {
+    root = json::parse(json_text.begin(), json_text.end());
+  } catch (const json::parse_error& e) {
+    throw DocumentError(name + ": not valid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+  } catch (const json::exception& e) {
+    // A number too large for a double, for one (found by fuzz_contour_document).
+    throw DocumentError(name + ": not readable JSON: " + e.what());
+  }
+  const Reader r(name);
+  const json& format = r.member(root, "", "format");
+  if (!format.is_string() || format.get<std::string>() != format_name)
+    r.fail("/format", std::string("expected \"") + format_name + "\"");
+  r.integer(r.member(root, "", "version"), "/version", format_version, format_version);
+  ContourDocument document;
+  document.skeleton = read_skeleton(r, root);
+  check_contours(r, root);
+  const SkeletonField field(document.skeleton);
+  document.contour.loops = extract_contour(field, document.contour.spacing);
+  document.contour.skeleton_revision = document.skeleton.revision;
+  return document;
+}
+
+std::string document_to_json(const ContourDocument& document) {
+  json nodes = json::array();
+  for (const SkeletonNode& n : document.skeleton.nodes) nodes.push_back({{"x", n.position.x}, {"y", n.position.y}, {"w", n.weight}});
+  json edges = json::array();
+  for (const SkeletonEdge& e : document.skeleton.edges) edges.push_back({{"a", e.a}, {"b", e.b}, {"rank", e.rank}});
+  const json root = {{"format", format_name},
+                     {"version", format_version},
+                     {"skeleton", {{"nodes", nodes}, {"edges", edges}}},
+                     {"contours", loops_to_json(document.contour)}};
+  return root.dump(1) + "\n";
+}
+
+ContourDocument open_document(const std::string& path) {
+  const std::vector<std::uint8_t> bytes = read_whole_file(path);
+  return parse_document(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
+}
+
+void save_document(const ContourDocument& document, const std::string& path) {
+  const std::string text = document_to_json(document);
+  write_file_atomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+}
+
+std::string contour_to_svg(const Contour& contour, int width, int height) {
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) + "\" height=\"" +
+                    std::to_string(height) + "\" viewBox=\"0 0 " + std::to_string(width) + " " + std::to_string(height) +
+                    "\">\n";
+  for (std::size_t outer = 0; outer < contour.loops.size(); ++outer) {
+    const ContourLoop& loop = contour.loops[outer];
+    if (loop.hole || loop.points.size() < 3) continue;
+    std::string d;
+    append_subpath(d, loop.points);
+    for (const ContourLoop& hole : contour.loops)
+      if (hole.hole && !hole.points.empty() && point_in_loop(hole.points[0], loop.points)) append_subpath(d, hole.points);
+    d.pop_back();
+    svg += "  <path fill=\"#1a1f29\" fill-rule=\"evenodd\" d=\"" + d + "\"/>\n";
+  }
+  return svg + "</svg>\n";
+}
+
+void export_svg(const Contour& contour, const std::string& path) {
+  const std::string text = contour_to_svg(contour);
+  write_file_atomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+}
+
+}  // namespace sks::contour
