@@ -10,6 +10,7 @@ add_library(sketchstage_systems STATIC
   contour/curvature_word.cpp
   contour/contour_system.cpp
   contour/contour_document.cpp
+  contour/structuring.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

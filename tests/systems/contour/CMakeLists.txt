@@ -7,5 +7,6 @@ sketchstage_test(contour_tests
     curvature_word_test.cpp
     contour_system_test.cpp
     contour_document_test.cpp
+    structuring_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS contour)
