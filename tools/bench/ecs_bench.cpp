@@ -2,9 +2,12 @@
 
 #include "engine/ecs/group.hpp"
 #include "engine/ecs/world.hpp"
-#include "tools/bench/bench_components.hpp"
+#include "tests/engine/ecs/test_components.hpp"
 
 namespace sks::bench {
+
+using test::Position;
+using test::Velocity;
 namespace {
 
 constexpr std::int64_t million = 1 << 20;
@@ -55,6 +58,9 @@ BENCHMARK(BM_RemoveAndAddOneComponent)->Arg(million)->Unit(benchmark::kMilliseco
 }  // namespace sks::bench
 
 namespace sks::bench {
+
+using test::Position;
+using test::Velocity;
 namespace {
 
 void BM_GroupIteratePositionPlusVelocity(benchmark::State& state) {

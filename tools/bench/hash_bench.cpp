@@ -1,9 +1,12 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/ecs/world.hpp"
-#include "tools/bench/bench_components.hpp"
+#include "tests/engine/ecs/test_components.hpp"
 
 namespace sks::bench {
+
+using test::Position;
+using test::Velocity;
 namespace {
 
 void fill(ecs::World& world, std::int64_t count) {
