@@ -14,6 +14,10 @@ namespace {
 constexpr int newton_steps_before_resampling = 1;
 constexpr int newton_steps_after_resampling = 2;
 constexpr std::size_t min_samples_per_loop = 8;
+// The previous contour is already close: one step pulls it to the new iso-line, one more after
+// resampling puts the new samples on it (the test checks 0.02 px over a minute of a stroke).
+constexpr int tracking_steps_before_resampling = 1;
+constexpr int tracking_steps_after_resampling = 1;
 
 std::vector<glm::dvec2> resample_by_arc_length(const std::vector<glm::dvec2>& loop, double spacing, std::size_t max_count) {
   const std::size_t n = loop.size();
@@ -75,6 +79,25 @@ std::vector<ContourLoop> extract_contour(const SkeletonField& field, float& spac
     loops.push_back(std::move(loop));
   }
   return loops;
+}
+
+void track_contour(const SkeletonField& field, Contour& contour, const ExtractionSettings& settings) {
+  if (field.empty()) {
+    contour.loops.clear();
+    return;
+  }
+  contour.spacing = static_cast<float>(sample_spacing(field, settings));
+  const double max_step = 0.5 * field.min_weight();
+  for (ContourLoop& loop : contour.loops) {
+    std::vector<glm::dvec2> pulled;
+    pulled.reserve(loop.points.size());
+    for (const glm::vec2& p : loop.points)
+      pulled.push_back(project_onto_contour(field, glm::dvec2(p), tracking_steps_before_resampling, max_step));
+    const std::vector<glm::dvec2> fine = resample_by_arc_length(pulled, contour.spacing, settings.max_samples_per_loop);
+    loop.points.clear();
+    for (const glm::dvec2& p : fine)
+      loop.points.emplace_back(project_onto_contour(field, p, tracking_steps_after_resampling, max_step));
+  }
 }
 
 double signed_area(const std::vector<glm::vec2>& loop) {

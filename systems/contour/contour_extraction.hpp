@@ -26,6 +26,13 @@ glm::dvec2 project_onto_contour(const SkeletonField& field, glm::dvec2 p, int st
 std::vector<ContourLoop> extract_contour(const SkeletonField& field, float& spacing,
                                          const ExtractionSettings& settings = {});
 
+// Follows a skeleton that changed a little (a tick of a stroke) from the previous contour: each
+// loop's samples are pulled onto the new iso-line (a damped Newton step), resampled by arc
+// length and projected once more: two field samples per contour sample, whatever the skeleton's
+// size. Topology changes (parts merging, holes opening) are left to the full
+// extraction that ends each operation.
+void track_contour(const SkeletonField& field, Contour& contour, const ExtractionSettings& settings = {});
+
 // Signed area, positive for outer loops (inside on the left), negative for holes.
 double signed_area(const std::vector<glm::vec2>& loop);
 

@@ -44,3 +44,28 @@ BENCHMARK(BM_FullContourExtraction)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmar
 
 }  // namespace
 }  // namespace sks::bench
+
+namespace sks::bench {
+namespace {
+
+// One tick of a stroke: the newest node moves 2 px and the contour follows from the last one.
+void BM_TrackContourOneTick(benchmark::State& state) {
+  Skeleton skeleton = test::random_tree_skeleton(static_cast<std::uint32_t>(state.range(0)));
+  Contour contour;
+  contour.loops = contour::extract_contour(contour::SkeletonField(skeleton), contour.spacing);
+  std::size_t samples = 0;
+  float step = 2.0f;
+  for (auto _ : state) {
+    skeleton.nodes.back().position.x += step;
+    step = -step;  // back and forth, so the shape stays the same size over the run
+    const contour::SkeletonField field(skeleton);
+    contour::track_contour(field, contour);
+    samples = 0;
+    for (const ContourLoop& loop : contour.loops) samples += loop.points.size();
+  }
+  state.counters["samples"] = static_cast<double>(samples);
+}
+BENCHMARK(BM_TrackContourOneTick)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sks::bench

@@ -117,3 +117,31 @@ TEST(ContourExtraction, IsBitIdenticalInEveryBuild) {
 
 }  // namespace
 }  // namespace sks::contour
+
+namespace sks::contour {
+namespace {
+
+TEST(ContourTracking, FollowsAGrowingBranchTickByTick) {
+  Skeleton s = initial_skeleton();
+  s.nodes.push_back({{640, 300}, 60});
+  s.nodes.push_back({{640, 290}, 54});
+  s.edges.push_back({2, 3, 0});
+  Contour tracked;
+  tracked.loops = extract_contour(SkeletonField(s), tracked.spacing);
+  // The tip rises 2 px a tick, as a pen stroke would drag it.
+  for (int tick = 0; tick < 60; ++tick) {
+    s.nodes[3].position.y -= 2.0f;
+    const SkeletonField field(s);
+    track_contour(field, tracked);
+    ASSERT_EQ(tracked.loops.size(), 1u);
+    expect_on_iso_line(field, tracked.loops[0], 0.02);
+  }
+  float spacing = 0.0f;
+  const auto fresh = extract_contour(SkeletonField(s), spacing);
+  ASSERT_EQ(fresh.size(), 1u);
+  EXPECT_NEAR(signed_area(tracked.loops[0].points), signed_area(fresh[0].points), 0.002 * signed_area(fresh[0].points))
+      << "tracking ends where a full extraction would";
+}
+
+}  // namespace
+}  // namespace sks::contour
