@@ -11,6 +11,7 @@ add_library(sketchstage_systems STATIC
   contour/contour_system.cpp
   contour/contour_document.cpp
   contour/structuring.cpp
+  contour/branch_joining.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -8,5 +8,6 @@ sketchstage_test(contour_tests
     contour_system_test.cpp
     contour_document_test.cpp
     structuring_test.cpp
+    branch_joining_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS contour)
