@@ -3,6 +3,7 @@ add_library(sketchstage_session STATIC
   session.cpp
   session_input.cpp
   recording.cpp
+  studio_session.cpp
 )
 target_link_libraries(sketchstage_session PUBLIC sketchstage_systems)
 
@@ -14,6 +15,7 @@ add_library(sketchstage_game STATIC
   commands/hash_command.cpp
   commands/replay_command.cpp
   commands/draw_command.cpp
+  commands/studio_command.cpp
 )
 target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_render sketchstage_platform)
 

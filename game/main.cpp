@@ -62,6 +62,18 @@ int main(int argc, char** argv) {
   hash_cmd->add_option("file", hash.input_path, "Journal or input script")->required()->check(CLI::ExistingFile);
   hash_cmd->add_option("--every", hash.every, "Print every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
 
+  StudioOptions studio;
+  std::string studio_size = "1280x720";
+  bool studio_headless = false;
+  auto* studio_cmd = app.add_subcommand("studio", "Run a scripted contour-studio session headless (the studio window comes next)");
+  studio_cmd->add_option("--script", studio.script_path, "Input script of pen strokes")->required()->check(CLI::ExistingFile);
+  studio_cmd->add_flag("--headless", studio_headless, "Render off-screen (required for now)")->required();
+  studio_cmd->add_option("--frames", studio.frames_dir, "Folder to write PNG frames into");
+  studio_cmd->add_option("--every", studio.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
+  studio_cmd->add_option("--size", studio_size, "Frame size WxH")->capture_default_str();
+  studio_cmd->add_option("--save", studio.save_path, "Contour document to write at the end (JSON)");
+  studio_cmd->add_option("--svg", studio.svg_path, "SVG of the final contour");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*draw_cmd) return run_draw(draw);
@@ -73,6 +85,13 @@ int main(int argc, char** argv) {
       return run_replay(replay);
     }
     if (*verify_cmd) return run_verify(verify_path);
+    if (*studio_cmd) {
+      if (!parse_size(studio_size, studio.width, studio.height)) {
+        std::fprintf(stderr, "sketchstage: --size '%s' is not WxH (for example 1280x720)\n", studio_size.c_str());
+        return 2;
+      }
+      return run_studio(studio);
+    }
     if (*record_cmd) return run_record(record);
     if (*hash_cmd) return run_hash(hash);
   } catch (const std::exception& e) {

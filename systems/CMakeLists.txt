@@ -12,6 +12,7 @@ add_library(sketchstage_systems STATIC
   contour/contour_document.cpp
   contour/structuring.cpp
   contour/branch_joining.cpp
+  contour/structuring_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -32,7 +32,18 @@ struct HashOptions {
   std::uint32_t every = 1;
 };
 
+struct StudioOptions {
+  std::string script_path;               // a scripted session, run headless
+  std::optional<std::string> frames_dir;
+  std::uint32_t every = 1;
+  int width = 1280;
+  int height = 720;
+  std::optional<std::string> save_path;  // the contour document at the end (JSON)
+  std::optional<std::string> svg_path;
+};
+
 int run_draw(const DrawOptions& options);
+int run_studio(const StudioOptions& options);
 int run_replay(const ReplayOptions& options);
 int run_verify(const std::string& input_path);
 int run_record(const RecordOptions& options);

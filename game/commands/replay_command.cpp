@@ -10,6 +10,7 @@
 #include "engine/platform/headless_context.hpp"
 #include "engine/time/fixed_timestep.hpp"
 #include "game/commands/commands.hpp"
+#include "game/frame_writer.hpp"
 #include "game/progress_bar.hpp"
 #include "game/session.hpp"
 #include "game/session_input.hpp"
@@ -18,32 +19,6 @@
 namespace sks::game {
 
 namespace {
-
-// Writes numbered PNG frames of the replay into a folder.
-class FrameWriter {
- public:
-  FrameWriter(const std::optional<std::string>& dir, std::uint32_t every) : every_(every == 0 ? 1 : every) {
-    if (!dir) return;
-    dir_ = *dir;
-    std::filesystem::create_directories(*dir_);
-  }
-  bool wants(std::uint32_t tick, std::uint32_t tick_count) const {
-    return dir_ && (tick % every_ == 0 || tick + 1 == tick_count);
-  }
-  void write(std::uint32_t tick, const gfx::Rgba8Image& image) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%06u.png", tick);
-    gfx::write_png(*dir_ / name, image.width, image.height, image.pixels);
-    ++written_;
-  }
-  std::uint32_t written() const { return written_; }
-  std::string folder() const { return dir_ ? dir_->string() : std::string(); }
-
- private:
-  std::optional<std::filesystem::path> dir_;
-  std::uint32_t every_;
-  std::uint32_t written_ = 0;
-};
 
 void warn_about_damage(const SessionInput& input) {
   if (input.journal && input.journal->damage)

@@ -2,6 +2,7 @@
 
 #include "components/contour.hpp"
 #include "components/skeleton.hpp"
+#include "components/structuring_gesture.hpp"
 #include "systems/contour/contour_extraction.hpp"
 
 namespace sks::systems {
@@ -12,8 +13,16 @@ void update_contour(ecs::World& world) {
   const Contour* current = world.read_singleton<Contour>();
   if (current != nullptr && current->skeleton_revision == skeleton->revision) return;
   const contour::SkeletonField field(*skeleton);
+  // While a structuring stroke goes on, the contour follows from the last tick's; a full
+  // extraction (and so a topology check) happens when no stroke is live.
+  const StructuringGesture* gesture = world.read_singleton<StructuringGesture>();
+  const bool tracking = gesture != nullptr && gesture->active && current != nullptr && !current->loops.empty();
   Contour& contour = world.singleton<Contour>();
-  contour.loops = contour::extract_contour(field, contour.spacing);
+  if (tracking) {
+    contour::track_contour(field, contour);
+  } else {
+    contour.loops = contour::extract_contour(field, contour.spacing);
+  }
   contour.skeleton_revision = skeleton->revision;
 }
 

@@ -12,6 +12,7 @@
 #include <glm/vec2.hpp>
 
 #include "components/skeleton.hpp"
+#include "components/structuring_gesture.hpp"
 #include "systems/contour/skeleton_field.hpp"
 
 namespace sks::contour {
@@ -27,12 +28,6 @@ glm::vec2 least_change_direction(const SkeletonField& field, glm::vec2 p, glm::v
 
 // Distance from p to the half-line that starts at `origin` and runs along the unit `direction`.
 float distance_to_half_line(glm::vec2 p, glm::vec2 origin, glm::vec2 direction);
-
-struct BranchGesture {
-  std::vector<SkeletonNode> anchored;  // b_0 .. b_k
-  SkeletonNode tip;                    // b_(k+1): follows the tool
-  glm::vec2 direction{1.0f, 0.0f};     // d at b_k, unit length
-};
 
 // A gesture that starts at `start` inside the shape whose field is `shape`.
 BranchGesture begin_branch(const SkeletonField& shape, glm::vec2 start);

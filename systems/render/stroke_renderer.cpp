@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "components/contour.hpp"
 #include "components/pointer.hpp"
+#include "components/structuring_gesture.hpp"
 #include "engine/input/event.hpp"
 #include "systems/render/render_style.hpp"
 #include "systems/render/stroke_shaders.hpp"
@@ -100,13 +102,33 @@ StrokeRenderer::DrawRange StrokeRenderer::build_strokes(const ecs::World& world,
     else append_capsule_quads(smooth_centre_line(*stroke, max_step), feather, vertices_);
   }
   if (finished_cache_.update(finished, feather, max_step)) upload(finished_buffer_, finished_cache_.vertices());
+  append_contour_outline(world, feather);
   return {first, static_cast<int>(vertices_.size()) - first};
+}
+
+// The contour studio's shape, drawn as its outline in ink (closed loops of capsules).
+void StrokeRenderer::append_contour_outline(const ecs::World& world, float feather) {
+  const Contour* contour = world.read_singleton<Contour>();
+  if (contour == nullptr) return;
+  std::vector<CentrePoint> line;
+  for (const ContourLoop& loop : contour->loops) {
+    if (loop.points.size() < 2) continue;
+    line.clear();
+    for (const glm::vec2& p : loop.points) line.push_back({p, style::contour_half_width});
+    line.push_back(line.front());
+    append_capsule_quads(line, feather, vertices_);
+  }
 }
 
 StrokeRenderer::PointerDraw StrokeRenderer::build_pointer(const ecs::World& world, float feather) {
   const int first = static_cast<int>(vertices_.size());
+  // While a structuring stroke goes on, the tool's circle shows the radius it draws with.
+  const StructuringGesture* gesture = world.read_singleton<StructuringGesture>();
+  if (gesture != nullptr && gesture->active)
+    append_ring_quad(gesture->branch.tip.position, gesture->branch.tip.weight, style::ring_half_thickness, feather, vertices_);
   const PointerState* pointer = world.read_singleton<PointerState>();
-  if (pointer == nullptr || !pointer_is_shown(*pointer)) return {{first, 0}, false};
+  if (pointer == nullptr || !pointer_is_shown(*pointer))
+    return {{first, static_cast<int>(vertices_.size()) - first}, false};
   const bool eraser = (pointer->pen_flags & input::pen_flag::eraser) != 0;
   const float radius = eraser ? style::eraser_ring_radius : style::pointer_ring_radius;
   // At least one framebuffer pixel thick, or a shrunken canvas would lose the ring.

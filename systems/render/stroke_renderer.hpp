@@ -43,6 +43,7 @@ class StrokeRenderer {
   // Finished strokes go to the cache (uploaded when it changes); strokes still being drawn are
   // tessellated into the per-frame vertices.
   DrawRange build_strokes(const ecs::World& world, float feather);
+  void append_contour_outline(const ecs::World& world, float feather);
   PointerDraw build_pointer(const ecs::World& world, float feather);
   void upload(const gfx::Buffer& buffer, const std::vector<ShapeVertex>& vertices) const;
   void draw_strokes(DrawRange range, float feather) const;

@@ -3,6 +3,7 @@ sketchstage_test(game_tests
     replay_determinism_test.cpp
     verify_test.cpp
     headless_replay_test.cpp
+    studio_session_test.cpp
   LIBS sketchstage_game)
 
 add_executable(game_window_tests window_replay_test.cpp)
@@ -43,3 +44,8 @@ add_test(NAME cli_help COMMAND ${cli} --help)
 set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "verify")
 add_test(NAME cli_draw_without_display COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DOUT=${cli_dir}/nodisplay.ssrec
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_draw_without_display.cmake)
+
+set(studio_script ${CMAKE_SOURCE_DIR}/assets/scripts/studio_animal.txt)
+add_test(NAME cli_studio_saves_and_exports
+         COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DSCRIPT=${studio_script} -DDIR=${cli_dir}/studio
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_studio_outputs.cmake)

@@ -1,0 +1,38 @@
+#pragma once
+// A structuring stroke in progress (seed 000 §4.2): the branch being captured and the skeleton
+// as it was when the stroke started, to which the branch is joined when the stroke ends.
+
+#include <cstdint>
+#include <tuple>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "components/skeleton.hpp"
+
+namespace sks {
+
+struct BranchGesture {
+  std::vector<SkeletonNode> anchored;  // b_0 .. b_k
+  SkeletonNode tip;                    // b_(k+1): follows the tool; its weight is the tool's radius
+  glm::vec2 direction{1.0f, 0.0f};     // d at b_k, unit length
+
+  static constexpr auto fields() {
+    return std::make_tuple(&BranchGesture::anchored, &BranchGesture::tip, &BranchGesture::direction);
+  }
+};
+
+struct StructuringGesture {
+  static constexpr std::uint16_t component_id = 32;
+  static constexpr const char* component_name = "StructuringGesture";
+
+  bool active = false;
+  BranchGesture branch;
+  Skeleton base;  // the skeleton before the stroke
+
+  static constexpr auto fields() {
+    return std::make_tuple(&StructuringGesture::active, &StructuringGesture::branch, &StructuringGesture::base);
+  }
+};
+
+}  // namespace sks

@@ -1,0 +1,78 @@
+#include "systems/contour/structuring_system.hpp"
+
+#include "components/skeleton.hpp"
+#include "components/structuring_gesture.hpp"
+#include "engine/input/input_frame.hpp"
+#include "engine/input/quantize.hpp"
+#include "systems/contour/branch_joining.hpp"
+#include "systems/contour/structuring.hpp"
+
+namespace sks::systems {
+
+namespace {
+
+using input::EventKind;
+using input::InputEvent;
+
+enum class Phase { press, drag, release, none };
+
+Phase phase_of(const InputEvent& e) {
+  const bool left = e.button == static_cast<std::uint8_t>(input::MouseButton::left);
+  if ((e.kind == EventKind::pen_down && (e.pen_flags & input::pen_flag::eraser) == 0) ||
+      (e.kind == EventKind::mouse_down && left))
+    return Phase::press;
+  if (e.kind == EventKind::pen_move || e.kind == EventKind::mouse_move) return Phase::drag;
+  if (e.kind == EventKind::pen_up || e.kind == EventKind::pen_leave || (e.kind == EventKind::mouse_up && left))
+    return Phase::release;
+  return Phase::none;
+}
+
+glm::vec2 position_of(const InputEvent& e) { return {input::position_pixels(e.x), input::position_pixels(e.y)}; }
+
+void begin(StructuringGesture& gesture, const Skeleton& skeleton, glm::vec2 at) {
+  const contour::SkeletonField field(skeleton);
+  if (field.value(glm::dvec2(at)) <= contour::iso_value) return;  // not inside: another operator's stroke
+  gesture.active = true;
+  gesture.base = skeleton;
+  gesture.branch = contour::begin_branch(field, at);
+}
+
+void follow(StructuringGesture& gesture, glm::vec2 tool) {
+  if (contour::follow_tool(gesture.branch, tool)) gesture.branch.direction = contour::next_direction(gesture.base, gesture.branch);
+}
+
+}  // namespace
+
+void apply_structuring(ecs::World& world) {
+  const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
+  if (frame == nullptr || frame->events.empty() || world.read_singleton<Skeleton>() == nullptr) return;
+  StructuringGesture& gesture = world.singleton<StructuringGesture>();
+  Skeleton& skeleton = world.singleton<Skeleton>();
+  bool changed = false;
+  for (const InputEvent& e : frame->events) {
+    const Phase phase = phase_of(e);
+    if (phase == Phase::press && !gesture.active) {
+      begin(gesture, skeleton, position_of(e));
+    } else if (phase == Phase::drag && gesture.active) {
+      follow(gesture, position_of(e));
+      changed = true;
+    } else if (phase == Phase::release && gesture.active) {
+      if (e.kind != EventKind::pen_leave) follow(gesture, position_of(e));
+      const std::uint32_t revision = skeleton.revision;
+      skeleton = gesture.base;
+      skeleton.revision = revision;
+      contour::join_branch(skeleton, gesture.branch);
+      gesture.active = false;
+      changed = false;
+    }
+  }
+  if (changed) {
+    // The live shape: the skeleton as it was, plus the branch so far.
+    const std::uint32_t revision = skeleton.revision + 1;
+    skeleton = gesture.base;
+    contour::append_branch(gesture.branch, skeleton, 0);
+    skeleton.revision = revision;
+  }
+}
+
+}  // namespace sks::systems

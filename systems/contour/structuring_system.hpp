@@ -1,0 +1,13 @@
+#pragma once
+// Structuring strokes: a pen or left-mouse stroke that starts inside the shape grows a branch
+// along its path; the skeleton (and so the contour) follows live, and the branch joins the
+// skeleton when the stroke ends. Strokes that start on or outside the contour belong to the
+// posturing and material-removal operators (issue 4) and change nothing here.
+
+#include "engine/ecs/world.hpp"
+
+namespace sks::systems {
+
+void apply_structuring(ecs::World& world);
+
+}  // namespace sks::systems

@@ -1,0 +1,94 @@
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "components/contour.hpp"
+#include "components/skeleton.hpp"
+#include "engine/input/script.hpp"
+#include "engine/sim/track_player.hpp"
+#include "game/studio_session.hpp"
+
+namespace sks::game {
+namespace {
+
+std::vector<std::uint64_t> run(const std::string& script, Simulation& sim) {
+  const input::InputTrack track = input::parse_script(script, "studio test");
+  TrackPlayer player(sim, track);
+  std::vector<std::uint64_t> hashes;
+  while (!player.finished()) {
+    player.step();
+    hashes.push_back(sim.world().state_hash().combined);
+  }
+  return hashes;
+}
+
+float top_of(const Contour& c) {
+  float top = 1e9f;
+  for (const ContourLoop& loop : c.loops)
+    for (const glm::vec2& p : loop.points) top = std::min(top, p.y);
+  return top;
+}
+
+std::string upward_stroke(float start_y) {
+  std::string s;
+  int tick = 1;
+  s += "at " + std::to_string(tick++) + " pen down 640 " + std::to_string(start_y) + " pressure 0.8\n";
+  for (float y = start_y - 5.0f; y > 120.0f; y -= 5.0f) s += "at " + std::to_string(tick++) + " pen move 640 " + std::to_string(y) + "\n";
+  s += "at " + std::to_string(tick) + " pen up 640 120\n";
+  return s;
+}
+
+TEST(StudioSession, ANewDocumentIsTheInitialOval) {
+  Simulation sim = make_studio_simulation();
+  run("at 0 pen hover 10 10\n", sim);
+  const Contour* c = sim.world().read_singleton<Contour>();
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->loops.size(), 1u);
+  EXPECT_NEAR(top_of(*c), 270.0f, 1.0f);
+}
+
+TEST(StudioSession, AStrokeFromInsideGrowsAProtrusionAlongIt) {
+  Simulation sim = make_studio_simulation();
+  run(upward_stroke(330.0f), sim);
+  const Contour* c = sim.world().read_singleton<Contour>();
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->loops.size(), 1u) << "the protrusion is part of the shape";
+  EXPECT_LT(top_of(*c), 140.0f) << "the contour reaches up along the stroke";
+  const Skeleton* s = sim.world().read_singleton<Skeleton>();
+  EXPECT_GT(s->edges.size(), 1u);
+  EXPECT_EQ(s->edges.back().rank, 0) << "started nearer the skeleton than the contour: main structure";
+}
+
+TEST(StudioSession, AStrokeStartedNearTheContourAddsADetail) {
+  Simulation sim = make_studio_simulation();
+  run(upward_stroke(280.0f), sim);
+  EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.back().rank, -1);
+}
+
+TEST(StudioSession, AStrokeFromOutsideChangesNothingYet) {
+  Simulation sim = make_studio_simulation();
+  run(upward_stroke(600.0f), sim);
+  EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.size(), 1u);
+}
+
+TEST(StudioSession, AScriptedSessionReplaysWithTheSameHashes) {
+  const std::string script = std::string(SKETCHSTAGE_SOURCE_DIR) + "/assets/scripts/studio_animal.txt";
+  const input::InputTrack track = input::load_script(script);
+  auto hashes = [&] {
+    Simulation sim = make_studio_simulation();
+    TrackPlayer player(sim, track);
+    std::vector<std::uint64_t> out;
+    while (!player.finished()) {
+      player.step();
+      out.push_back(sim.world().state_hash().combined);
+      EXPECT_EQ(out.back(), sim.world().state_hash(ecs::HashMode::full).combined);
+    }
+    return out;
+  };
+  const auto first = hashes();
+  EXPECT_EQ(first, hashes());
+  EXPECT_EQ(first.size(), track.tick_count);
+}
+
+}  // namespace
+}  // namespace sks::game

@@ -1,0 +1,38 @@
+#!/usr/bin/env python3
+"""Writes assets/scripts/studio_animal.txt: structuring strokes that grow the initial oval into
+an animal profile (neck and head, two ears, four legs, a tail). Each stroke starts inside the
+shape and is drawn at about 240 px/s, a pen report a tick."""
+import sys
+
+strokes = [
+    # (points along the stroke, pressure); strokes that start near the contour make thin parts
+    ([(735, 315), (780, 250), (820, 200), (860, 170), (900, 160)], 0.8),  # neck and head
+    ([(885, 150), (880, 115), (876, 85)], 0.6),                            # ear
+    ([(905, 150), (918, 116), (928, 90)], 0.6),                            # ear
+    ([(560, 438), (557, 490), (555, 540), (553, 585)], 0.8),              # back leg
+    ([(610, 440), (612, 490), (614, 540), (616, 585)], 0.8),              # back leg
+    ([(700, 440), (701, 490), (703, 540), (705, 585)], 0.8),              # front leg
+    ([(750, 436), (754, 490), (758, 540), (762, 585)], 0.8),              # front leg
+    ([(488, 335), (440, 310), (405, 275), (385, 235)], 0.7),              # tail
+]
+
+lines = ["# sketchstage contour studio: an animal grown from the initial oval by structuring strokes",
+         "# written by tools/make_studio_script.py"]
+tick = 10
+for points, pressure in strokes:
+    samples = []
+    for (x0, y0), (x1, y1) in zip(points, points[1:]):
+        n = max(1, int(((x1 - x0) ** 2 + (y1 - y0) ** 2) ** 0.5 / 4))
+        samples += [(x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n) for i in range(n)]
+    samples.append(points[-1])
+    for i, (x, y) in enumerate(samples):
+        kind = "down" if i == 0 else ("up" if i == len(samples) - 1 else "move")
+        extra = f" pressure {pressure}" if kind != "up" else ""
+        lines.append(f"at {tick} pen {kind} {x:.1f} {y:.1f}{extra}")
+        tick += 1
+    tick += 10
+lines.append(f"at {tick + 20} end")
+out = sys.argv[1] if len(sys.argv) > 1 else "assets/scripts/studio_animal.txt"
+with open(out, "w") as f:
+    f.write("\n".join(lines) + "\n")
+print(f"{out}: {len(lines)} lines, {tick + 21} ticks")
