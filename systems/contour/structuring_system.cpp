@@ -31,10 +31,12 @@ glm::vec2 position_of(const InputEvent& e) { return {input::position_pixels(e.x)
 
 void begin(StructuringGesture& gesture, const Skeleton& skeleton, glm::vec2 at) {
   const contour::SkeletonField field(skeleton);
-  if (field.value(glm::dvec2(at)) <= contour::iso_value) return;  // not inside: another operator's stroke
+  if (field.value(glm::dvec2(at)) <= contour::iso_value) return;  // outside: material removal's stroke
+  BranchGesture branch = contour::begin_branch(field, at);
+  if (branch.anchored.front().weight < contour_snapping_distance) return;  // on the contour: posturing's
   gesture.active = true;
   gesture.base = skeleton;
-  gesture.branch = contour::begin_branch(field, at);
+  gesture.branch = std::move(branch);
 }
 
 void follow(StructuringGesture& gesture, glm::vec2 tool) {

@@ -92,3 +92,15 @@ TEST(StudioSession, AScriptedSessionReplaysWithTheSameHashes) {
 
 }  // namespace
 }  // namespace sks::game
+
+namespace sks::game {
+namespace {
+
+TEST(StudioSession, AStrokeThatStartsOnTheContourIsNotStructuring) {
+  Simulation sim = make_studio_simulation();
+  run(upward_stroke(272.0f), sim);  // 2 px inside the top: within the snapping distance
+  EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.size(), 1u);
+}
+
+}  // namespace
+}  // namespace sks::game
