@@ -6,6 +6,7 @@
 #include "engine/input/quantize.hpp"
 #include "systems/contour/branch_joining.hpp"
 #include "systems/contour/structuring.hpp"
+#include "systems/contour/studio_history_system.hpp"
 
 namespace sks::systems {
 
@@ -61,6 +62,7 @@ void apply_structuring(ecs::World& world) {
     } else if (phase == Phase::release && gesture.active) {
       if (e.kind != EventKind::pen_leave) follow(gesture, position_of(e));
       const std::uint32_t revision = skeleton.revision;
+      record_studio_operation(world, gesture.base);
       skeleton = gesture.base;
       skeleton.revision = revision;
       contour::join_branch(skeleton, gesture.branch);

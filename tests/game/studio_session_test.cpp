@@ -104,3 +104,26 @@ TEST(StudioSession, AStrokeThatStartsOnTheContourIsNotStructuring) {
 
 }  // namespace
 }  // namespace sks::game
+
+namespace sks::game {
+namespace {
+
+TEST(StudioSession, CtrlZUndoesAWholeStrokeAndCtrlShiftZRedoesIt) {
+  Simulation sim = make_studio_simulation();
+  const std::string stroke = upward_stroke(330.0f);  // ends at tick 43
+  run(stroke, sim);
+  const float grown_top = top_of(*sim.world().read_singleton<Contour>());
+  const std::size_t grown_edges = sim.world().read_singleton<Skeleton>()->edges.size();
+  ASSERT_LT(grown_top, 140.0f);
+  run("at 50 key Z ctrl\n", sim);
+  EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.size(), 1u) << "back to the oval";
+  EXPECT_NEAR(top_of(*sim.world().read_singleton<Contour>()), 270.0f, 1.0f);
+  run("at 51 key Z ctrl\n", sim);
+  EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.size(), 1u) << "nothing more to undo";
+  run("at 52 key Z ctrl shift\n", sim);
+  EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.size(), grown_edges);
+  EXPECT_FLOAT_EQ(top_of(*sim.world().read_singleton<Contour>()), grown_top) << "the same shape comes back";
+}
+
+}  // namespace
+}  // namespace sks::game
