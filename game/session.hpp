@@ -8,8 +8,6 @@
 namespace sks::game {
 
 inline constexpr std::uint32_t tick_rate = 60;
-inline constexpr int canvas_width = 1280;
-inline constexpr int canvas_height = 720;
 
 Simulation make_drawing_simulation(std::uint64_t seed = 0);
 

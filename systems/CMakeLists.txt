@@ -14,6 +14,7 @@ add_library(sketchstage_systems STATIC
   contour/branch_joining.cpp
   contour/structuring_system.cpp
   contour/studio_history_system.cpp
+  contour/skeleton_history_ops.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -17,7 +17,6 @@ struct Entity {
   constexpr bool is_null() const { return index == null_index; }
   friend constexpr bool operator==(Entity, Entity) = default;
   friend constexpr auto operator<=>(Entity, Entity) = default;
-
 };
 
 inline constexpr Entity null_entity{};

@@ -1,10 +1,7 @@
 #include <cstdio>
-#include <filesystem>
-#include <memory>
 #include <stdexcept>
 
 #include "engine/core/hex.hpp"
-#include "engine/gfx/image_io.hpp"
 #include "engine/sim/track_player.hpp"
 #include "engine/platform/glfw_window.hpp"
 #include "engine/platform/headless_context.hpp"

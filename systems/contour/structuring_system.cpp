@@ -6,7 +6,7 @@
 #include "engine/input/quantize.hpp"
 #include "systems/contour/branch_joining.hpp"
 #include "systems/contour/structuring.hpp"
-#include "systems/contour/studio_history_system.hpp"
+#include "systems/contour/skeleton_history_ops.hpp"
 
 namespace sks::systems {
 
@@ -40,6 +40,13 @@ void begin(StructuringGesture& gesture, const Skeleton& skeleton, glm::vec2 at) 
   gesture.branch = std::move(branch);
 }
 
+// During a stroke the skeleton is the base plus the branch after it: cutting the branch off
+// gives the base back without copying it. The revision is left to the caller to move on.
+void restore_base(Skeleton& skeleton, const Skeleton& base) {
+  skeleton.nodes.resize(base.nodes.size());
+  skeleton.edges.resize(base.edges.size());
+}
+
 void follow(StructuringGesture& gesture, glm::vec2 tool) {
   if (contour::follow_tool(gesture.branch, tool)) gesture.branch.direction = contour::next_direction(gesture.base, gesture.branch);
 }
@@ -61,10 +68,8 @@ void apply_structuring(ecs::World& world) {
       changed = true;
     } else if (phase == Phase::release && gesture.active) {
       if (e.kind != EventKind::pen_leave) follow(gesture, position_of(e));
-      const std::uint32_t revision = skeleton.revision;
       record_studio_operation(world, gesture.base);
-      skeleton = gesture.base;
-      skeleton.revision = revision;
+      restore_base(skeleton, gesture.base);
       contour::join_branch(skeleton, gesture.branch);
       gesture.active = false;
       changed = false;
@@ -72,10 +77,9 @@ void apply_structuring(ecs::World& world) {
   }
   if (changed) {
     // The live shape: the skeleton as it was, plus the branch so far.
-    const std::uint32_t revision = skeleton.revision + 1;
-    skeleton = gesture.base;
+    restore_base(skeleton, gesture.base);
     contour::append_branch(gesture.branch, skeleton, 0);
-    skeleton.revision = revision;
+    ++skeleton.revision;
   }
 }
 

@@ -4,19 +4,14 @@
 #include "engine/sim/track_player.hpp"
 #include "game/session.hpp"
 #include "tests/game/game_test_support.hpp"
+#include "tests/support/track_hashes.hpp"
 
 namespace sks::game {
 namespace {
 
 std::vector<std::uint64_t> hash_stream(const input::InputTrack& track) {
   Simulation sim = make_drawing_simulation(0);
-  TrackPlayer player(sim, track);
-  std::vector<std::uint64_t> hashes;
-  while (!player.finished()) {
-    player.step();
-    hashes.push_back(sim.world().state_hash().combined);
-  }
-  return hashes;
+  return test::play_and_hash(sim, track);
 }
 
 TEST(ReplayDeterminism, TheSameScriptGivesTheSameHashAtEveryTick) {

@@ -7,19 +7,13 @@
 #include "engine/input/script.hpp"
 #include "engine/sim/track_player.hpp"
 #include "game/studio_session.hpp"
+#include "tests/support/track_hashes.hpp"
 
 namespace sks::game {
 namespace {
 
 std::vector<std::uint64_t> run(const std::string& script, Simulation& sim) {
-  const input::InputTrack track = input::parse_script(script, "studio test");
-  TrackPlayer player(sim, track);
-  std::vector<std::uint64_t> hashes;
-  while (!player.finished()) {
-    player.step();
-    hashes.push_back(sim.world().state_hash().combined);
-  }
-  return hashes;
+  return test::play_and_hash(sim, input::parse_script(script, "studio test"));
 }
 
 float top_of(const Contour& c) {

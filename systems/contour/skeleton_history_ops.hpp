@@ -1,0 +1,17 @@
+#pragma once
+// Operations on the SkeletonHistory component, shared by the system that makes studio
+// operations (structuring) and the one that undoes them. They act on components only.
+
+#include "components/skeleton.hpp"
+#include "engine/ecs/world.hpp"
+
+namespace sks::systems {
+
+// Records `before` as the state an operation started from; forgets what could be redone.
+void record_studio_operation(ecs::World& world, const Skeleton& before);
+
+// Step back or forward through whole operations; false when there is nothing to undo or redo.
+bool undo_studio_operation(ecs::World& world);
+bool redo_studio_operation(ecs::World& world);
+
+}  // namespace sks::systems
