@@ -11,6 +11,7 @@ add_library(sketchstage_systems STATIC
   contour/contour_system.cpp
   contour/contour_document.cpp
   contour/structuring.cpp
+  contour/egg_guide.cpp
   contour/branch_joining.cpp
   contour/structuring_system.cpp
   contour/studio_history_system.cpp

@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "systems/contour/egg_guide.hpp"
+
 namespace sks::contour {
 
 namespace {
@@ -73,12 +75,9 @@ BranchGesture begin_branch(const SkeletonField& shape, glm::vec2 start) {
 
 bool follow_tool(BranchGesture& g, glm::vec2 tool) {
   const SkeletonNode& last = g.anchored.back();
-  if (distance_to_half_line(tool, last.position, g.direction) <= last.weight) {
-    g.tip.position = tool;
-    return false;
-  }
-  // The tip is anchored where the tool left the half-line's neighbourhood; a new tip follows.
-  g.tip.position = tool;
+  g.tip.position = guided_tip(last.position, g.direction, tool);
+  if (distance_to_half_line(g.tip.position, last.position, g.direction) <= last.weight) return false;
+  // The tip is anchored where it left the half-line's neighbourhood; a new tip follows.
   g.anchored.push_back(g.tip);
   g.tip.weight = g.anchored.back().weight * branch_weight_decay;
   return true;

@@ -1,11 +1,10 @@
 #pragma once
 // The pieces of the structuring operator (seed 000 §4.2) that capture a gesture as a branch.
 // The branch's first weight is the shape's "dimension" where the stroke starts. Each later vertex
-// weighs 0.9 times the previous one. A vertex is anchored when the tool strays from the half-line
+// weighs 0.9 times the previous one. A vertex is anchored when the tip strays from the half-line
 // [b_k, b_k + d) by more than the weight w_k, where d = -grad F(b_k) is the direction in which the
 // shape changes least, so a straight gesture makes one long edge instead of many short ones.
-// Still to come (see issue 3's note): the egg projection of the tool, joining the finished branch
-// to the skeleton, ranks, and the system that runs it.
+// The tip follows the tool through the egg guide (egg_guide.hpp), 1:1 only along d.
 
 #include <vector>
 
@@ -36,8 +35,8 @@ BranchGesture begin_branch(const SkeletonField& shape, glm::vec2 start);
 // the live shape while the stroke goes on.
 void append_branch(const BranchGesture& gesture, Skeleton& skeleton, std::int32_t rank);
 
-// Moves the tip to `tool`. Returns true when that anchored the tip as a new vertex; then
-// `direction` must be set from the field with the anchored chain (next_direction).
+// Moves the tip to `tool` as the egg guide projects it. Returns true when that anchored the tip
+// as a new vertex; then `direction` must be set from the field with the anchored chain (next_direction).
 bool follow_tool(BranchGesture& gesture, glm::vec2 tool);
 
 // d at the newest anchor, from the field of the base skeleton plus the anchored chain.

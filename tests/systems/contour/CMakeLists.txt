@@ -8,6 +8,7 @@ sketchstage_test(contour_tests
     contour_system_test.cpp
     contour_document_test.cpp
     structuring_test.cpp
+    egg_guide_test.cpp
     branch_joining_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS contour)

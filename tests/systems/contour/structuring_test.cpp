@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "systems/contour/egg_guide.hpp"
 #include "systems/contour/initial_shape.hpp"
 
 namespace sks::contour {
@@ -43,7 +44,13 @@ TEST(Structuring, AStraightGestureMakesOneEdge) {
   BranchGesture g = begin_branch(oval, {640, 320});
   for (int i = 1; i <= 200; ++i) EXPECT_FALSE(follow_tool(g, {640.0f + 0.1f * static_cast<float>(i), 320.0f - static_cast<float>(i)}));
   EXPECT_EQ(g.anchored.size(), 1u);
-  EXPECT_EQ(g.tip.position, glm::vec2(660.0f, 120.0f));
+  // The tool ends at (660, 120), 5.7 degrees off d: the egg guide holds the tip a little short of
+  // it on the same ray.
+  const glm::vec2 tool = glm::vec2(660, 120) - g.anchored[0].position;
+  const glm::vec2 tip = g.tip.position - g.anchored[0].position;
+  EXPECT_NEAR(tip.x * tool.y - tip.y * tool.x, 0.0f, 0.05f);
+  EXPECT_GT(glm::length(tip), 0.95f * glm::length(tool));
+  EXPECT_LT(glm::length(tip), glm::length(tool));
 }
 
 TEST(Structuring, TurningAnchorsVerticesByTheHalfLineRuleWithDecayingWeights) {
@@ -52,7 +59,7 @@ TEST(Structuring, TurningAnchorsVerticesByTheHalfLineRuleWithDecayingWeights) {
   BranchGesture g = begin_branch(oval, {640, 320});
   const float w0 = g.anchored[0].weight;
   // Up 150 px, then right: the tip is anchored as soon as it is farther than w0 from the
-  // upward half-line.
+  // upward half-line, and the egg guide holds the tip back from the tool.
   for (int i = 1; i <= 150; ++i) follow_tool(g, {640, 320.0f - static_cast<float>(i)});
   ASSERT_EQ(g.anchored.size(), 1u);
   int anchored_at = -1;
@@ -63,7 +70,11 @@ TEST(Structuring, TurningAnchorsVerticesByTheHalfLineRuleWithDecayingWeights) {
     }
   }
   ASSERT_GT(anchored_at, 0);
-  EXPECT_EQ(anchored_at, static_cast<int>(std::floor(w0)) + 1) << "first position farther than w0 from the line";
+  int guided_beyond_w0 = 1;
+  const glm::vec2 b0 = g.anchored[0].position;
+  while (guided_tip(b0, {0, -1}, {640.0f + static_cast<float>(guided_beyond_w0), 170}).x - 640.0f <= w0) ++guided_beyond_w0;
+  EXPECT_EQ(anchored_at, guided_beyond_w0) << "the first tool position whose guided tip is farther than w0 from the line";
+  EXPECT_GT(anchored_at, static_cast<int>(std::floor(w0)) + 1) << "the shape resists sideways motion";
   ASSERT_EQ(g.anchored.size(), 2u);
   EXPECT_FLOAT_EQ(g.anchored[1].weight, w0 * branch_weight_decay);
   EXPECT_FLOAT_EQ(g.tip.weight, w0 * branch_weight_decay * branch_weight_decay);
