@@ -1,5 +1,6 @@
 #include "systems/contour/structuring_system.hpp"
 
+#include "components/contour.hpp"
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "engine/input/input_frame.hpp"
@@ -70,7 +71,8 @@ void apply_structuring(ecs::World& world) {
       if (e.kind != EventKind::pen_leave) follow(gesture, position_of(e));
       record_studio_operation(world, gesture.base);
       restore_base(skeleton, gesture.base);
-      contour::join_branch(skeleton, gesture.branch);
+      const Contour* live = world.read_singleton<Contour>();
+      contour::join_branch(skeleton, gesture.branch, live != nullptr ? std::span<const ContourLoop>(live->loops) : std::span<const ContourLoop>());
       gesture.active = false;
       changed = false;
     }
