@@ -8,6 +8,7 @@ add_library(sketchstage_engine STATIC
   journal/journal_reader.cpp
   journal/journal_codec.cpp
   core/atomic_file.cpp
+  core/content_hash.cpp
   sim/verify.cpp
 )
 target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgConfig::XXHASH)

@@ -4,18 +4,23 @@ add_library(sketchstage_session STATIC
   session_input.cpp
   recording.cpp
   studio_session.cpp
+  studio_start.cpp
+  studio_recovery.cpp
 )
 target_link_libraries(sketchstage_session PUBLIC sketchstage_systems)
 
 # The application: the subcommands and the command line.
 add_library(sketchstage_game STATIC
   user_data.cpp
+  live_loop.cpp
+  unfinished_sessions.cpp
   commands/verify_command.cpp
   commands/record_command.cpp
   commands/hash_command.cpp
   commands/replay_command.cpp
   commands/draw_command.cpp
   commands/studio_command.cpp
+  commands/studio_window_command.cpp
 )
 target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_render sketchstage_platform)
 

@@ -64,14 +64,16 @@ int main(int argc, char** argv) {
 
   StudioOptions studio;
   std::string studio_size = "1280x720";
-  bool studio_headless = false;
-  auto* studio_cmd = app.add_subcommand("studio", "Run a scripted contour-studio session headless (the studio window comes next)");
-  studio_cmd->add_option("--script", studio.script_path, "Input script of pen strokes")->required()->check(CLI::ExistingFile);
-  studio_cmd->add_flag("--headless", studio_headless, "Render off-screen (required for now)")->required();
-  studio_cmd->add_option("--frames", studio.frames_dir, "Folder to write PNG frames into");
+  auto* studio_cmd = app.add_subcommand("studio", "Grow a 2D shape with pen strokes in the contour studio window");
+  studio_cmd->add_option("document", studio.document_path, "Contour document (JSON) to open; Ctrl+S saves it back");
+  studio_cmd->add_option("--script", studio.script_path, "Run a scripted session of pen strokes off-screen")->check(CLI::ExistingFile);
+  studio_cmd->add_option("--recover", studio.recover_path, "Go on from a studio journal (after a crash, say)")->check(CLI::ExistingFile);
+  studio_cmd->add_flag("--headless", studio.headless, "With --recover: restore the session and save it, without a window");
+  studio_cmd->add_option("--record", studio.record_path, "Journal to write (a live session's default: a new file in the user data folder)");
+  studio_cmd->add_option("--frames", studio.frames_dir, "With --script: folder to write PNG frames into");
   studio_cmd->add_option("--every", studio.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   studio_cmd->add_option("--size", studio_size, "Frame size WxH")->capture_default_str();
-  studio_cmd->add_option("--save", studio.save_path, "Contour document to write at the end (JSON)");
+  studio_cmd->add_option("--save", studio.save_path, "Contour document to write at the end (JSON); in the window, where Ctrl+S saves");
   studio_cmd->add_option("--svg", studio.svg_path, "SVG of the final contour");
 
   CLI11_PARSE(app, argc, argv);

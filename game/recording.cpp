@@ -25,10 +25,10 @@ std::string build_description() {
 }
 }  // namespace
 
-journal::JournalHeader make_journal_header(const std::string& source, std::uint64_t seed) {
+journal::JournalHeader make_journal_header(const std::string& source, std::uint64_t seed, const std::string& mode) {
   journal::JournalHeader header;
   header.tick_rate = tick_rate;
-  header.mode = "draw";
+  header.mode = mode;
   header.engine_version = SKETCHSTAGE_VERSION;
   header.build = build_description();
   header.seed = seed;

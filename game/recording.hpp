@@ -10,7 +10,7 @@
 
 namespace sks::game {
 
-journal::JournalHeader make_journal_header(const std::string& source, std::uint64_t seed);
+journal::JournalHeader make_journal_header(const std::string& source, std::uint64_t seed, const std::string& mode = "draw");
 
 struct RecordingSummary {
   std::uint32_t ticks = 0;

@@ -7,6 +7,7 @@
 
 #include "engine/input/input_track.hpp"
 #include "engine/journal/journal_reader.hpp"
+#include "engine/sim/simulation.hpp"
 
 namespace sks::game {
 
@@ -20,5 +21,11 @@ struct SessionInput {
 // Throws std::runtime_error with a message naming the file and the fault. A damaged journal is
 // not an error here: its complete chunks are used and `journal->damage` says what was lost.
 SessionInput load_session_input(const std::string& path);
+
+// A fresh simulation of the kind the input was recorded in: a drawing session, or a studio
+// session from the document it started with (scripts are drawing sessions; `sketchstage studio
+// --script` runs studio scripts). Throws std::runtime_error naming the file for a mode this build
+// does not know or a starting document that is missing or changed.
+Simulation make_session_simulation(const SessionInput& input);
 
 }  // namespace sks::game

@@ -5,18 +5,23 @@
 #include "components/skeleton.hpp"
 #include "components/skeleton_history.hpp"
 #include "components/structuring_gesture.hpp"
+#include "components/studio_view.hpp"
 #include "systems/contour/contour_system.hpp"
 #include "systems/contour/initial_shape.hpp"
 #include "systems/contour/structuring_system.hpp"
 #include "systems/contour/studio_history_system.hpp"
+#include "systems/contour/studio_view_system.hpp"
 #include "systems/pointer/pointer_system.hpp"
 
 namespace sks::game {
 
-Simulation make_studio_simulation(std::uint64_t seed) {
+Simulation make_studio_simulation(std::uint64_t seed) { return make_studio_simulation(seed, contour::initial_skeleton()); }
+
+Simulation make_studio_simulation(std::uint64_t seed, const Skeleton& start) {
   Simulation simulation(
       {
           {"pointer", systems::update_pointer},
+          {"view", systems::toggle_studio_view},
           {"history", systems::apply_studio_history},
           {"structuring", systems::apply_structuring},
           {"contour", systems::update_contour},
@@ -29,9 +34,18 @@ Simulation make_studio_simulation(std::uint64_t seed) {
   world.register_component<Contour>();
   world.register_component<StructuringGesture>();
   world.register_component<SkeletonHistory>();
-  world.singleton<Skeleton>() = contour::initial_skeleton();
+  world.register_component<StudioView>();
+  world.singleton<Skeleton>() = start;
   world.singleton<StructuringGesture>();
+  world.singleton<StudioView>();
   return simulation;
+}
+
+contour::ContourDocument current_document(const ecs::World& world) {
+  contour::ContourDocument document;
+  if (const Skeleton* skeleton = world.read_singleton<Skeleton>()) document.skeleton = *skeleton;
+  if (const Contour* contour = world.read_singleton<Contour>()) document.contour = *contour;
+  return document;
 }
 
 }  // namespace sks::game

@@ -16,7 +16,7 @@ std::filesystem::path sessions_folder() {
   return std::filesystem::path(home) / ".local" / "share" / "sketchstage" / "sessions";
 }
 
-std::filesystem::path new_session_path() {
+std::filesystem::path new_session_path(const std::string& kind) {
   const std::filesystem::path folder = sessions_folder();
   std::filesystem::create_directories(folder);
   const std::time_t now = std::time(nullptr);
@@ -26,7 +26,7 @@ std::filesystem::path new_session_path() {
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
   for (int n = 0; n < 1000; ++n) {
     const std::string suffix = n == 0 ? "" : "-" + std::to_string(n);
-    const std::filesystem::path candidate = folder / ("draw-" + std::string(stamp) + suffix + ".ssrec");
+    const std::filesystem::path candidate = folder / (kind + "-" + std::string(stamp) + suffix + ".ssrec");
     if (!std::filesystem::exists(candidate)) return candidate;
   }
   throw std::runtime_error(folder.string() + ": cannot find a free session file name");

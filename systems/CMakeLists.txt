@@ -16,6 +16,7 @@ add_library(sketchstage_systems STATIC
   contour/structuring_system.cpp
   contour/studio_history_system.cpp
   contour/skeleton_history_ops.cpp
+  contour/studio_view_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -26,6 +26,8 @@ class InputGate {
     track_ = &track;
     cursor_ = 0;
   }
+  // Back to live input after a track (a recovered session goes on where its journal ended).
+  void go_live() { track_ = nullptr; }
   void attach_recorder(InputRecorder* recorder) { recorder_ = recorder; }
   bool replaying() const { return track_ != nullptr; }
 

@@ -18,17 +18,29 @@ bool is_release(input::EventKind kind) {
 
 JournalWriter::JournalWriter(const std::filesystem::path& path, const JournalHeader& header, JournalWriterOptions options)
     : path_(path), options_(options) {
-  if (options_.max_chunk_ticks == 0 || options_.max_chunk_ticks > max_chunk_ticks)
-    throw std::invalid_argument("journal chunk length must be 1 to " + std::to_string(max_chunk_ticks) + " ticks");
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(path.string() + ": cannot create the journal: " + std::strerror(errno));
-  file_ = ::fdopen(fd, "wb");
-  if (file_ == nullptr) {
-    ::close(fd);
-    throw std::runtime_error(path.string() + ": cannot open the journal for writing");
-  }
+  open_file(O_CREAT | O_EXCL, "create");
   write_bytes(encode_header(header));
   std::fflush(file_);
+}
+
+JournalWriter::JournalWriter(const std::filesystem::path& path, ContinuedJournal continued, JournalWriterOptions options)
+    : path_(path), options_(options) {
+  open_file(O_APPEND, "append to");
+  ticks_written_ = continued.ticks;
+  std::error_code error;
+  bytes_written_ = std::filesystem::file_size(path, error);
+}
+
+void JournalWriter::open_file(int flags, const char* what) {
+  if (options_.max_chunk_ticks == 0 || options_.max_chunk_ticks > max_chunk_ticks)
+    throw std::invalid_argument("journal chunk length must be 1 to " + std::to_string(max_chunk_ticks) + " ticks");
+  const int fd = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC | flags, 0644);
+  if (fd < 0) throw std::runtime_error(path_.string() + ": cannot " + what + " the journal: " + std::strerror(errno));
+  file_ = ::fdopen(fd, (flags & O_APPEND) != 0 ? "ab" : "wb");
+  if (file_ == nullptr) {
+    ::close(fd);
+    throw std::runtime_error(path_.string() + ": cannot open the journal for writing");
+  }
 }
 
 JournalWriter::~JournalWriter() {

@@ -21,10 +21,18 @@ struct JournalWriterOptions {
   bool sync_to_disk = true;  // fdatasync each chunk: survives a machine crash, not only a process crash
 };
 
+// A journal whose first `ticks` ticks are complete in the file, ending with a whole chunk: a
+// recovered session's copy, which the session goes on writing.
+struct ContinuedJournal {
+  std::uint32_t ticks = 0;
+};
+
 class JournalWriter final : public input::InputRecorder {
  public:
   // Throws std::runtime_error naming the file if it exists or cannot be created.
   JournalWriter(const std::filesystem::path& path, const JournalHeader& header, JournalWriterOptions options = {});
+  // Appends to an existing journal; throws std::runtime_error naming the file if it cannot be opened.
+  JournalWriter(const std::filesystem::path& path, ContinuedJournal continued, JournalWriterOptions options = {});
   ~JournalWriter() override;
   JournalWriter(const JournalWriter&) = delete;
   JournalWriter& operator=(const JournalWriter&) = delete;
@@ -39,6 +47,7 @@ class JournalWriter final : public input::InputRecorder {
   std::uint32_t ticks_written() const { return ticks_written_; }
 
  private:
+  void open_file(int flags, const char* what);
   void start_chunk(std::uint32_t tick, const ecs::StateHash& hash);
   void write_bytes(std::span<const std::uint8_t> bytes);
   bool same_parts(const ecs::StateHash& hash) const;

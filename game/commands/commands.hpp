@@ -33,17 +33,22 @@ struct HashOptions {
 };
 
 struct StudioOptions {
-  std::string script_path;               // a scripted session, run headless
+  std::optional<std::string> document_path;  // the document to open; Ctrl+S saves it back
+  std::optional<std::string> script_path;    // a scripted session, run off-screen
+  std::optional<std::string> recover_path;   // a studio journal to go on from
+  bool headless = false;                     // with --recover: restore and save, no window
+  std::optional<std::string> record_path;    // the journal to write (a live session's default: a new file)
   std::optional<std::string> frames_dir;
   std::uint32_t every = 1;
   int width = 1280;
   int height = 720;
-  std::optional<std::string> save_path;  // the contour document at the end (JSON)
+  std::optional<std::string> save_path;      // the document at the end (JSON)
   std::optional<std::string> svg_path;
 };
 
 int run_draw(const DrawOptions& options);
 int run_studio(const StudioOptions& options);
+int run_studio_window(const StudioOptions& options);
 int run_replay(const ReplayOptions& options);
 int run_verify(const std::string& input_path);
 int run_record(const RecordOptions& options);

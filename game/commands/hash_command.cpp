@@ -12,7 +12,7 @@ int run_hash(const HashOptions& options) {
   const SessionInput input = load_session_input(options.input_path);
   if (input.journal && input.journal->damage)
     std::fprintf(stderr, "warning: %s\n", journal::describe_damage(*input.journal, options.input_path).c_str());
-  Simulation simulation = make_drawing_simulation(input.seed);
+  Simulation simulation = make_session_simulation(input);
   TrackPlayer player(simulation, input.track);
   const std::uint32_t every = options.every == 0 ? 1 : options.every;
   while (!player.finished()) {

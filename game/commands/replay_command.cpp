@@ -34,7 +34,7 @@ int replay_headless(const ReplayOptions& options, const SessionInput& input) {
   context.make_current();
   render::StrokeRenderer renderer(context.gl());
   FrameWriter frames(options.frames_dir, options.every);
-  Simulation simulation = make_drawing_simulation(input.seed);
+  Simulation simulation = make_session_simulation(input);
   TrackPlayer player(simulation, input.track);
   ProgressBar progress("replay");
   const std::uint32_t ticks = player.tick_count();
@@ -59,7 +59,7 @@ int replay_in_window(const ReplayOptions& options, const SessionInput& input) {
   window.make_current();
   render::StrokeRenderer renderer(window.gl());
   FrameWriter frames(options.frames_dir, options.every);
-  Simulation simulation = make_drawing_simulation(input.seed);
+  Simulation simulation = make_session_simulation(input);
   TrackPlayer player(simulation, input.track);
   FixedTimestep timestep(tick_rate);
   const std::uint32_t ticks = player.tick_count();

@@ -16,7 +16,7 @@ int run_verify(const std::string& input_path) {
                  input_path.c_str());
     return 1;
   }
-  Simulation simulation = make_drawing_simulation(input.seed);
+  Simulation simulation = make_session_simulation(input);
   ProgressBar progress("verify");
   const VerifyReport report = verify_journal(*input.journal, simulation,
                                              [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });

@@ -4,6 +4,8 @@ sketchstage_test(game_tests
     verify_test.cpp
     headless_replay_test.cpp
     studio_session_test.cpp
+    unfinished_sessions_test.cpp
+    studio_start_test.cpp
   LIBS sketchstage_game)
 
 add_executable(game_window_tests window_replay_test.cpp)
@@ -49,3 +51,9 @@ set(studio_script ${CMAKE_SOURCE_DIR}/assets/scripts/studio_animal.txt)
 add_test(NAME cli_studio_saves_and_exports
          COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DSCRIPT=${studio_script} -DDIR=${cli_dir}/studio
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_studio_outputs.cmake)
+
+add_executable(studio_window_tests studio_window_test.cpp)
+target_link_libraries(studio_window_tests PRIVATE sketchstage_game)
+target_compile_definitions(studio_window_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
+add_dependencies(studio_window_tests sketchstage)
+sketchstage_window_test(studio_window_tests game window)

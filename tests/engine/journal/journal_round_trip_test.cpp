@@ -87,6 +87,39 @@ TEST(JournalRoundTrip, AnExistingFileIsNeverOverwritten) {
   EXPECT_EQ(read_whole_file(dir / "keep.ssrec"), precious);
 }
 
+TEST(JournalRoundTrip, AContinuedJournalReadsBackAsOneSession) {
+  TempDir dir;
+  const auto first = write_session(dir / "s.ssrec", 100);
+  const auto per_tick = synthetic_pen_session(160, 266.0);
+  {
+    JournalWriter writer(dir / "s.ssrec", ContinuedJournal{100}, {60, false});
+    for (std::uint32_t t = 100; t < 160; ++t) {
+      writer.record_events(t, per_tick[t]);
+      writer.end_tick(t, fake_hash(t));
+    }
+    writer.close();
+    EXPECT_EQ(writer.ticks_written(), 160u);
+  }
+  const JournalContents c = load_journal(dir / "s.ssrec");
+  EXPECT_FALSE(c.damage.has_value());
+  EXPECT_EQ(c.header.source, "unit test") << "the header is the original's";
+  ASSERT_EQ(c.tick_count(), 160u);
+  std::vector<input::InputEvent> expected;
+  for (std::uint32_t t = 0; t < 160; ++t) expected.insert(expected.end(), per_tick[t].begin(), per_tick[t].end());
+  EXPECT_EQ(c.to_track().events, expected);
+  EXPECT_EQ(c.chunks.back().tick_hashes.back(), fake_hash(159).combined);
+}
+
+TEST(JournalRoundTrip, ContinuingAJournalThatIsNotThereFailsByName) {
+  TempDir dir;
+  try {
+    JournalWriter writer(dir / "gone.ssrec", ContinuedJournal{5});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("gone.ssrec"), std::string::npos) << e.what();
+  }
+}
+
 TEST(JournalRoundTrip, ANewComponentPoolStartsANewChunkWithItsTickEvents) {
   TempDir dir;
   {

@@ -10,5 +10,6 @@ sketchstage_test(contour_tests
     structuring_test.cpp
     egg_guide_test.cpp
     branch_joining_test.cpp
+    studio_view_system_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS contour)

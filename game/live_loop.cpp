@@ -1,0 +1,49 @@
+#include "game/live_loop.hpp"
+
+#include <csignal>
+
+#include "engine/time/fixed_timestep.hpp"
+#include "game/session.hpp"
+
+namespace sks::game {
+
+namespace {
+
+// Ctrl+C in the terminal ends the session like closing the window: the journal is closed whole.
+volatile std::sig_atomic_t stop_requested = 0;
+void request_stop(int) { stop_requested = 1; }
+
+void run_tick(const LiveSession& s, const TickObserver& after_tick) {
+  const std::uint32_t tick = s.simulation.next_tick();
+  const std::span<const input::InputEvent> events = s.gate.take(tick);
+  s.simulation.step(events);
+  s.writer.end_tick(tick, s.simulation.world().state_hash());
+  if (after_tick) after_tick(tick, events);
+}
+
+}  // namespace
+
+void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
+  s.window.set_event_sink([&gate = s.gate](const input::InputEvent& e) { gate.submit(e); });
+  FixedTimestep timestep(tick_rate);
+  std::uint64_t last_us = s.window.time_us();
+  stop_requested = 0;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  while (!s.window.should_close() && stop_requested == 0) {
+    s.window.poll_events();
+    const std::uint64_t now_us = s.window.time_us();
+    const std::uint32_t due = timestep.advance(static_cast<double>(now_us - last_us) * 1e-6);
+    last_us = now_us;
+    for (std::uint32_t i = 0; i < due; ++i) run_tick(s, after_tick);
+    const platform::PixelSize size = s.window.framebuffer_size();
+    s.renderer.render(s.simulation.world(), size.width, size.height);
+    s.window.swap_buffers();
+  }
+  s.window.poll_events();
+  run_tick(s, after_tick);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+}  // namespace sks::game

@@ -1,0 +1,35 @@
+#pragma once
+// The loop of a live session, shared by `draw` and `studio`: poll the window, run the ticks that
+// are due at the fixed rate with the gate's events (which the gate's recorder journals), close
+// each tick with its state hash, render, swap. It ends when the window closes or on Ctrl+C /
+// SIGTERM, with one last tick that takes what arrived since the previous one (the last key, the
+// close itself), so the journal ends with everything the user did.
+
+#include <cstdint>
+#include <functional>
+#include <span>
+
+#include "engine/input/event.hpp"
+#include "engine/input/input_gate.hpp"
+#include "engine/journal/journal_writer.hpp"
+#include "engine/platform/glfw_window.hpp"
+#include "engine/sim/simulation.hpp"
+#include "systems/render/stroke_renderer.hpp"
+
+namespace sks::game {
+
+struct LiveSession {
+  platform::GlfwWindow& window;
+  input::InputGate& gate;
+  journal::JournalWriter& writer;
+  Simulation& simulation;
+  render::StrokeRenderer& renderer;
+};
+
+// Called after each tick with the events it took: for what lies outside the simulation (saving a
+// document), never to change the World.
+using TickObserver = std::function<void(std::uint32_t tick, std::span<const input::InputEvent> events)>;
+
+void run_live_loop(const LiveSession& session, const TickObserver& after_tick = {});
+
+}  // namespace sks::game

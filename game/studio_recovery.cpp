@@ -1,0 +1,46 @@
+#include "game/studio_recovery.hpp"
+
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/core/atomic_file.hpp"
+#include "engine/journal/journal_reader.hpp"
+#include "game/studio_session.hpp"
+#include "game/studio_start.hpp"
+
+namespace sks::game {
+
+RecoveredStudio recover_studio(const std::filesystem::path& journal_path, const ProgressCallback& progress) {
+  const journal::JournalContents contents = journal::load_journal(journal_path);
+  if (contents.header.mode != studio_mode)
+    throw std::runtime_error(journal_path.string() + ": a '" + contents.header.mode +
+                             "' session, not a studio one: replay it with sketchstage replay");
+  RecoveredStudio recovered{make_studio_simulation(contents.header.seed, studio_start_skeleton(contents.header, journal_path)),
+                            0, contents.file_size, ""};
+  const VerifyReport report = verify_journal(contents, recovered.simulation, progress);
+  if (report.divergence)
+    throw std::runtime_error(journal_path.string() + ": cannot be recovered on this build: " + describe(*report.divergence));
+  recovered.ticks = report.ticks_verified;
+  if (contents.damage) {
+    recovered.intact_bytes = contents.damage->offset;
+    recovered.lost = journal::describe_damage(contents, journal_path.string());
+  }
+  return recovered;
+}
+
+std::filesystem::path copy_for_continuing(const std::filesystem::path& journal_path, std::uint64_t intact_bytes) {
+  const std::vector<std::uint8_t> bytes = read_whole_file(journal_path);
+  if (intact_bytes > bytes.size()) throw std::runtime_error(journal_path.string() + ": shorter than when it was read");
+  std::filesystem::path copy;
+  for (int n = 0;; ++n) {
+    copy = journal_path.parent_path() /
+           (journal_path.stem().string() + "-recovered" + (n == 0 ? "" : "-" + std::to_string(n)) + ".ssrec");
+    if (!std::filesystem::exists(copy)) break;
+    if (n == 999) throw std::runtime_error(journal_path.parent_path().string() + ": no free name for the recovered journal");
+  }
+  write_file_atomically(copy, std::span(bytes.data(), static_cast<std::size_t>(intact_bytes)));
+  return copy;
+}
+
+}  // namespace sks::game

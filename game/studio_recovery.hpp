@@ -1,0 +1,30 @@
+#pragma once
+// Recovering a studio session from its journal after a crash: the document it started from, then
+// every intact tick replayed with its recorded state hash checked, so the recovered shape is the
+// one the user had, or recovery says why not.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "engine/sim/simulation.hpp"
+#include "engine/sim/verify.hpp"
+
+namespace sks::game {
+
+struct RecoveredStudio {
+  Simulation simulation;
+  std::uint32_t ticks = 0;
+  std::uint64_t intact_bytes = 0;  // the journal up to its last complete chunk
+  std::string lost;                // what the damage at the end cost, "" when the journal was whole
+};
+
+// Throws std::runtime_error naming the journal when it is not a studio journal, its starting
+// document is missing or changed, or its replay differs from the recorded hashes.
+RecoveredStudio recover_studio(const std::filesystem::path& journal_path, const ProgressCallback& progress = {});
+
+// A copy of the journal's intact part beside it (NAME-recovered.ssrec, numbered if taken), for the
+// recovered session to go on writing; the original is left as it was.
+std::filesystem::path copy_for_continuing(const std::filesystem::path& journal_path, std::uint64_t intact_bytes);
+
+}  // namespace sks::game
