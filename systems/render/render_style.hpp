@@ -22,6 +22,18 @@ inline constexpr float ring_half_thickness = 0.75f;
 // The contour studio's outline, in canvas pixels.
 inline constexpr float contour_half_width = 1.5f;
 
+// The studio's overlays (D: skeleton, W: codons). Capsule colours compose by GL_MIN too, so they
+// are darker than paper in every channel. Ranks from the most predominant down.
+inline constexpr Rgb rank_colours[] = {{0.16f, 0.36f, 0.80f}, {0.10f, 0.58f, 0.56f}, {0.84f, 0.50f, 0.12f}, {0.72f, 0.22f, 0.50f}};
+inline constexpr Rgba node_disc{0.16f, 0.36f, 0.80f, 0.35f};
+inline constexpr float skeleton_half_width = 1.25f;
+inline constexpr float label_height = 10.0f;
+inline constexpr Rgb codon_convex_maximum{0.80f, 0.16f, 0.14f};   // M+
+inline constexpr Rgb codon_concave_minimum{0.16f, 0.36f, 0.80f};  // m-
+inline constexpr Rgb codon_convex_minimum{0.12f, 0.56f, 0.24f};   // m+
+inline constexpr Rgb codon_concave_maximum{0.56f, 0.22f, 0.66f};  // M-
+inline constexpr float word_height = 16.0f;
+
 // Strokes are drawn with GL_MIN blending, which composes exactly only for ink darker than paper
 // in every channel.
 static_assert(ink.r <= paper.r && ink.g <= paper.g && ink.b <= paper.b);

@@ -9,6 +9,7 @@
 #include "engine/input/event.hpp"
 #include "systems/render/render_style.hpp"
 #include "systems/render/stroke_shaders.hpp"
+#include "systems/render/studio_overlay.hpp"
 
 namespace sks::render {
 
@@ -60,6 +61,7 @@ void StrokeRenderer::render(const ecs::World& world, int framebuffer_width, int 
   clear(fit, framebuffer_width, framebuffer_height);
   vertices_.clear();
   const DrawRange strokes = build_strokes(world, feather);
+  const std::vector<OverlayDraw> overlay = build_overlay(world, feather);
   const PointerDraw pointer = build_pointer(world, feather);
   const int finished_count = static_cast<int>(finished_cache_.vertices().size());
   if (vertices_.empty() && finished_count == 0) return;
@@ -67,11 +69,15 @@ void StrokeRenderer::render(const ecs::World& world, int framebuffer_width, int 
   api_.Viewport(fit.x, framebuffer_height - fit.y - fit.height, fit.width, fit.height);
   // GL_MIN blending composes in any order, so the cached strokes may go first.
   api_.BindVertexArray(finished_array_.id());
-  draw_strokes({0, finished_count}, feather);
+  draw_capsules({0, finished_count}, feather, style::ink);
   api_.BindVertexArray(vertex_array_.id());
   upload(vertex_buffer_, vertices_);
-  draw_strokes(strokes, feather);
-  draw_pointer(pointer, feather);
+  draw_capsules(strokes, feather, style::ink);
+  for (const OverlayDraw& o : overlay) {
+    if (o.rings) draw_rings(o.range, feather, o.colour);
+    else draw_capsules(o.range, feather, {o.colour.r, o.colour.g, o.colour.b});
+  }
+  draw_rings(pointer.range, feather, pointer.eraser ? style::eraser_ring : style::pointer_ring);
   api_.BindVertexArray(0);
   api_.UseProgram(0);
   api_.Disable(GL_BLEND);
@@ -120,6 +126,16 @@ void StrokeRenderer::append_contour_outline(const ecs::World& world, float feath
   }
 }
 
+std::vector<StrokeRenderer::OverlayDraw> StrokeRenderer::build_overlay(const ecs::World& world, float feather) {
+  std::vector<OverlayDraw> draws;
+  for (const OverlayBatch& batch : build_studio_overlay(world, feather)) {
+    const int first = static_cast<int>(vertices_.size());
+    vertices_.insert(vertices_.end(), batch.vertices.begin(), batch.vertices.end());
+    draws.push_back({{first, static_cast<int>(batch.vertices.size())}, batch.rings, batch.colour});
+  }
+  return draws;
+}
+
 StrokeRenderer::PointerDraw StrokeRenderer::build_pointer(const ecs::World& world, float feather) {
   const int first = static_cast<int>(vertices_.size());
   // While a structuring stroke goes on, the tool's circle shows the radius it draws with.
@@ -144,7 +160,7 @@ void StrokeRenderer::upload(const gfx::Buffer& buffer, const std::vector<ShapeVe
   api_.BindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void StrokeRenderer::draw_strokes(DrawRange range, float feather) const {
+void StrokeRenderer::draw_capsules(DrawRange range, float feather, style::Rgb colour) const {
   if (range.count == 0) return;
   // Each fragment is paper moved towards ink by its coverage; keeping the darker of it and the
   // framebuffer gives the union of all the overlapping quads exactly, in any order, where
@@ -156,13 +172,12 @@ void StrokeRenderer::draw_strokes(DrawRange range, float feather) const {
                  static_cast<float>(gfx::canvas_height));
   api_.Uniform1f(capsule_program_.uniform("u_feather"), feather);
   api_.Uniform3f(capsule_program_.uniform("u_paper"), style::paper.r, style::paper.g, style::paper.b);
-  api_.Uniform3f(capsule_program_.uniform("u_ink"), style::ink.r, style::ink.g, style::ink.b);
+  api_.Uniform3f(capsule_program_.uniform("u_ink"), colour.r, colour.g, colour.b);
   api_.DrawArrays(GL_TRIANGLES, range.first, range.count);
 }
 
-void StrokeRenderer::draw_pointer(const PointerDraw& pointer, float feather) const {
-  if (pointer.range.count == 0) return;
-  const style::Rgba colour = pointer.eraser ? style::eraser_ring : style::pointer_ring;
+void StrokeRenderer::draw_rings(DrawRange range, float feather, style::Rgba colour) const {
+  if (range.count == 0) return;
   api_.Enable(GL_BLEND);
   api_.BlendEquation(GL_FUNC_ADD);
   // Alpha accumulates as "over" too, so the framebuffer stays opaque for read-back.
@@ -172,7 +187,7 @@ void StrokeRenderer::draw_pointer(const PointerDraw& pointer, float feather) con
                  static_cast<float>(gfx::canvas_height));
   api_.Uniform1f(ring_program_.uniform("u_feather"), feather);
   api_.Uniform4f(ring_program_.uniform("u_colour"), colour.r, colour.g, colour.b, colour.a);
-  api_.DrawArrays(GL_TRIANGLES, pointer.range.first, pointer.range.count);
+  api_.DrawArrays(GL_TRIANGLES, range.first, range.count);
 }
 
 }  // namespace sks::render

@@ -1,5 +1,5 @@
 #pragma once
-// Draws the World's ink strokes and the pointer onto the 1280x720 canvas, fitted into a
+// Draws the World's ink strokes, the studio's contour and overlays, and the pointer onto the 1280x720 canvas, fitted into a
 // framebuffer of any size. Reads the World, never writes it; the same World and size give the
 // same pixels every time.
 
@@ -11,6 +11,7 @@
 #include "engine/gfx/gl_objects.hpp"
 #include "engine/gfx/shader_program.hpp"
 #include "systems/render/finished_stroke_cache.hpp"
+#include "systems/render/render_style.hpp"
 #include "systems/render/stroke_geometry.hpp"
 
 namespace sks::render {
@@ -37,6 +38,11 @@ class StrokeRenderer {
     DrawRange range;
     bool eraser = false;
   };
+  struct OverlayDraw {
+    DrawRange range;
+    bool rings = false;
+    style::Rgba colour;
+  };
 
   void bind_vertex_layout(const gfx::VertexArray& array, const gfx::Buffer& buffer);
   void clear(const gfx::CanvasFit& fit, int framebuffer_width, int framebuffer_height) const;
@@ -44,10 +50,12 @@ class StrokeRenderer {
   // tessellated into the per-frame vertices.
   DrawRange build_strokes(const ecs::World& world, float feather);
   void append_contour_outline(const ecs::World& world, float feather);
+  std::vector<OverlayDraw> build_overlay(const ecs::World& world, float feather);
   PointerDraw build_pointer(const ecs::World& world, float feather);
   void upload(const gfx::Buffer& buffer, const std::vector<ShapeVertex>& vertices) const;
-  void draw_strokes(DrawRange range, float feather) const;
-  void draw_pointer(const PointerDraw& pointer, float feather) const;
+  // Capsules compose with GL_MIN (exact unions of ink); rings blend over what is there.
+  void draw_capsules(DrawRange range, float feather, style::Rgb colour) const;
+  void draw_rings(DrawRange range, float feather, style::Rgba colour) const;
 
   const gl::Api& api_;
   gfx::ShaderProgram capsule_program_;

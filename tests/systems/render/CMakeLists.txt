@@ -3,5 +3,7 @@ sketchstage_test(render_tests
     stroke_geometry_test.cpp
     stroke_renderer_test.cpp
     finished_stroke_cache_test.cpp
+    stroke_font_test.cpp
+    studio_overlay_test.cpp
   LIBS sketchstage_render sketchstage_platform
   PROPERTIES LABELS render)

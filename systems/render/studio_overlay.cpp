@@ -1,0 +1,124 @@
+#include "systems/render/studio_overlay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "components/contour.hpp"
+#include "components/skeleton.hpp"
+#include "components/studio_view.hpp"
+#include "systems/contour/curvature_word.hpp"
+#include "systems/render/stroke_font.hpp"
+
+namespace sks::render {
+
+namespace {
+
+constexpr std::size_t rank_colour_count = sizeof(style::rank_colours) / sizeof(style::rank_colours[0]);
+
+// The batch's vertices; the reference lasts only until the next call, which may add a batch.
+std::vector<ShapeVertex>& batch_for(std::vector<OverlayBatch>& batches, bool rings, style::Rgba colour) {
+  for (OverlayBatch& b : batches)
+    if (b.rings == rings && b.colour.r == colour.r && b.colour.g == colour.g && b.colour.b == colour.b && b.colour.a == colour.a)
+      return b.vertices;
+  batches.push_back({rings, colour, {}});
+  return batches.back().vertices;
+}
+
+style::Rgba opaque(style::Rgb c) { return {c.r, c.g, c.b, 1.0f}; }
+
+std::string rounded(float value) { return std::to_string(static_cast<long>(std::lround(value))); }
+
+void append_skeleton(const Skeleton& skeleton, float feather, std::vector<OverlayBatch>& batches) {
+  std::int32_t top_rank = 0;
+  for (std::size_t i = 0; i < skeleton.edges.size(); ++i)
+    top_rank = i == 0 ? skeleton.edges[i].rank : std::max(top_rank, skeleton.edges[i].rank);
+  for (const SkeletonEdge& e : skeleton.edges) {
+    if (e.a >= skeleton.nodes.size() || e.b >= skeleton.nodes.size()) continue;
+    const auto level = static_cast<std::size_t>(std::clamp(top_rank - e.rank, 0, static_cast<int>(rank_colour_count) - 1));
+    std::vector<ShapeVertex>& out = batch_for(batches, false, opaque(style::rank_colours[level]));
+    const glm::vec2 a = skeleton.nodes[e.a].position;
+    const glm::vec2 b = skeleton.nodes[e.b].position;
+    const CentrePoint line[] = {{a, style::skeleton_half_width}, {b, style::skeleton_half_width}};
+    append_capsule_quads(line, feather, out);
+    append_text("r" + std::to_string(e.rank), 0.5f * (a + b) + glm::vec2(4.0f, 4.0f), style::label_height, 0.6f, feather, out);
+  }
+  for (const SkeletonNode& n : skeleton.nodes) append_ring_quad(n.position, n.weight, 0.6f, feather, batch_for(batches, true, style::node_disc));
+  std::vector<ShapeVertex>& nodes = batch_for(batches, false, opaque(style::rank_colours[0]));
+  for (const SkeletonNode& n : skeleton.nodes) {
+    const CentrePoint dot[] = {{n.position, 2.5f}};
+    append_capsule_quads(dot, feather, nodes);
+    append_text(rounded(n.weight), n.position + glm::vec2(5.0f, -16.0f), style::label_height, 0.6f, feather, nodes);
+  }
+}
+
+style::Rgb codon_colour(const contour::CurvatureExtremum& e) {
+  if (e.maximum) return e.curvature > 0.0 ? style::codon_convex_maximum : style::codon_concave_maximum;
+  return e.curvature > 0.0 ? style::codon_convex_minimum : style::codon_concave_minimum;
+}
+
+// Outward is to the right of the walking direction: loops keep their inside on the left.
+glm::vec2 outward_normal(const std::vector<glm::vec2>& points, std::size_t i) {
+  const std::size_t n = points.size();
+  const glm::vec2 t = points[(i + 1) % n] - points[(i + n - 1) % n];
+  const float length = glm::length(t);
+  return length > 0.0f ? glm::vec2(t.y, -t.x) / length : glm::vec2(0.0f, -1.0f);
+}
+
+// A loop's word from `origin`, wrapped at the canvas's right margin; returns where the next one starts.
+glm::vec2 append_wrapped_word(const std::string& word, glm::vec2 origin, float feather, std::vector<ShapeVertex>& out) {
+  constexpr float right_margin = 1260.0f;
+  const float line_step = 1.6f * style::word_height;
+  const float space = style::word_height * glyph_advance;
+  glm::vec2 at = origin;
+  for (std::size_t start = 0; start < word.size();) {
+    const std::size_t end = std::min(word.find(' ', start), word.size());
+    const std::string codon = word.substr(start, end - start);
+    const float width = text_width(codon, style::word_height);
+    if (at.x > origin.x && at.x + width > right_margin) at = {origin.x, at.y + line_step};
+    append_text(codon, at, style::word_height, 1.0f, feather, out);
+    at.x += width + space;
+    start = end + 1;
+  }
+  return {origin.x, at.y + line_step};
+}
+
+void append_codons(const Contour& contour, double threshold, float feather, std::vector<OverlayBatch>& batches) {
+  glm::vec2 word_origin{20.0f, 20.0f};
+  for (const ContourLoop& loop : contour.loops) {
+    if (loop.points.size() < 3) continue;
+    for (const contour::CurvatureExtremum& e : contour::curvature_extrema(contour::smoothed_curvature(loop), threshold)) {
+      std::vector<ShapeVertex>& out = batch_for(batches, false, opaque(codon_colour(e)));
+      const glm::vec2 p = loop.points[e.index];
+      const CentrePoint dot[] = {{p, 4.0f}};
+      append_capsule_quads(dot, feather, out);
+      const std::string codon = std::string(1, e.maximum ? 'M' : 'm') + (e.curvature > 0.0 ? '+' : '-');
+      const glm::vec2 centre = p + 16.0f * outward_normal(loop.points, e.index);
+      const glm::vec2 corner = centre - 0.5f * glm::vec2(text_width(codon, style::label_height), style::label_height);
+      append_text(codon, corner, style::label_height, 0.7f, feather, out);
+    }
+    word_origin = append_wrapped_word(contour::curvature_word(loop, threshold), word_origin, feather,
+                                      batch_for(batches, false, opaque(style::ink)));
+  }
+}
+
+}  // namespace
+
+std::vector<OverlayBatch> build_studio_overlay(const ecs::World& world, float feather) {
+  std::vector<OverlayBatch> batches;
+  const StudioView* view = world.read_singleton<StudioView>();
+  const Skeleton* skeleton = world.read_singleton<Skeleton>();
+  if (view == nullptr || skeleton == nullptr) return batches;
+  if (view->show_skeleton) append_skeleton(*skeleton, feather, batches);
+  const Contour* contour = world.read_singleton<Contour>();
+  if (view->show_codons && contour != nullptr && !skeleton->nodes.empty()) {
+    float largest_weight = 0.0f;
+    for (const SkeletonNode& n : skeleton->nodes) largest_weight = std::max(largest_weight, n.weight);
+    append_codons(*contour, contour::codon_threshold(largest_weight), feather, batches);
+  }
+  return batches;
+}
+
+}  // namespace sks::render
