@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Writes assets/scripts/studio_animal.txt: structuring strokes that grow the initial oval into
-an animal profile (neck and head, two ears, four legs, a tail). Each stroke starts inside the
-shape and is drawn at about 240 px/s, a pen report a tick."""
+"""Writes assets/scripts/studio_<shape>.txt for each shape below: structuring strokes that grow
+the initial oval into an animal profile (neck and head, two ears, four legs, a tail) or a hand
+(four fingers, a thumb, the wrist). Each stroke starts inside the shape and is drawn at about
+240 px/s, a pen report a tick. Usage: make_studio_script.py [SHAPE [OUT]]"""
 import sys
 
-strokes = [
+animal = [
     # (points along the stroke, pressure); strokes that start near the contour make thin parts
     ([(735, 315), (780, 250), (820, 200), (860, 170), (900, 160)], 0.8),  # neck and head
     ([(882, 152), (876, 118), (870, 85)], 0.6),                            # ear
@@ -16,7 +17,21 @@ strokes = [
     ([(488, 335), (440, 310), (405, 275), (385, 235)], 0.7),              # tail
 ]
 
-lines = ["# sketchstage contour studio: an animal grown from the initial oval by structuring strokes",
+hand = [
+    # the oval is the palm; fingers start just inside its top edge, so they are thin details
+    ([(545, 297), (535, 200), (525, 135)], 0.7),                          # little finger
+    ([(608, 293), (604, 180), (600, 95)], 0.7),                           # ring finger
+    ([(672, 293), (675, 175), (679, 75)], 0.7),                           # middle finger
+    ([(735, 298), (747, 200), (759, 115)], 0.7),                          # index finger
+    ([(772, 385), (850, 360), (910, 310), (950, 255)], 0.7),              # thumb
+    ([(640, 395), (640, 500), (640, 610)], 0.9),                          # wrist
+]
+
+shapes = {"animal": animal, "hand": hand}
+
+shape = sys.argv[1] if len(sys.argv) > 1 else "animal"
+strokes = shapes[shape]
+lines = [f"# sketchstage contour studio: {'an' if shape[0] in 'aeiou' else 'a'} {shape} grown from the initial oval by structuring strokes",
          "# written by tools/make_studio_script.py"]
 tick = 10
 for points, pressure in strokes:
@@ -32,7 +47,7 @@ for points, pressure in strokes:
         tick += 1
     tick += 10
 lines.append(f"at {tick + 20} end")
-out = sys.argv[1] if len(sys.argv) > 1 else "assets/scripts/studio_animal.txt"
+out = sys.argv[2] if len(sys.argv) > 2 else f"assets/scripts/studio_{shape}.txt"
 with open(out, "w") as f:
     f.write("\n".join(lines) + "\n")
 print(f"{out}: {len(lines)} lines, {tick + 21} ticks")

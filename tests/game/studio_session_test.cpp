@@ -7,6 +7,7 @@
 #include "engine/input/script.hpp"
 #include "engine/sim/track_player.hpp"
 #include "game/studio_session.hpp"
+#include "systems/contour/curvature_word.hpp"
 #include "tests/support/track_hashes.hpp"
 
 namespace sks::game {
@@ -117,6 +118,32 @@ TEST(StudioSession, CtrlZUndoesAWholeStrokeAndCtrlShiftZRedoesIt) {
   run("at 52 key Z ctrl shift\n", sim);
   EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.size(), grown_edges);
   EXPECT_FLOAT_EQ(top_of(*sim.world().read_singleton<Contour>()), grown_top) << "the same shape comes back";
+}
+
+}  // namespace
+}  // namespace sks::game
+
+namespace sks::game {
+namespace {
+
+// The convex maxima (M+) of the final contour's codon word: one at the tip of every part grown.
+int protrusion_tips(const std::string& script_name) {
+  const std::string script = std::string(SKETCHSTAGE_SOURCE_DIR) + "/assets/scripts/" + script_name;
+  Simulation sim = make_studio_simulation();
+  test::play_and_hash(sim, input::load_script(script));
+  const Contour& contour = *sim.world().read_singleton<Contour>();
+  EXPECT_EQ(contour.loops.size(), 1u) << script_name << ": one outline, no stray parts or holes";
+  float heaviest = 0.0f;
+  for (const SkeletonNode& n : sim.world().read_singleton<Skeleton>()->nodes) heaviest = std::max(heaviest, n.weight);
+  const std::string word = contour::curvature_word(contour.loops.front(), contour::codon_threshold(heaviest));
+  int tips = 0;
+  for (std::size_t at = word.find("M+"); at != std::string::npos; at = word.find("M+", at + 1)) ++tips;
+  return tips;
+}
+
+TEST(StudioSession, TheShippedPicturesGrowEveryPartTheirStrokesDraw) {
+  EXPECT_GE(protrusion_tips("studio_animal.txt"), 7) << "four legs, a tail and two ears";
+  EXPECT_GE(protrusion_tips("studio_hand.txt"), 6) << "four fingers, a thumb and the wrist";
 }
 
 }  // namespace
