@@ -27,12 +27,18 @@ for script in assets/scripts/demo.txt; do
   echo "$name: the same hash at every tick with g++ -O2, clang++ -O0, and glibc without FMA/AVX2"
 done
 
-# The contour studio: the scripted animal must end in the same state with both builds.
-studio_script=assets/scripts/studio_animal.txt
-gcc_studio=$("$gcc_bin" studio --script "$studio_script" --headless 2> /dev/null)
-clang_studio=$("$clang_bin" studio --script "$studio_script" --headless 2> /dev/null)
-if [ "$gcc_studio" != "$clang_studio" ]; then
-  echo "studio: the two builds end differently: '$gcc_studio' against '$clang_studio'" >&2
-  exit 1
-fi
-echo "studio: g++ -O2 and clang++ -O0 agree: $gcc_studio"
+# The contour studio: a studio journal recorded by either build verifies tick by tick with the
+# other, and with glibc's FMA/AVX2 code masked. `verify` exits 1 on the first differing tick.
+no_fma=glibc.cpu.hwcaps=-AVX2_Usable,-FMA_Usable,-AVX2,-FMA,-FMA4,-AVX
+for script in assets/scripts/studio_animal.txt assets/scripts/studio_hand.txt; do
+  name=$(basename "$script" .txt)
+  rm -f "$work/$name".*.ssrec "$work/$name".*.ssrec.start.json
+  "$gcc_bin" studio --script "$script" --record "$work/$name.gcc.ssrec" > /dev/null 2>&1
+  "$clang_bin" studio --script "$script" --record "$work/$name.clang.ssrec" > /dev/null 2>&1
+  by_clang=$("$clang_bin" verify "$work/$name.gcc.ssrec" 2> /dev/null)
+  by_gcc=$("$gcc_bin" verify "$work/$name.clang.ssrec" 2> /dev/null)
+  without_fma=$(GLIBC_TUNABLES=$no_fma "$gcc_bin" verify "$work/$name.clang.ssrec" 2> /dev/null)
+  echo "$name: recorded by g++ -O2, verified by clang++ -O0: $by_clang"
+  echo "$name: recorded by clang++ -O0, verified by g++ -O2: $by_gcc"
+  echo "$name: verified by g++ -O2 without FMA/AVX2: $without_fma"
+done
