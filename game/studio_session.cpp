@@ -6,11 +6,13 @@
 #include "components/skeleton_history.hpp"
 #include "components/structuring_gesture.hpp"
 #include "components/studio_view.hpp"
+#include "components/tool.hpp"
 #include "systems/contour/contour_system.hpp"
 #include "systems/contour/initial_shape.hpp"
 #include "systems/contour/structuring_system.hpp"
 #include "systems/contour/studio_history_system.hpp"
 #include "systems/contour/studio_view_system.hpp"
+#include "systems/contour/tool_system.hpp"
 #include "systems/pointer/pointer_system.hpp"
 
 namespace sks::game {
@@ -24,6 +26,7 @@ Simulation make_studio_simulation(std::uint64_t seed, const Skeleton& start) {
           {"view", systems::toggle_studio_view},
           {"history", systems::apply_studio_history},
           {"structuring", systems::apply_structuring},
+          {"tool", systems::update_tool},
           {"contour", systems::update_contour},
       },
       seed);
@@ -35,6 +38,7 @@ Simulation make_studio_simulation(std::uint64_t seed, const Skeleton& start) {
   world.register_component<StructuringGesture>();
   world.register_component<SkeletonHistory>();
   world.register_component<StudioView>();
+  world.register_component<Tool>();
   world.singleton<Skeleton>() = start;
   world.singleton<StructuringGesture>();
   world.singleton<StudioView>();

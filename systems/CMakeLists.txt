@@ -13,7 +13,9 @@ add_library(sketchstage_systems STATIC
   contour/structuring.cpp
   contour/egg_guide.cpp
   contour/branch_joining.cpp
+  contour/stroke_operator.cpp
   contour/structuring_system.cpp
+  contour/tool_system.cpp
   contour/studio_history_system.cpp
   contour/skeleton_history_ops.cpp
   contour/studio_view_system.cpp

@@ -6,6 +6,7 @@
 #include "engine/input/input_frame.hpp"
 #include "engine/input/quantize.hpp"
 #include "systems/contour/branch_joining.hpp"
+#include "systems/contour/stroke_operator.hpp"
 #include "systems/contour/structuring.hpp"
 #include "systems/contour/skeleton_history_ops.hpp"
 
@@ -33,9 +34,8 @@ glm::vec2 position_of(const InputEvent& e) { return {input::position_pixels(e.x)
 
 void begin(StructuringGesture& gesture, const Skeleton& skeleton, glm::vec2 at) {
   const contour::SkeletonField field(skeleton);
-  if (field.value(glm::dvec2(at)) <= contour::iso_value) return;  // outside: material removal's stroke
+  if (contour::choose_operator(field, at).op != StrokeOperator::structuring) return;
   BranchGesture branch = contour::begin_branch(field, at);
-  if (branch.anchored.front().weight < contour_snapping_distance) return;  // on the contour: posturing's
   gesture.active = true;
   gesture.base = skeleton;
   gesture.branch = std::move(branch);

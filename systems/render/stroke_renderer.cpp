@@ -5,7 +5,6 @@
 
 #include "components/contour.hpp"
 #include "components/pointer.hpp"
-#include "components/structuring_gesture.hpp"
 #include "engine/input/event.hpp"
 #include "systems/render/render_style.hpp"
 #include "systems/render/stroke_shaders.hpp"
@@ -138,10 +137,6 @@ std::vector<StrokeRenderer::OverlayDraw> StrokeRenderer::build_overlay(const ecs
 
 StrokeRenderer::PointerDraw StrokeRenderer::build_pointer(const ecs::World& world, float feather) {
   const int first = static_cast<int>(vertices_.size());
-  // While a structuring stroke goes on, the tool's circle shows the radius it draws with.
-  const StructuringGesture* gesture = world.read_singleton<StructuringGesture>();
-  if (gesture != nullptr && gesture->active)
-    append_ring_quad(gesture->branch.tip.position, gesture->branch.tip.weight, style::ring_half_thickness, feather, vertices_);
   const PointerState* pointer = world.read_singleton<PointerState>();
   if (pointer == nullptr || !pointer_is_shown(*pointer))
     return {{first, static_cast<int>(vertices_.size()) - first}, false};

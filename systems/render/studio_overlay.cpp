@@ -9,6 +9,7 @@
 #include "components/contour.hpp"
 #include "components/skeleton.hpp"
 #include "components/studio_view.hpp"
+#include "components/tool.hpp"
 #include "systems/contour/curvature_word.hpp"
 #include "systems/render/stroke_font.hpp"
 
@@ -104,10 +105,21 @@ void append_codons(const Contour& contour, double threshold, float feather, std:
   }
 }
 
+// The tool's circle: the radius a structuring stroke draws (or would start) with, or where a
+// posturing stroke would grab the contour.
+void append_tool(const Tool& tool, float feather, std::vector<OverlayBatch>& batches) {
+  if (tool.op() == StrokeOperator::structuring && tool.radius > 0.0f)
+    append_ring_quad(tool.position, tool.radius, style::ring_half_thickness, feather, batch_for(batches, true, style::pointer_ring));
+  else if (tool.op() == StrokeOperator::posturing)
+    append_ring_quad(tool.position, style::grab_ring_radius, 2.0f * style::ring_half_thickness, feather,
+                     batch_for(batches, true, style::grab_ring));
+}
+
 }  // namespace
 
 std::vector<OverlayBatch> build_studio_overlay(const ecs::World& world, float feather) {
   std::vector<OverlayBatch> batches;
+  if (const Tool* tool = world.read_singleton<Tool>()) append_tool(*tool, feather, batches);
   const StudioView* view = world.read_singleton<StudioView>();
   const Skeleton* skeleton = world.read_singleton<Skeleton>();
   if (view == nullptr || skeleton == nullptr) return batches;

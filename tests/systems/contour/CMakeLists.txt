@@ -11,5 +11,7 @@ sketchstage_test(contour_tests
     egg_guide_test.cpp
     branch_joining_test.cpp
     studio_view_system_test.cpp
+    stroke_operator_test.cpp
+    tool_system_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS contour)

@@ -1,0 +1,46 @@
+#include "systems/contour/tool_system.hpp"
+
+#include "components/pointer.hpp"
+#include "components/skeleton.hpp"
+#include "components/structuring_gesture.hpp"
+#include "components/tool.hpp"
+#include "systems/contour/stroke_operator.hpp"
+
+namespace sks::systems {
+
+namespace {
+
+Tool tool_at(const ecs::World& world) {
+  Tool tool;
+  const StructuringGesture* gesture = world.read_singleton<StructuringGesture>();
+  if (gesture != nullptr && gesture->active) {
+    tool.position = gesture->branch.tip.position;
+    tool.radius = gesture->branch.tip.weight;
+    tool.would_start = static_cast<std::uint8_t>(StrokeOperator::structuring);
+    tool.drawing = true;
+    return tool;
+  }
+  const PointerState* pointer = world.read_singleton<PointerState>();
+  const Skeleton* skeleton = world.read_singleton<Skeleton>();
+  if (pointer == nullptr || skeleton == nullptr || (pointer->from_pen && !pointer->in_range)) return tool;
+  const contour::OperatorChoice choice = contour::choose_operator(contour::SkeletonField(*skeleton), pointer->position);
+  tool.position = choice.snapped;
+  tool.radius = choice.op == StrokeOperator::structuring ? choice.distance : 0.0f;
+  tool.would_start = static_cast<std::uint8_t>(choice.op);
+  return tool;
+}
+
+bool same(const Tool& a, const Tool& b) {
+  return a.position == b.position && a.radius == b.radius && a.would_start == b.would_start && a.drawing == b.drawing;
+}
+
+}  // namespace
+
+void update_tool(ecs::World& world) {
+  const Tool next = tool_at(world);
+  // Written only when it changes: a pen resting still costs no rehash.
+  const Tool* current = world.read_singleton<Tool>();
+  if (current == nullptr || !same(*current, next)) world.singleton<Tool>() = next;
+}
+
+}  // namespace sks::systems
