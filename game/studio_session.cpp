@@ -2,13 +2,16 @@
 
 #include "components/contour.hpp"
 #include "components/pointer.hpp"
+#include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/skeleton_history.hpp"
 #include "components/structuring_gesture.hpp"
 #include "components/studio_view.hpp"
 #include "components/tool.hpp"
 #include "systems/contour/contour_system.hpp"
+#include "systems/contour/ghost_contour_system.hpp"
 #include "systems/contour/initial_shape.hpp"
+#include "systems/contour/posturing_system.hpp"
 #include "systems/contour/structuring_system.hpp"
 #include "systems/contour/studio_history_system.hpp"
 #include "systems/contour/studio_view_system.hpp"
@@ -26,8 +29,10 @@ Simulation make_studio_simulation(std::uint64_t seed, const Skeleton& start) {
           {"view", systems::toggle_studio_view},
           {"history", systems::apply_studio_history},
           {"structuring", systems::apply_structuring},
+          {"posturing", systems::apply_posturing},
           {"tool", systems::update_tool},
           {"contour", systems::update_contour},
+          {"ghost", systems::update_ghost_contour},
       },
       seed);
   ecs::World& world = simulation.world();
@@ -39,9 +44,12 @@ Simulation make_studio_simulation(std::uint64_t seed, const Skeleton& start) {
   world.register_component<SkeletonHistory>();
   world.register_component<StudioView>();
   world.register_component<Tool>();
+  world.register_component<PosturingGesture>();
+  world.register_component<GhostContour>();
   world.singleton<Skeleton>() = start;
   world.singleton<StructuringGesture>();
   world.singleton<StudioView>();
+  world.singleton<PosturingGesture>();
   return simulation;
 }
 

@@ -16,6 +16,11 @@ add_library(sketchstage_systems STATIC
   contour/stroke_operator.cpp
   contour/structuring_system.cpp
   contour/tool_system.cpp
+  contour/characteristic_branch.cpp
+  contour/beam_chain.cpp
+  contour/rigid_details.cpp
+  contour/posturing_system.cpp
+  contour/ghost_contour_system.cpp
   contour/studio_history_system.cpp
   contour/skeleton_history_ops.cpp
   contour/studio_view_system.cpp

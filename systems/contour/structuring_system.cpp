@@ -4,8 +4,8 @@
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "engine/input/input_frame.hpp"
-#include "engine/input/quantize.hpp"
 #include "systems/contour/branch_joining.hpp"
+#include "systems/contour/pen_phase.hpp"
 #include "systems/contour/stroke_operator.hpp"
 #include "systems/contour/structuring.hpp"
 #include "systems/contour/skeleton_history_ops.hpp"
@@ -14,23 +14,9 @@ namespace sks::systems {
 
 namespace {
 
+using contour::PenPhase;
 using input::EventKind;
 using input::InputEvent;
-
-enum class Phase { press, drag, release, none };
-
-Phase phase_of(const InputEvent& e) {
-  const bool left = e.button == static_cast<std::uint8_t>(input::MouseButton::left);
-  if ((e.kind == EventKind::pen_down && (e.pen_flags & input::pen_flag::eraser) == 0) ||
-      (e.kind == EventKind::mouse_down && left))
-    return Phase::press;
-  if (e.kind == EventKind::pen_move || e.kind == EventKind::mouse_move) return Phase::drag;
-  if (e.kind == EventKind::pen_up || e.kind == EventKind::pen_leave || (e.kind == EventKind::mouse_up && left))
-    return Phase::release;
-  return Phase::none;
-}
-
-glm::vec2 position_of(const InputEvent& e) { return {input::position_pixels(e.x), input::position_pixels(e.y)}; }
 
 void begin(StructuringGesture& gesture, const Skeleton& skeleton, glm::vec2 at) {
   const contour::SkeletonField field(skeleton);
@@ -61,14 +47,14 @@ void apply_structuring(ecs::World& world) {
   Skeleton& skeleton = world.singleton<Skeleton>();
   bool changed = false;
   for (const InputEvent& e : frame->events) {
-    const Phase phase = phase_of(e);
-    if (phase == Phase::press && !gesture.active) {
-      begin(gesture, skeleton, position_of(e));
-    } else if (phase == Phase::drag && gesture.active) {
-      follow(gesture, position_of(e));
+    const PenPhase phase = contour::pen_phase(e);
+    if (phase == PenPhase::press && !gesture.active) {
+      begin(gesture, skeleton, contour::pen_position(e));
+    } else if (phase == PenPhase::drag && gesture.active) {
+      follow(gesture, contour::pen_position(e));
       changed = true;
-    } else if (phase == Phase::release && gesture.active) {
-      if (e.kind != EventKind::pen_leave) follow(gesture, position_of(e));
+    } else if (phase == PenPhase::release && gesture.active) {
+      if (e.kind != EventKind::pen_leave) follow(gesture, contour::pen_position(e));
       record_studio_operation(world, gesture.base);
       restore_base(skeleton, gesture.base);
       const Contour* live = world.read_singleton<Contour>();

@@ -1,5 +1,6 @@
 #include "systems/contour/studio_history_system.hpp"
 
+#include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "engine/input/input_frame.hpp"
@@ -10,8 +11,10 @@ namespace sks::systems {
 void apply_studio_history(ecs::World& world) {
   const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
   if (frame == nullptr || world.read_singleton<Skeleton>() == nullptr) return;
-  const StructuringGesture* gesture = world.read_singleton<StructuringGesture>();
-  if (gesture != nullptr && gesture->active) return;
+  // Not in the middle of an operation: it is undone as a whole once it is done.
+  const StructuringGesture* structuring = world.read_singleton<StructuringGesture>();
+  const PosturingGesture* posturing = world.read_singleton<PosturingGesture>();
+  if ((structuring != nullptr && structuring->active) || (posturing != nullptr && posturing->active)) return;
   for (const input::InputEvent& e : frame->events) {
     if (e.kind != input::EventKind::key_down || (e.mods & input::key_mod::ctrl) == 0) continue;
     const bool shift = (e.mods & input::key_mod::shift) != 0;

@@ -1,6 +1,7 @@
 #include "systems/contour/tool_system.hpp"
 
 #include "components/pointer.hpp"
+#include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "components/tool.hpp"
@@ -21,6 +22,13 @@ Tool tool_at(const ecs::World& world) {
     return tool;
   }
   const PointerState* pointer = world.read_singleton<PointerState>();
+  const PosturingGesture* posturing = world.read_singleton<PosturingGesture>();
+  if (posturing != nullptr && posturing->active) {
+    tool.position = posturing->tool;
+    tool.would_start = static_cast<std::uint8_t>(StrokeOperator::posturing);
+    tool.drawing = true;
+    return tool;
+  }
   const Skeleton* skeleton = world.read_singleton<Skeleton>();
   if (pointer == nullptr || skeleton == nullptr || (pointer->from_pen && !pointer->in_range)) return tool;
   const contour::OperatorChoice choice = contour::choose_operator(contour::SkeletonField(*skeleton), pointer->position);

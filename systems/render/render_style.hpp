@@ -19,6 +19,9 @@ inline constexpr float pointer_ring_radius = 6.0f;  // canvas pixels
 inline constexpr Rgba eraser_ring{0.82f, 0.30f, 0.22f, 0.90f};
 inline constexpr float eraser_ring_radius = 14.0f;
 inline constexpr float ring_half_thickness = 0.75f;
+// A posturing drag's new contour, over the unchanged one until the pen lifts.
+inline constexpr Rgb ghost{0.30f, 0.50f, 0.88f};
+inline constexpr float ghost_half_width = 1.25f;
 // Where a posturing stroke would grab the contour.
 inline constexpr Rgba grab_ring{0.90f, 0.52f, 0.10f, 0.95f};
 inline constexpr float grab_ring_radius = 5.0f;

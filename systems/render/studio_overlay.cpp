@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "components/contour.hpp"
+#include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/studio_view.hpp"
 #include "components/tool.hpp"
@@ -115,10 +116,24 @@ void append_tool(const Tool& tool, float feather, std::vector<OverlayBatch>& bat
                      batch_for(batches, true, style::grab_ring));
 }
 
+void append_ghost(const Contour& ghost, float feather, std::vector<OverlayBatch>& batches) {
+  std::vector<ShapeVertex>& out = batch_for(batches, false, opaque(style::ghost));
+  std::vector<CentrePoint> line;
+  for (const ContourLoop& loop : ghost.loops) {
+    if (loop.points.size() < 2) continue;
+    line.clear();
+    for (const glm::vec2 p : loop.points) line.push_back({p, style::ghost_half_width});
+    line.push_back(line.front());
+    append_capsule_quads(line, feather, out);
+  }
+}
+
 }  // namespace
 
 std::vector<OverlayBatch> build_studio_overlay(const ecs::World& world, float feather) {
   std::vector<OverlayBatch> batches;
+  if (const GhostContour* ghost = world.read_singleton<GhostContour>(); ghost != nullptr && !ghost->contour.loops.empty())
+    append_ghost(ghost->contour, feather, batches);
   if (const Tool* tool = world.read_singleton<Tool>()) append_tool(*tool, feather, batches);
   const StudioView* view = world.read_singleton<StudioView>();
   const Skeleton* skeleton = world.read_singleton<Skeleton>();

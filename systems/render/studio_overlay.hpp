@@ -1,5 +1,6 @@
 #pragma once
-// The contour studio's overlays: always the tool's circle (components/tool.hpp); then what the
+// The contour studio's overlays: always a posturing drag's ghost and the tool's circle
+// (components/tool.hpp); then what the
 // World's StudioView asks for. D shows the skeleton:
 // edges coloured by rank (most predominant blue), each node's disc of radius = weight with the
 // weight written by it, and each edge's rank at its middle. W shows each contour loop's curvature

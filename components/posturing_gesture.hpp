@@ -1,0 +1,44 @@
+#pragma once
+// A posturing drag in progress (seed 000 §4.3): the characteristic branch grabbed, its current
+// posture and the skeleton that posture gives (drawn as a ghost until the pen lifts). The
+// document's Skeleton itself changes only when the drag is committed.
+
+#include <cstdint>
+#include <tuple>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "components/contour.hpp"
+#include "components/skeleton.hpp"
+
+namespace sks {
+
+struct PosturingGesture {
+  static constexpr std::uint16_t component_id = 36;
+  static constexpr const char* component_name = "PosturingGesture";
+
+  bool active = false;
+  std::vector<std::uint32_t> branch;   // node indices, head b_0 first, tail last
+  std::vector<glm::vec2> posture;      // the branch's node positions now, head first
+  std::int32_t rank = 0;               // its level of detail
+  glm::vec2 tool{0.0f};                // the tool at the last tick: the next push is from here
+  Skeleton posed;                      // the document's skeleton in this posture
+
+  static constexpr auto fields() {
+    return std::make_tuple(&PosturingGesture::active, &PosturingGesture::branch, &PosturingGesture::posture,
+                           &PosturingGesture::rank, &PosturingGesture::tool, &PosturingGesture::posed);
+  }
+};
+
+// The contour of PosturingGesture::posed while a drag goes on (the ghost); no loops otherwise.
+struct GhostContour {
+  static constexpr std::uint16_t component_id = 37;
+  static constexpr const char* component_name = "GhostContour";
+
+  Contour contour;  // its skeleton_revision follows PosturingGesture::posed
+
+  static constexpr auto fields() { return std::make_tuple(&GhostContour::contour); }
+};
+
+}  // namespace sks

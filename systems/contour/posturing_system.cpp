@@ -1,0 +1,86 @@
+#include "systems/contour/posturing_system.hpp"
+
+#include <vector>
+
+#include "components/posturing_gesture.hpp"
+#include "components/skeleton.hpp"
+#include "components/structuring_gesture.hpp"
+#include "engine/input/input_frame.hpp"
+#include "engine/input/keys.hpp"
+#include "systems/contour/beam_chain.hpp"
+#include "systems/contour/characteristic_branch.hpp"
+#include "systems/contour/pen_phase.hpp"
+#include "systems/contour/rigid_details.hpp"
+#include "systems/contour/skeleton_history_ops.hpp"
+#include "systems/contour/stroke_operator.hpp"
+
+namespace sks::systems {
+
+namespace {
+
+using contour::PenPhase;
+
+void grab(PosturingGesture& g, const Skeleton& skeleton, glm::vec2 at) {
+  const contour::OperatorChoice choice = contour::choose_operator(contour::SkeletonField(skeleton), at);
+  if (choice.op != StrokeOperator::posturing) return;
+  const contour::CharacteristicBranch branch = contour::characteristic_branch(skeleton, choice.snapped);
+  if (branch.nodes.size() < 2) return;
+  g.active = true;
+  g.branch = branch.nodes;
+  g.rank = branch.rank;
+  g.posture.clear();
+  for (const std::uint32_t n : g.branch) g.posture.push_back(skeleton.nodes[n].position);
+  g.tool = at;
+  g.posed = skeleton;
+}
+
+void drag(PosturingGesture& g, const Skeleton& skeleton, glm::vec2 at) {
+  std::vector<float> widths;
+  widths.reserve(g.branch.size());
+  for (const std::uint32_t n : g.branch) widths.push_back(skeleton.nodes[n].weight);
+  g.posture = contour::bend_chain(g.posture, widths, at - g.tool);
+  g.tool = at;
+  const std::uint32_t revision = g.posed.revision;
+  g.posed = contour::pose_skeleton(skeleton, g.branch, g.posture, contour::find_details(skeleton, g.branch));
+  g.posed.revision = revision + 1;
+}
+
+void end(PosturingGesture& g) {
+  g.active = false;
+  g.branch.clear();
+  g.posture.clear();
+  g.posed = {};
+}
+
+bool is_escape(const input::InputEvent& e) { return e.kind == input::EventKind::key_down && e.key == input::key::escape; }
+
+}  // namespace
+
+void apply_posturing(ecs::World& world) {
+  const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
+  if (frame == nullptr || frame->events.empty() || world.read_singleton<Skeleton>() == nullptr) return;
+  const StructuringGesture* structuring = world.read_singleton<StructuringGesture>();
+  if (structuring != nullptr && structuring->active) return;
+  PosturingGesture& gesture = world.singleton<PosturingGesture>();
+  for (const input::InputEvent& e : frame->events) {
+    const PenPhase phase = contour::pen_phase(e);
+    const Skeleton& skeleton = *world.read_singleton<Skeleton>();
+    if (!gesture.active) {
+      if (phase == PenPhase::press) grab(gesture, skeleton, contour::pen_position(e));
+    } else if (is_escape(e)) {
+      end(gesture);
+    } else if (phase == PenPhase::drag) {
+      drag(gesture, skeleton, contour::pen_position(e));
+    } else if (phase == PenPhase::release) {
+      if (e.kind != input::EventKind::pen_leave) drag(gesture, skeleton, contour::pen_position(e));
+      record_studio_operation(world, skeleton);
+      Skeleton& document = world.singleton<Skeleton>();
+      const std::uint32_t revision = document.revision;
+      document = gesture.posed;
+      document.revision = revision + 1;
+      end(gesture);
+    }
+  }
+}
+
+}  // namespace sks::systems
