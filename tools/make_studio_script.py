@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes assets/scripts/studio_<shape>.txt for each shape below: structuring strokes that grow
 the initial oval into an animal profile (neck and head, two ears, four legs, a tail) or a hand
-(four fingers, a thumb, the wrist). Each stroke starts inside the shape and is drawn at about
+(four fingers, a thumb, the wrist), and the animal with its head lowered and its tail dropped by
+posturing drags. Each stroke starts inside the shape and is drawn at about
 240 px/s, a pen report a tick. Usage: make_studio_script.py [SHAPE [OUT]]"""
 import sys
 
@@ -27,7 +28,13 @@ hand = [
     ([(640, 395), (640, 500), (640, 610)], 0.9),                          # wrist
 ]
 
-shapes = {"animal": animal, "hand": hand}
+# Posturing drags on the finished animal: strokes that start on the contour bend the part there.
+animal_posed = animal + [
+    ([(899.9, 189.4), (915.0, 230.0), (930.0, 270.0)], 0.8),               # lower the head
+    ([(381.0, 236.4), (375.0, 280.0), (372.0, 330.0)], 0.8),               # drop the tail
+]
+
+shapes = {"animal": animal, "hand": hand, "animal_posed": animal_posed}
 
 shape = sys.argv[1] if len(sys.argv) > 1 else "animal"
 strokes = shapes[shape]

@@ -1,5 +1,6 @@
 #include "systems/contour/structuring.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -34,10 +35,15 @@ double dimension_at(const SkeletonField& field, glm::dvec2 p) {
   if (field.empty()) return 0.0;
   // c_(i+1) = c_i + eps_i * grad F / |grad F|: outward while inside, inward while outside; the
   // step halves each time the walk crosses the contour.
-  double step = 0.25 * field.max_weight();
   glm::dvec2 c = p;
   FieldSample s = field.sample(c);
   if (s.value <= 0.0) return 0.0;
+  // The first step: a quarter of the largest weight, or twice the Newton estimate of the distance
+  // when that is shorter, so a point next to the contour is not walked past it along a curving
+  // gradient (at a pinched free end that would measure a far point of the iso-line).
+  double step = 0.25 * field.max_weight();
+  const double slope = glm::length(s.gradient);
+  if (slope > 0.0) step = std::min(step, std::max(2.0 * std::abs(s.value - iso_value) / slope, 1e-3));
   for (int i = 0; i < max_walk_steps && std::abs(s.value - iso_value) > walk_tolerance; ++i) {
     const double g = glm::length(s.gradient);
     const glm::dvec2 uphill = g < 1e-9 * s.value / field.min_weight() ? steepest_probe(field, c, step) : s.gradient / g;

@@ -6,6 +6,7 @@ sketchstage_test(game_tests
     studio_session_test.cpp
     unfinished_sessions_test.cpp
     studio_start_test.cpp
+    studio_posturing_test.cpp
   LIBS sketchstage_game)
 
 add_executable(game_window_tests window_replay_test.cpp)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "systems/contour/contour_extraction.hpp"
 #include "systems/contour/egg_guide.hpp"
 #include "systems/contour/initial_shape.hpp"
 
@@ -22,6 +23,23 @@ TEST(Structuring, TheDimensionAtAPointIsTheShapesRadiusThere) {
   EXPECT_EQ(dimension_at(field, {500, 600}), 0.0) << "beyond the shape's reach";
   const SkeletonField oval(initial_skeleton());
   EXPECT_NEAR(dimension_at(oval, {640, 360}), initial_weight, 0.02 * initial_weight);
+}
+
+TEST(Structuring, NextToTheContourTheDimensionIsTheSmallGapEvenAtAPinchedFreeEnd) {
+  // A thin branch's tip is pinched (radius 0.59 w at the end node): a long first step along the
+  // curving gradient used to land on a far part of the iso-line.
+  Skeleton s = initial_skeleton();
+  s.nodes.push_back({{640, 150}, 20});
+  s.edges.push_back({1, 2, 0});
+  const SkeletonField field(s);
+  float spacing = 0.0f;
+  for (const ContourLoop& loop : extract_contour(field, spacing))
+    for (std::size_t i = 0; i < loop.points.size(); i += 7) {
+      const glm::dvec2 p(loop.points[i]);
+      const FieldSample at = field.sample(p);
+      const glm::dvec2 outward = -at.gradient / glm::length(at.gradient);
+      EXPECT_NEAR(dimension_at(field, p + 1.5 * outward), 1.5, 0.3) << p.x << "," << p.y;
+    }
 }
 
 TEST(Structuring, TheHalfLineDistanceIsPerpendicularAheadAndRadialBehind) {
