@@ -16,20 +16,13 @@
 #include "engine/sim/verify.hpp"
 #include "game/session.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
+#include "tests/game/live_window_support.hpp"
 
 namespace sks::game {
 namespace {
 
-bool run(const std::string& command) { return std::system(command.c_str()) == 0; }
-
-// Waits up to `seconds` for `command` to succeed.
-bool wait_for(const std::string& command, int seconds) {
-  for (int i = 0; i < seconds * 10; ++i) {
-    if (run(command)) return true;
-    ::usleep(100000);
-  }
-  return false;
-}
+using test::run;
+using test::wait_for;
 
 pid_t start_draw(const std::string& journal) {
   const pid_t pid = ::fork();

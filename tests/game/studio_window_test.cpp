@@ -18,19 +18,13 @@
 #include "game/unfinished_sessions.hpp"
 #include "systems/contour/contour_document.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
+#include "tests/game/live_window_support.hpp"
 
 namespace sks::game {
 namespace {
 
-bool run(const std::string& command) { return std::system(command.c_str()) == 0; }
-
-bool wait_for(const std::string& command, int seconds) {
-  for (int i = 0; i < seconds * 10; ++i) {
-    if (run(command)) return true;
-    ::usleep(100000);
-  }
-  return false;
-}
+using test::run;
+using test::wait_for;
 
 // `sketchstage studio ARGS...` with its user data in `data_home`.
 pid_t start_studio(const std::string& data_home, std::vector<std::string> args) {
