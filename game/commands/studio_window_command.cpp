@@ -85,7 +85,6 @@ void open_journal(StudioJournal& j, const StudioOptions& options, const std::opt
     if (!j.recovered->lost.empty()) std::fprintf(stderr, "warning: %s\n", j.recovered->lost.c_str());
     j.path = copy_for_continuing(*recover_from, j.recovered->intact_bytes);
     j.writer.emplace(j.path, journal::ContinuedJournal{j.recovered->ticks});
-    dismiss_unfinished_session(*recover_from);
     return;
   }
   std::optional<Skeleton> opened;
@@ -96,12 +95,13 @@ void open_journal(StudioJournal& j, const StudioOptions& options, const std::opt
   j.fresh.emplace(opened ? make_studio_simulation(0, *opened) : make_studio_simulation(0));
 }
 
-// No window, no session: a new journal (and its document copy) is not left behind.
+// No window, no session: a new journal (and its document copy) or a recovery's copy is not left
+// behind, and a session to recover stays offered.
 void discard_journal(StudioJournal& j) {
   j.writer->close();
   std::error_code ignored;
   std::filesystem::remove(j.path, ignored);
-  std::filesystem::remove(start_document_path(j.path), ignored);
+  if (!j.recovered) std::filesystem::remove(start_document_path(j.path), ignored);
 }
 
 }  // namespace
@@ -118,9 +118,10 @@ int run_studio_window(const StudioOptions& options) {
   try {
     window.emplace(window_options);
   } catch (...) {
-    if (!recover_from) discard_journal(journal);
+    discard_journal(journal);
     throw;
   }
+  if (recover_from) dismiss_unfinished_session(*recover_from);
   window->make_current();
   render::StrokeRenderer renderer(window->gl());
   input::InputGate gate;

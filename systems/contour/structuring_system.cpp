@@ -1,6 +1,7 @@
 #include "systems/contour/structuring_system.hpp"
 
 #include "components/contour.hpp"
+#include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "engine/input/input_frame.hpp"
@@ -45,10 +46,13 @@ void apply_structuring(ecs::World& world) {
   if (frame == nullptr || frame->events.empty() || world.read_singleton<Skeleton>() == nullptr) return;
   StructuringGesture& gesture = world.singleton<StructuringGesture>();
   Skeleton& skeleton = world.singleton<Skeleton>();
+  // One operation at a time: a press during a posturing drag (a second button) starts nothing.
+  const PosturingGesture* posturing = world.read_singleton<PosturingGesture>();
+  const bool posturing_active = posturing != nullptr && posturing->active;
   bool changed = false;
   for (const InputEvent& e : frame->events) {
     const PenPhase phase = contour::pen_phase(e);
-    if (phase == PenPhase::press && !gesture.active) {
+    if (phase == PenPhase::press && !gesture.active && !posturing_active) {
       begin(gesture, skeleton, contour::pen_position(e));
     } else if (phase == PenPhase::drag && gesture.active) {
       follow(gesture, contour::pen_position(e));
