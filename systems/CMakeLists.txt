@@ -16,14 +16,14 @@ add_library(sketchstage_systems STATIC
   contour/stroke_operator.cpp
   contour/structuring_system.cpp
   contour/tool_system.cpp
-  contour/characteristic_branch.cpp
-  contour/beam_chain.cpp
-  contour/rigid_details.cpp
-  contour/posturing_system.cpp
-  contour/ghost_contour_system.cpp
   contour/studio_history_system.cpp
   contour/skeleton_history_ops.cpp
   contour/studio_view_system.cpp
+  posture/characteristic_branch.cpp
+  posture/beam_chain.cpp
+  posture/rigid_details.cpp
+  posture/posturing_system.cpp
+  posture/ghost_contour_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -2,10 +2,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "systems/contour/beam_chain.hpp"
-#include "systems/contour/characteristic_branch.hpp"
+#include "systems/posture/beam_chain.hpp"
+#include "systems/posture/characteristic_branch.hpp"
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/rigid_details.hpp"
+#include "systems/posture/rigid_details.hpp"
 #include "tests/support/random_skeleton.hpp"
 
 namespace sks::bench {
@@ -22,7 +22,7 @@ void BM_PosturingTick(benchmark::State& state) {
   for (const ContourLoop& loop : ghost.loops)
     for (const glm::vec2 p : loop.points)
       if (glm::distance(p, skeleton.nodes.back().position) < glm::distance(grab, skeleton.nodes.back().position)) grab = p;
-  const contour::CharacteristicBranch branch = contour::characteristic_branch(skeleton, grab);
+  const posture::CharacteristicBranch branch = posture::characteristic_branch(skeleton, grab);
   std::vector<glm::vec2> posture;
   std::vector<float> widths;
   for (const std::uint32_t n : branch.nodes) {
@@ -31,9 +31,9 @@ void BM_PosturingTick(benchmark::State& state) {
   }
   glm::vec2 push{2.0f, 1.0f};
   for (auto _ : state) {
-    posture = contour::bend_chain(posture, widths, push);
+    posture = posture::bend_chain(posture, widths, push);
     push = -push;
-    const Skeleton posed = contour::pose_skeleton(skeleton, branch.nodes, posture, contour::find_details(skeleton, branch.nodes));
+    const Skeleton posed = posture::pose_skeleton(skeleton, branch.nodes, posture, posture::find_details(skeleton, branch.nodes));
     contour::track_contour(contour::SkeletonField(posed), ghost);
     benchmark::DoNotOptimize(ghost.loops.data());
   }

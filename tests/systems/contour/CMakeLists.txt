@@ -13,8 +13,5 @@ sketchstage_test(contour_tests
     studio_view_system_test.cpp
     stroke_operator_test.cpp
     tool_system_test.cpp
-    beam_chain_test.cpp
-    characteristic_branch_test.cpp
-    rigid_details_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS contour)

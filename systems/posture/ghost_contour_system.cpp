@@ -1,4 +1,4 @@
-#include "systems/contour/ghost_contour_system.hpp"
+#include "systems/posture/ghost_contour_system.hpp"
 
 #include "components/contour.hpp"
 #include "components/posturing_gesture.hpp"

@@ -16,7 +16,7 @@
 
 #include <glm/vec2.hpp>
 
-namespace sks::contour {
+namespace sks::posture {
 
 struct BeamSettings {
   double reference_width = 30.0;  // pixels: a branch at most this wide follows the tool about 1:1
@@ -28,4 +28,4 @@ struct BeamSettings {
 std::vector<glm::vec2> bend_chain(std::span<const glm::vec2> chain, std::span<const float> weights, glm::vec2 push,
                                   const BeamSettings& settings = {});
 
-}  // namespace sks::contour
+}  // namespace sks::posture

@@ -1,4 +1,4 @@
-#include "systems/contour/characteristic_branch.hpp"
+#include "systems/posture/characteristic_branch.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -7,7 +7,7 @@
 
 #include "systems/contour/branch_joining.hpp"
 
-namespace sks::contour {
+namespace sks::posture {
 
 namespace {
 
@@ -70,7 +70,7 @@ std::vector<std::uint32_t> grow(const Skeleton& s, std::uint32_t from, std::uint
 CharacteristicBranch characteristic_branch(const Skeleton& s, glm::vec2 p) {
   CharacteristicBranch branch;
   if (s.edges.empty()) return branch;
-  const BranchAnchor q = strongest_point(s, p);
+  const contour::BranchAnchor q = contour::strongest_point(s, p);
   const std::uint32_t edge = q.splits_edge ? q.edge : edge_at_node(s, q.node, p);
   const SkeletonEdge& grabbed = s.edges[edge];
   branch.rank = grabbed.rank;
@@ -98,4 +98,4 @@ CharacteristicBranch characteristic_branch(const Skeleton& s, glm::vec2 p) {
   return branch;
 }
 
-}  // namespace sks::contour
+}  // namespace sks::posture

@@ -1,8 +1,8 @@
-#include "systems/contour/characteristic_branch.hpp"
+#include "systems/posture/characteristic_branch.hpp"
 
 #include <gtest/gtest.h>
 
-namespace sks::contour {
+namespace sks::posture {
 namespace {
 
 // A body (rank 0, two edges meeting at 1) with a neck and head (rank -1, two edges from 1) and an
@@ -52,4 +52,4 @@ TEST(CharacteristicBranch, OnTheOvalTheGrabbedEndMoves) {
 }
 
 }  // namespace
-}  // namespace sks::contour
+}  // namespace sks::posture

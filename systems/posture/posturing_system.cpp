@@ -1,4 +1,4 @@
-#include "systems/contour/posturing_system.hpp"
+#include "systems/posture/posturing_system.hpp"
 
 #include <vector>
 
@@ -7,10 +7,10 @@
 #include "components/structuring_gesture.hpp"
 #include "engine/input/input_frame.hpp"
 #include "engine/input/keys.hpp"
-#include "systems/contour/beam_chain.hpp"
-#include "systems/contour/characteristic_branch.hpp"
+#include "systems/posture/beam_chain.hpp"
+#include "systems/posture/characteristic_branch.hpp"
 #include "systems/contour/pen_phase.hpp"
-#include "systems/contour/rigid_details.hpp"
+#include "systems/posture/rigid_details.hpp"
 #include "systems/contour/skeleton_history_ops.hpp"
 #include "systems/contour/stroke_operator.hpp"
 
@@ -23,7 +23,7 @@ using contour::PenPhase;
 void grab(PosturingGesture& g, const Skeleton& skeleton, glm::vec2 at) {
   const contour::OperatorChoice choice = contour::choose_operator(contour::SkeletonField(skeleton), at);
   if (choice.op != StrokeOperator::posturing) return;
-  const contour::CharacteristicBranch branch = contour::characteristic_branch(skeleton, choice.snapped);
+  const posture::CharacteristicBranch branch = posture::characteristic_branch(skeleton, choice.snapped);
   if (branch.nodes.size() < 2) return;
   g.active = true;
   g.branch = branch.nodes;
@@ -38,10 +38,10 @@ void drag(PosturingGesture& g, const Skeleton& skeleton, glm::vec2 at) {
   std::vector<float> widths;
   widths.reserve(g.branch.size());
   for (const std::uint32_t n : g.branch) widths.push_back(skeleton.nodes[n].weight);
-  g.posture = contour::bend_chain(g.posture, widths, at - g.tool);
+  g.posture = posture::bend_chain(g.posture, widths, at - g.tool);
   g.tool = at;
   const std::uint32_t revision = g.posed.revision;
-  g.posed = contour::pose_skeleton(skeleton, g.branch, g.posture, contour::find_details(skeleton, g.branch));
+  g.posed = posture::pose_skeleton(skeleton, g.branch, g.posture, posture::find_details(skeleton, g.branch));
   g.posed.revision = revision + 1;
 }
 

@@ -1,9 +1,9 @@
-#include "systems/contour/beam_chain.hpp"
+#include "systems/posture/beam_chain.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-namespace sks::contour {
+namespace sks::posture {
 namespace {
 
 // A straight branch pointing up from its tail at (640, 400): head first.
@@ -63,4 +63,4 @@ TEST(BeamChain, NoPushNoChangeAndDegenerateChainsComeBackAsTheyWere) {
 }
 
 }  // namespace
-}  // namespace sks::contour
+}  // namespace sks::posture

@@ -17,7 +17,7 @@
 
 #include "components/skeleton.hpp"
 
-namespace sks::contour {
+namespace sks::posture {
 
 struct Detail {
   std::uint32_t at = 0;               // index in the branch of the node it hangs from
@@ -31,4 +31,4 @@ std::vector<Detail> find_details(const Skeleton& skeleton, std::span<const std::
 Skeleton pose_skeleton(const Skeleton& base, std::span<const std::uint32_t> branch, std::span<const glm::vec2> posed,
                        std::span<const Detail> details);
 
-}  // namespace sks::contour
+}  // namespace sks::posture

@@ -18,7 +18,7 @@
 
 #include "components/skeleton.hpp"
 
-namespace sks::contour {
+namespace sks::posture {
 
 struct CharacteristicBranch {
   std::vector<std::uint32_t> nodes;  // b_0 = h .. b_n = t; empty when the skeleton has no edge
@@ -28,4 +28,4 @@ struct CharacteristicBranch {
 
 CharacteristicBranch characteristic_branch(const Skeleton& skeleton, glm::vec2 p);
 
-}  // namespace sks::contour
+}  // namespace sks::posture

@@ -1,10 +1,10 @@
-#include "systems/contour/beam_chain.hpp"
+#include "systems/posture/beam_chain.hpp"
 
 #include <algorithm>
 
 #include <glm/geometric.hpp>
 
-namespace sks::contour {
+namespace sks::posture {
 
 namespace {
 
@@ -88,4 +88,4 @@ std::vector<glm::vec2> bend_chain(std::span<const glm::vec2> chain, std::span<co
   return bent;
 }
 
-}  // namespace sks::contour
+}  // namespace sks::posture

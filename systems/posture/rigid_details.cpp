@@ -1,8 +1,8 @@
-#include "systems/contour/rigid_details.hpp"
+#include "systems/posture/rigid_details.hpp"
 
 #include <glm/geometric.hpp>
 
-namespace sks::contour {
+namespace sks::posture {
 
 namespace {
 
@@ -92,4 +92,4 @@ Skeleton pose_skeleton(const Skeleton& base, std::span<const std::uint32_t> bran
   return out;
 }
 
-}  // namespace sks::contour
+}  // namespace sks::posture

@@ -1,9 +1,9 @@
-#include "systems/contour/rigid_details.hpp"
+#include "systems/posture/rigid_details.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-namespace sks::contour {
+namespace sks::posture {
 namespace {
 
 // A neck 2-1 (head 2, tail 1) on a body 0-1, with two ears on the head and a tuft mid-neck.
@@ -63,4 +63,4 @@ TEST(RigidDetails, AMidBranchDetailMovesWithItsNodeAndKeepsItsLength) {
 }
 
 }  // namespace
-}  // namespace sks::contour
+}  // namespace sks::posture
