@@ -2,7 +2,7 @@
 // The contour studio's shape model: a planar skeleton graph whose convolution field's iso-line
 // F = 1 is the contour. A node's weight is the radius of the shape around it (canvas pixels);
 // an edge's rank is its level of detail (0 = the main structure; details have lower ranks than
-// the edge they hang from).
+// the edge they hang from). Carving edges (material removal) subtract their field instead.
 
 #include <cstdint>
 #include <tuple>
@@ -23,8 +23,11 @@ struct SkeletonEdge {
   std::uint32_t a = 0;  // node indices
   std::uint32_t b = 0;
   std::int32_t rank = 0;
+  bool carves = false;  // a material-removal edge: its field is taken away from the shape's
 
-  static constexpr auto fields() { return std::make_tuple(&SkeletonEdge::a, &SkeletonEdge::b, &SkeletonEdge::rank); }
+  static constexpr auto fields() {
+    return std::make_tuple(&SkeletonEdge::a, &SkeletonEdge::b, &SkeletonEdge::rank, &SkeletonEdge::carves);
+  }
 };
 
 struct Skeleton {

@@ -1,6 +1,7 @@
 #pragma once
-// A structuring stroke in progress (seed 000 §4.2): the branch being captured and the skeleton
-// as it was when the stroke started, to which the branch is joined when the stroke ends.
+// A structuring stroke in progress (seed 000 §4.2), or a material-removal stroke: the branch being
+// captured and the skeleton as it was when the stroke started, to which a structuring branch is
+// joined when the stroke ends (a carving branch stands alone).
 
 #include <cstdint>
 #include <tuple>
@@ -27,11 +28,13 @@ struct StructuringGesture {
   static constexpr const char* component_name = "StructuringGesture";
 
   bool active = false;
+  bool carving = false;  // a material-removal stroke: the branch's edges carve (systems/contour/carving.hpp)
   BranchGesture branch;
   Skeleton base;  // the skeleton before the stroke
 
   static constexpr auto fields() {
-    return std::make_tuple(&StructuringGesture::active, &StructuringGesture::branch, &StructuringGesture::base);
+    return std::make_tuple(&StructuringGesture::active, &StructuringGesture::carving, &StructuringGesture::branch,
+                           &StructuringGesture::base);
   }
 };
 

@@ -17,7 +17,7 @@ struct Tool {
   static constexpr const char* component_name = "Tool";
 
   glm::vec2 position{0.0f};  // canvas pixels; on the contour when posturing (magnetic attraction)
-  float radius = 0.0f;       // structuring: the weight a branch starts with, or the tip's weight
+  float radius = 0.0f;       // structuring and removal: the weight a branch or cut starts with, or the tip's
   std::uint8_t would_start = static_cast<std::uint8_t>(StrokeOperator::none);  // a StrokeOperator
   bool drawing = false;      // a stroke it started is going on
 

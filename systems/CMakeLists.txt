@@ -14,6 +14,7 @@ add_library(sketchstage_systems STATIC
   contour/egg_guide.cpp
   contour/branch_joining.cpp
   contour/stroke_operator.cpp
+  contour/carving.cpp
   contour/structuring_system.cpp
   contour/tool_system.cpp
   contour/studio_history_system.cpp

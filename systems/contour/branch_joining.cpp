@@ -11,6 +11,14 @@ namespace sks::contour {
 
 namespace {
 
+// Nodes on an edge that adds to the shape: a carving branch's nodes anchor nothing.
+std::vector<bool> structural_nodes(const Skeleton& s) {
+  std::vector<bool> structural(s.nodes.size(), false);
+  for (const SkeletonEdge& e : s.edges)
+    if (!e.carves) structural[e.a] = structural[e.b] = true;
+  return structural;
+}
+
 std::uint32_t split_edge(Skeleton& s, const BranchAnchor& at) {
   const SkeletonEdge old = s.edges[at.edge];
   const auto node = static_cast<std::uint32_t>(s.nodes.size());
@@ -26,6 +34,7 @@ BranchAnchor strongest_point(const Skeleton& s, glm::vec2 p) {
   BranchAnchor best;
   float best_ratio = std::numeric_limits<float>::max();
   for (std::uint32_t e = 0; e < s.edges.size(); ++e) {
+    if (s.edges[e].carves) continue;  // a cut is not part of the shape's structure
     const SkeletonNode& a = s.nodes[s.edges[e].a];
     const SkeletonNode& b = s.nodes[s.edges[e].b];
     const glm::vec2 ab = b.position - a.position;
@@ -47,7 +56,9 @@ BranchAnchor strongest_point(const Skeleton& s, glm::vec2 p) {
 BranchAnchor nearest_node(const Skeleton& s, glm::vec2 p) {
   BranchAnchor best;
   float best_distance = std::numeric_limits<float>::max();
+  const std::vector<bool> structural = structural_nodes(s);
   for (std::uint32_t n = 0; n < s.nodes.size(); ++n) {
+    if (!structural[n]) continue;
     const float d = glm::length(s.nodes[n].position - p);
     if (d < best_distance) {
       best_distance = d;
@@ -60,7 +71,9 @@ BranchAnchor nearest_node(const Skeleton& s, glm::vec2 p) {
 BranchAnchor union_node(const Skeleton& s, glm::vec2 p) {
   BranchAnchor best;
   float best_depth = std::numeric_limits<float>::max();
+  const std::vector<bool> structural = structural_nodes(s);
   for (std::uint32_t n = 0; n < s.nodes.size(); ++n) {
+    if (!structural[n]) continue;
     const float depth = glm::length(s.nodes[n].position - p) - s.nodes[n].weight;
     if (depth < best_depth) {
       best_depth = depth;
@@ -112,7 +125,7 @@ std::int32_t largest_rank_at(const Skeleton& s, std::uint32_t node) {
 
 BranchAnchor join_branch(Skeleton& s, const BranchGesture& g, std::span<const ContourLoop> contour) {
   const SkeletonNode b0 = g.anchored.front();
-  const bool had_skeleton = !s.edges.empty();
+  const bool had_skeleton = std::any_of(s.edges.begin(), s.edges.end(), [](const SkeletonEdge& e) { return !e.carves; });
   BranchAnchor anchor;
   std::int32_t rank = 0;
   if (had_skeleton) {

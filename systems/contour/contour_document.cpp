@@ -89,6 +89,10 @@ Skeleton read_skeleton(const Reader& r, const json& root) {
     e.b = static_cast<std::uint32_t>(r.integer(r.member(edges[i], at, "b"), at + "/b", 0, last));
     if (e.a == e.b) r.fail(at, "an edge joins node " + std::to_string(e.a) + " to itself");
     e.rank = static_cast<std::int32_t>(r.integer(r.member(edges[i], at, "rank"), at + "/rank", -max_rank, max_rank));
+    if (const auto carve = edges[i].find("carve"); carve != edges[i].end()) {
+      if (!carve->is_boolean()) r.fail(at + "/carve", "expected true or false");
+      e.carves = carve->get<bool>();
+    }
     s.edges.push_back(e);
   }
   s.revision = 1;
@@ -172,7 +176,11 @@ std::string document_to_json(const ContourDocument& document) {
   json nodes = json::array();
   for (const SkeletonNode& n : document.skeleton.nodes) nodes.push_back({{"x", n.position.x}, {"y", n.position.y}, {"w", n.weight}});
   json edges = json::array();
-  for (const SkeletonEdge& e : document.skeleton.edges) edges.push_back({{"a", e.a}, {"b", e.b}, {"rank", e.rank}});
+  for (const SkeletonEdge& e : document.skeleton.edges) {
+    json edge = {{"a", e.a}, {"b", e.b}, {"rank", e.rank}};
+    if (e.carves) edge["carve"] = true;  // written only when set: documents without removal stay as they were
+    edges.push_back(std::move(edge));
+  }
   const json root = {{"format", format_name},
                      {"version", format_version},
                      {"skeleton", {{"nodes", nodes}, {"edges", edges}}},

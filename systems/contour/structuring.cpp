@@ -89,12 +89,12 @@ bool follow_tool(BranchGesture& g, glm::vec2 tool) {
   return true;
 }
 
-void append_branch(const BranchGesture& g, Skeleton& skeleton, std::int32_t rank) {
+void append_branch(const BranchGesture& g, Skeleton& skeleton, std::int32_t rank, bool carves) {
   const auto first = static_cast<std::uint32_t>(skeleton.nodes.size());
   for (const SkeletonNode& n : g.anchored) skeleton.nodes.push_back(n);
   skeleton.nodes.push_back(g.tip);
   const auto count = static_cast<std::uint32_t>(g.anchored.size());
-  for (std::uint32_t i = 0; i < count; ++i) skeleton.edges.push_back({first + i, first + i + 1, rank});
+  for (std::uint32_t i = 0; i < count; ++i) skeleton.edges.push_back({first + i, first + i + 1, rank, carves});
 }
 
 glm::vec2 next_direction(const Skeleton& base, const BranchGesture& g) {

@@ -31,9 +31,9 @@ float distance_to_half_line(glm::vec2 p, glm::vec2 origin, glm::vec2 direction);
 // A gesture that starts at `start` inside the shape whose field is `shape`.
 BranchGesture begin_branch(const SkeletonField& shape, glm::vec2 start);
 
-// Adds the gesture's nodes (anchored chain and tip) and edges to `skeleton`, every edge of `rank`:
-// the live shape while the stroke goes on.
-void append_branch(const BranchGesture& gesture, Skeleton& skeleton, std::int32_t rank);
+// Adds the gesture's nodes (anchored chain and tip) and edges to `skeleton`, every edge of `rank`
+// (and carving, for material removal): the live shape while the stroke goes on.
+void append_branch(const BranchGesture& gesture, Skeleton& skeleton, std::int32_t rank, bool carves = false);
 
 // Moves the tip to `tool` as the egg guide projects it. Returns true when that anchored the tip
 // as a new vertex; then `direction` must be set from the field with the anchored chain (next_direction).

@@ -6,6 +6,7 @@
 #include "components/structuring_gesture.hpp"
 #include "engine/input/input_frame.hpp"
 #include "systems/contour/branch_joining.hpp"
+#include "systems/contour/carving.hpp"
 #include "systems/contour/pen_phase.hpp"
 #include "systems/contour/stroke_operator.hpp"
 #include "systems/contour/structuring.hpp"
@@ -19,13 +20,31 @@ using contour::PenPhase;
 using input::EventKind;
 using input::InputEvent;
 
-void begin(StructuringGesture& gesture, const Skeleton& skeleton, glm::vec2 at) {
+// Structuring from inside, carving from outside; a stroke from the contour is posturing's.
+void begin(StructuringGesture& gesture, const Skeleton& skeleton, const Contour* shape, glm::vec2 at) {
   const contour::SkeletonField field(skeleton);
-  if (contour::choose_operator(field, at).op != StrokeOperator::structuring) return;
-  BranchGesture branch = contour::begin_branch(field, at);
+  const StrokeOperator op = contour::choose_operator(field, at).op;
+  if (op == StrokeOperator::structuring) {
+    gesture.branch = contour::begin_branch(field, at);
+  } else if (op == StrokeOperator::removal && shape != nullptr && !shape->loops.empty()) {
+    gesture.branch = contour::begin_carving(skeleton, *shape, at);
+  } else {
+    return;
+  }
   gesture.active = true;
+  gesture.carving = op == StrokeOperator::removal;
   gesture.base = skeleton;
-  gesture.branch = std::move(branch);
+}
+
+void finish(StructuringGesture& gesture, Skeleton& skeleton, const Contour* live) {
+  if (gesture.carving) {
+    contour::append_branch(gesture.branch, skeleton, 0, true);
+    ++skeleton.revision;
+  } else {
+    contour::join_branch(skeleton, gesture.branch, live != nullptr ? std::span<const ContourLoop>(live->loops) : std::span<const ContourLoop>());
+  }
+  gesture.active = false;
+  gesture.carving = false;
 }
 
 // During a stroke the skeleton is the base plus the branch after it: cutting the branch off
@@ -36,7 +55,9 @@ void restore_base(Skeleton& skeleton, const Skeleton& base) {
 }
 
 void follow(StructuringGesture& gesture, glm::vec2 tool) {
-  if (contour::follow_tool(gesture.branch, tool)) gesture.branch.direction = contour::next_direction(gesture.base, gesture.branch);
+  if (!contour::follow_tool(gesture.branch, tool)) return;
+  gesture.branch.direction =
+      gesture.carving ? contour::carving_direction(gesture.branch) : contour::next_direction(gesture.base, gesture.branch);
 }
 
 }  // namespace
@@ -53,7 +74,7 @@ void apply_structuring(ecs::World& world) {
   for (const InputEvent& e : frame->events) {
     const PenPhase phase = contour::pen_phase(e);
     if (phase == PenPhase::press && !gesture.active && !posturing_active) {
-      begin(gesture, skeleton, contour::pen_position(e));
+      begin(gesture, skeleton, world.read_singleton<Contour>(), contour::pen_position(e));
     } else if (phase == PenPhase::drag && gesture.active) {
       follow(gesture, contour::pen_position(e));
       changed = true;
@@ -61,16 +82,14 @@ void apply_structuring(ecs::World& world) {
       if (e.kind != EventKind::pen_leave) follow(gesture, contour::pen_position(e));
       record_studio_operation(world, gesture.base);
       restore_base(skeleton, gesture.base);
-      const Contour* live = world.read_singleton<Contour>();
-      contour::join_branch(skeleton, gesture.branch, live != nullptr ? std::span<const ContourLoop>(live->loops) : std::span<const ContourLoop>());
-      gesture.active = false;
+      finish(gesture, skeleton, world.read_singleton<Contour>());
       changed = false;
     }
   }
   if (changed) {
     // The live shape: the skeleton as it was, plus the branch so far.
     restore_base(skeleton, gesture.base);
-    contour::append_branch(gesture.branch, skeleton, 0);
+    contour::append_branch(gesture.branch, skeleton, 0, gesture.carving);
     ++skeleton.revision;
   }
 }

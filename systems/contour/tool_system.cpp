@@ -1,10 +1,12 @@
 #include "systems/contour/tool_system.hpp"
 
+#include "components/contour.hpp"
 #include "components/pointer.hpp"
 #include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "components/tool.hpp"
+#include "systems/contour/carving.hpp"
 #include "systems/contour/stroke_operator.hpp"
 
 namespace sks::systems {
@@ -17,7 +19,7 @@ Tool tool_at(const ecs::World& world) {
   if (gesture != nullptr && gesture->active) {
     tool.position = gesture->branch.tip.position;
     tool.radius = gesture->branch.tip.weight;
-    tool.would_start = static_cast<std::uint8_t>(StrokeOperator::structuring);
+    tool.would_start = static_cast<std::uint8_t>(gesture->carving ? StrokeOperator::removal : StrokeOperator::structuring);
     tool.drawing = true;
     return tool;
   }
@@ -34,6 +36,9 @@ Tool tool_at(const ecs::World& world) {
   const contour::OperatorChoice choice = contour::choose_operator(contour::SkeletonField(*skeleton), pointer->position);
   tool.position = choice.snapped;
   tool.radius = choice.op == StrokeOperator::structuring ? choice.distance : 0.0f;
+  const Contour* shape = world.read_singleton<Contour>();
+  if (choice.op == StrokeOperator::removal && shape != nullptr && !shape->loops.empty())
+    tool.radius = contour::carving_width(*skeleton, *shape, pointer->position);
   tool.would_start = static_cast<std::uint8_t>(choice.op);
   return tool;
 }

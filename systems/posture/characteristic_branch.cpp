@@ -12,7 +12,8 @@ namespace sks::posture {
 namespace {
 
 std::uint32_t other_end(const SkeletonEdge& e, std::uint32_t node) { return e.a == node ? e.b : e.a; }
-bool touches(const SkeletonEdge& e, std::uint32_t node) { return e.a == node || e.b == node; }
+// Carving edges are cuts, not structure: a branch never runs along one.
+bool touches(const SkeletonEdge& e, std::uint32_t node) { return !e.carves && (e.a == node || e.b == node); }
 
 std::size_t edges_at_or_above(const Skeleton& s, std::uint32_t node, std::int32_t rank) {
   std::size_t n = 0;
@@ -69,7 +70,7 @@ std::vector<std::uint32_t> grow(const Skeleton& s, std::uint32_t from, std::uint
 
 CharacteristicBranch characteristic_branch(const Skeleton& s, glm::vec2 p) {
   CharacteristicBranch branch;
-  if (s.edges.empty()) return branch;
+  if (std::none_of(s.edges.begin(), s.edges.end(), [](const SkeletonEdge& e) { return !e.carves; })) return branch;
   const contour::BranchAnchor q = contour::strongest_point(s, p);
   const std::uint32_t edge = q.splits_edge ? q.edge : edge_at_node(s, q.node, p);
   const SkeletonEdge& grabbed = s.edges[edge];

@@ -32,6 +32,7 @@ inline constexpr float contour_half_width = 1.5f;
 // are darker than paper in every channel. Ranks from the most predominant down.
 inline constexpr Rgb rank_colours[] = {{0.16f, 0.36f, 0.80f}, {0.10f, 0.58f, 0.56f}, {0.84f, 0.50f, 0.12f}, {0.72f, 0.22f, 0.50f}};
 inline constexpr Rgba node_disc{0.16f, 0.36f, 0.80f, 0.35f};
+inline constexpr Rgb carving_edge{0.82f, 0.20f, 0.16f};
 inline constexpr float skeleton_half_width = 1.25f;
 inline constexpr float label_height = 10.0f;
 inline constexpr Rgb codon_convex_maximum{0.80f, 0.16f, 0.14f};   // M+

@@ -40,7 +40,7 @@ void append_skeleton(const Skeleton& skeleton, float feather, std::vector<Overla
   for (const SkeletonEdge& e : skeleton.edges) {
     if (e.a >= skeleton.nodes.size() || e.b >= skeleton.nodes.size()) continue;
     const auto level = static_cast<std::size_t>(std::clamp(top_rank - e.rank, 0, static_cast<int>(rank_colour_count) - 1));
-    std::vector<ShapeVertex>& out = batch_for(batches, false, opaque(style::rank_colours[level]));
+    std::vector<ShapeVertex>& out = batch_for(batches, false, opaque(e.carves ? style::carving_edge : style::rank_colours[level]));
     const glm::vec2 a = skeleton.nodes[e.a].position;
     const glm::vec2 b = skeleton.nodes[e.b].position;
     const CentrePoint line[] = {{a, style::skeleton_half_width}, {b, style::skeleton_half_width}};
@@ -106,11 +106,13 @@ void append_codons(const Contour& contour, double threshold, float feather, std:
   }
 }
 
-// The tool's circle: the radius a structuring stroke draws (or would start) with, or where a
-// posturing stroke would grab the contour.
+// The tool's circle: the radius a structuring stroke draws (or would start) with, in blue; a cut's,
+// in red; or where a posturing stroke would grab the contour.
 void append_tool(const Tool& tool, float feather, std::vector<OverlayBatch>& batches) {
   if (tool.op() == StrokeOperator::structuring && tool.radius > 0.0f)
     append_ring_quad(tool.position, tool.radius, style::ring_half_thickness, feather, batch_for(batches, true, style::pointer_ring));
+  else if (tool.op() == StrokeOperator::removal && tool.radius > 0.0f)
+    append_ring_quad(tool.position, tool.radius, style::ring_half_thickness, feather, batch_for(batches, true, style::eraser_ring));
   else if (tool.op() == StrokeOperator::posturing)
     append_ring_quad(tool.position, style::grab_ring_radius, 2.0f * style::ring_half_thickness, feather,
                      batch_for(batches, true, style::grab_ring));

@@ -12,6 +12,7 @@ sketchstage_test(contour_tests
     branch_joining_test.cpp
     studio_view_system_test.cpp
     stroke_operator_test.cpp
+    carving_test.cpp
     tool_system_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS contour)

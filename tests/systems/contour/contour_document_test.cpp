@@ -87,6 +87,24 @@ TEST(ContourDocument, MalformedDocumentsNameTheFaultsPlace) {
                  "/skeleton/edges/0: an edge joins node 0 to itself");
   expect_refused(std::string(header) + R"("skeleton": {"nodes": [], "edges": []}, "contours": [[[1, 2], [3]]]})",
                  "/contours/0/1: expected [x, y]");
+  expect_refused(std::string(header) +
+                     R"("skeleton": {"nodes": [{"x": 1, "y": 2, "w": 3}, {"x": 9, "y": 2, "w": 3}],
+                        "edges": [{"a": 0, "b": 1, "rank": 0, "carve": "yes"}]}, "contours": []})",
+                 "/skeleton/edges/0/carve: expected true or false");
+}
+
+TEST(ContourDocument, CarvingEdgesAreKeptAndPlainOnesStayAsTheyWere) {
+  Skeleton s = initial_skeleton();
+  s.nodes.push_back({{640, 200}, 20});
+  s.nodes.push_back({{640, 320}, 18});
+  s.edges.push_back({2, 3, 0, true});
+  const std::string json = document_to_json(document_of(s));
+  ASSERT_NE(json.find("\"carve\""), std::string::npos);
+  EXPECT_EQ(json.find("\"carve\""), json.rfind("\"carve\"")) << "written once, for the carving edge only";
+  const ContourDocument back = parse_document(json, "carve.json");
+  ASSERT_EQ(back.skeleton.edges.size(), 2u);
+  EXPECT_FALSE(back.skeleton.edges[0].carves);
+  EXPECT_TRUE(back.skeleton.edges[1].carves);
 }
 
 TEST(ContourDocument, OpeningAMissingFileNamesIt) {

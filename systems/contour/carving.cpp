@@ -1,0 +1,48 @@
+#include "systems/contour/carving.hpp"
+
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
+#include "systems/contour/stroke_operator.hpp"
+#include "systems/contour/structuring.hpp"
+
+namespace sks::contour {
+
+ContourNearest nearest_on_contour(const Contour& contour, glm::vec2 p) {
+  ContourNearest best;
+  for (const ContourLoop& loop : contour.loops)
+    for (const glm::vec2 q : loop.points) {
+      const float d = glm::distance(p, q);
+      if (!best.found || d < best.distance) best = {true, q, d};
+    }
+  return best;
+}
+
+float carving_width(const Skeleton& skeleton, const Contour& contour, glm::vec2 p) {
+  float heaviest = 0.0f;
+  for (const SkeletonNode& n : skeleton.nodes) heaviest = std::max(heaviest, n.weight);
+  const ContourNearest nearest = nearest_on_contour(contour, p);
+  const auto least = static_cast<float>(contour_snapping_distance);
+  return std::clamp(nearest.distance, least, std::max(least, 0.5f * heaviest));
+}
+
+BranchGesture begin_carving(const Skeleton& skeleton, const Contour& contour, glm::vec2 p) {
+  BranchGesture g;
+  const ContourNearest nearest = nearest_on_contour(contour, p);
+  if (!nearest.found) return g;
+  const float w0 = carving_width(skeleton, contour, p);
+  g.anchored.push_back({p, w0});
+  g.tip = {p, w0 * branch_weight_decay};
+  g.direction = nearest.distance > 0.0f ? (nearest.point - p) / nearest.distance : glm::vec2(1.0f, 0.0f);
+  return g;
+}
+
+glm::vec2 carving_direction(const BranchGesture& g) {
+  if (g.anchored.size() < 2) return g.direction;
+  const glm::vec2 along = g.anchored.back().position - g.anchored[g.anchored.size() - 2].position;
+  const float length = glm::length(along);
+  return length > 0.0f ? along / length : g.direction;
+}
+
+}  // namespace sks::contour
