@@ -60,10 +60,13 @@ TEST(StudioSession, AStrokeStartedNearTheContourAddsADetail) {
   EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.back().rank, -1);
 }
 
-TEST(StudioSession, AStrokeFromOutsideChangesNothingYet) {
+TEST(StudioSession, AStrokeFromOutsideCarvesInsteadOfGrowing) {
   Simulation sim = make_studio_simulation();
   run(upward_stroke(600.0f), sim);
-  EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.size(), 1u);
+  const Skeleton& s = *sim.world().read_singleton<Skeleton>();
+  ASSERT_GT(s.edges.size(), 1u);
+  EXPECT_FALSE(s.edges[0].carves) << "the oval stays";
+  for (std::size_t i = 1; i < s.edges.size(); ++i) EXPECT_TRUE(s.edges[i].carves) << "a cut, not a branch: edge " << i;
 }
 
 TEST(StudioSession, AScriptedSessionReplaysWithTheSameHashes) {
