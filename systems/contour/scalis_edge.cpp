@@ -25,41 +25,36 @@ constexpr double min_weight = 1e-3;
 
 // The edge in its own frame, as seen from the query point.
 struct LocalFrame {
-  glm::dvec2 axis{0.0};         // unit vector a -> b
   glm::dvec2 perpendicular{0.0};  // from the axis to p
-  double along = 0.0;           // p's coordinate on the axis
+  double along = 0.0;             // p's coordinate on the axis
   double distance_squared = 0.0;  // |perpendicular|^2
-  double length = 0.0;
-  double weight_a = 0.0;
-  double slope = 0.0;  // weight change per pixel
 };
 
 // [t0, t1] where the kernel is non-zero: (t - along)^2 + h^2 <= k^2 s(t)^2, within [0, length].
-bool support_interval(const LocalFrame& f, double& t0, double& t1) {
-  const double alpha = 1.0 - k_squared * f.slope * f.slope;
+bool support_interval(const PreparedEdge& e, const LocalFrame& f, double& t0, double& t1) {
   t0 = 0.0;
-  t1 = f.length;
-  if (alpha > 1e-9) {
-    const double beta = f.along + k_squared * f.weight_a * f.slope;
-    const double gamma = f.along * f.along + f.distance_squared - k_squared * f.weight_a * f.weight_a;
-    const double discriminant = beta * beta - alpha * gamma;
+  t1 = e.length;
+  if (e.support_alpha > 1e-9) {
+    const double beta = f.along + e.support_beta_term;
+    const double gamma = f.along * f.along + f.distance_squared - e.support_gamma_term;
+    const double discriminant = beta * beta - e.support_alpha * gamma;
     if (discriminant <= 0.0) return false;
     const double root = std::sqrt(discriminant);
-    t0 = std::max(t0, (beta - root) / alpha);
-    t1 = std::min(t1, (beta + root) / alpha);
+    t0 = std::max(t0, (beta - root) / e.support_alpha);
+    t1 = std::min(t1, (beta + root) / e.support_alpha);
   }
   // A taper steeper than 1/k has no single interval; the integrand's clamp handles it.
   return t1 > t0;
 }
 
 template <bool with_gradient, std::size_t N>
-void integrate_piece(const LocalFrame& f, double ta, double tb, const std::array<double, N>& nodes,
+void integrate_piece(const PreparedEdge& e, const LocalFrame& f, double ta, double tb, const std::array<double, N>& nodes,
                      const std::array<double, N>& weights, FieldSample& sample) {
   const double middle = 0.5 * (ta + tb);
   const double half = 0.5 * (tb - ta);
   for (std::size_t i = 0; i < N; ++i) {
     const double t = middle + half * nodes[i];
-    const double s = f.weight_a + f.slope * t;
+    const double s = e.weight_a + e.slope * t;
     const double v = t - f.along;
     const double q = 1.0 - (f.distance_squared + v * v) / (k_squared * s * s);
     if (q <= 0.0) continue;
@@ -67,45 +62,39 @@ void integrate_piece(const LocalFrame& f, double ta, double tb, const std::array
     sample.value += w * q * q * q / s;
     if constexpr (with_gradient) {
       const double pull = w * (-6.0 * q * q / (k_squared * s * s * s));
-      sample.gradient += pull * (f.perpendicular - v * f.axis);
+      sample.gradient += pull * (f.perpendicular - v * e.axis);
     }
   }
 }
 
 template <bool with_gradient, bool coarse>
-void accumulate(const EdgeGeometry& edge, glm::dvec2 p, FieldSample& sample) {
+void accumulate(const PreparedEdge& e, glm::dvec2 p, FieldSample& sample) {
+  if (e.length == 0.0) return;
   LocalFrame f;
-  const glm::dvec2 ab = edge.b - edge.a;
-  f.length = std::sqrt(glm::dot(ab, ab));
-  if (f.length < 1e-9) return;
-  f.axis = ab / f.length;
-  const glm::dvec2 d = p - edge.a;
-  f.along = glm::dot(d, f.axis);
-  f.perpendicular = d - f.along * f.axis;
+  const glm::dvec2 d = p - e.a;
+  f.along = glm::dot(d, e.axis);
+  f.perpendicular = d - f.along * e.axis;
   f.distance_squared = glm::dot(f.perpendicular, f.perpendicular);
-  f.weight_a = std::max(edge.weight_a, min_weight);
-  const double weight_b = std::max(edge.weight_b, min_weight);
-  f.slope = (weight_b - f.weight_a) / f.length;
 
   double t0 = 0.0;
   double t1 = 0.0;
-  if (!support_interval(f, t0, t1)) return;
+  if (!support_interval(e, f, t0, t1)) return;
 
   FieldSample edge_sample;
   // Pieces over which the weight changes by at most 25%, so 6 nodes stay accurate.
-  const double s0 = f.weight_a + f.slope * t0;
-  const double s1 = f.weight_a + f.slope * t1;
+  const double s0 = e.weight_a + e.slope * t0;
+  const double s1 = e.weight_a + e.slope * t1;
   const double rising = s1 >= s0 ? 1.0 : -1.0;
   double ta = t0;
   double s = s0;
   while (ta < t1) {
     const double next_s = rising > 0.0 ? s * max_weight_ratio_per_piece : s / max_weight_ratio_per_piece;
-    const bool last = f.slope == 0.0 || (rising > 0.0 ? next_s >= s1 : next_s <= s1);
-    const double tb = last ? t1 : (next_s - f.weight_a) / f.slope;
+    const bool last = e.slope == 0.0 || (rising > 0.0 ? next_s >= s1 : next_s <= s1);
+    const double tb = last ? t1 : (next_s - e.weight_a) / e.slope;
     if constexpr (coarse) {
-      integrate_piece<with_gradient>(f, ta, tb, gauss4_nodes, gauss4_weights, edge_sample);
+      integrate_piece<with_gradient>(e, f, ta, tb, gauss4_nodes, gauss4_weights, edge_sample);
     } else {
-      integrate_piece<with_gradient>(f, ta, tb, gauss6_nodes, gauss6_weights, edge_sample);
+      integrate_piece<with_gradient>(e, f, ta, tb, gauss6_nodes, gauss6_weights, edge_sample);
     }
     ta = tb;
     s = next_s;
@@ -117,17 +106,38 @@ void accumulate(const EdgeGeometry& edge, glm::dvec2 p, FieldSample& sample) {
 
 }  // namespace
 
-void accumulate_edge(const EdgeGeometry& edge, glm::dvec2 p, FieldSample& sample) {
+PreparedEdge::PreparedEdge(const EdgeGeometry& edge) {
+  const glm::dvec2 ab = edge.b - edge.a;
+  const double ab_length = std::sqrt(glm::dot(ab, ab));
+  if (ab_length < 1e-9) return;
+  a = edge.a;
+  length = ab_length;
+  axis = ab / ab_length;
+  weight_a = std::max(edge.weight_a, min_weight);
+  const double weight_b = std::max(edge.weight_b, min_weight);
+  slope = (weight_b - weight_a) / ab_length;
+  support_alpha = 1.0 - k_squared * slope * slope;
+  support_beta_term = k_squared * weight_a * slope;
+  support_gamma_term = k_squared * weight_a * weight_a;
+}
+
+void accumulate_edge(const PreparedEdge& edge, glm::dvec2 p, FieldSample& sample) {
   accumulate<true, false>(edge, p, sample);
 }
 
-double edge_value(const EdgeGeometry& edge, glm::dvec2 p) {
+void accumulate_edge(const EdgeGeometry& edge, glm::dvec2 p, FieldSample& sample) {
+  accumulate<true, false>(PreparedEdge(edge), p, sample);
+}
+
+double edge_value(const PreparedEdge& edge, glm::dvec2 p) {
   FieldSample sample;
   accumulate<false, false>(edge, p, sample);
   return sample.value;
 }
 
-double coarse_edge_value(const EdgeGeometry& edge, glm::dvec2 p) {
+double edge_value(const EdgeGeometry& edge, glm::dvec2 p) { return edge_value(PreparedEdge(edge), p); }
+
+double coarse_edge_value(const PreparedEdge& edge, glm::dvec2 p) {
   FieldSample sample;
   accumulate<false, true>(edge, p, sample);
   return sample.value;

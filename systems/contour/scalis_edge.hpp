@@ -24,17 +24,37 @@ struct EdgeGeometry {
   double weight_b = 1.0;
 };
 
+// An edge with what every query needs worked out once (its frame, clamped weights, the
+// support quadratic's constants), so the field's grid stores these and a query starts at the
+// point-dependent part. The same operations in the same order as from EdgeGeometry: the results
+// are the same bits.
+struct PreparedEdge {
+  PreparedEdge() = default;
+  explicit PreparedEdge(const EdgeGeometry& edge);
+
+  glm::dvec2 a{0.0};
+  glm::dvec2 axis{0.0};  // unit vector a -> b
+  double length = 0.0;   // 0 for an edge too short to integrate over
+  double weight_a = 0.0;
+  double slope = 0.0;              // weight change per pixel
+  double support_alpha = 0.0;      // 1 - k^2 slope^2
+  double support_beta_term = 0.0;  // k^2 weight_a slope
+  double support_gamma_term = 0.0; // k^2 weight_a^2
+};
+
 struct FieldSample {
   double value = 0.0;
   glm::dvec2 gradient{0.0};
 };
 
 // Adds the edge's value and gradient at p into `sample`.
+void accumulate_edge(const PreparedEdge& edge, glm::dvec2 p, FieldSample& sample);
 void accumulate_edge(const EdgeGeometry& edge, glm::dvec2 p, FieldSample& sample);
 // The value alone.
+double edge_value(const PreparedEdge& edge, glm::dvec2 p);
 double edge_value(const EdgeGeometry& edge, glm::dvec2 p);
 // The value with 4-point quadrature (relative error about 2e-3): marching squares only needs the
 // side of the iso-line, and Newton projection with the full field corrects the positions.
-double coarse_edge_value(const EdgeGeometry& edge, glm::dvec2 p);
+double coarse_edge_value(const PreparedEdge& edge, glm::dvec2 p);
 
 }  // namespace sks::contour

@@ -27,18 +27,22 @@ constexpr int max_cells_per_axis = 512;
 }  // namespace
 
 SkeletonField::SkeletonField(const Skeleton& skeleton) {
+  std::vector<EdgeGeometry> geometry;
+  geometry.reserve(skeleton.edges.size());
   for (const SkeletonEdge& edge : skeleton.edges) {
     if (edge.a >= skeleton.nodes.size() || edge.b >= skeleton.nodes.size() || edge.a == edge.b) continue;
     const SkeletonNode& a = skeleton.nodes[edge.a];
     const SkeletonNode& b = skeleton.nodes[edge.b];
-    edges_.push_back({glm::dvec2(a.position), glm::dvec2(b.position), a.weight, b.weight});
+    geometry.push_back({glm::dvec2(a.position), glm::dvec2(b.position), a.weight, b.weight});
   }
-  if (edges_.empty()) return;
+  if (geometry.empty()) return;
+  edges_.reserve(geometry.size());
+  for (const EdgeGeometry& e : geometry) edges_.emplace_back(e);
   Box all;
   min_weight_ = std::numeric_limits<double>::max();
   std::vector<double> reaches;
-  reaches.reserve(edges_.size());
-  for (const EdgeGeometry& e : edges_) {
+  reaches.reserve(geometry.size());
+  for (const EdgeGeometry& e : geometry) {
     reaches.push_back(std::max(e.weight_a, e.weight_b));
     const Box box = support_box(e);
     support_boxes_.emplace_back(box.lo.x, box.lo.y, box.hi.x, box.hi.y);
@@ -70,12 +74,12 @@ SkeletonField::SkeletonField(const Skeleton& skeleton) {
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) visit(static_cast<std::size_t>(y) * static_cast<std::size_t>(columns_) + x);
   };
-  for (const EdgeGeometry& e : edges_) for_cells_of(e, [&](std::size_t cell) { ++counts[cell + 1]; });
+  for (const EdgeGeometry& e : geometry) for_cells_of(e, [&](std::size_t cell) { ++counts[cell + 1]; });
   for (std::size_t c = 0; c < cells; ++c) counts[c + 1] += counts[c];
   cell_starts_ = counts;
   cell_edges_.resize(counts[cells]);
-  for (std::uint32_t i = 0; i < edges_.size(); ++i)
-    for_cells_of(edges_[i], [&](std::size_t cell) { cell_edges_[counts[cell]++] = i; });
+  for (std::uint32_t i = 0; i < geometry.size(); ++i)
+    for_cells_of(geometry[i], [&](std::size_t cell) { cell_edges_[counts[cell]++] = i; });
 }
 
 int SkeletonField::cell_index(glm::dvec2 p) const {

@@ -33,7 +33,7 @@ class SkeletonField {
 
  private:
   int cell_index(glm::dvec2 p) const;
-  template <double (*edge_term)(const EdgeGeometry&, glm::dvec2)>
+  template <double (*edge_term)(const PreparedEdge&, glm::dvec2)>
   double sum_values(glm::dvec2 p) const {
     const int cell = cell_index(p);
     if (cell < 0) return 0.0;
@@ -50,7 +50,7 @@ class SkeletonField {
     return p.x >= box.x && p.y >= box.y && p.x <= box.z && p.y <= box.w;
   }
 
-  std::vector<EdgeGeometry> edges_;
+  std::vector<PreparedEdge> edges_;
   std::vector<glm::dvec4> support_boxes_;  // lo.x, lo.y, hi.x, hi.y
   glm::dvec2 origin_{0.0};
   double cell_size_ = 1.0;
