@@ -20,6 +20,7 @@ class Lattice {
     columns_ = static_cast<int>(std::ceil(extent.x / cell)) + 1;
     rows_ = static_cast<int>(std::ceil(extent.y / cell)) + 1;
     values_.resize(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_));
+    side_only_.resize(values_.size(), false);
     fill_values();
   }
 
@@ -38,9 +39,8 @@ class Lattice {
     const int y = static_cast<int>(n / static_cast<std::size_t>(columns_));
     const int x2 = id % 2 == 0 ? x + 1 : x;
     const int y2 = id % 2 == 0 ? y : y + 1;
-    // Fresh values: a node may hold only its side (see fill_values), not its value.
-    const double f0 = evaluate(x, y);
-    const double f1 = evaluate(x2, y2);
+    const double f0 = exact_excess(x, y);
+    const double f1 = exact_excess(x2, y2);
     const double t = f0 / (f0 - f1);
     return node_position(x, y) + t * (node_position(x2, y2) - node_position(x, y));
   }
@@ -65,6 +65,9 @@ class Lattice {
     const glm::dvec2 p = node_position(x, y);
     return field_.unreachable(p) ? -iso_value : field_.coarse_value(p) - iso_value;
   }
+
+  // A node may hold only its side (see fill_values); the others hold the value itself.
+  double exact_excess(int x, int y) const { return side_only_[node(x, y)] ? evaluate(x, y) : excess(x, y); }
 
   static bool clearly_outside(std::initializer_list<double> neighbours) {
     for (const double v : neighbours)
@@ -101,7 +104,9 @@ class Lattice {
     for (int y = 0; y < rows_; ++y)
       for (int x = y % 2 == 0 ? 1 : 0; x < columns_; x += y % 2 == 0 ? 2 : 1) {
         double side = 0.0;
-        values_[node(x, y)] = side_from_neighbours(x, y, side) ? side : evaluate(x, y);
+        const bool inferred = side_from_neighbours(x, y, side);
+        values_[node(x, y)] = inferred ? side : evaluate(x, y);
+        side_only_[node(x, y)] = inferred;
       }
   }
 
@@ -112,6 +117,7 @@ class Lattice {
   int columns_ = 0;
   int rows_ = 0;
   std::vector<double> values_;
+  std::vector<bool> side_only_;
 };
 
 constexpr std::size_t no_edge = SIZE_MAX;
