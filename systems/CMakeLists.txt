@@ -5,6 +5,7 @@ add_library(sketchstage_systems STATIC
   history/edit_history_ops.cpp
   contour/scalis_edge.cpp
   contour/skeleton_field.cpp
+  contour/marching_lattice.cpp
   contour/marching_squares.cpp
   contour/contour_extraction.cpp
   contour/curvature_word.cpp
