@@ -63,10 +63,7 @@ MarchingLattice::MarchingLattice(const SkeletonField& field, const LatticeFrame&
   fill_values();
 }
 
-double MarchingLattice::evaluate(int x, int y) const {
-  const glm::dvec2 p = node_position(x, y);
-  return field_.unreachable(p) ? -iso_value : field_.coarse_value(p) - iso_value;
-}
+double MarchingLattice::evaluate(int x, int y) const { return field_.coarse_value(node_position(x, y)) - iso_value; }
 
 // Nodes at even coordinates first; the others from them where the side is clear.
 bool MarchingLattice::side_from_neighbours(int x, int y, double& side) const {

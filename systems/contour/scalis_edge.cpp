@@ -31,7 +31,9 @@ struct LocalFrame {
 };
 
 // [t0, t1] where the kernel is non-zero: (t - along)^2 + h^2 <= k^2 s(t)^2, within [0, length].
-bool support_interval(const PreparedEdge& e, const LocalFrame& f, double& t0, double& t1) {
+// Forced inline: g++ otherwise shares one out-of-line copy among the four integrators, and
+// calling it took about a third of a full extraction's time (measured at 100 and 1000 edges).
+[[gnu::always_inline]] inline bool support_interval(const PreparedEdge& e, const LocalFrame& f, double& t0, double& t1) {
   t0 = 0.0;
   t1 = e.length;
   if (e.support_alpha > 1e-9) {
