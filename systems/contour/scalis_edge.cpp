@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace sks::contour {
@@ -107,6 +108,11 @@ void accumulate(const PreparedEdge& e, glm::dvec2 p, FieldSample& sample) {
 }
 
 }  // namespace
+
+AxisBox support_box(const EdgeGeometry& edge) {
+  const double reach = kernel_support * std::max(edge.weight_a, edge.weight_b);
+  return {glm::min(edge.a, edge.b) - reach, glm::max(edge.a, edge.b) + reach};
+}
 
 PreparedEdge::PreparedEdge(const EdgeGeometry& edge) {
   const glm::dvec2 ab = edge.b - edge.a;

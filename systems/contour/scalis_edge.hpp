@@ -11,6 +11,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "systems/contour/axis_box.hpp"
+
 namespace sks::contour {
 
 inline constexpr double kernel_support = 2.0;  // k: a point of weight s reaches k*s
@@ -23,6 +25,9 @@ struct EdgeGeometry {
   double weight_a = 1.0;
   double weight_b = 1.0;
 };
+
+// Where the edge's field can be non-zero: its bounding box grown by the reach of its heavier end.
+AxisBox support_box(const EdgeGeometry& edge);
 
 // An edge with what every query needs worked out once (its frame, clamped weights, the
 // support quadratic's constants), so the field's grid stores these and a query starts at the

@@ -15,12 +15,6 @@ struct Box {
   glm::dvec2 hi{std::numeric_limits<double>::lowest()};
 };
 
-// The edge's support: its bounding box grown by the reach of its heavier end.
-Box support_box(const EdgeGeometry& e) {
-  const double reach = kernel_support * std::max(e.weight_a, e.weight_b);
-  return {glm::min(e.a, e.b) - reach, glm::max(e.a, e.b) + reach};
-}
-
 // Cells per axis are capped so a stray far node cannot allocate an enormous grid.
 constexpr int max_cells_per_axis = 512;
 
@@ -44,7 +38,7 @@ SkeletonField::SkeletonField(const Skeleton& skeleton) {
   reaches.reserve(geometry.size());
   for (const EdgeGeometry& e : geometry) {
     reaches.push_back(std::max(e.weight_a, e.weight_b));
-    const Box box = support_box(e);
+    const AxisBox box = support_box(e);
     support_boxes_.emplace_back(box.lo.x, box.lo.y, box.hi.x, box.hi.y);
     all.lo = glm::min(all.lo, box.lo);
     all.hi = glm::max(all.hi, box.hi);
@@ -66,7 +60,7 @@ SkeletonField::SkeletonField(const Skeleton& skeleton) {
   const std::size_t cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
   std::vector<std::uint32_t> counts(cells + 1, 0);
   auto for_cells_of = [&](const EdgeGeometry& e, auto&& visit) {
-    const Box box = support_box(e);
+    const AxisBox box = support_box(e);
     const int x0 = std::clamp(static_cast<int>((box.lo.x - origin_.x) / cell_size_), 0, columns_ - 1);
     const int x1 = std::clamp(static_cast<int>((box.hi.x - origin_.x) / cell_size_), 0, columns_ - 1);
     const int y0 = std::clamp(static_cast<int>((box.lo.y - origin_.y) / cell_size_), 0, rows_ - 1);
