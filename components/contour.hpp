@@ -9,6 +9,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/skeleton.hpp"
+
 namespace sks {
 
 struct ContourLoop {
@@ -18,6 +20,14 @@ struct ContourLoop {
   static constexpr auto fields() { return std::make_tuple(&ContourLoop::points, &ContourLoop::hole); }
 };
 
+// A skeleton edge by what its field depends on: the positions and weights of its two ends.
+struct ContourSourceEdge {
+  SkeletonNode a;
+  SkeletonNode b;
+
+  static constexpr auto fields() { return std::make_tuple(&ContourSourceEdge::a, &ContourSourceEdge::b); }
+};
+
 struct Contour {
   static constexpr std::uint16_t component_id = 31;
   static constexpr const char* component_name = "Contour";
@@ -25,9 +35,12 @@ struct Contour {
   std::vector<ContourLoop> loops;
   float spacing = 2.0f;                  // arc length between samples, pixels
   std::uint32_t skeleton_revision = 0;   // the Skeleton revision this contour was extracted from
+  // That skeleton's edges, in its order: the next change is compared with them to find where the
+  // field moved, so only there does a tracked contour need its topology checked.
+  std::vector<ContourSourceEdge> source_edges;
 
   static constexpr auto fields() {
-    return std::make_tuple(&Contour::loops, &Contour::spacing, &Contour::skeleton_revision);
+    return std::make_tuple(&Contour::loops, &Contour::spacing, &Contour::skeleton_revision, &Contour::source_edges);
   }
 };
 

@@ -7,6 +7,7 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "systems/contour/contour_extraction.hpp"
+#include "systems/contour/dirty_region.hpp"
 
 namespace sks::contour {
 
@@ -165,6 +166,7 @@ ContourDocument parse_document(std::string_view json_text, const std::string& na
   const SkeletonField field(document.skeleton);
   document.contour.loops = extract_contour(field, document.contour.spacing);
   document.contour.skeleton_revision = document.skeleton.revision;
+  document.contour.source_edges = source_edges(document.skeleton);
   return document;
 }
 
