@@ -46,6 +46,12 @@ double sample_spacing(const SkeletonField& field, const ExtractionSettings& sett
   return std::max(0.25, std::min(settings.max_spacing, settings.spacing_per_weight * field.min_weight()));
 }
 
+double lattice_cell(const SkeletonField& field, const ExtractionSettings& settings) {
+  const glm::dvec2 extent = field.upper_corner() - field.lower_corner();
+  const double area_cell = std::sqrt(extent.x * extent.y / settings.max_lattice_nodes);
+  return std::max({0.5 * field.min_weight(), area_cell, 0.25});
+}
+
 glm::dvec2 project_onto_contour(const SkeletonField& field, glm::dvec2 p, int steps, double max_step) {
   for (int i = 0; i < steps; ++i) {
     const FieldSample s = field.sample(p);
@@ -63,10 +69,7 @@ std::vector<ContourLoop> extract_contour(const SkeletonField& field, float& spac
   std::vector<ContourLoop> loops;
   spacing = static_cast<float>(sample_spacing(field, settings));
   if (field.empty()) return loops;
-  // Half the smallest weight, grown if the lattice would exceed its bound.
-  const glm::dvec2 extent = field.upper_corner() - field.lower_corner();
-  const double area_cell = std::sqrt(extent.x * extent.y / settings.max_lattice_nodes);
-  const double cell = std::max({0.5 * field.min_weight(), area_cell, 0.25});
+  const double cell = lattice_cell(field, settings);
   const double max_step = 0.5 * field.min_weight();
   for (std::vector<glm::dvec2>& coarse : march_squares(field, cell)) {
     for (glm::dvec2& p : coarse) p = project_onto_contour(field, p, newton_steps_before_resampling, max_step);

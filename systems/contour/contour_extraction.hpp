@@ -19,6 +19,9 @@ struct ExtractionSettings {
 
 double sample_spacing(const SkeletonField& field, const ExtractionSettings& settings = {});
 
+// The marching-squares cell: half the smallest weight, grown if the lattice would exceed its bound.
+double lattice_cell(const SkeletonField& field, const ExtractionSettings& settings = {});
+
 // Moves p onto F = 1 by `steps` Newton steps, each at most `max_step` pixels long.
 glm::dvec2 project_onto_contour(const SkeletonField& field, glm::dvec2 p, int steps, double max_step);
 

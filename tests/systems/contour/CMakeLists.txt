@@ -5,6 +5,7 @@ sketchstage_test(contour_tests
     marching_squares_test.cpp
     contour_extraction_test.cpp
     dirty_region_test.cpp
+    region_topology_test.cpp
     curvature_word_test.cpp
     contour_system_test.cpp
     contour_document_test.cpp
