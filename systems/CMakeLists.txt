@@ -10,6 +10,7 @@ add_library(sketchstage_systems STATIC
   contour/contour_extraction.cpp
   contour/dirty_region.cpp
   contour/region_topology.cpp
+  contour/contour_tracking.cpp
   contour/curvature_word.cpp
   contour/contour_system.cpp
   contour/contour_document.cpp

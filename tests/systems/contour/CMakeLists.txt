@@ -6,6 +6,7 @@ sketchstage_test(contour_tests
     contour_extraction_test.cpp
     dirty_region_test.cpp
     region_topology_test.cpp
+    contour_tracking_test.cpp
     curvature_word_test.cpp
     contour_system_test.cpp
     contour_document_test.cpp
