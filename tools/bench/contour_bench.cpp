@@ -69,3 +69,39 @@ BENCHMARK(BM_TrackContourOneTick)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark:
 
 }  // namespace
 }  // namespace sks::bench
+
+#include "systems/contour/contour_tracking.hpp"
+#include "systems/contour/dirty_region.hpp"
+
+namespace sks::bench {
+namespace {
+
+// The same tick with the topology check: marching squares over the moved edge's support, compared
+// with the tracked contour there (the check passes, so no tick extracts afresh).
+void BM_TrackContourOneTickWithTopologyCheck(benchmark::State& state) {
+  Skeleton skeleton = test::random_tree_skeleton(static_cast<std::uint32_t>(state.range(0)));
+  Contour contour;
+  contour.loops = contour::extract_contour(contour::SkeletonField(skeleton), contour.spacing);
+  contour.source_edges = contour::source_edges(skeleton);
+  std::size_t samples = 0;
+  std::size_t afresh = 0;
+  float step = 2.0f;
+  for (auto _ : state) {
+    skeleton.nodes.back().position.x += step;
+    step = -step;
+    const contour::SkeletonField field(skeleton);
+    std::vector<ContourSourceEdge> edges = contour::source_edges(skeleton);
+    if (contour::follow_skeleton_change(field, contour.source_edges, edges, contour) ==
+        contour::TrackingOutcome::extracted_afresh)
+      ++afresh;
+    contour.source_edges = std::move(edges);
+    samples = 0;
+    for (const ContourLoop& loop : contour.loops) samples += loop.points.size();
+  }
+  state.counters["samples"] = static_cast<double>(samples);
+  state.counters["afresh"] = static_cast<double>(afresh);
+}
+BENCHMARK(BM_TrackContourOneTickWithTopologyCheck)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sks::bench
