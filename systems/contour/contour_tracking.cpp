@@ -1,8 +1,10 @@
 #include "systems/contour/contour_tracking.hpp"
 
+#include <cmath>
 #include <vector>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "systems/contour/dirty_region.hpp"
 #include "systems/contour/marching_lattice.hpp"
@@ -54,6 +56,20 @@ std::vector<Block> disjoint_blocks(const std::vector<AxisBox>& dirty, const Latt
   return blocks;
 }
 
+// Tracking can fall behind a thin tip that moves fast and cut across it: the samples stay on the
+// iso-line, the chords between them do not, and the rim crossings may not show it yet. A chord
+// whose midpoint in `box` lies farther than `tolerance` from the iso-line (first order) fails.
+bool chords_follow_iso_line(const SkeletonField& field, const Contour& contour, const AxisBox& box, double tolerance) {
+  for (const ContourLoop& loop : contour.loops)
+    for (std::size_t i = 0; i < loop.points.size(); ++i) {
+      const glm::dvec2 middle = 0.5 * (glm::dvec2(loop.points[i]) + glm::dvec2(loop.points[(i + 1) % loop.points.size()]));
+      if (!box.contains(middle)) continue;
+      const FieldSample s = field.sample(middle);
+      if (!(std::abs(s.value - iso_value) <= tolerance * glm::length(s.gradient))) return false;
+    }
+  return true;
+}
+
 }  // namespace
 
 TrackingOutcome follow_skeleton_change(const SkeletonField& field, std::span<const ContourSourceEdge> before,
@@ -67,8 +83,11 @@ TrackingOutcome follow_skeleton_change(const SkeletonField& field, std::span<con
   // Tracking and checking cost less than extracting afresh even when the check covers the whole
   // lattice: a fresh extraction marches over all of it too, and projects more points.
   const LatticeFrame frame = field_lattice_frame(field, lattice_cell(field, settings));
+  const std::vector<AxisBox> dirty = dirty_region(before, after);
   track_contour(field, contour, settings);
-  for (const Block& b : disjoint_blocks(dirty_region(before, after), frame)) {
+  for (const AxisBox& box : dirty)
+    if (!chords_follow_iso_line(field, contour, box.grown(frame.cell), frame.cell)) return extract_afresh();
+  for (const Block& b : disjoint_blocks(dirty, frame)) {
     const RegionTopology found = iso_line_topology(field, frame, b.first, b.last);
     const RegionTopology tracked = contour_topology(contour.loops, found.rim);
     if (!same_topology(tracked, found, rim_tolerance_cells * frame.cell)) return extract_afresh();

@@ -1,9 +1,10 @@
 #pragma once
 // One tick of a structuring stroke: the previous contour is tracked onto the new iso-line, and
 // marching squares over the region where the skeleton changed checks that its topology held
-// there. Where it did not (a branch merging into another part, a hole opening or closing) the
-// contour is extracted afresh for this tick, so the loops a stroke shows are always those a full
-// extraction would give.
+// there. Where it did not (a branch merging into another part, a hole opening or closing), or
+// where the tracked chords left the iso-line there (a thin tip moving faster than tracking
+// follows), the contour is extracted afresh for this tick, so the loops a stroke shows are
+// always those a full extraction would give.
 
 #include <span>
 

@@ -16,9 +16,26 @@ struct Tick {
   TrackingOutcome outcome = TrackingOutcome::tracked;
   std::size_t loops = 0;
   std::size_t holes = 0;
-  std::size_t fresh_loops = 0;  // what a full extraction gives at this tick
-  double worst_off_line = 0.0;  // pixels
+  std::size_t fresh_loops = 0;   // what a full extraction gives at this tick
+  double worst_off_line = 0.0;   // pixels, at the samples
+  double worst_chord_off = 0.0;  // pixels, at the chords' midpoints
 };
+
+// First-order distance from the iso-line.
+double off_line(const SkeletonField& field, glm::dvec2 p) {
+  const FieldSample f = field.sample(p);
+  return std::abs(f.value - iso_value) / glm::length(f.gradient);
+}
+
+double worst_chord_off(const SkeletonField& field, const std::vector<ContourLoop>& loops) {
+  double worst = 0.0;
+  for (const ContourLoop& loop : loops)
+    for (std::size_t i = 0; i < loop.points.size(); ++i) {
+      const glm::dvec2 next(loop.points[(i + 1) % loop.points.size()]);
+      worst = std::max(worst, off_line(field, 0.5 * (glm::dvec2(loop.points[i]) + next)));
+    }
+  return worst;
+}
 
 // A stroke: node `tip` moves by `step` each tick and the contour follows it.
 std::vector<Tick> stroke(Skeleton s, std::uint32_t tip, glm::vec2 step, int ticks) {
@@ -36,11 +53,9 @@ std::vector<Tick> stroke(Skeleton s, std::uint32_t tip, glm::vec2 step, int tick
     t.loops = contour.loops.size();
     for (const ContourLoop& loop : contour.loops) {
       if (loop.hole) ++t.holes;
-      for (const glm::vec2& p : loop.points) {
-        const FieldSample f = field.sample(glm::dvec2(p));
-        t.worst_off_line = std::max(t.worst_off_line, std::abs(f.value - iso_value) / glm::length(f.gradient));
-      }
+      for (const glm::vec2& p : loop.points) t.worst_off_line = std::max(t.worst_off_line, off_line(field, glm::dvec2(p)));
     }
+    t.worst_chord_off = worst_chord_off(field, contour.loops);
     float spacing = 0.0f;
     t.fresh_loops = extract_contour(field, spacing).size();
     result.push_back(t);
@@ -101,6 +116,30 @@ TEST(ContourTracking, ABranchClosingARingOpensAHoleAtTheTickAFullExtractionDoes)
   for (std::size_t i = 0; i < ticks.size(); ++i) EXPECT_EQ(ticks[i].loops, ticks[i].fresh_loops) << "tick " << i;
   EXPECT_EQ(ticks.back().holes, 1u);
   EXPECT_EQ(afresh(ticks), 1);
+}
+
+// A thin branch on a body whose tip swings sideways faster than tracking can follow (6 px a tick
+// at a weight of 6): tracked alone, the contour cuts across it; checked, the ticks where the chords
+// leave the iso-line are extracted afresh.
+TEST(ContourTracking, ATipThatOutrunsTrackingIsExtractedAfresh) {
+  Skeleton s;
+  s.nodes = {{{400, 400}, 30}, {{700, 400}, 30}, {{550, 400}, 8}, {{550, 340}, 6}, {{550, 333}, 6}};
+  s.edges = {{0, 1, 0}, {2, 3, 0}, {3, 4, 0}};
+  const std::vector<Tick> ticks = stroke(s, 4, {6.0f, 0.0f}, 30);
+  EXPECT_GT(afresh(ticks), 0);
+  const double cell = lattice_cell(SkeletonField(s));
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    EXPECT_EQ(ticks[i].loops, ticks[i].fresh_loops) << "tick " << i;
+    EXPECT_LT(ticks[i].worst_chord_off, cell) << "tick " << i;
+  }
+
+  Contour plain;
+  plain.loops = extract_contour(SkeletonField(s), plain.spacing);
+  for (int i = 0; i < 30; ++i) {
+    s.nodes[4].position.x += 6.0f;
+    track_contour(SkeletonField(s), plain);
+  }
+  EXPECT_GT(worst_chord_off(SkeletonField(s), plain.loops), 3.0 * cell) << "why the check looks at chords";
 }
 
 TEST(ContourTracking, AnUnchangedSkeletonIsTrackedWithoutACheck) {
