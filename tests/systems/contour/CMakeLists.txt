@@ -2,7 +2,9 @@ sketchstage_test(contour_tests
   SOURCES
     scalis_edge_test.cpp
     skeleton_field_test.cpp
+    marching_lattice_test.cpp
     marching_squares_test.cpp
+    axis_box_test.cpp
     contour_extraction_test.cpp
     dirty_region_test.cpp
     region_topology_test.cpp
