@@ -5,8 +5,12 @@ add_library(sketchstage_systems STATIC
   history/edit_history_ops.cpp
   contour/scalis_edge.cpp
   contour/skeleton_field.cpp
+  contour/marching_lattice.cpp
   contour/marching_squares.cpp
   contour/contour_extraction.cpp
+  contour/dirty_region.cpp
+  contour/region_topology.cpp
+  contour/contour_tracking.cpp
   contour/curvature_word.cpp
   contour/contour_system.cpp
   contour/contour_document.cpp
