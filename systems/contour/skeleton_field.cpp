@@ -28,6 +28,7 @@ SkeletonField::SkeletonField(const Skeleton& skeleton) {
     const SkeletonNode& a = skeleton.nodes[edge.a];
     const SkeletonNode& b = skeleton.nodes[edge.b];
     geometry.push_back({glm::dvec2(a.position), glm::dvec2(b.position), a.weight, b.weight});
+    carves_.push_back(edge.carves);
   }
   if (geometry.empty()) return;
   edges_.reserve(geometry.size());
@@ -93,8 +94,18 @@ FieldSample SkeletonField::sample(glm::dvec2 p) const {
   if (cell < 0) return result;
   const std::uint32_t begin = cell_starts_[static_cast<std::size_t>(cell)];
   const std::uint32_t end = cell_starts_[static_cast<std::size_t>(cell) + 1];
-  for (std::uint32_t i = begin; i < end; ++i)
-    if (reaches(cell_edges_[i], p)) accumulate_edge(edges_[cell_edges_[i]], p, result);
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const std::uint32_t e = cell_edges_[i];
+    if (!reaches(e, p)) continue;
+    if (!carves_[e]) {
+      accumulate_edge(edges_[e], p, result);
+      continue;
+    }
+    FieldSample cut;
+    accumulate_edge(edges_[e], p, cut);
+    result.value -= cut.value;
+    result.gradient -= cut.gradient;
+  }
   return result;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The convolution field of a whole skeleton, with a uniform grid over the edges' supports so a
 // query evaluates only the one or two edges that can reach it, however large the skeleton is.
-// Built from a Skeleton in a few microseconds; rebuilt whenever the skeleton changes.
+// Built from a Skeleton in a few microseconds; rebuilt whenever the skeleton changes. Carving
+// edges (material removal) subtract their term: the cut is as smooth as the shape.
 
 #include <cstdint>
 #include <vector>
@@ -39,8 +40,12 @@ class SkeletonField {
     if (cell < 0) return 0.0;
     double sum = 0.0;
     const std::uint32_t end = cell_starts_[static_cast<std::size_t>(cell) + 1];
-    for (std::uint32_t i = cell_starts_[static_cast<std::size_t>(cell)]; i < end; ++i)
-      if (reaches(cell_edges_[i], p)) sum += edge_term(edges_[cell_edges_[i]], p);
+    for (std::uint32_t i = cell_starts_[static_cast<std::size_t>(cell)]; i < end; ++i) {
+      const std::uint32_t e = cell_edges_[i];
+      if (!reaches(e, p)) continue;
+      const double term = edge_term(edges_[e], p);
+      sum = carves_[e] ? sum - term : sum + term;
+    }
     return sum;
   }
 
@@ -51,6 +56,7 @@ class SkeletonField {
   }
 
   std::vector<PreparedEdge> edges_;
+  std::vector<bool> carves_;  // per edge: subtract its term
   std::vector<glm::dvec4> support_boxes_;  // lo.x, lo.y, hi.x, hi.y
   glm::dvec2 origin_{0.0};
   double cell_size_ = 1.0;

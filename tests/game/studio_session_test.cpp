@@ -67,6 +67,24 @@ TEST(StudioSession, AStrokeFromOutsideCarvesInsteadOfGrowing) {
   ASSERT_GT(s.edges.size(), 1u);
   EXPECT_FALSE(s.edges[0].carves) << "the oval stays";
   for (std::size_t i = 1; i < s.edges.size(); ++i) EXPECT_TRUE(s.edges[i].carves) << "a cut, not a branch: edge " << i;
+  EXPECT_EQ(sim.world().read_singleton<Contour>()->loops.size(), 2u) << "from below the oval to above it: cut in two";
+}
+
+TEST(StudioSession, AShortCutFromOutsideMakesANotch) {
+  Simulation sim = make_studio_simulation();
+  // From 20 px above the oval's top (270) down to 320.
+  std::string s = "at 1 pen down 640 250 pressure 0.8\n";
+  for (int i = 1; i <= 14; ++i) s += "at " + std::to_string(1 + i) + " pen move 640 " + std::to_string(250 + 5 * i) + "\n";
+  run(s + "at 16 pen up 640 320\n", sim);
+  const Contour& c = *sim.world().read_singleton<Contour>();
+  ASSERT_EQ(c.loops.size(), 1u) << "a notch, not a split";
+  EXPECT_FALSE(c.loops[0].hole);
+  // Straight down from the cut's start the contour is now well below the old top.
+  float top_under_cut = 1e9f;
+  for (const glm::vec2 p : c.loops[0].points)
+    if (std::abs(p.x - 640.0f) < 2.0f) top_under_cut = std::min(top_under_cut, p.y);
+  EXPECT_GT(top_under_cut, 290.0f);
+  EXPECT_NEAR(top_of(c), 270.0f, 3.0f) << "beside the notch the top is where it was";
 }
 
 TEST(StudioSession, AScriptedSessionReplaysWithTheSameHashes) {
