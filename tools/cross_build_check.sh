@@ -30,7 +30,7 @@ done
 # The contour studio: a studio journal recorded by either build verifies tick by tick with the
 # other, and with glibc's FMA/AVX2 code masked. `verify` exits 1 on the first differing tick.
 no_fma=glibc.cpu.hwcaps=-AVX2_Usable,-FMA_Usable,-AVX2,-FMA,-FMA4,-AVX
-for script in assets/scripts/studio_animal.txt assets/scripts/studio_hand.txt assets/scripts/studio_animal_posed.txt; do
+for script in assets/scripts/studio_animal.txt assets/scripts/studio_hand.txt assets/scripts/studio_animal_posed.txt assets/scripts/studio_carved.txt; do
   name=$(basename "$script" .txt)
   rm -f "$work/$name".*.ssrec "$work/$name".*.ssrec.start.json
   "$gcc_bin" studio --script "$script" --record "$work/$name.gcc.ssrec" > /dev/null 2>&1

@@ -2,7 +2,7 @@
 """Writes assets/scripts/studio_<shape>.txt for each shape below: structuring strokes that grow
 the initial oval into an animal profile (neck and head, two ears, four legs, a tail) or a hand
 (four fingers, a thumb, the wrist), and the animal with its head lowered and its tail dropped by
-posturing drags. Each stroke starts inside the shape and is drawn at about
+posturing drags, and the oval carved by strokes from outside. Each stroke starts inside the shape and is drawn at about
 240 px/s, a pen report a tick. Usage: make_studio_script.py [SHAPE [OUT]]"""
 import sys
 
@@ -34,7 +34,15 @@ animal_posed = animal + [
     ([(381.0, 236.4), (375.0, 280.0), (372.0, 330.0)], 0.8),               # drop the tail
 ]
 
-shapes = {"animal": animal, "hand": hand, "animal_posed": animal_posed}
+# Material removal on the initial oval: strokes that start outside carve; two notches, then a cut
+# right across that splits off the left end.
+carved = [
+    ([(560, 250), (580, 300), (600, 330)], 0.8),                          # notch from above
+    ([(720, 480), (700, 420), (690, 380)], 0.8),                          # notch from below
+    ([(512, 284), (514, 340), (516, 400), (518, 450)], 0.8),              # a thin cut right across
+]
+
+shapes = {"animal": animal, "hand": hand, "animal_posed": animal_posed, "carved": carved}
 
 shape = sys.argv[1] if len(sys.argv) > 1 else "animal"
 strokes = shapes[shape]

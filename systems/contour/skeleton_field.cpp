@@ -27,7 +27,8 @@ SkeletonField::SkeletonField(const Skeleton& skeleton) {
     if (edge.a >= skeleton.nodes.size() || edge.b >= skeleton.nodes.size() || edge.a == edge.b) continue;
     const SkeletonNode& a = skeleton.nodes[edge.a];
     const SkeletonNode& b = skeleton.nodes[edge.b];
-    geometry.push_back({glm::dvec2(a.position), glm::dvec2(b.position), a.weight, b.weight});
+    const double scale = edge.carves ? carving_reach : 1.0;
+    geometry.push_back({glm::dvec2(a.position), glm::dvec2(b.position), scale * a.weight, scale * b.weight});
     carves_.push_back(edge.carves);
   }
   if (geometry.empty()) return;

@@ -15,6 +15,13 @@
 
 namespace sks::contour {
 
+// A carving edge acts with half its weights. Next to the contour, where the shape's field is
+// about 1, any subtraction removes material, so a full-weight cut would clear a band of twice
+// its weight (the kernel's support); at half weight the band near the contour is about the
+// weight, and deep inside (field 2.7 on an axis) the cut still goes through, since a long edge's
+// axis value is the same at every scale.
+inline constexpr double carving_reach = 0.5;
+
 class SkeletonField {
  public:
   explicit SkeletonField(const Skeleton& skeleton);

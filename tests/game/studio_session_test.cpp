@@ -162,6 +162,15 @@ int protrusion_tips(const std::string& script_name) {
   return tips;
 }
 
+TEST(StudioSession, TheShippedCarvingSplitsOffTheOvalsEnd) {
+  Simulation sim = make_studio_simulation();
+  test::play_and_hash(sim, input::load_script(std::string(SKETCHSTAGE_SOURCE_DIR) + "/assets/scripts/studio_carved.txt"));
+  const Contour& c = *sim.world().read_singleton<Contour>();
+  ASSERT_EQ(c.loops.size(), 2u);
+  EXPECT_FALSE(c.loops[0].hole);
+  EXPECT_FALSE(c.loops[1].hole);
+}
+
 TEST(StudioSession, TheShippedPicturesGrowEveryPartTheirStrokesDraw) {
   EXPECT_GE(protrusion_tips("studio_animal.txt"), 7) << "four legs, a tail and two ears";
   EXPECT_GE(protrusion_tips("studio_hand.txt"), 6) << "four fingers, a thumb and the wrist";
