@@ -14,6 +14,14 @@
 
 namespace sks {
 
+// A sub-tree hanging from the posturing branch, carried along rigidly (systems/posture/rigid_details).
+struct PostureDetail {
+  std::uint32_t at = 0;               // index in the branch of the node it hangs from
+  std::vector<std::uint32_t> nodes;   // its nodes, the one joined to the branch first
+
+  static constexpr auto fields() { return std::make_tuple(&PostureDetail::at, &PostureDetail::nodes); }
+};
+
 struct PosturingGesture {
   static constexpr std::uint16_t component_id = 36;
   static constexpr const char* component_name = "PosturingGesture";
@@ -21,13 +29,15 @@ struct PosturingGesture {
   bool active = false;
   std::vector<std::uint32_t> branch;   // node indices, head b_0 first, tail last
   std::vector<glm::vec2> posture;      // the branch's node positions now, head first
+  std::vector<PostureDetail> details;  // what hangs from it, found when it was grabbed
   std::int32_t rank = 0;               // its level of detail
   glm::vec2 tool{0.0f};                // the tool at the last tick: the next push is from here
   Skeleton posed;                      // the document's skeleton in this posture
 
   static constexpr auto fields() {
     return std::make_tuple(&PosturingGesture::active, &PosturingGesture::branch, &PosturingGesture::posture,
-                           &PosturingGesture::rank, &PosturingGesture::tool, &PosturingGesture::posed);
+                           &PosturingGesture::details, &PosturingGesture::rank, &PosturingGesture::tool,
+                           &PosturingGesture::posed);
   }
 };
 
@@ -36,9 +46,10 @@ struct GhostContour {
   static constexpr std::uint16_t component_id = 37;
   static constexpr const char* component_name = "GhostContour";
 
-  Contour contour;  // its skeleton_revision follows PosturingGesture::posed
+  Contour contour;                // its skeleton_revision follows PosturingGesture::posed
+  std::vector<glm::vec2> posture;  // the branch posture the contour was made for
 
-  static constexpr auto fields() { return std::make_tuple(&GhostContour::contour); }
+  static constexpr auto fields() { return std::make_tuple(&GhostContour::contour, &GhostContour::posture); }
 };
 
 }  // namespace sks

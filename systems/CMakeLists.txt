@@ -29,6 +29,7 @@ add_library(sketchstage_systems STATIC
   posture/rigid_details.cpp
   posture/posturing_system.cpp
   posture/ghost_contour_system.cpp
+  posture/ghost_tracking.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

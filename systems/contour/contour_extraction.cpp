@@ -103,6 +103,32 @@ void track_contour(const SkeletonField& field, Contour& contour, const Extractio
   }
 }
 
+std::vector<glm::dvec2> resample_open_run(const std::vector<glm::dvec2>& run, double spacing) {
+  if (run.size() < 2 || !(spacing > 0.0)) return run;
+  std::vector<double> cumulative(run.size(), 0.0);
+  for (std::size_t i = 1; i < run.size(); ++i) cumulative[i] = cumulative[i - 1] + glm::length(run[i] - run[i - 1]);
+  const double length = cumulative.back();
+  // A run whose samples are still within half to twice the spacing keeps its count: resampled every
+  // tick, a contour would otherwise gain or lose a sample per run each time by rounding.
+  const double wanted = length / spacing;
+  const auto had = static_cast<double>(run.size() - 1);
+  const auto pieces = wanted >= 0.5 * had && wanted <= 2.0 * had
+                          ? run.size() - 1
+                          : std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(wanted + 0.5)));
+  std::vector<glm::dvec2> out;
+  out.reserve(pieces + 1);
+  std::size_t segment = 0;
+  for (std::size_t k = 0; k < pieces; ++k) {
+    const double s = length * static_cast<double>(k) / static_cast<double>(pieces);
+    while (segment + 2 < run.size() && cumulative[segment + 1] < s) ++segment;
+    const double piece = cumulative[segment + 1] - cumulative[segment];
+    const double t = piece > 0.0 ? (s - cumulative[segment]) / piece : 0.0;
+    out.push_back(run[segment] + t * (run[segment + 1] - run[segment]));
+  }
+  out.push_back(run.back());
+  return out;
+}
+
 double signed_area(const std::vector<glm::vec2>& loop) {
   double twice = 0.0;
   for (std::size_t i = 0; i < loop.size(); ++i) {

@@ -36,6 +36,10 @@ std::vector<ContourLoop> extract_contour(const SkeletonField& field, float& spac
 // extraction that ends each operation.
 void track_contour(const SkeletonField& field, Contour& contour, const ExtractionSettings& settings = {});
 
+// An open piece of a contour resampled by arc length: its two ends kept, the points between
+// evenly spaced at about `spacing` (the run's own count while its spacing is within half to twice that).
+std::vector<glm::dvec2> resample_open_run(const std::vector<glm::dvec2>& run, double spacing);
+
 // Signed area, positive for outer loops (inside on the left), negative for holes.
 double signed_area(const std::vector<glm::vec2>& loop);
 

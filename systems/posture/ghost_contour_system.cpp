@@ -2,7 +2,8 @@
 
 #include "components/contour.hpp"
 #include "components/posturing_gesture.hpp"
-#include "systems/contour/contour_extraction.hpp"
+#include "components/skeleton.hpp"
+#include "systems/posture/ghost_tracking.hpp"
 
 namespace sks::systems {
 
@@ -10,19 +11,28 @@ void update_ghost_contour(ecs::World& world) {
   const PosturingGesture* gesture = world.read_singleton<PosturingGesture>();
   const GhostContour* current = world.read_singleton<GhostContour>();
   if (gesture == nullptr || !gesture->active) {
-    if (current != nullptr && !current->contour.loops.empty()) world.singleton<GhostContour>().contour.loops.clear();
+    if (current != nullptr && !current->contour.loops.empty()) {
+      GhostContour& ghost = world.singleton<GhostContour>();
+      ghost.contour.loops.clear();
+      ghost.posture.clear();
+    }
     return;
   }
   if (current != nullptr && !current->contour.loops.empty() && current->contour.skeleton_revision == gesture->posed.revision)
     return;
-  Contour& ghost = world.singleton<GhostContour>().contour;
-  if (ghost.loops.empty()) {
-    const Contour* shape = world.read_singleton<Contour>();
-    if (shape == nullptr) return;
-    ghost = *shape;  // the drag starts from the shape as it is
+  const Skeleton* document = world.read_singleton<Skeleton>();
+  const Contour* shape = world.read_singleton<Contour>();
+  if (document == nullptr || shape == nullptr) return;
+  GhostContour& ghost = world.singleton<GhostContour>();
+  if (ghost.contour.loops.empty()) {
+    // The drag starts from the shape as it is, in the branch's posture before the drag.
+    ghost.contour = *shape;
+    ghost.posture.clear();
+    for (const std::uint32_t n : gesture->branch) ghost.posture.push_back(document->nodes[n].position);
   }
-  contour::track_contour(contour::SkeletonField(gesture->posed), ghost);
-  ghost.skeleton_revision = gesture->posed.revision;
+  posture::follow_posture({*document, gesture->branch, gesture->details, ghost.posture, gesture->posture}, ghost.contour);
+  ghost.posture = gesture->posture;
+  ghost.contour.skeleton_revision = gesture->posed.revision;
 }
 
 }  // namespace sks::systems

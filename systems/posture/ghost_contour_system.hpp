@@ -1,6 +1,7 @@
 #pragma once
 // The ghost of a posturing drag: the contour of the posed skeleton, followed tick by tick from
-// the document's contour (tracking, as during a structuring stroke). Cleared when the drag ends.
+// the document's contour, re-evaluating only what moved (ghost_tracking.hpp). Cleared when the
+// drag ends.
 
 #include "engine/ecs/world.hpp"
 

@@ -31,6 +31,7 @@ void grab(PosturingGesture& g, const Skeleton& skeleton, glm::vec2 at) {
   g.posture.clear();
   for (const std::uint32_t n : g.branch) g.posture.push_back(skeleton.nodes[n].position);
   g.tool = at;
+  g.details = posture::find_details(skeleton, g.branch);
   g.posed = skeleton;
 }
 
@@ -41,7 +42,7 @@ void drag(PosturingGesture& g, const Skeleton& skeleton, glm::vec2 at) {
   g.posture = posture::bend_chain(g.posture, widths, at - g.tool);
   g.tool = at;
   const std::uint32_t revision = g.posed.revision;
-  g.posed = posture::pose_skeleton(skeleton, g.branch, g.posture, posture::find_details(skeleton, g.branch));
+  g.posed = posture::pose_skeleton(skeleton, g.branch, g.posture, g.details);
   g.posed.revision = revision + 1;
 }
 
@@ -49,6 +50,7 @@ void end(PosturingGesture& g) {
   g.active = false;
   g.branch.clear();
   g.posture.clear();
+  g.details.clear();
   g.posed = {};
 }
 

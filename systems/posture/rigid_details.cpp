@@ -68,13 +68,18 @@ std::vector<Detail> find_details(const Skeleton& s, std::span<const std::uint32_
   return details;
 }
 
-Skeleton pose_skeleton(const Skeleton& base, std::span<const std::uint32_t> branch, std::span<const glm::vec2> posed,
-                       std::span<const Detail> details) {
-  Skeleton out = base;
-  if (branch.size() < 2 || posed.size() != branch.size()) return out;
+glm::dvec2 RigidMove::apply(glm::dvec2 x) const { return to + sks::posture::apply(turn, x - from); }
+
+glm::dvec2 RigidMove::undo(glm::dvec2 x) const {
+  return from + sks::posture::apply({turn.x, -turn.y}, x - to);
+}
+
+std::vector<RigidMove> detail_moves(const Skeleton& base, std::span<const std::uint32_t> branch,
+                                    std::span<const glm::vec2> posed, std::span<const Detail> details) {
+  std::vector<RigidMove> moves;
+  if (branch.size() < 2 || posed.size() != branch.size()) return moves;
   const auto old_at = [&](std::size_t i) { return glm::dvec2(base.nodes[branch[i]].position); };
   const auto new_at = [&](std::size_t i) { return glm::dvec2(posed[i]); };
-  for (std::size_t i = 0; i < branch.size(); ++i) out.nodes[branch[i]].position = posed[i];
   for (const Detail& d : details) {
     const std::size_t i = d.at;
     const Turn towards_tail = turn_between(old_at(i + 1) - old_at(i), new_at(i + 1) - new_at(i));
@@ -86,9 +91,20 @@ Skeleton pose_skeleton(const Skeleton& base, std::span<const std::uint32_t> bran
       const double ratio = joint > 0.0 ? pseudo_angle_between(next, glm::dvec2(base.nodes[d.nodes[0]].position) - old_at(i)) / joint : 0.0;
       turn = blend(towards_tail, towards_head, ratio);
     }
-    for (const std::uint32_t n : d.nodes)
-      out.nodes[n].position = glm::vec2(new_at(i) + apply(turn, glm::dvec2(base.nodes[n].position) - old_at(i)));
+    moves.push_back({old_at(i), new_at(i), turn});
   }
+  return moves;
+}
+
+Skeleton pose_skeleton(const Skeleton& base, std::span<const std::uint32_t> branch, std::span<const glm::vec2> posed,
+                       std::span<const Detail> details) {
+  Skeleton out = base;
+  if (branch.size() < 2 || posed.size() != branch.size()) return out;
+  for (std::size_t i = 0; i < branch.size(); ++i) out.nodes[branch[i]].position = posed[i];
+  const std::vector<RigidMove> moves = detail_moves(base, branch, posed, details);
+  for (std::size_t k = 0; k < details.size(); ++k)
+    for (const std::uint32_t n : details[k].nodes)
+      out.nodes[n].position = glm::vec2(moves[k].apply(glm::dvec2(base.nodes[n].position)));
   return out;
 }
 

@@ -15,17 +15,29 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 
 namespace sks::posture {
 
-struct Detail {
-  std::uint32_t at = 0;               // index in the branch of the node it hangs from
-  std::vector<std::uint32_t> nodes;   // its nodes, the one joined to the branch first
-};
+using Detail = PostureDetail;
 
 // The sub-trees hanging from every branch node but the tail (`branch`: node indices, head first).
 std::vector<Detail> find_details(const Skeleton& skeleton, std::span<const std::uint32_t> branch);
+
+// Where a detail goes: x -> to + turn (x - from), with turn a unit complex number (cos, sin).
+struct RigidMove {
+  glm::dvec2 from{0.0};
+  glm::dvec2 to{0.0};
+  glm::dvec2 turn{1.0, 0.0};
+
+  glm::dvec2 apply(glm::dvec2 x) const;
+  glm::dvec2 undo(glm::dvec2 x) const;
+};
+
+// Each detail's move from `base` to the branch posed at `posed` (head first), in `details` order.
+std::vector<RigidMove> detail_moves(const Skeleton& base, std::span<const std::uint32_t> branch,
+                                    std::span<const glm::vec2> posed, std::span<const Detail> details);
 
 // `base` with the branch's nodes at `posed` (head first) and every detail carried along.
 Skeleton pose_skeleton(const Skeleton& base, std::span<const std::uint32_t> branch, std::span<const glm::vec2> posed,

@@ -5,6 +5,7 @@
 #include "systems/posture/beam_chain.hpp"
 #include "systems/posture/characteristic_branch.hpp"
 #include "systems/contour/contour_extraction.hpp"
+#include "systems/posture/ghost_tracking.hpp"
 #include "systems/posture/rigid_details.hpp"
 #include "tests/support/random_skeleton.hpp"
 
@@ -12,8 +13,9 @@ namespace sks::bench {
 namespace {
 
 // One tick of a posturing drag, as the posturing and ghost systems do it: the beam solve, the
-// details carried along, and the ghost contour followed from the last tick's. The branch is the
-// one under the contour point nearest the skeleton's newest leaf, pushed 2 px back and forth.
+// details carried along, and the ghost contour followed from the last tick's, re-evaluated only
+// where something moved. The branch is the one under the contour point nearest the skeleton's
+// newest leaf, pushed 2 px back and forth.
 void BM_PosturingTick(benchmark::State& state) {
   const Skeleton skeleton = test::random_tree_skeleton(static_cast<std::uint32_t>(state.range(0)));
   Contour ghost;
@@ -29,14 +31,18 @@ void BM_PosturingTick(benchmark::State& state) {
     posture.push_back(skeleton.nodes[n].position);
     widths.push_back(skeleton.nodes[n].weight);
   }
+  const std::vector<posture::Detail> details = posture::find_details(skeleton, branch.nodes);
   glm::vec2 push{2.0f, 1.0f};
+  posture::GhostTrackingCounts counts;
   for (auto _ : state) {
-    posture = posture::bend_chain(posture, widths, push);
+    const std::vector<glm::vec2> next = posture::bend_chain(posture, widths, push);
     push = -push;
-    const Skeleton posed = posture::pose_skeleton(skeleton, branch.nodes, posture, posture::find_details(skeleton, branch.nodes));
-    contour::track_contour(contour::SkeletonField(posed), ghost);
-    benchmark::DoNotOptimize(ghost.loops.data());
+    const Skeleton posed = posture::pose_skeleton(skeleton, branch.nodes, next, details);
+    benchmark::DoNotOptimize(posed.nodes.data());
+    counts = posture::follow_posture({skeleton, branch.nodes, details, posture, next}, ghost);
+    posture = next;
   }
+  state.counters["evaluated"] = static_cast<double>(counts.projected);
   state.counters["branch_nodes"] = static_cast<double>(branch.nodes.size());
   std::size_t samples = 0;
   for (const ContourLoop& loop : ghost.loops) samples += loop.points.size();

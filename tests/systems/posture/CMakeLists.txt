@@ -3,5 +3,6 @@ sketchstage_test(posture_tests
     characteristic_branch_test.cpp
     beam_chain_test.cpp
     rigid_details_test.cpp
+    ghost_tracking_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS posture)
