@@ -21,8 +21,10 @@ add_library(sketchstage_game STATIC
   commands/draw_command.cpp
   commands/studio_command.cpp
   commands/studio_window_command.cpp
+  commands/gestures_command.cpp
 )
-target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_render sketchstage_platform)
+target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_render sketchstage_platform
+                      PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(sketchstage main.cpp)
 target_link_libraries(sketchstage PRIVATE sketchstage_game CLI11::CLI11)

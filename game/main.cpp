@@ -76,6 +76,28 @@ int main(int argc, char** argv) {
   studio_cmd->add_option("--save", studio.save_path, "Contour document to write at the end (JSON); in the window, where Ctrl+S saves");
   studio_cmd->add_option("--svg", studio.svg_path, "SVG of the final contour");
 
+  auto* gestures_cmd = app.add_subcommand("gestures", "Train, apply and evaluate gesture recognizers");
+  gestures_cmd->require_subcommand(1);
+  GesturesTrainOptions gestures_train;
+  auto* train_cmd = gestures_cmd->add_subcommand("train", "Train a gesture set from labelled JSON-lines strokes");
+  train_cmd->add_option("--data", gestures_train.data_paths, "JSON-lines files or folders of .jsonl files")->required();
+  train_cmd->add_option("--out", gestures_train.out_path, "Gesture set to write (JSON)")->required();
+  GesturesClassifyOptions gestures_classify;
+  auto* classify_cmd = gestures_cmd->add_subcommand("classify", "Classify strokes: one line per stroke in, one result per line out");
+  classify_cmd->add_option("--set", gestures_classify.set_path, "Gesture set (JSON)")->required()->check(CLI::ExistingFile);
+  classify_cmd->add_option("--stroke", gestures_classify.stroke_path, "Strokes, JSON lines with \"points\"")->required()->check(CLI::ExistingFile);
+  GesturesEvalOptions gestures_eval;
+  auto* eval_cmd = gestures_cmd->add_subcommand("eval", "User-dependent evaluation: per subject and speed, train on k strokes per class, test on the rest");
+  eval_cmd->add_option("--data", gestures_eval.data_dir, "Folder of .jsonl files")->required()->check(CLI::ExistingDirectory);
+  eval_cmd->add_option("--k", gestures_eval.k, "Training strokes per class")->required()->check(CLI::PositiveNumber);
+  eval_cmd->add_option("--splits", gestures_eval.splits, "Random splits per subject and speed")->capture_default_str()->check(CLI::PositiveNumber);
+  eval_cmd->add_option("--seed", gestures_eval.seed, "Seed of the splits")->capture_default_str();
+  eval_cmd->add_option("--recognizer", gestures_eval.recognizer, "rubine, template, combined, or protractor (the published baseline)")
+      ->capture_default_str()->check(CLI::IsMember({"rubine", "template", "combined", "protractor"}));
+  eval_cmd->add_flag("--reject", gestures_eval.reject, "Apply rejection; rejected strokes count as errors");
+  eval_cmd->add_flag("--unseen", gestures_eval.unseen, "Also leave each class out of training and report how many of its strokes are rejected");
+  eval_cmd->add_flag("--json", gestures_eval.json, "Print one JSON object");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*draw_cmd) return run_draw(draw);
@@ -96,6 +118,9 @@ int main(int argc, char** argv) {
     }
     if (*record_cmd) return run_record(record);
     if (*hash_cmd) return run_hash(hash);
+    if (*train_cmd) return run_gestures_train(gestures_train);
+    if (*classify_cmd) return run_gestures_classify(gestures_classify);
+    if (*eval_cmd) return run_gestures_eval(gestures_eval);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sketchstage: %s\n", e.what());
     return 1;

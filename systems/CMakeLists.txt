@@ -24,6 +24,18 @@ add_library(sketchstage_systems STATIC
   contour/studio_history_system.cpp
   contour/skeleton_history_ops.cpp
   contour/studio_view_system.cpp
+  recognition/portable_math.cpp
+  recognition/point_filter.cpp
+  recognition/rubine_features.cpp
+  recognition/symmetric_matrix.cpp
+  recognition/rubine_classifier.cpp
+  recognition/stroke_template.cpp
+  recognition/template_recognizer.cpp
+  recognition/protractor.cpp
+  recognition/gesture_recognizer.cpp
+  recognition/labelled_strokes.cpp
+  recognition/gesture_set.cpp
+  recognition/gesture_eval.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

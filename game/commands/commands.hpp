@@ -2,9 +2,11 @@
 // The subcommands of `sketchstage`. Each returns the process exit code and prints its one-line
 // summary on success; errors are thrown as std::runtime_error and reported by main.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sks::game {
 
@@ -46,6 +48,27 @@ struct StudioOptions {
   std::optional<std::string> svg_path;
 };
 
+struct GesturesTrainOptions {
+  std::vector<std::string> data_paths;  // JSON-lines files or folders of them
+  std::string out_path;
+};
+
+struct GesturesClassifyOptions {
+  std::string set_path;
+  std::string stroke_path;
+};
+
+struct GesturesEvalOptions {
+  std::string data_dir;
+  std::size_t k = 5;
+  std::size_t splits = 10;
+  std::uint64_t seed = 1;
+  std::string recognizer = "combined";
+  bool reject = false;
+  bool unseen = false;
+  bool json = false;
+};
+
 int run_draw(const DrawOptions& options);
 int run_studio(const StudioOptions& options);
 int run_studio_window(const StudioOptions& options);
@@ -53,5 +76,8 @@ int run_replay(const ReplayOptions& options);
 int run_verify(const std::string& input_path);
 int run_record(const RecordOptions& options);
 int run_hash(const HashOptions& options);
+int run_gestures_train(const GesturesTrainOptions& options);
+int run_gestures_classify(const GesturesClassifyOptions& options);
+int run_gestures_eval(const GesturesEvalOptions& options);
 
 }  // namespace sks::game

@@ -1,0 +1,150 @@
+#include "systems/recognition/gesture_recognizer.hpp"
+
+#include <array>
+#include <cmath>
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace sks::recognition {
+
+namespace {
+
+double template_unit(const TemplateModel& t) {
+  if (t.within_class_distance > 0.0) return t.within_class_distance;
+  if (t.between_class_distance > 0.0) return 0.5 * t.between_class_distance;
+  return 1.0;
+}
+
+// Rubine's squared distance to every class: d_c^2 = f.P.f - 2 v_c, one quadratic form for all.
+std::vector<double> rubine_distances(const RubineModel& m, const FeatureVector& f) {
+  double quadratic = 0.0;
+  for (std::size_t i = 0; i < rubine_feature_count; ++i)
+    for (std::size_t j = 0; j < rubine_feature_count; ++j) quadratic += f[i] * m.precision.at(i, j) * f[j];
+  std::vector<double> d(m.weights.size());
+  for (std::size_t c = 0; c < d.size(); ++c) {
+    double v = m.biases[c];
+    for (std::size_t i = 0; i < rubine_feature_count; ++i) v += m.weights[c][i] * f[i];
+    d[c] = quadratic - 2.0 * v;
+  }
+  return d;
+}
+
+double fused(double template_distance, double unit, double rubine_distance, double weight) {
+  const double t = template_distance / unit;
+  const double r = rubine_distance / static_cast<double>(rubine_feature_count);
+  return t * t + weight * r;
+}
+
+// Each recognizer's errors when its own training examples are left out one at a time, Laplace
+// smoothed: Rubine's distance counts in the proportion template errors / Rubine errors (at most 1),
+// so a recognizer that errs more on this user's own strokes has less say, times the share of
+// measured degrees of freedom in Rubine's regularised covariance (how much of it is data).
+double choose_fusion_weight(const std::vector<std::vector<FeatureVector>>& features, const RubineStatistics& statistics,
+                            const std::vector<double>& pairwise) {
+  for (const auto& list : features)
+    if (list.size() < 2) return 0.0;
+  const std::size_t classes = features.size();
+  std::size_t n = 0;
+  for (const auto& list : features) n += list.size();
+  std::size_t template_errors = 0, rubine_errors = 0, row = 0;
+  for (std::size_t c = 0; c < classes; ++c)
+    for (const FeatureVector& f : features[c]) {
+      std::vector<double> template_d(classes, std::numeric_limits<double>::infinity());
+      std::size_t column = 0;
+      for (std::size_t cj = 0; cj < classes; ++cj)
+        for (std::size_t e = 0; e < features[cj].size(); ++e, ++column)
+          if (column != row) template_d[cj] = std::min(template_d[cj], pairwise[row * n + column]);
+      const std::vector<double> rubine_d = rubine_distances(rubine_model(without_example(statistics, c, f)), f);
+      for (std::size_t cj = 0; cj < classes; ++cj) {
+        if (cj == c) continue;
+        if (template_d[cj] <= template_d[c]) {
+          ++template_errors;
+          break;
+        }
+      }
+      for (std::size_t cj = 0; cj < classes; ++cj) {
+        if (cj == c) continue;
+        if (rubine_d[cj] <= rubine_d[c]) {
+          ++rubine_errors;
+          break;
+        }
+      }
+      ++row;
+    }
+  const double measured = static_cast<double>(n - classes);
+  const double share = measured / (measured + static_cast<double>(rubine_feature_count) + 2.0);
+  return share * std::min(1.0, static_cast<double>(template_errors + 1) / static_cast<double>(rubine_errors + 1));
+}
+
+}  // namespace
+
+GestureRecognizer train_recognizer(const std::vector<std::string>& class_names,
+                                   const std::vector<std::vector<StrokePoints>>& examples) {
+  if (class_names.size() != examples.size()) throw std::logic_error("train_recognizer: names and examples differ in number");
+  GestureRecognizer r;
+  r.class_names = class_names;
+  std::vector<std::vector<FeatureVector>> features;
+  std::vector<std::vector<StrokeShape>> shapes;
+  for (const auto& list : examples) {
+    auto& f = features.emplace_back();
+    auto& s = shapes.emplace_back();
+    for (const StrokePoints& stroke : list) {
+      f.push_back(stroke_features(stroke));
+      s.push_back(make_stroke_shape(stroke));
+    }
+  }
+  const RubineStatistics statistics = rubine_statistics(features);
+  r.rubine = rubine_model(statistics);
+  std::vector<double> pairwise;
+  r.templates = train_template_shapes(shapes, &pairwise);
+  r.fusion_weight = choose_fusion_weight(features, statistics, pairwise);
+  r.protractor = train_protractor(examples);
+  return r;
+}
+
+Recognition recognize(const GestureRecognizer& recognizer, const StrokePoints& points, RecognizerKind kind) {
+  Recognition out;
+  if (kind == RecognizerKind::rubine) {
+    const RubineResult r = classify_rubine(recognizer.rubine, stroke_features(points));
+    out.best = r.best;
+    out.score = r.probability;
+    out.accepted = r.accepted;
+    return out;
+  }
+  if (kind == RecognizerKind::protractor) {
+    const ProtractorResult p = classify_protractor(recognizer.protractor, points);
+    out.best = p.best;
+    out.score = p.similarity;
+    out.accepted = true;
+    return out;
+  }
+  const TemplateResult t = classify_template(recognizer.templates, make_stroke_shape(points));
+  if (kind == RecognizerKind::templates) {
+    out.best = t.best;
+    out.score = t.distance;
+    out.accepted = t.accepted;
+    return out;
+  }
+  const FeatureVector f = stroke_features(points);
+  const std::vector<double> rubine_d = rubine_distances(recognizer.rubine, f);
+  const double unit = template_unit(recognizer.templates);
+  // Rubine only arbitrates between the template matcher's two nearest classes: where the shapes
+  // are clearly apart, its features (which err more) are not allowed to overrule them.
+  std::size_t second = t.best == 0 ? 1 : 0;
+  for (std::size_t c = 0; c < t.class_distances.size(); ++c)
+    if (c != t.best && t.class_distances[c] < t.class_distances[second]) second = c;
+  out.best = t.best;
+  out.score = fused(t.class_distances[t.best], unit, rubine_d[t.best], recognizer.fusion_weight);
+  if (second < t.class_distances.size()) {
+    const double other = fused(t.class_distances[second], unit, rubine_d[second], recognizer.fusion_weight);
+    if (other < out.score) {
+      out.best = second;
+      out.score = other;
+    }
+  }
+  out.accepted = t.class_distances[out.best] <= template_rejection_limit(recognizer.templates);
+  return out;
+}
+
+}  // namespace sks::recognition

@@ -1,0 +1,48 @@
+#pragma once
+// The trained recognizer of a gesture set: Rubine's classifier and the template recognizer over
+// the same classes, and their combined decision.
+//
+// The combined decision adds the two recognizers' squared distances, each in its own unit: the
+// template distance over the mean leave-one-out distance within classes, and Rubine's d^2 over the
+// number of features (its expected value for a member of the class), times a fusion weight. The
+// weight is chosen per user, by leave-one-out on the training examples, from a fixed geometric
+// grid that starts at 0 (template alone): fewest errors first, then the widest mean margin. With
+// one example per class there is nothing to leave out, and Rubine's covariance is a guess: 0.
+// A stroke is accepted when it lies within the template matcher's rejection limit of a template
+// of the chosen class. (Requiring Rubine's P~ and outlier test as well, or agreement of the two,
+// rejected more valid strokes than it added unseen ones on the development data.)
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "systems/recognition/protractor.hpp"
+#include "systems/recognition/rubine_classifier.hpp"
+#include "systems/recognition/template_recognizer.hpp"
+
+namespace sks::recognition {
+
+// protractor: the published baseline (no rejection), for comparison on the same splits.
+enum class RecognizerKind { rubine, templates, combined, protractor };
+
+struct GestureRecognizer {
+  std::vector<std::string> class_names;
+  RubineModel rubine;
+  TemplateModel templates;
+  ProtractorModel protractor;
+  double fusion_weight = 0.0;
+};
+
+struct Recognition {
+  std::size_t best = 0;
+  double score = 0.0;   // rubine: P~; protractor: cosine; template: distance to the nearest template; combined: fused distance
+  bool accepted = false;
+};
+
+// examples[c] are the strokes of class_names[c] (raw points; the recognizers preprocess them).
+GestureRecognizer train_recognizer(const std::vector<std::string>& class_names,
+                                   const std::vector<std::vector<StrokePoints>>& examples);
+
+Recognition recognize(const GestureRecognizer& recognizer, const StrokePoints& points, RecognizerKind kind);
+
+}  // namespace sks::recognition

@@ -1,0 +1,38 @@
+#pragma once
+// A gesture set (DESIGN.md, "gesture set"): named classes with their training strokes and the
+// trained recognizer, as JSON:
+//   {"format": "sketchstage-gestures", "version": 1,
+//    "classes": [{"name": "arrow", "examples": [[[x, y, t_ms], ...], ...]}, ...],
+//    "trained": {"rubine": {"means", "counts", "precision", "degrees_of_freedom"},
+//                "templates": {"within_class_distance", "between_class_distance",
+//                              "classes": [{"rotation_invariant", "positions", "directions"}]},
+//                "fusion_weight"}}
+// The trained part is stored so that a set classifies the same on every machine without
+// retraining; a set without it is trained from its examples when opened.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "systems/recognition/gesture_recognizer.hpp"
+#include "systems/recognition/labelled_strokes.hpp"
+
+namespace sks::recognition {
+
+struct GestureSet {
+  std::vector<std::string> class_names;
+  std::vector<std::vector<StrokePoints>> examples;  // per class
+  GestureRecognizer recognizer;
+};
+
+// Classes in name order of the labelled strokes. Throws GestureFileError when there are none.
+GestureSet train_gesture_set(const std::vector<LabelledStroke>& strokes);
+
+std::string gesture_set_to_json(const GestureSet& set);
+// Throws GestureFileError "NAME: /json/pointer: what" for the first fault.
+GestureSet parse_gesture_set(std::string_view json_text, const std::string& name);
+
+GestureSet open_gesture_set(const std::string& path);
+void save_gesture_set(const GestureSet& set, const std::string& path);
+
+}  // namespace sks::recognition

@@ -1,0 +1,134 @@
+#include "systems/recognition/rubine_classifier.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "systems/recognition/portable_math.hpp"
+
+namespace sks::recognition {
+
+namespace {
+
+constexpr std::size_t feature_count = rubine_feature_count;
+constexpr double prior_degrees = static_cast<double>(feature_count) + 2.0;
+
+}  // namespace
+
+RubineStatistics rubine_statistics(const std::vector<std::vector<FeatureVector>>& examples) {
+  if (examples.empty()) throw std::logic_error("train_rubine: no classes");
+  RubineStatistics st;
+  FeatureVector grand{};
+  for (const auto& list : examples) {
+    if (list.empty()) throw std::logic_error("train_rubine: a class without examples");
+    FeatureVector mean{};
+    for (const FeatureVector& f : list)
+      for (std::size_t i = 0; i < feature_count; ++i) mean[i] += f[i];
+    for (std::size_t i = 0; i < feature_count; ++i) {
+      grand[i] += mean[i];
+      mean[i] /= static_cast<double>(list.size());
+    }
+    st.means.push_back(mean);
+    st.counts.push_back(list.size());
+    st.total += list.size();
+  }
+  for (double& g : grand) g /= static_cast<double>(st.total);
+  for (std::size_t c = 0; c < examples.size(); ++c)
+    for (const FeatureVector& f : examples[c])
+      for (std::size_t i = 0; i < feature_count; ++i) {
+        const double di = f[i] - st.means[c][i];
+        st.total_scatter[i] += (f[i] - grand[i]) * (f[i] - grand[i]);
+        for (std::size_t j = 0; j < feature_count; ++j) st.scatter.at(i, j) += di * (f[j] - st.means[c][j]);
+      }
+  return st;
+}
+
+RubineStatistics without_example(const RubineStatistics& st, std::size_t c, const FeatureVector& f) {
+  if (st.counts[c] < 2) throw std::logic_error("without_example: the class's only example");
+  RubineStatistics out = st;
+  const double n = static_cast<double>(st.counts[c]);
+  FeatureVector d{};
+  for (std::size_t i = 0; i < feature_count; ++i) d[i] = f[i] - st.means[c][i];
+  // Removing x from a group of n with mean m: the scatter loses n / (n - 1) (x - m)(x - m)^T.
+  const double factor = n / (n - 1.0);
+  for (std::size_t i = 0; i < feature_count; ++i) {
+    out.means[c][i] = (n * st.means[c][i] - f[i]) / (n - 1.0);
+    for (std::size_t j = 0; j < feature_count; ++j) out.scatter.at(i, j) -= factor * d[i] * d[j];
+  }
+  out.counts[c] -= 1;
+  out.total -= 1;
+  return out;
+}
+
+RubineModel rubine_model(const RubineStatistics& st) {
+  RubineModel model;
+  model.means = st.means;
+  model.counts = st.counts;
+  const double dof = static_cast<double>(st.total - st.means.size());
+  const double total_dof = static_cast<double>(std::max<std::size_t>(st.total, 2) - 1);
+  // The shrinkage target: each feature's own pooled variance, or with no within-class data the
+  // variance of all examples. A feature that never varied gets a floor relative to its scale.
+  SquareMatrix covariance(feature_count);
+  for (std::size_t i = 0; i < feature_count; ++i) {
+    const double spread = st.total_scatter[i] / total_dof;
+    double target = dof > 0.0 ? st.scatter.at(i, i) / dof : spread;
+    target = std::max({target, 1e-6 * spread, 1e-12});
+    for (std::size_t j = 0; j < feature_count; ++j) covariance.at(i, j) = st.scatter.at(i, j) / (dof + prior_degrees);
+    covariance.at(i, i) = target;
+  }
+  const auto inverse = invert_positive_definite(covariance);
+  if (!inverse) throw std::logic_error("train_rubine: regularised covariance not positive definite");
+  model.degrees_of_freedom = dof + prior_degrees;
+  // With no within-class degrees of freedom the covariance is the spread of all examples, not an
+  // estimate of the within-class one, so there is no estimation bias to correct.
+  const double correction =
+      dof > 0.0 ? (model.degrees_of_freedom - static_cast<double>(feature_count) - 1.0) / model.degrees_of_freedom : 1.0;
+  model.precision = *inverse;
+  for (double& v : model.precision.values) v *= correction;
+  compute_evaluators(model);
+  return model;
+}
+
+RubineModel train_rubine(const std::vector<std::vector<FeatureVector>>& examples) { return rubine_model(rubine_statistics(examples)); }
+
+void compute_evaluators(RubineModel& model) {
+  model.weights.clear();
+  model.biases.clear();
+  for (const FeatureVector& mean : model.means) {
+    FeatureVector w{};
+    double bias = 0.0;
+    for (std::size_t i = 0; i < feature_count; ++i) {
+      for (std::size_t j = 0; j < feature_count; ++j) w[i] += model.precision.at(i, j) * mean[j];
+      bias += w[i] * mean[i];
+    }
+    model.weights.push_back(w);
+    model.biases.push_back(-0.5 * bias);
+  }
+}
+
+double rubine_outlier_limit(std::size_t count) {
+  const double f = static_cast<double>(feature_count);
+  return 0.5 * f * f * (1.0 + 1.0 / static_cast<double>(std::max<std::size_t>(count, 1)));
+}
+
+RubineResult classify_rubine(const RubineModel& model, const FeatureVector& features) {
+  RubineResult result;
+  result.scores.resize(model.weights.size());
+  for (std::size_t c = 0; c < model.weights.size(); ++c) {
+    double v = model.biases[c];
+    for (std::size_t i = 0; i < feature_count; ++i) v += model.weights[c][i] * features[i];
+    result.scores[c] = v;
+    if (v > result.scores[result.best]) result.best = c;
+  }
+  double sum = 0.0;
+  for (const double v : result.scores) sum += portable_exp(v - result.scores[result.best]);
+  result.probability = 1.0 / sum;
+  FeatureVector d{};
+  for (std::size_t i = 0; i < feature_count; ++i) d[i] = features[i] - model.means[result.best][i];
+  for (std::size_t i = 0; i < feature_count; ++i)
+    for (std::size_t j = 0; j < feature_count; ++j) result.mahalanobis += d[i] * model.precision.at(i, j) * d[j];
+  result.outlier = result.mahalanobis > rubine_outlier_limit(model.counts[result.best]);
+  result.accepted = result.probability >= rubine_acceptance_probability && !result.outlier;
+  return result;
+}
+
+}  // namespace sks::recognition

@@ -1,0 +1,116 @@
+#include "systems/recognition/stroke_template.hpp"
+
+#include <cmath>
+
+namespace sks::recognition {
+
+namespace {
+
+// Not std::hypot: its last bit differs between libms; sqrt is exact everywhere.
+double distance(double x0, double y0, double x1, double y1) { return std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0)); }
+
+}  // namespace
+
+StrokePoints resample(const StrokePoints& points, std::size_t n) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += distance(points[i - 1].x, points[i - 1].y, points[i].x, points[i].y);
+  StrokePoints out;
+  if (points.empty() || n == 0) return out;
+  out.reserve(n);
+  out.push_back(points.front());
+  if (n == 1) return out;
+  if (length <= 0.0) {
+    while (out.size() < n) out.push_back(points.front());
+    return out;
+  }
+  const double step = length / static_cast<double>(n - 1);
+  double carried = 0.0;  // path length since the last emitted point
+  StrokePoint previous = points.front();
+  for (std::size_t i = 1; i < points.size() && out.size() < n; ++i) {
+    StrokePoint current = points[i];
+    double segment = distance(previous.x, previous.y, current.x, current.y);
+    while (carried + segment >= step && out.size() < n) {
+      const double u = (step - carried) / segment;
+      StrokePoint q{previous.x + u * (current.x - previous.x), previous.y + u * (current.y - previous.y),
+                    previous.t_ms + u * (current.t_ms - previous.t_ms)};
+      out.push_back(q);
+      previous = q;
+      segment = distance(previous.x, previous.y, current.x, current.y);
+      carried = 0.0;
+    }
+    carried += segment;
+    previous = current;
+  }
+  // Rounding can leave the last point unemitted.
+  while (out.size() < n) out.push_back(points.back());
+  return out;
+}
+
+namespace {
+
+TemplateVector positions_of(const StrokePoints& r) {
+  TemplateVector v{};
+  double cx = 0.0, cy = 0.0;
+  for (const StrokePoint& p : r) {
+    cx += p.x;
+    cy += p.y;
+  }
+  cx /= static_cast<double>(template_points);
+  cy /= static_cast<double>(template_points);
+  double norm = 0.0;
+  for (std::size_t i = 0; i < template_points; ++i) {
+    v[2 * i] = r[i].x - cx;
+    v[2 * i + 1] = r[i].y - cy;
+    norm += v[2 * i] * v[2 * i] + v[2 * i + 1] * v[2 * i + 1];
+  }
+  norm = std::sqrt(norm);
+  if (norm > 0.0)
+    for (double& x : v) x /= norm;
+  return v;
+}
+
+DirectionVector directions_of(const StrokePoints& r) {
+  DirectionVector v{};
+  std::size_t nonzero = 0;
+  for (std::size_t i = 0; i + 1 < template_points; ++i) {
+    const double dx = r[i + 1].x - r[i].x;
+    const double dy = r[i + 1].y - r[i].y;
+    const double length = std::sqrt(dx * dx + dy * dy);
+    if (length <= 0.0) continue;
+    v[2 * i] = dx / length;
+    v[2 * i + 1] = dy / length;
+    ++nonzero;
+  }
+  if (nonzero > 0) {
+    const double scale = 1.0 / std::sqrt(static_cast<double>(nonzero));
+    for (double& x : v) x *= scale;
+  }
+  return v;
+}
+
+}  // namespace
+
+TemplateVector make_template_vector(const StrokePoints& points) {
+  if (points.empty()) return {};
+  return positions_of(resample(points, template_points));
+}
+
+StrokeShape make_stroke_shape(const StrokePoints& points) {
+  if (points.empty()) return {};
+  const StrokePoints r = resample(points, template_points);
+  return {positions_of(r), directions_of(r)};
+}
+
+double similarity_any_rotation(const RotationFit& fit) { return std::sqrt(fit.a * fit.a + fit.b * fit.b); }
+
+bool best_rotation_beyond_45_degrees(const RotationFit& fit) { return !(fit.a > 0.0 && std::fabs(fit.b) <= fit.a); }
+
+double similarity_within_45_degrees(const RotationFit& fit) {
+  if (!best_rotation_beyond_45_degrees(fit)) return similarity_any_rotation(fit);
+  // The similarity a cos t + b sin t is unimodal in t, so the best allowed rotation is the bound
+  // nearer to the optimum.
+  const double half = std::sqrt(0.5);
+  return half * (fit.a + std::fabs(fit.b));
+}
+
+}  // namespace sks::recognition

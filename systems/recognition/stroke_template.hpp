@@ -1,0 +1,57 @@
+#pragma once
+// Protractor's stroke vectors (Li, CHI 2010): a stroke resampled to N points equally spaced along
+// its path, moved so that its centroid is the origin and scaled to unit length as one 2N vector,
+// and the closed-form best rotation between two such vectors. Only sqrt is used.
+
+#include <array>
+#include <cstddef>
+
+#include "systems/recognition/stroke_points.hpp"
+
+namespace sks::recognition {
+
+inline constexpr std::size_t template_points = 32;
+using TemplateVector = std::array<double, 2 * template_points>;  // x0, y0, x1, y1, ...
+
+// The unit directions from each resampled point to the next, scaled to unit length as a whole
+// (as Penny Pincher and Jackknife use them): they see corners and curvature that point positions
+// blur, such as a square bracket against a curly brace.
+using DirectionVector = std::array<double, 2 * (template_points - 1)>;
+
+struct StrokeShape {
+  TemplateVector positions{};
+  DirectionVector directions{};
+};
+
+// `n` points equally spaced along the path, the first and last included.
+StrokePoints resample(const StrokePoints& points, std::size_t n);
+
+TemplateVector make_template_vector(const StrokePoints& points);
+StrokeShape make_stroke_shape(const StrokePoints& points);
+
+// a = sum of dot products, b = sum of cross products of corresponding points: rotating one vector
+// against the other by t gives the similarity a cos t + b sin t, at best sqrt(a^2 + b^2).
+struct RotationFit {
+  double a = 0.0;
+  double b = 0.0;
+};
+
+template <std::size_t Size>
+RotationFit rotation_fit(const std::array<double, Size>& stored, const std::array<double, Size>& candidate) {
+  RotationFit fit;
+  for (std::size_t i = 0; i < Size; i += 2) {
+    fit.a += stored[i] * candidate[i] + stored[i + 1] * candidate[i + 1];
+    fit.b += stored[i] * candidate[i + 1] - stored[i + 1] * candidate[i];
+  }
+  return fit;
+}
+
+// The best cosine similarity over all rotations, or over rotations within +-45 degrees (the range
+// $1 searches), which keeps up apart from down and left apart from right.
+double similarity_any_rotation(const RotationFit& fit);
+double similarity_within_45_degrees(const RotationFit& fit);
+
+// |t| of the best rotation exceeds 45 degrees.
+bool best_rotation_beyond_45_degrees(const RotationFit& fit);
+
+}  // namespace sks::recognition

@@ -1,0 +1,119 @@
+#include "systems/recognition/template_recognizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace sks::recognition {
+
+namespace {
+
+double chord(double similarity) { return std::sqrt(std::max(0.0, 2.0 - 2.0 * similarity)); }
+
+double class_distance(const TemplateClass& c, const StrokeShape& candidate, const StrokeShape* skip) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const StrokeShape& e : c.examples)
+    if (&e != skip) best = std::min(best, shape_distance(e, candidate, c.rotation_invariant));
+  return best;
+}
+
+}  // namespace
+
+double fit_distance(const RotationFit& p, const RotationFit& d, bool any_rotation) {
+  const double sp = chord(any_rotation ? similarity_any_rotation(p) : similarity_within_45_degrees(p));
+  const double sd = chord(any_rotation ? similarity_any_rotation(d) : similarity_within_45_degrees(d));
+  return std::sqrt(sp * sp + sd * sd);
+}
+
+double shape_distance(const StrokeShape& stored, const StrokeShape& candidate, bool any_rotation) {
+  return fit_distance(rotation_fit(stored.positions, candidate.positions), rotation_fit(stored.directions, candidate.directions), any_rotation);
+}
+
+TemplateModel train_template_shapes(const std::vector<std::vector<StrokeShape>>& examples, std::vector<double>* pairwise) {
+  if (examples.empty()) throw std::logic_error("train_templates: no classes");
+  TemplateModel model;
+  std::vector<std::size_t> class_of;
+  std::vector<const StrokeShape*> all;
+  for (const auto& list : examples) {
+    if (list.empty()) throw std::logic_error("train_templates: a class without examples");
+    model.classes.push_back({list, false});
+  }
+  for (std::size_t c = 0; c < model.classes.size(); ++c)
+    for (const StrokeShape& e : model.classes[c].examples) {
+      class_of.push_back(c);
+      all.push_back(&e);
+    }
+  // One rotation fit per pair serves both directions: a is symmetric and |b| is too, so the
+  // distance differs only by the stored class's rotation rule.
+  const std::size_t n = all.size();
+  std::vector<RotationFit> fits_p(n * n), fits_d(n * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      fits_p[i * n + j] = fits_p[j * n + i] = rotation_fit(all[i]->positions, all[j]->positions);
+      fits_d[i * n + j] = fits_d[j * n + i] = rotation_fit(all[i]->directions, all[j]->directions);
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (class_of[i] == class_of[j] && best_rotation_beyond_45_degrees(fits_p[i * n + j])) model.classes[class_of[i]].rotation_invariant = true;
+  std::vector<double> d(n * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      if (i != j) d[i * n + j] = fit_distance(fits_p[i * n + j], fits_d[i * n + j], model.classes[class_of[j]].rotation_invariant);
+  double within = 0.0, within_squares = 0.0, between = 0.0;
+  std::size_t within_count = 0, between_count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double nearest_same = std::numeric_limits<double>::infinity();
+    double nearest_other = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      double& nearest = class_of[j] == class_of[i] ? nearest_same : nearest_other;
+      nearest = std::min(nearest, d[i * n + j]);
+    }
+    if (std::isfinite(nearest_same)) {
+      within += nearest_same;
+      within_squares += nearest_same * nearest_same;
+      ++within_count;
+    }
+    if (std::isfinite(nearest_other)) {
+      between += nearest_other;
+      ++between_count;
+    }
+  }
+  if (within_count > 0) {
+    const double count = static_cast<double>(within_count);
+    model.within_class_distance = within / count;
+    model.within_class_spread = std::sqrt(std::max(0.0, within_squares / count - model.within_class_distance * model.within_class_distance));
+  }
+  if (between_count > 0) model.between_class_distance = between / static_cast<double>(between_count);
+  if (pairwise) *pairwise = std::move(d);
+  return model;
+}
+
+TemplateModel train_templates(const std::vector<std::vector<StrokePoints>>& examples) {
+  std::vector<std::vector<StrokeShape>> shapes;
+  for (const auto& list : examples) {
+    auto& out = shapes.emplace_back();
+    for (const StrokePoints& s : list) out.push_back(make_stroke_shape(s));
+  }
+  return train_template_shapes(shapes, nullptr);
+}
+
+double template_rejection_limit(const TemplateModel& model) {
+  if (model.within_class_distance > 0.0) return model.within_class_distance + template_spread_factor * model.within_class_spread;
+  return template_between_factor * model.between_class_distance;
+}
+
+TemplateResult classify_template(const TemplateModel& model, const StrokeShape& candidate) {
+  TemplateResult result;
+  result.class_distances.resize(model.classes.size());
+  for (std::size_t c = 0; c < model.classes.size(); ++c) {
+    result.class_distances[c] = class_distance(model.classes[c], candidate, nullptr);
+    if (result.class_distances[c] < result.class_distances[result.best]) result.best = c;
+  }
+  result.distance = result.class_distances[result.best];
+  result.accepted = result.distance <= template_rejection_limit(model);
+  return result;
+}
+
+}  // namespace sks::recognition
