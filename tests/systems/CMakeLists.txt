@@ -7,3 +7,4 @@ sketchstage_test(systems_tests
 
 add_subdirectory(render)
 add_subdirectory(contour)
+add_subdirectory(recognition)

@@ -1,0 +1,16 @@
+sketchstage_test(recognition_tests
+  SOURCES
+    portable_math_test.cpp
+    point_filter_test.cpp
+    rubine_features_test.cpp
+    symmetric_matrix_test.cpp
+    rubine_classifier_test.cpp
+    stroke_template_test.cpp
+    template_recognizer_test.cpp
+    protractor_test.cpp
+    gesture_recognizer_test.cpp
+    labelled_strokes_test.cpp
+    gesture_set_test.cpp
+    gesture_eval_test.cpp
+  LIBS sketchstage_systems
+  PROPERTIES LABELS recognition)
