@@ -36,14 +36,23 @@ struct RotationFit {
   double b = 0.0;
 };
 
+// Four partial sums in a fixed order: the same bits everywhere, and four independent chains of
+// additions instead of one (matching is most of the recognizer's time).
 template <std::size_t Size>
 RotationFit rotation_fit(const std::array<double, Size>& stored, const std::array<double, Size>& candidate) {
-  RotationFit fit;
-  for (std::size_t i = 0; i < Size; i += 2) {
-    fit.a += stored[i] * candidate[i] + stored[i + 1] * candidate[i + 1];
-    fit.b += stored[i] * candidate[i + 1] - stored[i + 1] * candidate[i];
+  double a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0};
+  std::size_t i = 0;
+  for (; i + 8 <= Size; i += 8)
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::size_t j = i + 2 * k;
+      a[k] += stored[j] * candidate[j] + stored[j + 1] * candidate[j + 1];
+      b[k] += stored[j] * candidate[j + 1] - stored[j + 1] * candidate[j];
+    }
+  for (std::size_t k = 0; i < Size; i += 2, ++k) {
+    a[k] += stored[i] * candidate[i] + stored[i + 1] * candidate[i + 1];
+    b[k] += stored[i] * candidate[i + 1] - stored[i + 1] * candidate[i];
   }
-  return fit;
+  return {(a[0] + a[1]) + (a[2] + a[3]), (b[0] + b[1]) + (b[2] + b[3])};
 }
 
 // The best cosine similarity over all rotations, or over rotations within +-45 degrees (the range

@@ -11,11 +11,20 @@ namespace {
 
 double chord(double similarity) { return std::sqrt(std::max(0.0, 2.0 - 2.0 * similarity)); }
 
+// The direction term only adds, so an example whose position term alone is no nearer than the
+// class's best so far cannot win: its direction fit is skipped. The result is exact.
 double class_distance(const TemplateClass& c, const StrokeShape& candidate, const StrokeShape* skip) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const StrokeShape& e : c.examples)
-    if (&e != skip) best = std::min(best, shape_distance(e, candidate, c.rotation_invariant));
-  return best;
+  double best_squared = std::numeric_limits<double>::infinity();
+  for (const StrokeShape& e : c.examples) {
+    if (&e == skip) continue;
+    const RotationFit p = rotation_fit(e.positions, candidate.positions);
+    const double sp = chord(c.rotation_invariant ? similarity_any_rotation(p) : similarity_within_45_degrees(p));
+    if (sp * sp >= best_squared) continue;
+    const RotationFit d = rotation_fit(e.directions, candidate.directions);
+    const double sd = chord(c.rotation_invariant ? similarity_any_rotation(d) : similarity_within_45_degrees(d));
+    best_squared = std::min(best_squared, sp * sp + sd * sd);
+  }
+  return std::sqrt(best_squared);
 }
 
 }  // namespace

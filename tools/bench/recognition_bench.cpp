@@ -1,0 +1,50 @@
+#include <benchmark/benchmark.h>
+
+#include "engine/core/prng.hpp"
+#include "systems/recognition/gesture_recognizer.hpp"
+#include "tests/systems/recognition/synthetic_strokes.hpp"
+
+namespace sks::bench {
+namespace {
+
+using recognition::StrokePoints;
+
+// 16 classes of 4-corner polylines about 60 points long (the $1 logs' median is 54 to 80), each
+// example with its own wobble.
+std::vector<std::vector<StrokePoints>> gesture_classes(std::size_t per_class) {
+  Prng shapes(5);
+  std::vector<std::vector<StrokePoints>> classes(16);
+  for (auto& list : classes) {
+    std::vector<recognition::test::Corner> corners;
+    for (int i = 0; i < 4; ++i) corners.push_back({200.0 * shapes.next_unit_float(), 200.0 * shapes.next_unit_float()});
+    for (std::size_t e = 0; e < per_class; ++e) list.push_back(recognition::test::polyline(corners, 20, 4.0, 100 + e));
+  }
+  return classes;
+}
+
+const std::vector<std::string> names = {"a", "b", "c", "d", "e", "f", "g", "h", "i", "j", "k", "l", "m", "n", "o", "p"};
+
+void classify(benchmark::State& state, recognition::RecognizerKind kind) {
+  const auto classes = gesture_classes(static_cast<std::size_t>(state.range(0)));
+  const recognition::GestureRecognizer r = recognition::train_recognizer(names, classes);
+  const StrokePoints stroke = gesture_classes(1)[7][0];
+  for (auto _ : state) benchmark::DoNotOptimize(recognition::recognize(r, stroke, kind));
+  state.counters["points"] = static_cast<double>(stroke.size());
+}
+
+void BM_ClassifyStrokeRubine(benchmark::State& state) { classify(state, recognition::RecognizerKind::rubine); }
+void BM_ClassifyStrokeTemplate(benchmark::State& state) { classify(state, recognition::RecognizerKind::templates); }
+void BM_ClassifyStrokeCombined(benchmark::State& state) { classify(state, recognition::RecognizerKind::combined); }
+BENCHMARK(BM_ClassifyStrokeRubine)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClassifyStrokeTemplate)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClassifyStrokeCombined)->Arg(1)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
+
+// Training a set of 16 classes: Rubine, the templates, and the leave-one-out fusion weight.
+void BM_TrainGestureSet(benchmark::State& state) {
+  const auto classes = gesture_classes(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(recognition::train_recognizer(names, classes));
+}
+BENCHMARK(BM_TrainGestureSet)->Arg(2)->Arg(10)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sks::bench
