@@ -58,3 +58,24 @@ target_link_libraries(studio_window_tests PRIVATE sketchstage_game)
 target_compile_definitions(studio_window_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
 add_dependencies(studio_window_tests sketchstage)
 sketchstage_window_test(studio_window_tests game window)
+
+# Gesture sets from the command line: train, classify, a bad line named, eval on the development data.
+set(down "{\"gesture\":\"down\",\"points\":[[0,0,0],[1,30,30],[0,60,60],[1,90,90]]}")
+set(right "{\"gesture\":\"right\",\"points\":[[0,0,0],[30,1,30],[60,0,60],[90,1,90]]}")
+file(WRITE ${cli_dir}/strokes.jsonl "${down}\n${right}\n${down}\n${right}\n")
+file(WRITE ${cli_dir}/to_classify.jsonl "{\"points\":[[5,5,0],[5,40,20],[6,80,40]]}\n")
+file(WRITE ${cli_dir}/bad_strokes.jsonl "${down}\n{\"gesture\":\"right\",\"points\":[[0,0,0],[30,1]]}\n")
+add_test(NAME cli_gestures_train COMMAND ${cli} gestures train --data ${cli_dir}/strokes.jsonl --out ${cli_dir}/set.json)
+set_tests_properties(cli_gestures_train PROPERTIES FIXTURES_SETUP gesture_set
+                     PASS_REGULAR_EXPRESSION "trained 2 classes from 4 strokes")
+add_test(NAME cli_gestures_classify COMMAND ${cli} gestures classify --set ${cli_dir}/set.json --stroke ${cli_dir}/to_classify.jsonl)
+set_tests_properties(cli_gestures_classify PROPERTIES FIXTURES_REQUIRED gesture_set
+                     PASS_REGULAR_EXPRESSION "\"gesture\":\"down\"")
+add_test(NAME cli_gestures_names_the_bad_line COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DDATA=${cli_dir}/bad_strokes.jsonl
+         -DOUT=${cli_dir}/bad_set.json -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_gestures_error.cmake)
+if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/gestures)
+  add_test(NAME cli_gestures_eval_json COMMAND ${cli} gestures eval --data ${CMAKE_SOURCE_DIR}/../shared/data/gestures
+           --k 3 --splits 2 --recognizer combined --json)
+  set_tests_properties(cli_gestures_eval_json PROPERTIES
+                       PASS_REGULAR_EXPRESSION "\"accuracy\":0\\.99[0-9]*.*\"k\":3.*\"recognizer\":\"combined\".*\"rejected\":0")
+endif()
