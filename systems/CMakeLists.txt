@@ -36,6 +36,8 @@ add_library(sketchstage_systems STATIC
   recognition/labelled_strokes.cpp
   recognition/gesture_set.cpp
   recognition/gesture_eval.cpp
+  recognition/gesture_classifier.cpp
+  recognition/gesture_recognition_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

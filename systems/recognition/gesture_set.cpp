@@ -88,6 +88,7 @@ RubineModel read_rubine(const Reader& reader, const json& value, const std::stri
 TemplateModel read_templates(const Reader& reader, const json& value, const std::string& pointer, std::size_t classes) {
   TemplateModel m;
   m.within_class_distance = reader.number(reader.member(value, pointer, "within_class_distance"), pointer + "/within_class_distance");
+  m.within_class_spread = reader.number(reader.member(value, pointer, "within_class_spread"), pointer + "/within_class_spread");
   m.between_class_distance = reader.number(reader.member(value, pointer, "between_class_distance"), pointer + "/between_class_distance");
   const json& list = reader.array(reader.member(value, pointer, "classes"), pointer + "/classes", classes, classes);
   for (std::size_t c = 0; c < classes; ++c) {
@@ -142,6 +143,7 @@ std::string gesture_set_to_json(const GestureSet& set) {
     template_classes.push_back({{"rotation_invariant", c.rotation_invariant}, {"positions", positions}, {"directions", directions}});
   }
   json templates = {{"within_class_distance", set.recognizer.templates.within_class_distance},
+                    {"within_class_spread", set.recognizer.templates.within_class_spread},
                     {"between_class_distance", set.recognizer.templates.between_class_distance},
                     {"classes", template_classes}};
   json trained = {{"rubine", rubine}, {"templates", templates}, {"fusion_weight", set.recognizer.fusion_weight}};

@@ -4,7 +4,7 @@
 //   {"format": "sketchstage-gestures", "version": 1,
 //    "classes": [{"name": "arrow", "examples": [[[x, y, t_ms], ...], ...]}, ...],
 //    "trained": {"rubine": {"means", "counts", "precision", "degrees_of_freedom"},
-//                "templates": {"within_class_distance", "between_class_distance",
+//                "templates": {"within_class_distance", "within_class_spread", "between_class_distance",
 //                              "classes": [{"rotation_invariant", "positions", "directions"}]},
 //                "fusion_weight"}}
 // The trained part is stored so that a set classifies the same on every machine without

@@ -12,5 +12,7 @@ sketchstage_test(recognition_tests
     labelled_strokes_test.cpp
     gesture_set_test.cpp
     gesture_eval_test.cpp
+    gesture_classifier_test.cpp
+    gesture_recognition_system_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS recognition)

@@ -34,6 +34,9 @@ TEST(GestureSet, JsonRoundTripClassifiesTheSameBits) {
   EXPECT_EQ(back.class_names, set.class_names);
   EXPECT_EQ(back.recognizer.fusion_weight, set.recognizer.fusion_weight);
   EXPECT_EQ(back.recognizer.rubine.precision.values, set.recognizer.rubine.precision.values);
+  EXPECT_EQ(back.recognizer.templates.within_class_distance, set.recognizer.templates.within_class_distance);
+  EXPECT_EQ(back.recognizer.templates.within_class_spread, set.recognizer.templates.within_class_spread);
+  EXPECT_EQ(back.recognizer.templates.between_class_distance, set.recognizer.templates.between_class_distance);
   const StrokePoints s = polyline({{0, 0}, {45, 70}, {90, 5}}, 12, 2.0, 99);
   for (const RecognizerKind kind : {RecognizerKind::rubine, RecognizerKind::templates, RecognizerKind::combined}) {
     const Recognition a = recognize(set.recognizer, s, kind);

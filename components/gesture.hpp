@@ -1,0 +1,25 @@
+#pragma once
+// The recognized gesture of a finished stroke, on the Stroke's entity: which class of the active
+// gesture set it is, how sure the recognizer is, and whether it was accepted as a command.
+
+#include <cstdint>
+#include <string>
+#include <tuple>
+
+namespace sks {
+
+struct Gesture {
+  static constexpr std::uint16_t component_id = 40;
+  static constexpr const char* component_name = "Gesture";
+
+  std::string name;               // the class's name in the gesture set
+  std::uint32_t class_index = 0;  // its place in the set
+  double score = 0.0;             // the combined recognizer's fused distance: smaller is surer
+  bool accepted = false;          // false: not a gesture of the set (rejected)
+
+  static constexpr auto fields() {
+    return std::make_tuple(&Gesture::name, &Gesture::class_index, &Gesture::score, &Gesture::accepted);
+  }
+};
+
+}  // namespace sks
