@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::IsMember({"rubine", "template", "combined", "protractor"}));
   eval_cmd->add_flag("--reject", gestures_eval.reject, "Apply rejection; rejected strokes count as errors");
   eval_cmd->add_flag("--unseen", gestures_eval.unseen, "Also leave each class out of training and report how many of its strokes are rejected");
+  eval_cmd->add_option("--partial", gestures_eval.partial, "Cut test strokes to this share of their path and use the drawing hint (0 to 1)")
+      ->check(CLI::Range(0.0, 1.0));
   eval_cmd->add_flag("--json", gestures_eval.json, "Print one JSON object");
 
   CLI11_PARSE(app, argc, argv);

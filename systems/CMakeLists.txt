@@ -32,6 +32,7 @@ add_library(sketchstage_systems STATIC
   recognition/stroke_template.cpp
   recognition/template_recognizer.cpp
   recognition/protractor.cpp
+  recognition/gesture_hint.cpp
   recognition/gesture_recognizer.cpp
   recognition/labelled_strokes.cpp
   recognition/gesture_set.cpp

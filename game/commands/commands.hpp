@@ -66,6 +66,7 @@ struct GesturesEvalOptions {
   std::string recognizer = "combined";
   bool reject = false;
   bool unseen = false;
+  double partial = 0.0;
   bool json = false;
 };
 

@@ -69,6 +69,7 @@ int run_gestures_eval(const GesturesEvalOptions& options) {
   eval.kind = kind_of(options.recognizer);
   eval.reject = options.reject;
   eval.unseen = options.unseen;
+  eval.partial = options.partial;
   const EvalResult result = evaluate(strokes, eval);
   if (options.json) {
     nlohmann::json out = {{"k", options.k}, {"recognizer", options.recognizer}, {"splits", options.splits},

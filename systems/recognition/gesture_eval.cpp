@@ -76,9 +76,18 @@ EvalResult evaluate(const std::vector<LabelledStroke>& strokes, const EvalOption
         for (std::size_t i = 0; i < options.k; ++i) training[c].push_back(*cell.strokes[c][orders[c][i]]);
       }
       const GestureRecognizer recognizer = train_recognizer(cell.classes, training);
+      const PrefixModel hints = options.partial > 0.0 ? train_prefixes(training, recognizer.templates) : PrefixModel{};
       for (std::size_t c = 0; c < cell.classes.size(); ++c)
         for (std::size_t i = options.k; i < orders[c].size(); ++i) {
-          const Recognition r = recognize(recognizer, *cell.strokes[c][orders[c][i]], options.kind);
+          const StrokePoints& stroke = *cell.strokes[c][orders[c][i]];
+          Recognition r;
+          if (options.partial > 0.0) {
+            const GestureHint h = hint_for_partial_stroke(hints, stroke_prefix(stroke, options.partial));
+            r.best = h.best;
+            r.accepted = h.available;
+          } else {
+            r = recognize(recognizer, stroke, options.kind);
+          }
           ++result.trials;
           const bool rejected = options.reject && !r.accepted;
           if (rejected) ++result.rejected;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "systems/recognition/gesture_hint.hpp"
 #include "systems/recognition/gesture_recognizer.hpp"
 #include "systems/recognition/labelled_strokes.hpp"
 
@@ -22,6 +23,7 @@ struct EvalOptions {
   RecognizerKind kind = RecognizerKind::combined;
   bool reject = false;   // rejected strokes count as errors (otherwise nothing is rejected)
   bool unseen = false;   // also run the left-out-class test
+  double partial = 0.0;  // > 0: test strokes cut to this share of their path, recognized by the drawing hint
 };
 
 struct Confusion {

@@ -1,6 +1,6 @@
 #pragma once
 // Gives each finished, visible ink stroke a Gesture component from the World's GestureClassifier
-// (the combined recognizer), once. Without a classifier or with an empty set it does nothing, so a
+// (the combined recognizer), once; while an ink stroke is drawn, keeps its DrawingHint up to date. Without a classifier or with an empty set it does nothing, so a
 // session without gestures keeps its hashes. Deterministic: double maths with sqrt and the portable
 // atan2 and exp only, over the stroke's recorded positions and device times.
 

@@ -119,6 +119,7 @@ GestureSet train_gesture_set(const std::vector<LabelledStroke>& strokes) {
     set.examples.push_back(std::move(list));
   }
   set.recognizer = train_recognizer(set.class_names, set.examples);
+  set.hints = train_prefixes(set.examples, set.recognizer.templates);
   return set;
 }
 
@@ -186,12 +187,14 @@ GestureSet parse_gesture_set(std::string_view json_text, const std::string& name
   const auto trained = doc.find("trained");
   if (trained == doc.end()) {
     set.recognizer = train_recognizer(set.class_names, set.examples);
+    set.hints = train_prefixes(set.examples, set.recognizer.templates);
     return set;
   }
   set.recognizer.class_names = set.class_names;
   set.recognizer.rubine = read_rubine(reader, reader.member(*trained, "/trained", "rubine"), "/trained/rubine", classes.size());
   set.recognizer.templates = read_templates(reader, reader.member(*trained, "/trained", "templates"), "/trained/templates", classes.size());
   set.recognizer.protractor = train_protractor(set.examples);
+  set.hints = train_prefixes(set.examples, set.recognizer.templates);
   set.recognizer.fusion_weight = reader.number(reader.member(*trained, "/trained", "fusion_weight"), "/trained/fusion_weight");
   if (set.recognizer.fusion_weight < 0.0) reader.fail("/trained/fusion_weight", "negative");
   return set;

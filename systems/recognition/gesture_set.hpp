@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "systems/recognition/gesture_hint.hpp"
 #include "systems/recognition/gesture_recognizer.hpp"
 #include "systems/recognition/labelled_strokes.hpp"
 
@@ -23,6 +24,7 @@ struct GestureSet {
   std::vector<std::string> class_names;
   std::vector<std::vector<StrokePoints>> examples;  // per class
   GestureRecognizer recognizer;
+  PrefixModel hints;  // the templates cut short, for hints while drawing; derived from the examples
 };
 
 // Classes in name order of the labelled strokes. Throws GestureFileError when there are none.

@@ -97,8 +97,12 @@ TemplateVector make_template_vector(const StrokePoints& points) {
 
 StrokeShape make_stroke_shape(const StrokePoints& points) {
   if (points.empty()) return {};
-  const StrokePoints r = resample(points, template_points);
-  return {positions_of(r), directions_of(r)};
+  return shape_of_resampled(resample(points, template_points));
+}
+
+StrokeShape shape_of_resampled(const StrokePoints& resampled) {
+  if (resampled.size() != template_points) return {};
+  return {positions_of(resampled), directions_of(resampled)};
 }
 
 double similarity_any_rotation(const RotationFit& fit) { return std::sqrt(fit.a * fit.a + fit.b * fit.b); }

@@ -28,6 +28,8 @@ StrokePoints resample(const StrokePoints& points, std::size_t n);
 
 TemplateVector make_template_vector(const StrokePoints& points);
 StrokeShape make_stroke_shape(const StrokePoints& points);
+// The shape of a stroke already resampled to template_points points.
+StrokeShape shape_of_resampled(const StrokePoints& resampled);
 
 // a = sum of dot products, b = sum of cross products of corresponding points: rotating one vector
 // against the other by t gives the similarity a cos t + b sin t, at best sqrt(a^2 + b^2).

@@ -53,22 +53,23 @@ TemplateModel train_template_shapes(const std::vector<std::vector<StrokeShape>>&
       class_of.push_back(c);
       all.push_back(&e);
     }
+  const std::size_t n = all.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n && class_of[j] == class_of[i]; ++j)
+      if (best_rotation_beyond_45_degrees(rotation_fit(all[i]->positions, all[j]->positions)))
+        model.classes[class_of[i]].rotation_invariant = true;
   // One rotation fit per pair serves both directions: a is symmetric and |b| is too, so the
   // distance differs only by the stored class's rotation rule.
-  const std::size_t n = all.size();
-  std::vector<RotationFit> fits_p(n * n), fits_d(n * n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      fits_p[i * n + j] = fits_p[j * n + i] = rotation_fit(all[i]->positions, all[j]->positions);
-      fits_d[i * n + j] = fits_d[j * n + i] = rotation_fit(all[i]->directions, all[j]->directions);
-    }
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (class_of[i] == class_of[j] && best_rotation_beyond_45_degrees(fits_p[i * n + j])) model.classes[class_of[i]].rotation_invariant = true;
   std::vector<double> d(n * n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j)
-      if (i != j) d[i * n + j] = fit_distance(fits_p[i * n + j], fits_d[i * n + j], model.classes[class_of[j]].rotation_invariant);
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const RotationFit p = rotation_fit(all[i]->positions, all[j]->positions);
+      const RotationFit q = rotation_fit(all[i]->directions, all[j]->directions);
+      const bool invariant_i = model.classes[class_of[i]].rotation_invariant;
+      const bool invariant_j = model.classes[class_of[j]].rotation_invariant;
+      d[i * n + j] = fit_distance(p, q, invariant_j);
+      d[j * n + i] = invariant_i == invariant_j ? d[i * n + j] : fit_distance(p, q, invariant_i);
+    }
   double within = 0.0, within_squares = 0.0, between = 0.0;
   std::size_t within_count = 0, between_count = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -1,6 +1,7 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/core/prng.hpp"
+#include "systems/recognition/gesture_hint.hpp"
 #include "systems/recognition/gesture_recognizer.hpp"
 #include "tests/systems/recognition/synthetic_strokes.hpp"
 
@@ -39,7 +40,25 @@ BENCHMARK(BM_ClassifyStrokeRubine)->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ClassifyStrokeTemplate)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ClassifyStrokeCombined)->Arg(1)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
 
-// Training a set of 16 classes: Rubine, the templates, and the leave-one-out fusion weight.
+// The hint while drawing: a half-drawn stroke against every template cut at nine lengths.
+void BM_DrawingHint(benchmark::State& state) {
+  const auto classes = gesture_classes(static_cast<std::size_t>(state.range(0)));
+  const recognition::GestureRecognizer r = recognition::train_recognizer(names, classes);
+  const recognition::PrefixModel hints = recognition::train_prefixes(classes, r.templates);
+  const StrokePoints partial = recognition::stroke_prefix(gesture_classes(1)[7][0], 0.5);
+  for (auto _ : state) benchmark::DoNotOptimize(recognition::hint_for_partial_stroke(hints, partial));
+}
+BENCHMARK(BM_DrawingHint)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+
+// Preparing the hints of a set: every example cut at nine lengths.
+void BM_TrainDrawingHints(benchmark::State& state) {
+  const auto classes = gesture_classes(static_cast<std::size_t>(state.range(0)));
+  const recognition::GestureRecognizer r = recognition::train_recognizer(names, classes);
+  for (auto _ : state) benchmark::DoNotOptimize(recognition::train_prefixes(classes, r.templates));
+}
+BENCHMARK(BM_TrainDrawingHints)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// Training a recognizer of 16 classes: Rubine, the templates, and the leave-one-out fusion weight.
 void BM_TrainGestureSet(benchmark::State& state) {
   const auto classes = gesture_classes(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(recognition::train_recognizer(names, classes));

@@ -13,6 +13,7 @@ sketchstage_test(recognition_tests
     gesture_set_test.cpp
     gesture_eval_test.cpp
     gesture_classifier_test.cpp
+    gesture_hint_test.cpp
     gesture_recognition_system_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS recognition)

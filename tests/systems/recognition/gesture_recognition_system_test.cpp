@@ -13,13 +13,16 @@ namespace {
 
 using recognition::test::polyline;
 
-// A set of strokes across the canvas: right, down and a v, three examples each.
+// A set of strokes across the canvas: right, down and a v, three examples each, sampled once a
+// tick (60 Hz) at three speeds, as the stroke capture records them.
 std::string gesture_set_json() {
   std::vector<recognition::LabelledStroke> strokes;
   for (std::uint64_t e = 1; e <= 3; ++e) {
-    strokes.push_back({"right", "", "", polyline({{100, 300}, {400, 300}}, 10, 4.0, e)});
-    strokes.push_back({"down", "", "", polyline({{300, 100}, {300, 400}}, 10, 4.0, e)});
-    strokes.push_back({"v", "", "", polyline({{100, 100}, {250, 350}, {400, 100}}, 10, 4.0, e)});
+    const int samples = 8 + 2 * static_cast<int>(e);
+    const double tick_ms = 1000.0 / 60.0;
+    strokes.push_back({"right", "", "", polyline({{100, 300}, {400, 300}}, samples, 4.0, e, tick_ms)});
+    strokes.push_back({"down", "", "", polyline({{300, 100}, {300, 400}}, samples, 4.0, e, tick_ms)});
+    strokes.push_back({"v", "", "", polyline({{100, 100}, {250, 350}, {400, 100}}, samples, 4.0, e, tick_ms)});
   }
   return recognition::gesture_set_to_json(recognition::train_gesture_set(strokes));
 }
@@ -103,6 +106,32 @@ TEST(GestureRecognitionSystem, SameInputSameStateHashesAndASnapshotReplaysTheSam
   test::run_script(a, drag(40, 300, 100, 300, 400));
   test::run_script(c, drag(40, 300, 100, 300, 400));
   EXPECT_EQ(a.world().state_hash(ecs::HashMode::full).combined, c.world().state_hash(ecs::HashMode::full).combined);
+}
+
+TEST(GestureRecognitionSystem, AStrokeBeingDrawnCarriesAHintThatGoesWhenItIsFinished) {
+  Simulation sim = gesture_systems(gesture_set_json());
+  // A v over ticks 1 to 21; at tick 16 three quarters of it are drawn.
+  std::string first, rest;
+  for (int i = 0; i <= 20; ++i) {
+    const double x = 100.0 + 15.0 * i;
+    const double y = i <= 10 ? 100.0 + 25.0 * i : 350.0 - 25.0 * (i - 10);
+    (i <= 15 ? first : rest) += "at " + std::to_string(i + 1) + " pen " + (i == 0 ? "down " : "move ") + std::to_string(x) + " " +
+                                 std::to_string(y) + "\n";
+  }
+  test::run_script(sim, first);
+  std::vector<const DrawingHint*> hints;
+  sim.world().view<const DrawingHint>().each([&](const DrawingHint& h) { hints.push_back(&h); });
+  ASSERT_EQ(hints.size(), 1u);
+  EXPECT_EQ(hints[0]->name, "v");
+  EXPECT_TRUE(hints[0]->available);
+  EXPECT_GE(hints[0]->drawn, 0.5);
+  test::run_script(sim, rest + "at 22 pen up 400 100\n");
+  std::size_t left = 0;
+  sim.world().view<const DrawingHint>().each([&](const DrawingHint&) { ++left; });
+  EXPECT_EQ(left, 0u);
+  ASSERT_EQ(gestures(sim.world()).size(), 1u);
+  EXPECT_EQ(gestures(sim.world())[0]->name, "v");
+  EXPECT_TRUE(gestures(sim.world())[0]->accepted);
 }
 
 }  // namespace

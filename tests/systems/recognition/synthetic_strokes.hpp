@@ -1,6 +1,6 @@
 #pragma once
 // Strokes drawn by formula for the recognition tests: lines, polylines and circles sampled every
-// 10 ms, with an optional seeded wobble so that examples of a class are not identical.
+// 10 ms (polylines: or `step_ms`), with an optional seeded wobble so that examples of a class are not identical.
 
 #include <cmath>
 #include <cstdint>
@@ -17,7 +17,8 @@ struct Corner {
 };
 
 // Straight segments through the corners, `per_segment` samples each.
-inline StrokePoints polyline(const std::vector<Corner>& corners, int per_segment = 10, double wobble = 0.0, std::uint64_t seed = 1) {
+inline StrokePoints polyline(const std::vector<Corner>& corners, int per_segment = 10, double wobble = 0.0, std::uint64_t seed = 1,
+                             double step_ms = 10.0) {
   Prng prng(seed);
   StrokePoints points;
   double t = 0.0;
@@ -27,7 +28,7 @@ inline StrokePoints polyline(const std::vector<Corner>& corners, int per_segment
       const double jx = wobble * (prng.next_unit_float() - 0.5);
       const double jy = wobble * (prng.next_unit_float() - 0.5);
       points.push_back({corners[s].x + u * (corners[s + 1].x - corners[s].x) + jx, corners[s].y + u * (corners[s + 1].y - corners[s].y) + jy, t});
-      t += 10.0;
+      t += step_ms;
     }
   return points;
 }
