@@ -66,12 +66,14 @@ RubineModel rubine_model(const RubineStatistics& st) {
   const double dof = static_cast<double>(st.total - st.means.size());
   const double total_dof = static_cast<double>(std::max<std::size_t>(st.total, 2) - 1);
   // The shrinkage target: each feature's own pooled variance, or with no within-class data the
-  // variance of all examples. A feature that never varied gets a floor relative to its scale.
+  // variance of all examples. Each is at least 1% of the feature's spread over all examples: a
+  // feature that hardly varied within the few examples (every one drawn at the same speed, say)
+  // would otherwise outweigh all the others.
   SquareMatrix covariance(feature_count);
   for (std::size_t i = 0; i < feature_count; ++i) {
     const double spread = st.total_scatter[i] / total_dof;
     double target = dof > 0.0 ? st.scatter.at(i, i) / dof : spread;
-    target = std::max({target, 1e-6 * spread, 1e-12});
+    target = std::max({target, 1e-2 * spread, 1e-12});
     for (std::size_t j = 0; j < feature_count; ++j) covariance.at(i, j) = st.scatter.at(i, j) / (dof + prior_degrees);
     covariance.at(i, i) = target;
   }
