@@ -2,12 +2,13 @@
 // The trained recognizer of a gesture set: Rubine's classifier and the template recognizer over
 // the same classes, and their combined decision.
 //
-// The combined decision adds the two recognizers' squared distances, each in its own unit: the
-// template distance over the mean leave-one-out distance within classes, and Rubine's d^2 over the
-// number of features (its expected value for a member of the class), times a fusion weight. The
-// weight is chosen per user, by leave-one-out on the training examples, from a fixed geometric
-// grid that starts at 0 (template alone): fewest errors first, then the widest mean margin. With
-// one example per class there is nothing to leave out, and Rubine's covariance is a guess: 0.
+// The combined decision chooses between the template matcher's two nearest classes (where the
+// shapes are clearly apart, Rubine, which errs more, may not overrule them) by adding the two
+// recognizers' squared distances, each in its own unit: the template distance over the mean
+// leave-one-out distance within classes, and Rubine's d^2 over the number of features (its
+// expected value for a member of the class), times a fusion weight. The weight is set per user
+// from leave-one-out errors on the training examples (gesture_recognizer.cpp); with one example
+// per class there is nothing to leave out, and Rubine's covariance is a guess: 0.
 // A stroke is accepted when it lies within the template matcher's rejection limit of a template
 // of the chosen class. (Requiring Rubine's P~ and outlier test as well, or agreement of the two,
 // rejected more valid strokes than it added unseen ones on the development data.)

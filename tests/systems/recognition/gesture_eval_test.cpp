@@ -89,7 +89,7 @@ class DevelopmentData : public ::testing::Test {
 };
 
 TEST_F(DevelopmentData, CombinedAccuracyFloorsAndNoMoreErrorsThanProtractor) {
-  const double floors[] = {0.983, 0.991, 0.993, 0.993};  // measured 98.62, 99.40, 99.60, 99.57%
+  const double floors[] = {0.983, 0.991, 0.993, 0.993};  // measured 98.62, 99.43, 99.60, 99.57%
   const std::size_t ks[] = {1, 2, 3, 5};
   for (std::size_t i = 0; i < 4; ++i) {
     const EvalResult combined = run(RecognizerKind::combined, ks[i]);
