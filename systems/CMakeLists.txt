@@ -30,6 +30,21 @@ add_library(sketchstage_systems STATIC
   posture/posturing_system.cpp
   posture/ghost_contour_system.cpp
   posture/ghost_tracking.cpp
+  recognition/portable_math.cpp
+  recognition/point_filter.cpp
+  recognition/rubine_features.cpp
+  recognition/symmetric_matrix.cpp
+  recognition/rubine_classifier.cpp
+  recognition/stroke_template.cpp
+  recognition/template_recognizer.cpp
+  recognition/protractor.cpp
+  recognition/gesture_hint.cpp
+  recognition/gesture_recognizer.cpp
+  recognition/labelled_strokes.cpp
+  recognition/gesture_set.cpp
+  recognition/gesture_eval.cpp
+  recognition/gesture_classifier.cpp
+  recognition/gesture_recognition_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 
