@@ -11,15 +11,20 @@ cmake --build --preset gcc-release --target sketchstage > /dev/null
 
 work=build/fuzz-corpus
 artifacts=build/fuzz-artifacts
-mkdir -p "$work/script" "$work/journal" "$work/contour_document" "$artifacts"
+mkdir -p "$work/script" "$work/journal" "$work/contour_document" "$work/gesture_set" "$work/labelled_strokes" "$artifacts"
 cp tools/fuzz/corpus/contour_document/* "$work/contour_document/"
+cp tools/fuzz/corpus/labelled_strokes/* "$work/labelled_strokes/"
+# The gesture-set seed is trained from the stroke seeds, so it always matches the current format.
+build/gcc-release/game/sketchstage gestures train --data tools/fuzz/corpus/labelled_strokes --out "$work/gesture_set/seed.json" > /dev/null
 cp tools/fuzz/corpus/script/* assets/scripts/*.txt "$work/script/"
-# Journal seeds are recorded from the shipped scripts, so they always match the current format.
+# Journal seeds are recorded from the shipped scripts, so they always match the current format;
+# inputs that once failed stay in the corpus, so every run tries them again.
+cp tools/fuzz/corpus/journal/* "$work/journal/"
 for script in tools/fuzz/corpus/script/*.txt assets/scripts/*.txt; do
   build/gcc-release/game/sketchstage record --script "$script" --out "$work/journal/$(basename "$script" .txt).ssrec" > /dev/null
 done
 
-for target in fuzz_script fuzz_journal fuzz_contour_document; do
+for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes; do
   corpus="$work/${target#fuzz_}"
   log="$artifacts/$target.log"
   echo "fuzz: $target for ${seconds}s"

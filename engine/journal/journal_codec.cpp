@@ -63,8 +63,10 @@ void encode_event(ByteWriter& w, const InputEvent& e, const InputEvent& prev) {
 
 template <class Int>
 Int add_checked(ByteReader& r, Int base, std::int64_t delta, const char* field) {
-  const std::int64_t value = static_cast<std::int64_t>(base) + delta;
-  if (value < static_cast<std::int64_t>(std::numeric_limits<Int>::min()) ||
+  // A corrupt delta can be near the 64-bit limits: the sum itself must not overflow.
+  std::int64_t value = 0;
+  if (__builtin_add_overflow(static_cast<std::int64_t>(base), delta, &value) ||
+      value < static_cast<std::int64_t>(std::numeric_limits<Int>::min()) ||
       value > static_cast<std::int64_t>(std::numeric_limits<Int>::max()))
     r.fail(std::string("event ") + field + " out of range");
   return static_cast<Int>(value);

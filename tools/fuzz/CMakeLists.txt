@@ -1,6 +1,6 @@
 # libFuzzer targets for every parser of outside data. Built by the clang-fuzz preset; run by
 # tools/fuzz.sh (CI runs each for a bounded time).
-foreach(target fuzz_script fuzz_journal fuzz_contour_document)
+foreach(target fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE sketchstage_session)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
