@@ -153,5 +153,27 @@ TEST(StudioPosturing, GrabbingTheAnimalsHeadPicksTheNecksLevelNotTheBody) {
   EXPECT_GE(g.branch.size(), 2u);
 }
 
+TEST(StudioPosturing, TheEarsOnALoweredHeadKeepTheirPairwiseDistances) {
+  const std::string folder = std::string(SKETCHSTAGE_SOURCE_DIR) + "/assets/scripts/";
+  Simulation before = make_studio_simulation();
+  test::play_and_hash(before, input::load_script(folder + "studio_animal.txt"));
+  Simulation after = make_studio_simulation();
+  test::play_and_hash(after, input::load_script(folder + "studio_animal_posed.txt"));
+  const Skeleton& a = *before.world().read_singleton<Skeleton>();
+  const Skeleton& b = *after.world().read_singleton<Skeleton>();
+  ASSERT_EQ(a.nodes.size(), b.nodes.size()) << "posturing moves nodes, it adds none";
+  // The ears: every node above the head (whose node is at about (896, 162)).
+  std::vector<std::size_t> head;
+  for (std::size_t i = 0; i < a.nodes.size(); ++i)
+    if (a.nodes[i].position.x > 860.0f && a.nodes[i].position.y < 160.0f) head.push_back(i);
+  ASSERT_EQ(head.size(), 6u) << "three nodes per ear";
+  EXPECT_GT(glm::distance(a.nodes[head[0]].position, b.nodes[head[0]].position), 20.0f) << "the head was lowered";
+  for (const std::size_t i : head)
+    for (const std::size_t j : head)
+      EXPECT_NEAR(glm::distance(b.nodes[i].position, b.nodes[j].position), glm::distance(a.nodes[i].position, a.nodes[j].position),
+                  0.05f)
+          << i << "-" << j;
+}
+
 }  // namespace
 }  // namespace sks::game
