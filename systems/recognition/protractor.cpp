@@ -7,26 +7,7 @@
 namespace sks::recognition {
 
 ProtractorVector make_protractor_vector(const StrokePoints& points) {
-  ProtractorVector v{};
-  const StrokePoints r = resample(points, protractor_points);
-  if (r.size() != protractor_points) return v;
-  double cx = 0.0, cy = 0.0;
-  for (const StrokePoint& p : r) {
-    cx += p.x;
-    cy += p.y;
-  }
-  cx /= static_cast<double>(protractor_points);
-  cy /= static_cast<double>(protractor_points);
-  double norm = 0.0;
-  for (std::size_t i = 0; i < protractor_points; ++i) {
-    v[2 * i] = r[i].x - cx;
-    v[2 * i + 1] = r[i].y - cy;
-    norm += v[2 * i] * v[2 * i] + v[2 * i + 1] * v[2 * i + 1];
-  }
-  norm = std::sqrt(norm);
-  if (norm > 0.0)
-    for (double& x : v) x /= norm;
-  return v;
+  return centred_unit_vector<protractor_points>(resample(points, protractor_points));
 }
 
 ProtractorModel train_protractor(const std::vector<std::vector<StrokePoints>>& examples) {

@@ -48,26 +48,7 @@ StrokePoints resample(const StrokePoints& points, std::size_t n) {
 
 namespace {
 
-TemplateVector positions_of(const StrokePoints& r) {
-  TemplateVector v{};
-  double cx = 0.0, cy = 0.0;
-  for (const StrokePoint& p : r) {
-    cx += p.x;
-    cy += p.y;
-  }
-  cx /= static_cast<double>(template_points);
-  cy /= static_cast<double>(template_points);
-  double norm = 0.0;
-  for (std::size_t i = 0; i < template_points; ++i) {
-    v[2 * i] = r[i].x - cx;
-    v[2 * i + 1] = r[i].y - cy;
-    norm += v[2 * i] * v[2 * i] + v[2 * i + 1] * v[2 * i + 1];
-  }
-  norm = std::sqrt(norm);
-  if (norm > 0.0)
-    for (double& x : v) x /= norm;
-  return v;
-}
+TemplateVector positions_of(const StrokePoints& r) { return centred_unit_vector<template_points>(r); }
 
 DirectionVector directions_of(const StrokePoints& r) {
   DirectionVector v{};

@@ -4,6 +4,7 @@
 // and the closed-form best rotation between two such vectors. Only sqrt is used.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 #include "systems/recognition/stroke_points.hpp"
@@ -25,6 +26,31 @@ struct StrokeShape {
 
 // `n` points equally spaced along the path, the first and last included.
 StrokePoints resample(const StrokePoints& points, std::size_t n);
+
+// N resampled points as one 2N vector with their centroid at the origin and unit length (zero
+// when all points coincide or there are not N of them).
+template <std::size_t N>
+std::array<double, 2 * N> centred_unit_vector(const StrokePoints& r) {
+  std::array<double, 2 * N> v{};
+  if (r.size() != N) return v;
+  double cx = 0.0, cy = 0.0;
+  for (const StrokePoint& p : r) {
+    cx += p.x;
+    cy += p.y;
+  }
+  cx /= static_cast<double>(N);
+  cy /= static_cast<double>(N);
+  double norm = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    v[2 * i] = r[i].x - cx;
+    v[2 * i + 1] = r[i].y - cy;
+    norm += v[2 * i] * v[2 * i] + v[2 * i + 1] * v[2 * i + 1];
+  }
+  norm = std::sqrt(norm);
+  if (norm > 0.0)
+    for (double& x : v) x /= norm;
+  return v;
+}
 
 TemplateVector make_template_vector(const StrokePoints& points);
 StrokeShape make_stroke_shape(const StrokePoints& points);
