@@ -15,5 +15,6 @@ sketchstage_test(recognition_tests
     gesture_classifier_test.cpp
     gesture_hint_test.cpp
     gesture_recognition_system_test.cpp
+    presentation_gesture_set_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS recognition)
