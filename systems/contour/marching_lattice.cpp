@@ -156,4 +156,21 @@ std::vector<std::uint32_t> MarchingLattice::links() const {
   return next;
 }
 
+std::vector<std::vector<glm::dvec2>> closed_loops(const MarchingLattice& lattice, const std::vector<std::uint32_t>& next,
+                                                  std::vector<bool>& visited) {
+  std::vector<std::vector<glm::dvec2>> loops;
+  for (std::uint32_t start = 0; start < next.size(); ++start) {
+    if (next[start] == no_crossing || visited[start]) continue;
+    std::vector<glm::dvec2> loop;
+    std::uint32_t at = start;
+    while (at != no_crossing && !visited[at]) {
+      visited[at] = true;
+      loop.push_back(lattice.crossing(at));
+      at = next[at];
+    }
+    if (at == start && loop.size() >= 3) loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
 }  // namespace sks::contour

@@ -67,4 +67,10 @@ class MarchingLattice {
   std::vector<bool> side_only_;
 };
 
+// The closed loops of `next` not yet `visited`, each from its first unvisited crossing in id
+// order, as crossing positions; marks what it walks. Walks that do not come back (pieces that
+// leave the block) are marked and dropped.
+std::vector<std::vector<glm::dvec2>> closed_loops(const MarchingLattice& lattice, const std::vector<std::uint32_t>& next,
+                                                  std::vector<bool>& visited);
+
 }  // namespace sks::contour

@@ -231,17 +231,8 @@ RegionTopology iso_line_topology(const SkeletonField& field, const LatticeFrame&
     piece.push_back(lattice.crossing(at));
     add_piece(t, piece.front(), piece.back(), twice_signed_area(piece, false));
   }
-  for (std::uint32_t start = 0; start < next.size(); ++start) {
-    if (next[start] == no_crossing || visited[start]) continue;
-    std::vector<glm::dvec2> loop;
-    std::uint32_t at = start;
-    while (at != no_crossing && !visited[at]) {
-      visited[at] = true;
-      loop.push_back(lattice.crossing(at));
-      at = next[at];
-    }
-    if (at == start && loop.size() >= 3) ++(twice_signed_area(loop, true) < 0.0 ? t.holes : t.outer_loops);
-  }
+  for (const std::vector<glm::dvec2>& loop : closed_loops(lattice, next, visited))
+    ++(twice_signed_area(loop, true) < 0.0 ? t.holes : t.outer_loops);
   sort_along_rim(t);
   return t;
 }
