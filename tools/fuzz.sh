@@ -13,9 +13,14 @@ work=build/fuzz-corpus
 artifacts=build/fuzz-artifacts
 mkdir -p "$work/script" "$work/journal" "$work/contour_document" "$work/gesture_set" "$work/labelled_strokes" "$artifacts"
 cp tools/fuzz/corpus/contour_document/* "$work/contour_document/"
-cp tools/fuzz/corpus/labelled_strokes/* "$work/labelled_strokes/"
-# The gesture-set seed is trained from the stroke seeds, so it always matches the current format.
-build/gcc-release/game/sketchstage gestures train --data tools/fuzz/corpus/labelled_strokes --out "$work/gesture_set/seed.json" > /dev/null
+# Stroke seeds: three made-up gestures, two strokes each; the gesture-set seed is trained from
+# them, so it always matches the current format.
+for i in 0 1; do
+  echo "{\"gesture\": \"right\", \"points\": [[10, $((50 + i)), 0], [40, 50, 10], [70, 51, 20], [100, 50, 30]]}"
+  echo "{\"gesture\": \"down\", \"subject\": \"seed\", \"points\": [[$((40 + i)), 10, 0], [40, 40, 10], [41, 70, 20], [40, 100, 30]]}"
+  echo "{\"gesture\": \"v\", \"speed\": \"fast\", \"points\": [[10, 10, 0], [$((30 + i)), 60, 10], [50, 10, 20]]}"
+done > "$work/labelled_strokes/seed.jsonl"
+build/gcc-release/game/sketchstage gestures train --data "$work/labelled_strokes/seed.jsonl" --out "$work/gesture_set/seed.json" > /dev/null
 cp tools/fuzz/corpus/script/* assets/scripts/*.txt "$work/script/"
 # Journal seeds are recorded from the shipped scripts, so they always match the current format;
 # inputs that once failed stay in the corpus, so every run tries them again.

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Writes the examples of the presentation gesture set, assets/gestures/presentation_examples.jsonl
-(docs/gesture-recognition.md, "The presentation gesture set"): the thesis' strokes up, down, left
+"""Writes the examples the presentation gesture set is trained from (docs/gesture-recognition.md,
+"The presentation gesture set"), as JSON lines to OUT (default build/presentation_examples.jsonl;
+the trained set in assets/gestures/presentation.json holds them too): the thesis' strokes up, down, left
 and right, clockwise and anticlockwise circles, and the next and previous viewpoint chevrons.
 
 Nobody drew these: each example is an ideal shape varied the way hands vary it, from a seeded
@@ -9,7 +10,7 @@ to 12 degrees, a bow of the path (up to 12% of its size), an uneven pen speed, a
 that overshoot or stop short a little, and hand tremor of about 1 px, sampled every 8 ms (a pen at
 125 Hz). Train a set from them with:
 
-    sketchstage gestures train --data assets/gestures/presentation_examples.jsonl \\
+    sketchstage gestures train --data build/presentation_examples.jsonl \\
         --out assets/gestures/presentation.json
 """
 import json
@@ -75,9 +76,9 @@ def example(shape):
     return points
 
 
-out = sys.argv[1] if len(sys.argv) > 1 else "assets/gestures/presentation_examples.jsonl"
+out = sys.argv[1] if len(sys.argv) > 1 else "build/presentation_examples.jsonl"
 with open(out, "w") as f:
     for name, shape in CLASSES.items():
         for k in range(EXAMPLES_PER_CLASS):
-            f.write(json.dumps({"gesture": name, "subject": "generated", "points": example(shape)}) + "\n")
+            f.write(json.dumps({"gesture": name, "points": example(shape)}) + "\n")
 print(f"{out}: {len(CLASSES)} classes x {EXAMPLES_PER_CLASS} examples")

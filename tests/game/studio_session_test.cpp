@@ -106,11 +106,6 @@ TEST(StudioSession, AScriptedSessionReplaysWithTheSameHashes) {
   EXPECT_EQ(first.size(), track.tick_count);
 }
 
-}  // namespace
-}  // namespace sks::game
-
-namespace sks::game {
-namespace {
 
 TEST(StudioSession, AStrokeThatStartsOnTheContourIsNotStructuring) {
   Simulation sim = make_studio_simulation();
@@ -118,11 +113,6 @@ TEST(StudioSession, AStrokeThatStartsOnTheContourIsNotStructuring) {
   EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.size(), 1u);
 }
 
-}  // namespace
-}  // namespace sks::game
-
-namespace sks::game {
-namespace {
 
 TEST(StudioSession, CtrlZUndoesAWholeStrokeAndCtrlShiftZRedoesIt) {
   Simulation sim = make_studio_simulation();
@@ -141,11 +131,6 @@ TEST(StudioSession, CtrlZUndoesAWholeStrokeAndCtrlShiftZRedoesIt) {
   EXPECT_FLOAT_EQ(top_of(*sim.world().read_singleton<Contour>()), grown_top) << "the same shape comes back";
 }
 
-}  // namespace
-}  // namespace sks::game
-
-namespace sks::game {
-namespace {
 
 // The convex maxima (M+) of the final contour's codon word: one at the tip of every part grown.
 int protrusion_tips(const std::string& script_name) {

@@ -115,11 +115,6 @@ TEST(ContourExtraction, IsBitIdenticalInEveryBuild) {
   EXPECT_EQ(h.finish(), 0xbf48d7669a2727c5ull) << std::hex << h.finish();
 }
 
-}  // namespace
-}  // namespace sks::contour
-
-namespace sks::contour {
-namespace {
 
 TEST(ContourTracking, FollowsAGrowingBranchTickByTick) {
   Skeleton s = initial_skeleton();
