@@ -10,10 +10,12 @@ namespace sks::recognition {
 
 namespace {
 
-double template_unit(const TemplateModel& t) {
-  if (t.within_class_distance > 0.0) return t.within_class_distance;
-  if (t.between_class_distance > 0.0) return 0.5 * t.between_class_distance;
-  return 1.0;
+// The unit of squared template distances: their mean within classes (mean^2 + spread^2), else
+// the square of half the mean distance between classes.
+double template_unit_squared(const TemplateModel& t) {
+  if (t.within_class_distance > 0.0) return t.within_class_distance * t.within_class_distance + t.within_class_spread * t.within_class_spread;
+  const double half = t.between_class_distance > 0.0 ? 0.5 * t.between_class_distance : 1.0;
+  return half * half;
 }
 
 // Rubine's squared distance to every class: d_c^2 = f.P.f - 2 v_c, one quadratic form for all.
@@ -30,10 +32,42 @@ std::vector<double> rubine_distances(const RubineModel& m, const FeatureVector& 
   return d;
 }
 
-double fused(double template_distance, double unit, double rubine_distance, double weight) {
-  const double t = template_distance / unit;
-  const double r = rubine_distance / static_cast<double>(rubine_feature_count);
-  return t * t + weight * r;
+// The least warping distance from the examples of class c to the candidate, or a value above
+// `give_up_above` when it is larger. The template matcher's nearest example goes first: it is
+// likely the nearest here too, and the others may then give up early.
+double nearest_warping(const TemplateModel& m, std::size_t c, std::size_t template_nearest, const StrokeShape& candidate, double give_up_above) {
+  const auto& examples = m.classes[c].examples;
+  double nearest = warping_distance(m, c, examples[template_nearest], candidate, give_up_above);
+  for (std::size_t e = 0; e < examples.size(); ++e)
+    if (e != template_nearest) nearest = std::min(nearest, warping_distance(m, c, examples[e], candidate, std::min(nearest, give_up_above)));
+  return nearest;
+}
+
+// Per class, the template distance squared and the warping distance, each over its unit, for
+// every class that can still be one of the two nearest; the others are left infinite. Classes are
+// taken in order of template distance, so the warping (most of the cost) is computed for few.
+std::vector<double> shape_scores(const TemplateModel& m, const TemplateResult& t, const StrokeShape& candidate) {
+  const double template_scale = template_unit_squared(m), warping_scale = warping_unit(m);
+  const std::size_t classes = t.class_distances.size();
+  std::vector<double> base(classes), score(classes, std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> order(classes);
+  for (std::size_t c = 0; c < classes; ++c) {
+    base[c] = t.class_distances[c] * t.class_distances[c] / template_scale;
+    order[c] = c;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return base[a] < base[b]; });
+  double best = std::numeric_limits<double>::infinity(), second = best;
+  for (const std::size_t c : order) {
+    if (base[c] >= second) break;  // warping only adds: neither this class nor any later one can be nearer
+    score[c] = base[c] + nearest_warping(m, c, t.nearest_examples[c], candidate, (second - base[c]) * warping_scale) / warping_scale;
+    if (score[c] < best) {
+      second = best;
+      best = score[c];
+    } else if (score[c] < second) {
+      second = score[c];
+    }
+  }
+  return score;
 }
 
 // Each recognizer's errors when its own training examples are left out one at a time, Laplace
@@ -119,25 +153,29 @@ Recognition recognize(const GestureRecognizer& recognizer, const StrokePoints& p
     out.accepted = true;
     return out;
   }
-  const TemplateResult t = classify_template(recognizer.templates, make_stroke_shape(points));
+  const StrokeShape candidate = make_stroke_shape(points);
+  const TemplateResult t = classify_template(recognizer.templates, candidate);
   if (kind == RecognizerKind::templates) {
     out.best = t.best;
     out.score = t.distance;
     out.accepted = t.accepted;
     return out;
   }
-  const FeatureVector f = stroke_features(points);
-  const std::vector<double> rubine_d = rubine_distances(recognizer.rubine, f);
-  const double unit = template_unit(recognizer.templates);
-  // Rubine only arbitrates between the template matcher's two nearest classes: where the shapes
-  // are clearly apart, its features (which err more) are not allowed to overrule them.
-  std::size_t second = t.best == 0 ? 1 : 0;
-  for (std::size_t c = 0; c < t.class_distances.size(); ++c)
-    if (c != t.best && t.class_distances[c] < t.class_distances[second]) second = c;
-  out.best = t.best;
-  out.score = fused(t.class_distances[t.best], unit, rubine_d[t.best], recognizer.fusion_weight);
-  if (second < t.class_distances.size()) {
-    const double other = fused(t.class_distances[second], unit, rubine_d[second], recognizer.fusion_weight);
+  const std::vector<double> shape = shape_scores(recognizer.templates, t, candidate);
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < shape.size(); ++c)
+    if (shape[c] < shape[best]) best = c;
+  std::size_t second = best == 0 ? 1 : 0;
+  for (std::size_t c = 0; c < shape.size(); ++c)
+    if (c != best && shape[c] < shape[second]) second = c;
+  // Rubine only arbitrates between the two nearest shapes: where they are clearly apart, its
+  // features (which err more) are not allowed to overrule them.
+  const std::vector<double> rubine_d = rubine_distances(recognizer.rubine, stroke_features(points));
+  const double weight = recognizer.fusion_weight / static_cast<double>(rubine_feature_count);
+  out.best = best;
+  out.score = shape[best] + weight * rubine_d[best];
+  if (second < shape.size() && std::isfinite(shape[second])) {
+    const double other = shape[second] + weight * rubine_d[second];
     if (other < out.score) {
       out.best = second;
       out.score = other;

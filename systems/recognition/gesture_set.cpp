@@ -14,7 +14,10 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* format_name = "sketchstage-gestures";
-constexpr int format_version = 1;
+// Version 2 added the warping steps and units to the trained part; a version 1 set is opened by
+// training it again from its examples.
+constexpr int format_version = 2;
+constexpr int oldest_version = 1;
 constexpr std::size_t max_classes = 1000;
 constexpr std::size_t max_examples = 10000;
 constexpr std::size_t max_points = 100000;
@@ -90,6 +93,8 @@ TemplateModel read_templates(const Reader& reader, const json& value, const std:
   m.within_class_distance = reader.number(reader.member(value, pointer, "within_class_distance"), pointer + "/within_class_distance");
   m.within_class_spread = reader.number(reader.member(value, pointer, "within_class_spread"), pointer + "/within_class_spread");
   m.between_class_distance = reader.number(reader.member(value, pointer, "between_class_distance"), pointer + "/between_class_distance");
+  m.within_class_warping = reader.number(reader.member(value, pointer, "within_class_warping"), pointer + "/within_class_warping");
+  m.between_class_warping = reader.number(reader.member(value, pointer, "between_class_warping"), pointer + "/between_class_warping");
   const json& list = reader.array(reader.member(value, pointer, "classes"), pointer + "/classes", classes, classes);
   for (std::size_t c = 0; c < classes; ++c) {
     const std::string at = pointer + "/classes/" + std::to_string(c);
@@ -99,9 +104,11 @@ TemplateModel read_templates(const Reader& reader, const json& value, const std:
     tc.rotation_invariant = invariant.get<bool>();
     const json& positions = reader.array(reader.member(list[c], at, "positions"), at + "/positions", 1, max_examples);
     const json& directions = reader.array(reader.member(list[c], at, "directions"), at + "/directions", positions.size(), positions.size());
+    const json& steps = reader.array(reader.member(list[c], at, "steps"), at + "/steps", positions.size(), positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i)
       tc.examples.push_back({read_numbers<TemplateVector>(reader, positions[i], at + "/positions/" + std::to_string(i)),
-                             read_numbers<DirectionVector>(reader, directions[i], at + "/directions/" + std::to_string(i))});
+                             read_numbers<DirectionVector>(reader, directions[i], at + "/directions/" + std::to_string(i)),
+                             read_numbers<StepVector>(reader, steps[i], at + "/steps/" + std::to_string(i))});
     m.classes.push_back(std::move(tc));
   }
   return m;
@@ -136,16 +143,19 @@ std::string gesture_set_to_json(const GestureSet& set) {
   json template_classes = json::array();
   for (const TemplateClass& c : set.recognizer.templates.classes)
   {
-    json positions = json::array(), directions = json::array();
+    json positions = json::array(), directions = json::array(), steps = json::array();
     for (const StrokeShape& e : c.examples) {
       positions.push_back(e.positions);
       directions.push_back(e.directions);
+      steps.push_back(e.steps);
     }
-    template_classes.push_back({{"rotation_invariant", c.rotation_invariant}, {"positions", positions}, {"directions", directions}});
+    template_classes.push_back({{"rotation_invariant", c.rotation_invariant}, {"positions", positions}, {"directions", directions}, {"steps", steps}});
   }
   json templates = {{"within_class_distance", set.recognizer.templates.within_class_distance},
                     {"within_class_spread", set.recognizer.templates.within_class_spread},
                     {"between_class_distance", set.recognizer.templates.between_class_distance},
+                    {"within_class_warping", set.recognizer.templates.within_class_warping},
+                    {"between_class_warping", set.recognizer.templates.between_class_warping},
                     {"classes", template_classes}};
   json trained = {{"rubine", rubine}, {"templates", templates}, {"fusion_weight", set.recognizer.fusion_weight}};
   json doc = {{"format", format_name}, {"version", format_version}, {"classes", classes},
@@ -160,7 +170,8 @@ GestureSet parse_gesture_set(std::string_view json_text, const std::string& name
   const json& format = reader.member(doc, "", "format");
   if (!format.is_string() || format.get<std::string>() != format_name) reader.fail("/format", std::string("expected \"") + format_name + "\"");
   const json& version = reader.member(doc, "", "version");
-  if (!version.is_number_integer() || version.get<int>() != format_version) reader.fail("/version", "unsupported version");
+  if (!version.is_number_integer() || version.get<int>() < oldest_version || version.get<int>() > format_version)
+    reader.fail("/version", "unsupported version (this program reads " + std::to_string(oldest_version) + " to " + std::to_string(format_version) + ")");
   const json& classes = reader.array(reader.member(doc, "", "classes"), "/classes", 1, max_classes);
   GestureSet set;
   for (std::size_t c = 0; c < classes.size(); ++c) {
@@ -185,7 +196,7 @@ GestureSet parse_gesture_set(std::string_view json_text, const std::string& name
     }
   }
   const auto trained = doc.find("trained");
-  if (trained == doc.end()) {
+  if (trained == doc.end() || version.get<int>() < format_version) {
     set.recognizer = train_recognizer(set.class_names, set.examples);
     set.hints = train_prefixes(set.examples, set.recognizer.templates);
     return set;

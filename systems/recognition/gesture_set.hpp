@@ -1,14 +1,16 @@
 #pragma once
 // A gesture set (DESIGN.md, "gesture set"): named classes with their training strokes and the
 // trained recognizer, as JSON:
-//   {"format": "sketchstage-gestures", "version": 1,
+//   {"format": "sketchstage-gestures", "version": 2,
 //    "classes": [{"name": "arrow", "examples": [[[x, y, t_ms], ...], ...]}, ...],
 //    "trained": {"rubine": {"means", "counts", "precision", "degrees_of_freedom"},
 //                "templates": {"within_class_distance", "within_class_spread", "between_class_distance",
-//                              "classes": [{"rotation_invariant", "positions", "directions"}]},
+//                              "within_class_warping", "between_class_warping",
+//                              "classes": [{"rotation_invariant", "positions", "directions", "steps"}]},
 //                "fusion_weight"}}
 // The trained part is stored so that a set classifies the same on every machine without
-// retraining; a set without it is trained from its examples when opened.
+// retraining; a set without it, or of version 1 (before the warping steps), is trained from its
+// examples when opened.
 
 #include <string>
 #include <string_view>

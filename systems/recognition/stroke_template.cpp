@@ -50,10 +50,11 @@ namespace {
 
 TemplateVector positions_of(const StrokePoints& r) { return centred_unit_vector<template_points>(r); }
 
-DirectionVector directions_of(const StrokePoints& r) {
-  DirectionVector v{};
+// The unit direction of each step between consecutive points; returns how many are nonzero.
+template <std::size_t Size>
+std::size_t unit_steps(const StrokePoints& r, std::array<double, Size>& v) {
   std::size_t nonzero = 0;
-  for (std::size_t i = 0; i + 1 < template_points; ++i) {
+  for (std::size_t i = 0; 2 * i < Size && i + 1 < r.size(); ++i) {
     const double dx = r[i + 1].x - r[i].x;
     const double dy = r[i + 1].y - r[i].y;
     const double length = std::sqrt(dx * dx + dy * dy);
@@ -62,6 +63,12 @@ DirectionVector directions_of(const StrokePoints& r) {
     v[2 * i + 1] = dy / length;
     ++nonzero;
   }
+  return nonzero;
+}
+
+DirectionVector directions_of(const StrokePoints& r) {
+  DirectionVector v{};
+  const std::size_t nonzero = unit_steps(r, v);
   if (nonzero > 0) {
     const double scale = 1.0 / std::sqrt(static_cast<double>(nonzero));
     for (double& x : v) x *= scale;
@@ -76,14 +83,22 @@ TemplateVector make_template_vector(const StrokePoints& points) {
   return positions_of(resample(points, template_points));
 }
 
+StepVector make_step_vector(const StrokePoints& points) {
+  StepVector v{};
+  if (!points.empty()) unit_steps(resample(points, warping_points), v);
+  return v;
+}
+
 StrokeShape make_stroke_shape(const StrokePoints& points) {
   if (points.empty()) return {};
-  return shape_of_resampled(resample(points, template_points));
+  StrokeShape shape = shape_of_resampled(resample(points, template_points));
+  shape.steps = make_step_vector(points);
+  return shape;
 }
 
 StrokeShape shape_of_resampled(const StrokePoints& resampled) {
   if (resampled.size() != template_points) return {};
-  return {positions_of(resampled), directions_of(resampled)};
+  return {positions_of(resampled), directions_of(resampled), make_step_vector(resampled)};
 }
 
 double similarity_any_rotation(const RotationFit& fit) { return std::sqrt(fit.a * fit.a + fit.b * fit.b); }

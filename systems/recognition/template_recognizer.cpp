@@ -13,21 +13,64 @@ double chord(double similarity) { return std::sqrt(std::max(0.0, 2.0 - 2.0 * sim
 
 // The direction term only adds, so an example whose position term alone is no nearer than the
 // class's best so far cannot win: its direction fit is skipped. The result is exact.
-double class_distance(const TemplateClass& c, const StrokeShape& candidate, const StrokeShape* skip) {
+struct Nearest {
+  double distance = std::numeric_limits<double>::infinity();
+  std::size_t example = 0;
+};
+
+Nearest class_distance(const TemplateClass& c, const StrokeShape& candidate) {
   double best_squared = std::numeric_limits<double>::infinity();
-  for (const StrokeShape& e : c.examples) {
-    if (&e == skip) continue;
+  std::size_t nearest = 0;
+  for (std::size_t i = 0; i < c.examples.size(); ++i) {
+    const StrokeShape& e = c.examples[i];
     const RotationFit p = rotation_fit(e.positions, candidate.positions);
     const double sp = chord(c.rotation_invariant ? similarity_any_rotation(p) : similarity_within_45_degrees(p));
     if (sp * sp >= best_squared) continue;
     const RotationFit d = rotation_fit(e.directions, candidate.directions);
     const double sd = chord(c.rotation_invariant ? similarity_any_rotation(d) : similarity_within_45_degrees(d));
-    best_squared = std::min(best_squared, sp * sp + sd * sd);
+    if (sp * sp + sd * sd < best_squared) {
+      best_squared = sp * sp + sd * sd;
+      nearest = i;
+    }
   }
-  return std::sqrt(best_squared);
+  return {std::sqrt(best_squared), nearest};
+}
+
+// Mean nearest warping distance within classes; between classes only when no class has two
+// examples (it costs all n^2 pairs, and only then is it the unit).
+void measure_warping(TemplateModel& model, const std::vector<const StrokeShape*>& all, const std::vector<std::size_t>& class_of) {
+  const std::size_t n = all.size();
+  const bool within = n > model.classes.size();
+  double total = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || (class_of[j] == class_of[i]) != within) continue;
+      nearest = std::min(nearest, warping_distance(model, class_of[j], *all[j], *all[i], nearest));
+    }
+    if (std::isfinite(nearest)) {
+      total += nearest;
+      ++count;
+    }
+  }
+  if (count == 0) return;
+  (within ? model.within_class_warping : model.between_class_warping) = total / static_cast<double>(count);
 }
 
 }  // namespace
+
+double warping_distance(const TemplateModel& model, std::size_t c, const StrokeShape& stored, const StrokeShape& candidate,
+                        double give_up_above) {
+  const Rotation r = model.classes[c].rotation_invariant ? best_rotation(rotation_fit(stored.positions, candidate.positions)) : Rotation{};
+  return direction_warping(stored.steps, candidate.steps, r, give_up_above);
+}
+
+double warping_unit(const TemplateModel& model) {
+  if (model.within_class_warping > 0.0) return model.within_class_warping;
+  if (model.between_class_warping > 0.0) return 0.5 * model.between_class_warping;
+  return 1.0;
+}
 
 double fit_distance(const RotationFit& p, const RotationFit& d, bool any_rotation) {
   const double sp = chord(any_rotation ? similarity_any_rotation(p) : similarity_within_45_degrees(p));
@@ -96,6 +139,7 @@ TemplateModel train_template_shapes(const std::vector<std::vector<StrokeShape>>&
     model.within_class_spread = std::sqrt(std::max(0.0, within_squares / count - model.within_class_distance * model.within_class_distance));
   }
   if (between_count > 0) model.between_class_distance = between / static_cast<double>(between_count);
+  measure_warping(model, all, class_of);
   if (pairwise) *pairwise = std::move(d);
   return model;
 }
@@ -117,8 +161,11 @@ double template_rejection_limit(const TemplateModel& model) {
 TemplateResult classify_template(const TemplateModel& model, const StrokeShape& candidate) {
   TemplateResult result;
   result.class_distances.resize(model.classes.size());
+  result.nearest_examples.resize(model.classes.size());
   for (std::size_t c = 0; c < model.classes.size(); ++c) {
-    result.class_distances[c] = class_distance(model.classes[c], candidate, nullptr);
+    const Nearest n = class_distance(model.classes[c], candidate);
+    result.class_distances[c] = n.distance;
+    result.nearest_examples[c] = n.example;
     if (result.class_distances[c] < result.class_distances[result.best]) result.best = c;
   }
   result.distance = result.class_distances[result.best];

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "systems/recognition/direction_warping.hpp"
 #include "systems/recognition/stroke_template.hpp"
 
 namespace sks::recognition {
@@ -33,12 +34,17 @@ struct TemplateModel {
   double within_class_spread = 0.0;  // the standard deviation of those distances
   // Mean distance from an example to the nearest example of another class.
   double between_class_distance = 0.0;
+  // The same two means for direction_warping (the between-class one only when no class has two
+  // examples): the unit in which the combined decision counts warping distances.
+  double within_class_warping = 0.0;
+  double between_class_warping = 0.0;
 };
 
 struct TemplateResult {
   std::size_t best = 0;
   double distance = 0.0;                  // to the nearest template (see shape_distance)
   std::vector<double> class_distances;    // per class, to its nearest example
+  std::vector<std::size_t> nearest_examples;  // per class, which example that is
   bool accepted = false;
 };
 
@@ -56,6 +62,12 @@ TemplateModel train_templates(const std::vector<std::vector<StrokePoints>>& exam
 TemplateModel train_template_shapes(const std::vector<std::vector<StrokeShape>>& examples, std::vector<double>* pairwise);
 
 TemplateResult classify_template(const TemplateModel& model, const StrokeShape& candidate);
+
+// direction_warping from `stored` of class `c` to `candidate`, turned by the class's rotation rule.
+double warping_distance(const TemplateModel& model, std::size_t c, const StrokeShape& stored, const StrokeShape& candidate,
+                        double give_up_above);
+// The unit of warping distances: the within-class mean, else half the between-class mean, else 1.
+double warping_unit(const TemplateModel& model);
 
 // The largest distance to the nearest template that is still accepted.
 double template_rejection_limit(const TemplateModel& model);

@@ -6,6 +6,7 @@ sketchstage_test(recognition_tests
     symmetric_matrix_test.cpp
     rubine_classifier_test.cpp
     stroke_template_test.cpp
+    direction_warping_test.cpp
     template_recognizer_test.cpp
     protractor_test.cpp
     gesture_recognizer_test.cpp

@@ -88,13 +88,21 @@ class DevelopmentData : public ::testing::Test {
   std::vector<LabelledStroke> strokes_;
 };
 
-TEST_F(DevelopmentData, CombinedAccuracyFloorsAndNoMoreErrorsThanProtractor) {
-  const double floors[] = {0.983, 0.991, 0.993, 0.993};  // measured 98.62, 99.43, 99.60, 99.57%
-  const std::size_t ks[] = {1, 2, 3, 5};
-  for (std::size_t i = 0; i < 4; ++i) {
+// The target: fewer errors than Protractor at every k, three quarters of them where the
+// test strokes are many enough to tell (at k = 9 there are 2,400, and both err on the same handful
+// of strokes that look like another class).
+TEST_F(DevelopmentData, CombinedAccuracyFloorsAndFewerErrorsThanProtractor) {
+  const double floors[] = {0.988, 0.994, 0.995, 0.995, 0.996};  // measured 99.18, 99.66, 99.73, 99.72, 99.83%
+  const std::size_t ks[] = {1, 2, 3, 5, 9};
+  for (std::size_t i = 0; i < 5; ++i) {
     const EvalResult combined = run(RecognizerKind::combined, ks[i]);
+    const EvalResult protractor = run(RecognizerKind::protractor, ks[i]);
     EXPECT_GE(combined.accuracy(), floors[i]) << "k " << ks[i];
-    EXPECT_GE(combined.correct, run(RecognizerKind::protractor, ks[i]).correct) << "k " << ks[i];
+    const std::size_t errors = combined.trials - combined.correct, protractor_errors = protractor.trials - protractor.correct;
+    EXPECT_LT(errors, protractor_errors) << "k " << ks[i];
+    if (ks[i] < 9) {
+      EXPECT_LE(4 * errors, 3 * protractor_errors) << "k " << ks[i];
+    }
   }
 }
 

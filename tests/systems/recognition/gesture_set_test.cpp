@@ -69,7 +69,8 @@ void expect_error(const std::string& text, const std::string& message) {
 TEST(GestureSet, ErrorsNameTheFileAndThePlace) {
   expect_error("{", "g.json: /: not valid JSON");
   expect_error(R"({"format":"x","version":1,"classes":[]})", "g.json: /format: expected \"sketchstage-gestures\"");
-  expect_error(R"({"format":"sketchstage-gestures","version":2,"classes":[]})", "g.json: /version: unsupported version");
+  expect_error(R"({"format":"sketchstage-gestures","version":3,"classes":[]})",
+               "g.json: /version: unsupported version (this program reads 1 to 2)");
   expect_error(R"({"format":"sketchstage-gestures","version":1,"classes":[{"name":"a","examples":[[[0,0]]]}]})",
                "g.json: /classes/0/examples/0/0: expected 3 to 3 entries");
   expect_error(R"({"format":"sketchstage-gestures","version":1,"classes":[{"name":"a","examples":[[[0,0,0]]]},{"name":"a","examples":[[[0,0,0]]]}]})",
@@ -78,6 +79,20 @@ TEST(GestureSet, ErrorsNameTheFileAndThePlace) {
   std::string broken = good;
   broken.replace(broken.find("\"fusion_weight\":"), 16, "\"fusion_weigh\":");
   expect_error(broken, "g.json: /trained/fusion_weight: missing");
+  std::string no_steps = good;
+  no_steps.replace(no_steps.find("\"steps\":"), 8, "\"stops\":");
+  expect_error(no_steps, "g.json: /trained/templates/classes/0/steps: missing");
+}
+
+// A version 1 set has no warping steps in its trained part: it is trained again from its examples
+// and then classifies as a set trained now.
+TEST(GestureSet, AVersionOneSetIsTrainedAgainFromItsExamples) {
+  const GestureSet set = train_gesture_set(labelled());
+  std::string old = gesture_set_to_json(set);
+  old.replace(old.find("\"version\":2"), 11, "\"version\":1");
+  old.replace(old.find("\"steps\":"), 8, "\"stops\":");
+  const GestureSet opened = parse_gesture_set(old, "old.json");
+  EXPECT_EQ(gesture_set_to_json(opened), gesture_set_to_json(set));
 }
 
 TEST(GestureSet, SavesAndOpens) {
