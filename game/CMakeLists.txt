@@ -6,6 +6,7 @@ add_library(sketchstage_session STATIC
   studio_session.cpp
   studio_start.cpp
   studio_recovery.cpp
+  gesture_drawing.cpp
 )
 target_link_libraries(sketchstage_session PUBLIC sketchstage_systems)
 
@@ -22,6 +23,7 @@ add_library(sketchstage_game STATIC
   commands/studio_command.cpp
   commands/studio_window_command.cpp
   commands/gestures_command.cpp
+  commands/gestures_draw_command.cpp
 )
 target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_render sketchstage_platform
                       PRIVATE nlohmann_json::nlohmann_json)

@@ -79,9 +79,19 @@ int main(int argc, char** argv) {
   auto* gestures_cmd = app.add_subcommand("gestures", "Train, apply and evaluate gesture recognizers");
   gestures_cmd->require_subcommand(1);
   GesturesTrainOptions gestures_train;
-  auto* train_cmd = gestures_cmd->add_subcommand("train", "Train a gesture set from labelled JSON-lines strokes");
-  train_cmd->add_option("--data", gestures_train.data_paths, "JSON-lines files or folders of .jsonl files")->required();
+  auto* train_cmd = gestures_cmd->add_subcommand("train", "Train a gesture set from labelled JSON-lines strokes or recorded sessions");
+  train_cmd->add_option("--data", gestures_train.data_paths,
+                        "JSON-lines files, folders of .jsonl files, or recorded sessions (journals, input scripts) with --classes")
+      ->required();
   train_cmd->add_option("--out", gestures_train.out_path, "Gesture set to write (JSON)")->required();
+  train_cmd->add_option("--classes", gestures_train.classes, "For recorded sessions: the gestures drawn, comma-separated, in order");
+  train_cmd->add_option("--per-class", gestures_train.per_class, "For recorded sessions: strokes drawn of each gesture")->check(CLI::PositiveNumber);
+  GesturesDrawOptions gestures_draw;
+  auto* gdraw_cmd = gestures_cmd->add_subcommand("draw", "Draw each gesture a few times in a window and train a set from them");
+  gdraw_cmd->add_option("--classes", gestures_draw.classes, "The gestures to draw, comma-separated, in the order asked for")->required();
+  gdraw_cmd->add_option("--per-class", gestures_draw.per_class, "Strokes of each gesture")->capture_default_str()->check(CLI::PositiveNumber);
+  gdraw_cmd->add_option("--out", gestures_draw.out_path, "Gesture set to write (JSON)")->required();
+  gdraw_cmd->add_option("--record", gestures_draw.record_path, "Journal to write (default: a new file in the user data folder)");
   GesturesClassifyOptions gestures_classify;
   auto* classify_cmd = gestures_cmd->add_subcommand("classify", "Classify strokes: one line per stroke in, one result per line out");
   classify_cmd->add_option("--set", gestures_classify.set_path, "Gesture set (JSON)")->required()->check(CLI::ExistingFile);
@@ -121,6 +131,7 @@ int main(int argc, char** argv) {
     if (*record_cmd) return run_record(record);
     if (*hash_cmd) return run_hash(hash);
     if (*train_cmd) return run_gestures_train(gestures_train);
+    if (*gdraw_cmd) return run_gestures_draw(gestures_draw);
     if (*classify_cmd) return run_gestures_classify(gestures_classify);
     if (*eval_cmd) return run_gestures_eval(gestures_eval);
   } catch (const std::exception& e) {

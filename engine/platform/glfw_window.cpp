@@ -208,6 +208,8 @@ PixelSize GlfwWindow::window_size() const {
 
 void GlfwWindow::request_size(int width, int height) { glfwSetWindowSize(state_->window, width, height); }
 
+void GlfwWindow::set_title(const std::string& title) { glfwSetWindowTitle(state_->window, title.c_str()); }
+
 gfx::Rgba8Image GlfwWindow::read_back_buffer() const {
   if (!is_current_context(*state_))
     throw std::logic_error("GlfwWindow: reading pixels needs the window's context current; call make_current() first");

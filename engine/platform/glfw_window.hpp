@@ -55,6 +55,8 @@ class GlfwWindow {
   PixelSize window_size() const;       // screen coordinates
   // Asks the window system for a new size; the window_resize event comes from a later poll.
   void request_size(int width, int height);
+  // What the title bar says (UTF-8).
+  void set_title(const std::string& title);
 
   // Top-down RGBA8 of the frame just drawn, i.e. of what the next swap_buffers() will show: read
   // it after drawing and before swapping (after a swap the back buffer is undefined). The

@@ -49,8 +49,18 @@ struct StudioOptions {
 };
 
 struct GesturesTrainOptions {
-  std::vector<std::string> data_paths;  // JSON-lines files or folders of them
+  std::vector<std::string> data_paths;  // JSON-lines files or folders of them, or recorded sessions
   std::string out_path;
+  // For recorded sessions (journals, input scripts): what their strokes are, in drawing order.
+  std::string classes;
+  std::size_t per_class = 0;
+};
+
+struct GesturesDrawOptions {
+  std::string classes;  // comma-separated, in the order they are asked for
+  std::size_t per_class = 5;
+  std::string out_path;
+  std::optional<std::string> record_path;  // default: a new file in the user data folder
 };
 
 struct GesturesClassifyOptions {
@@ -78,6 +88,7 @@ int run_verify(const std::string& input_path);
 int run_record(const RecordOptions& options);
 int run_hash(const HashOptions& options);
 int run_gestures_train(const GesturesTrainOptions& options);
+int run_gestures_draw(const GesturesDrawOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);
 

@@ -2,11 +2,15 @@
 // classified with a set, and the user-dependent evaluation of the recognizers.
 
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/sim/track_player.hpp"
 #include "game/commands/commands.hpp"
+#include "game/gesture_drawing.hpp"
+#include "game/session_input.hpp"
 #include "systems/recognition/gesture_eval.hpp"
 #include "systems/recognition/gesture_set.hpp"
 
@@ -16,14 +20,33 @@ namespace {
 
 using namespace sks::recognition;
 
+void append(std::vector<LabelledStroke>& to, std::vector<LabelledStroke> more) {
+  to.insert(to.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+}
+
 std::vector<LabelledStroke> read_all(const std::vector<std::string>& paths) {
   std::vector<LabelledStroke> strokes;
   for (const std::string& path : paths)
-    for (const std::string& file : gesture_files(path)) {
-      std::vector<LabelledStroke> more = read_labelled_strokes(file);
-      strokes.insert(strokes.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
-    }
+    for (const std::string& file : gesture_files(path)) append(strokes, read_labelled_strokes(file));
   return strokes;
+}
+
+// A folder or a .jsonl file holds labelled strokes; any other file is a recorded session.
+bool is_recorded_session(const std::string& path) {
+  return !std::filesystem::is_directory(path) && std::filesystem::path(path).extension() != ".jsonl";
+}
+
+// The strokes a recorded session (journal or input script) ends with, labelled by the plan.
+std::vector<LabelledStroke> read_session(const std::string& path, const GestureDrawingPlan& plan) {
+  const SessionInput input = load_session_input(path);
+  if (input.journal && input.journal->damage)
+    std::fprintf(stderr, "%s; training on what was recorded before it\n", journal::describe_damage(*input.journal, path).c_str());
+  Simulation simulation = make_session_simulation(input);
+  TrackPlayer player(simulation, input.track);
+  while (!player.finished()) player.step();
+  std::vector<LabelledStroke> labelled = label_drawn_strokes(plan, drawn_strokes(simulation.world()));
+  if (labelled.empty()) throw std::runtime_error(path + ": the session has no finished strokes to train on");
+  return labelled;
 }
 
 RecognizerKind kind_of(const std::string& name) {
@@ -37,7 +60,16 @@ RecognizerKind kind_of(const std::string& name) {
 }  // namespace
 
 int run_gestures_train(const GesturesTrainOptions& options) {
-  const std::vector<LabelledStroke> strokes = read_all(options.data_paths);
+  std::vector<LabelledStroke> strokes;
+  for (const std::string& path : options.data_paths) {
+    if (!is_recorded_session(path)) {
+      append(strokes, read_all({path}));
+      continue;
+    }
+    if (options.classes.empty() || options.per_class == 0)
+      throw std::runtime_error(path + ": a recorded session needs --classes and --per-class to say what its strokes are");
+    append(strokes, read_session(path, make_gesture_drawing_plan(options.classes, options.per_class)));
+  }
   const GestureSet set = train_gesture_set(strokes);
   save_gesture_set(set, options.out_path);
   std::printf("trained %zu classes from %zu strokes into %s\n", set.class_names.size(), strokes.size(), options.out_path.c_str());

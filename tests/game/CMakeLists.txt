@@ -7,6 +7,7 @@ sketchstage_test(game_tests
     unfinished_sessions_test.cpp
     studio_start_test.cpp
     studio_posturing_test.cpp
+    gesture_drawing_test.cpp
   LIBS sketchstage_game)
 
 add_executable(game_window_tests window_replay_test.cpp)
@@ -52,6 +53,12 @@ set(studio_script ${CMAKE_SOURCE_DIR}/assets/scripts/studio_animal.txt)
 add_test(NAME cli_studio_saves_and_exports
          COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DSCRIPT=${studio_script} -DDIR=${cli_dir}/studio
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_studio_outputs.cmake)
+
+add_executable(gestures_draw_live_tests gestures_draw_live_test.cpp)
+target_link_libraries(gestures_draw_live_tests PRIVATE sketchstage_systems)
+target_compile_definitions(gestures_draw_live_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
+add_dependencies(gestures_draw_live_tests sketchstage)
+sketchstage_window_test(gestures_draw_live_tests game window)
 
 add_executable(studio_window_tests studio_window_test.cpp)
 target_link_libraries(studio_window_tests PRIVATE sketchstage_game)
