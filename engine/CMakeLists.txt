@@ -4,6 +4,7 @@ add_library(sketchstage_engine STATIC
   input/event.cpp
   input/keys.cpp
   input/script.cpp
+  hid/recording.cpp
   journal/journal_writer.cpp
   journal/journal_reader.cpp
   journal/journal_codec.cpp

@@ -16,4 +16,5 @@ sketchstage_test(engine_tests
     journal/journal_damage_test.cpp
   LIBS sketchstage_engine)
 
+add_subdirectory(hid)
 add_subdirectory(platform)

@@ -1,0 +1,180 @@
+#include "engine/hid/recording.hpp"
+
+#include <charconv>
+#include <cinttypes>
+#include <cstdio>
+
+#include "engine/core/atomic_file.hpp"
+#include "engine/hid/hid_error.hpp"
+
+namespace sks::hid {
+
+namespace {
+
+// The kernel's limits (HID_MAX_DESCRIPTOR_SIZE, HID_MAX_BUFFER_SIZE): anything larger is not from a device.
+constexpr std::size_t max_descriptor_bytes = 4096;
+constexpr std::size_t max_report_bytes = 16384;
+
+class LineReader {
+ public:
+  LineReader(std::string_view line, std::string_view source, std::size_t number)
+      : line_(line), source_(source), number_(number) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw HidError(std::string(source_) + ":" + std::to_string(number_) + ": " + what);
+  }
+
+  bool at_end() {
+    skip_blanks();
+    return pos_ >= line_.size();
+  }
+
+  std::string_view word(const char* what) {
+    skip_blanks();
+    const std::size_t start = pos_;
+    while (pos_ < line_.size() && line_[pos_] != ' ' && line_[pos_] != '\t') ++pos_;
+    if (start == pos_) fail(std::string("expected ") + what + " at the end of the line");
+    return line_.substr(start, pos_ - start);
+  }
+
+  std::uint64_t number(const char* what, int base, std::uint64_t max) {
+    const std::string_view w = word(what);
+    std::uint64_t value = 0;
+    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value, base);
+    if (ec != std::errc() || end != w.data() + w.size() || value > max)
+      fail(std::string("'") + std::string(w) + "' is not " + what);
+    return value;
+  }
+
+  // `count` hex bytes, then nothing else on the line.
+  std::vector<std::uint8_t> bytes(std::uint64_t count) {
+    std::vector<std::uint8_t> out;
+    out.reserve(count);
+    while (!at_end()) {
+      if (out.size() == count) fail("more bytes than the stated length " + std::to_string(count));
+      out.push_back(static_cast<std::uint8_t>(number("a hex byte", 16, 0xff)));
+    }
+    if (out.size() != count)
+      fail("the stated length is " + std::to_string(count) + " bytes but " + std::to_string(out.size()) + " follow");
+    return out;
+  }
+
+  std::string_view rest() {
+    skip_blanks();
+    return line_.substr(pos_);
+  }
+
+ private:
+  void skip_blanks() {
+    while (pos_ < line_.size() && (line_[pos_] == ' ' || line_[pos_] == '\t')) ++pos_;
+  }
+
+  std::string_view line_;
+  std::string_view source_;
+  std::size_t number_;
+  std::size_t pos_ = 0;
+};
+
+// "SECONDS.MICROS" with exactly six digits after the point, as hid-recorder writes it.
+std::uint64_t parse_time(LineReader& reader) {
+  const std::string_view w = reader.word("a timestamp");
+  const std::size_t dot = w.find('.');
+  if (dot == std::string_view::npos || w.size() - dot - 1 != 6 || dot == 0 || dot > 12)
+    reader.fail("timestamp '" + std::string(w) + "' is not SECONDS.MICROS (six digits after the point)");
+  std::uint64_t seconds = 0;
+  std::uint64_t micros = 0;
+  const auto a = std::from_chars(w.data(), w.data() + dot, seconds);
+  const auto b = std::from_chars(w.data() + dot + 1, w.data() + w.size(), micros);
+  if (a.ec != std::errc() || a.ptr != w.data() + dot || b.ec != std::errc() || b.ptr != w.data() + w.size())
+    reader.fail("timestamp '" + std::string(w) + "' is not SECONDS.MICROS");
+  return seconds * 1000000u + micros;
+}
+
+}  // namespace
+
+Recording parse_recording(std::string_view text, std::string_view source_name) {
+  Recording recording;
+  bool have_descriptor = false;
+  std::size_t number = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty() || line[0] == '#') continue;
+    LineReader reader(line, source_name, number);
+    if (line.size() < 2 || line[1] != ':') reader.fail("expected a line starting 'N:', 'I:', 'R:', 'E:' or '#'");
+    const char kind = line[0];
+    LineReader body(line.substr(2), source_name, number);
+    switch (kind) {
+      case 'N':
+        recording.name = std::string(body.rest());
+        break;
+      case 'I':
+        recording.bus = static_cast<std::uint16_t>(body.number("a hex bus number", 16, 0xffff));
+        recording.vendor = static_cast<std::uint16_t>(body.number("a hex vendor id", 16, 0xffff));
+        recording.product = static_cast<std::uint16_t>(body.number("a hex product id", 16, 0xffff));
+        if (!body.at_end()) body.fail("unexpected '" + std::string(body.rest()) + "' after the product id");
+        break;
+      case 'R': {
+        if (have_descriptor) body.fail("a second report descriptor (one device per file)");
+        const std::uint64_t length = body.number("a descriptor length", 10, max_descriptor_bytes);
+        recording.descriptor = body.bytes(length);
+        have_descriptor = true;
+        break;
+      }
+      case 'E': {
+        if (!have_descriptor) body.fail("a report before the report descriptor (R: line)");
+        RecordedReport report;
+        report.time_us = parse_time(body);
+        const std::uint64_t length = body.number("a report length", 10, max_report_bytes);
+        report.bytes = body.bytes(length);
+        report.line = number;
+        recording.reports.push_back(std::move(report));
+        break;
+      }
+      case 'P':
+      case 'D':
+        break;
+      default:
+        reader.fail(std::string("unknown line type '") + kind + ":'");
+    }
+  }
+  if (!have_descriptor) throw HidError(std::string(source_name) + ": no report descriptor (R: line)");
+  return recording;
+}
+
+Recording load_recording(const std::string& path) {
+  const std::vector<std::uint8_t> bytes = read_whole_file(path);
+  return parse_recording(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
+}
+
+std::string format_recording(const Recording& recording) {
+  std::string out;
+  char buf[64];
+  const auto append_bytes = [&](const std::vector<std::uint8_t>& bytes) {
+    std::snprintf(buf, sizeof buf, "%zu", bytes.size());
+    out += buf;
+    for (const std::uint8_t b : bytes) {
+      std::snprintf(buf, sizeof buf, " %02x", b);
+      out += buf;
+    }
+    out += '\n';
+  };
+  out += "N: " + recording.name + "\n";
+  std::snprintf(buf, sizeof buf, "I: %x %04x %04x\n", recording.bus, recording.vendor, recording.product);
+  out += buf;
+  out += "R: ";
+  append_bytes(recording.descriptor);
+  for (const RecordedReport& report : recording.reports) {
+    std::snprintf(buf, sizeof buf, "E: %06" PRIu64 ".%06" PRIu64 " ", report.time_us / 1000000u, report.time_us % 1000000u);
+    out += buf;
+    append_bytes(report.bytes);
+  }
+  return out;
+}
+
+}  // namespace sks::hid

@@ -1,0 +1,39 @@
+#pragma once
+// A HID capture in hid-recorder text (the format of ../shared/data/hid and of `hid capture`):
+//   N: name            I: bus vendor product (hex)     R: length descriptor-bytes (hex)
+//   E: seconds.micros length report-bytes (hex)        # comment
+// One device per file. Lines hid-recorder also writes but that carry nothing the decoder needs
+// (P: physical path, D: device index) are accepted and skipped.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sks::hid {
+
+struct RecordedReport {
+  std::uint64_t time_us = 0;        // from the E: line's seconds.micros
+  std::vector<std::uint8_t> bytes;  // as read from hidraw: the report ID first when the device uses IDs
+  std::size_t line = 0;             // where it was in the file, for messages
+};
+
+struct Recording {
+  std::string name;
+  std::uint16_t bus = 0;
+  std::uint16_t vendor = 0;
+  std::uint16_t product = 0;
+  std::vector<std::uint8_t> descriptor;
+  std::vector<RecordedReport> reports;
+};
+
+// Throws HidError "SOURCE:LINE: what is wrong" for any malformed line, a missing R: line, a second
+// R: line (another device), or an E: line whose length disagrees with its bytes.
+Recording parse_recording(std::string_view text, std::string_view source_name);
+
+Recording load_recording(const std::string& path);
+
+// The same text back (N:, I:, R:, then the E: lines); parse_recording(format_recording(r)) == r.
+std::string format_recording(const Recording& recording);
+
+}  // namespace sks::hid

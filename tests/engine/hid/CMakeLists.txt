@@ -1,0 +1,5 @@
+# The HID tests in their own executable: `ctest -R Hid` runs them without building the rest.
+sketchstage_test(hid_tests
+  SOURCES
+    recording_test.cpp
+  LIBS sketchstage_engine)
