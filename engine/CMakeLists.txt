@@ -5,6 +5,7 @@ add_library(sketchstage_engine STATIC
   input/keys.cpp
   input/script.cpp
   hid/recording.cpp
+  hid/descriptor.cpp
   journal/journal_writer.cpp
   journal/journal_reader.cpp
   journal/journal_codec.cpp

@@ -2,4 +2,5 @@
 sketchstage_test(hid_tests
   SOURCES
     recording_test.cpp
+    descriptor_test.cpp
   LIBS sketchstage_engine)
