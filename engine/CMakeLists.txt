@@ -6,6 +6,10 @@ add_library(sketchstage_engine STATIC
   input/script.cpp
   hid/recording.cpp
   hid/descriptor.cpp
+  hid/pen_layout.cpp
+  hid/pen_decoder.cpp
+  hid/quirks.cpp
+  hid/uclogic.cpp
   journal/journal_writer.cpp
   journal/journal_reader.cpp
   journal/journal_codec.cpp

@@ -3,4 +3,9 @@ sketchstage_test(hid_tests
   SOURCES
     recording_test.cpp
     descriptor_test.cpp
-  LIBS sketchstage_engine)
+    field_value_test.cpp
+    pen_layout_test.cpp
+    pen_decoder_test.cpp
+    quirks_test.cpp
+    uclogic_test.cpp
+  LIBS sketchstage_engine nlohmann_json::nlohmann_json)

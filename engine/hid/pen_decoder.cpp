@@ -1,0 +1,127 @@
+#include "engine/hid/pen_decoder.hpp"
+
+#include <array>
+#include <utility>
+
+#include "engine/hid/field_value.hpp"
+#include "engine/hid/uclogic.hpp"
+
+namespace sks::hid {
+
+namespace {
+
+std::optional<std::int64_t> read(const PenValue& v, std::span<const std::uint8_t> report) {
+  if (!v.present()) return std::nullopt;
+  const std::optional<std::uint32_t> raw = read_bits(report, v.bit_offset, v.bit_size);
+  if (!raw) return std::nullopt;
+  if (v.is_signed && ((*raw >> (v.bit_size - 1)) & 1u)) return static_cast<std::int64_t>(*raw) - (std::int64_t{1} << v.bit_size);
+  return static_cast<std::int64_t>(*raw);
+}
+
+bool bit(const PenValue& v, std::span<const std::uint8_t> report) {
+  const std::optional<std::int64_t> value = read(v, report);
+  return value && *value != 0;
+}
+
+double clamp01(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
+
+// Descriptors lie (pressure past its maximum, X past the panel): values are clamped to the range.
+double normalise(std::int64_t value, std::int64_t min, std::int64_t max) {
+  return clamp01(static_cast<double>(value - min) / static_cast<double>(max - min));
+}
+
+double tilt_degrees(const PenValue& v, std::int64_t raw) {
+  const std::int64_t clamped = raw < v.logical_min ? v.logical_min : (raw > v.logical_max ? v.logical_max : raw);
+  const double degrees = v.degrees_offset + v.degrees_per_unit * static_cast<double>(clamped);
+  return degrees < -90.0 ? -90.0 : (degrees > 90.0 ? 90.0 : degrees);
+}
+
+}  // namespace
+
+const char* to_string(ReportStatus status) {
+  switch (status) {
+    case ReportStatus::pen: return "pen";
+    case ReportStatus::not_pen: return "not a pen report";
+    case ReportStatus::unknown_id: return "unknown report ID";
+    case ReportStatus::too_short: return "shorter than its descriptor";
+  }
+  return "?";
+}
+
+PenDecoder::PenDecoder(const ReportLayout& layout, const DeviceIdentity& device)
+    : pens_(find_pens(layout)), quirk_(find_quirk(device.vendor, device.product, device.firmware)) {
+  uclogic_v2_ = is_uclogic_v2_layout(pens_);
+  if (quirk_ != nullptr && quirk_->proximity_timeout_us != 0) timeout_us_ = quirk_->proximity_timeout_us;
+}
+
+ReportStatus PenDecoder::decode(std::span<const std::uint8_t> report, std::uint64_t time_us, PenSample& sample) {
+  if (pens_.uses_report_ids && report.empty()) return ReportStatus::too_short;
+  const std::uint8_t id = pens_.uses_report_ids ? report[0] : 0;
+  const PenReport* pen = pens_.find(id);
+  if (pen == nullptr) return pens_.input_ids.test(id) ? ReportStatus::not_pen : ReportStatus::unknown_id;
+  std::array<std::uint8_t, uclogic_v2_report_bytes> rewritten{};
+  if (uclogic_v2_ && id == 8) {
+    if (report.size() < uclogic_v2_report_bytes) return ReportStatus::too_short;
+    if (!rewrite_uclogic_v2_report(report, rewritten)) return ReportStatus::not_pen;
+    report = rewritten;
+  }
+  if (report.size() < pen->byte_length) return ReportStatus::too_short;
+
+  PenSample s;
+  s.time_us = time_us;
+  s.report_id = id;
+  s.x_raw = read(pen->x, report).value_or(0);
+  s.y_raw = read(pen->y, report).value_or(0);
+  const std::int64_t x_max = quirk_ && quirk_->x_max ? quirk_->x_max : pen->x.logical_max;
+  const std::int64_t y_max = quirk_ && quirk_->y_max ? quirk_->y_max : pen->y.logical_max;
+  s.x = normalise(s.x_raw, pen->x.logical_min, x_max);
+  s.y = normalise(s.y_raw, pen->y.logical_min, y_max);
+  if (quirk_ != nullptr) {
+    if (quirk_->fixes & quirk_fix::swap_xy) std::swap(s.x, s.y);
+    if (quirk_->fixes & quirk_fix::flip_x) s.x = 1.0 - s.x;
+    if (quirk_->fixes & quirk_fix::flip_y) s.y = 1.0 - s.y;
+  }
+  if (pen->pressure.present()) {
+    s.pressure_raw = read(pen->pressure, report).value_or(0);
+    const std::int64_t p_max = quirk_ && quirk_->pressure_max ? quirk_->pressure_max : pen->pressure.logical_max;
+    s.pressure = normalise(s.pressure_raw, pen->pressure.logical_min, p_max);
+  }
+  s.has_tilt = pen->tilt_x.present() || pen->tilt_y.present();
+  if (pen->tilt_x.present()) s.tilt_x = tilt_degrees(pen->tilt_x, read(pen->tilt_x, report).value_or(0));
+  if (pen->tilt_y.present()) s.tilt_y = tilt_degrees(pen->tilt_y, read(pen->tilt_y, report).value_or(0));
+  if (quirk_ != nullptr && (quirk_->fixes & quirk_fix::flip_tilt_y)) s.tilt_y = -s.tilt_y;
+
+  const bool eraser_touch = bit(pen->eraser, report);
+  if (pen->tip.present())
+    s.tip = bit(pen->tip, report) || eraser_touch;
+  else
+    s.tip = eraser_touch || (pen->pressure.present() && s.pressure_raw > pen->pressure.logical_min);
+  s.eraser = eraser_touch || bit(pen->invert, report);
+  s.barrel = bit(pen->barrel, report);
+  s.barrel2 = bit(pen->barrel2, report);
+  // Without an In Range usage the pen is in range while it reports; expire() ends the stay.
+  s.in_range = pen->in_range.present() ? (bit(pen->in_range, report) || s.tip) : true;
+  if (!s.in_range) s.tip = false;
+
+  in_range_ = s.in_range;
+  last_ = s;
+  sample = s;
+  return ReportStatus::pen;
+}
+
+std::optional<PenSample> PenDecoder::expire(std::uint64_t now_us) {
+  if (!in_range_ || now_us < last_.time_us || now_us - last_.time_us < timeout_us_) return std::nullopt;
+  in_range_ = false;
+  PenSample leave = last_;
+  leave.time_us = last_.time_us + timeout_us_;
+  leave.in_range = false;
+  leave.tip = false;
+  leave.barrel = false;
+  leave.barrel2 = false;
+  leave.pressure = 0.0;
+  leave.pressure_raw = 0;
+  leave.synthetic = true;
+  return leave;
+}
+
+}  // namespace sks::hid

@@ -1,0 +1,64 @@
+#pragma once
+// Raw input reports to PenSamples for one device: its pen layout, its quirk row, the UC-Logic v2
+// rewrite when the descriptor is that mode's, and a proximity timeout for devices that never say
+// they left. Switches follow the kernel's reading: the tip is Tip Switch or Eraser (the eraser end
+// touching), the eraser tool is Eraser or Invert, In Range holds while touching.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "engine/hid/pen_layout.hpp"
+#include "engine/hid/pen_sample.hpp"
+#include "engine/hid/quirks.hpp"
+#include "engine/hid/report_layout.hpp"
+
+namespace sks::hid {
+
+struct DeviceIdentity {
+  std::uint16_t vendor = 0;
+  std::uint16_t product = 0;
+  std::string firmware;  // empty when unknown (a capture file)
+};
+
+enum class ReportStatus : std::uint8_t {
+  pen,         // decoded into the sample
+  not_pen,     // a report of the device that carries no pen (pad, keyboard, vendor, frame)
+  unknown_id,  // a report ID the descriptor does not describe
+  too_short,   // shorter than the descriptor says; trailing extra bytes are accepted
+};
+
+const char* to_string(ReportStatus status);
+
+// libinput forces proximity out after 50 ms of silence, hid-uclogic and the Wacom driver after
+// 100 ms; the longer one never cuts a slow (125 Hz) tablet's stroke.
+inline constexpr std::uint32_t default_proximity_timeout_us = 100000;
+
+class PenDecoder {
+ public:
+  explicit PenDecoder(const ReportLayout& layout, const DeviceIdentity& device = {});
+
+  const PenLayout& pens() const { return pens_; }
+  const Quirk* quirk() const { return quirk_; }
+  bool uclogic_v2() const { return uclogic_v2_; }
+  bool has_pen() const { return !pens_.reports.empty(); }
+  std::uint32_t proximity_timeout_us() const { return timeout_us_; }
+
+  // Fills `sample` only when it returns ReportStatus::pen.
+  ReportStatus decode(std::span<const std::uint8_t> report, std::uint64_t time_us, PenSample& sample);
+
+  // A leave sample (in_range false, synthetic) when the pen was in range and no pen report came
+  // for the proximity timeout before `now_us`; each stay in range gives at most one.
+  std::optional<PenSample> expire(std::uint64_t now_us);
+
+ private:
+  PenLayout pens_;
+  const Quirk* quirk_ = nullptr;
+  bool uclogic_v2_ = false;
+  std::uint32_t timeout_us_ = default_proximity_timeout_us;
+  bool in_range_ = false;
+  PenSample last_;
+};
+
+}  // namespace sks::hid

@@ -1,0 +1,57 @@
+#pragma once
+// Where a pen's values are in a device's input reports, found from its report layout: the digitizer
+// pen collections (page 0x0D, Wacom's 0xFF0D mapped), and the tablets that send the pen as an
+// absolute Generic Desktop mouse with Tip Pressure or In Range (most Huion, XP-Pen, UGEE, VEIKK in
+// their default mode), where Button 1 is the tip and Buttons 2 and 3 the barrel switches.
+
+#include <bitset>
+#include <cstdint>
+#include <vector>
+
+#include "engine/hid/report_layout.hpp"
+
+namespace sks::hid {
+
+// One value in a report. Offsets count from the report's first byte, the ID byte included.
+struct PenValue {
+  std::uint32_t bit_offset = 0;
+  std::uint32_t bit_size = 0;  // 0: the report has no such value
+  bool is_signed = false;
+  std::int64_t logical_min = 0;
+  std::int64_t logical_max = 0;
+  // Tilt only: degrees = degrees_offset + degrees_per_unit * value.
+  double degrees_per_unit = 0.0;
+  double degrees_offset = 0.0;
+
+  bool present() const { return bit_size > 0; }
+};
+
+struct PenReport {
+  std::uint8_t report_id = 0;
+  std::uint32_t byte_length = 0;  // the ID byte included; shorter reports are refused
+  bool as_mouse = false;          // the pen disguised as an absolute mouse
+  PenValue x, y, pressure, tilt_x, tilt_y;
+  PenValue tip, barrel, barrel2, eraser, invert, in_range;
+};
+
+struct PenLayout {
+  bool uses_report_ids = false;
+  std::vector<PenReport> reports;  // input reports only, in descriptor order
+  std::bitset<256> input_ids;      // every input report ID the descriptor describes, pen or not
+
+  const PenReport* find(std::uint8_t id) const {
+    for (const PenReport& r : reports)
+      if (r.report_id == id) return &r;
+    return nullptr;
+  }
+};
+
+// Tilt in degrees for a field: by its physical range and unit when the unit is degrees (0x14) or
+// radians (0x12), else its logical range spread over -64..64 degrees as libinput does (Wacom's
+// physical range).
+void set_tilt_scale(const Field& field, PenValue& value);
+
+// A pen report needs X and Y with a usable range and at least one of tip, pressure and in range.
+PenLayout find_pens(const ReportLayout& layout);
+
+}  // namespace sks::hid

@@ -1,0 +1,215 @@
+#include "engine/hid/pen_decoder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "engine/hid/descriptor.hpp"
+#include "engine/hid/recording.hpp"
+#include "tests/support/hid_corpus.hpp"
+
+namespace sks::hid {
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
+
+// Report 2: tip, barrel, invert, eraser, in range (bits 0..4), X/Y 0..32767, pressure 0..4095,
+// tilt -9000..9000 hundredths of a degree.
+const Bytes digitizer_pen = {
+    0x05, 0x0d, 0x09, 0x02, 0xa1, 0x01, 0x85, 0x02, 0x09, 0x20, 0xa1, 0x00, 0x09, 0x42, 0x09, 0x44, 0x09, 0x3c,
+    0x09, 0x45, 0x09, 0x32, 0x15, 0x00, 0x25, 0x01, 0x75, 0x01, 0x95, 0x05, 0x81, 0x02, 0x95, 0x03, 0x81, 0x03,
+    0x05, 0x01, 0x09, 0x30, 0x09, 0x31, 0x26, 0xff, 0x7f, 0x75, 0x10, 0x95, 0x02, 0x81, 0x02, 0x05, 0x0d, 0x09,
+    0x30, 0x26, 0xff, 0x0f, 0x95, 0x01, 0x81, 0x02, 0x09, 0x3d, 0x09, 0x3e, 0x16, 0xd8, 0xdc, 0x26, 0x28, 0x23,
+    0x55, 0x0e, 0x65, 0x14, 0x95, 0x02, 0x81, 0x02, 0xc0, 0xc0};
+
+// Report 9: the pen as an absolute mouse; buttons 1..3, X/Y 0..32767, pressure 0..1023, no In Range.
+const Bytes mouse_pen = {0x05, 0x01, 0x09, 0x02, 0xa1, 0x01, 0x85, 0x09, 0x09, 0x01, 0xa1, 0x00, 0x05, 0x09, 0x19,
+                         0x01, 0x29, 0x03, 0x15, 0x00, 0x25, 0x01, 0x95, 0x03, 0x75, 0x01, 0x81, 0x02, 0x95, 0x05,
+                         0x81, 0x01, 0x05, 0x01, 0x09, 0x30, 0x09, 0x31, 0x26, 0xff, 0x7f, 0x95, 0x02, 0x75, 0x10,
+                         0x81, 0x02, 0x05, 0x0d, 0x09, 0x30, 0x26, 0xff, 0x03, 0x95, 0x01, 0x75, 0x10, 0x81, 0x02,
+                         0xc0, 0xc0, 0x05, 0x01, 0x09, 0x06, 0xa1, 0x01, 0x85, 0x03, 0x05, 0x07, 0x19, 0x00, 0x29,
+                         0x65, 0x25, 0x65, 0x75, 0x08, 0x95, 0x02, 0x81, 0x00, 0xc0};
+
+PenSample decode(PenDecoder& d, const Bytes& report, std::uint64_t t = 0) {
+  PenSample s;
+  EXPECT_EQ(d.decode(report, t, s), ReportStatus::pen);
+  return s;
+}
+
+TEST(HidPenDecoder, DecodesADigitizerPen) {
+  PenDecoder d(parse_descriptor(digitizer_pen));
+  // Tip and in range; X 16384, Y 8192, pressure 2048, tilt 45.00 and -30.00 degrees.
+  const PenSample s = decode(d, {0x02, 0x11, 0x00, 0x40, 0x00, 0x20, 0x00, 0x08, 0x94, 0x11, 0x48, 0xf4}, 5);
+  EXPECT_EQ(s.report_id, 2);
+  EXPECT_EQ(s.time_us, 5u);
+  EXPECT_NEAR(s.x, 16384.0 / 32767.0, 1e-12);
+  EXPECT_NEAR(s.y, 8192.0 / 32767.0, 1e-12);
+  EXPECT_NEAR(s.pressure, 2048.0 / 4095.0, 1e-12);
+  EXPECT_TRUE(s.has_tilt);
+  EXPECT_NEAR(s.tilt_x, 45.0, 1e-9);
+  EXPECT_NEAR(s.tilt_y, -30.0, 1e-9);
+  EXPECT_TRUE(s.tip);
+  EXPECT_TRUE(s.in_range);
+  EXPECT_FALSE(s.eraser);
+  EXPECT_EQ(s.x_raw, 16384);
+}
+
+TEST(HidPenDecoder, EraserInvertAndInRangeFollowTheKernel) {
+  PenDecoder d(parse_descriptor(digitizer_pen));
+  const Bytes hover_eraser = {0x02, 0x14, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};  // Invert + In Range
+  const PenSample hover = decode(d, hover_eraser);
+  EXPECT_TRUE(hover.eraser);
+  EXPECT_FALSE(hover.tip);
+  const PenSample erasing = decode(d, {0x02, 0x18, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});  // Eraser, In Range dropped
+  EXPECT_TRUE(erasing.eraser);
+  EXPECT_TRUE(erasing.tip) << "the eraser end touching";
+  EXPECT_TRUE(erasing.in_range) << "touching implies in range (GXTP drops In Range on contact)";
+  const PenSample out = decode(d, {0x02, 0x02, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  EXPECT_FALSE(out.in_range);
+  EXPECT_TRUE(out.barrel);
+}
+
+TEST(HidPenDecoder, ValuesPastTheDeclaredRangeAreClamped) {
+  PenDecoder d(parse_descriptor(digitizer_pen));
+  // Pressure 0xffff in a 0..4095 field, tilt 0x7fff past 90 degrees.
+  const PenSample s = decode(d, {0x02, 0x11, 0xff, 0x7f, 0x00, 0x00, 0xff, 0xff, 0xff, 0x7f, 0x00, 0x80});
+  EXPECT_EQ(s.x, 1.0);
+  EXPECT_EQ(s.y, 0.0);
+  EXPECT_EQ(s.pressure, 1.0);
+  EXPECT_EQ(s.tilt_x, 90.0);
+  EXPECT_EQ(s.tilt_y, -90.0);
+}
+
+TEST(HidPenDecoder, ThePenAsAMouseAndItsProximityTimeout) {
+  PenDecoder d(parse_descriptor(mouse_pen));
+  EXPECT_EQ(d.proximity_timeout_us(), default_proximity_timeout_us);
+  const PenSample s = decode(d, {0x09, 0x03, 0xff, 0x3f, 0xff, 0x7f, 0xff, 0x01}, 1000);
+  EXPECT_TRUE(s.tip) << "button 1";
+  EXPECT_TRUE(s.barrel) << "button 2";
+  EXPECT_TRUE(s.in_range) << "no In Range usage: in range while it reports";
+  EXPECT_FALSE(s.has_tilt);
+  EXPECT_NEAR(s.pressure, 511.0 / 1023.0, 1e-12);
+  EXPECT_FALSE(d.expire(1000 + default_proximity_timeout_us - 1));
+  const std::optional<PenSample> leave = d.expire(1000 + default_proximity_timeout_us + 5);
+  ASSERT_TRUE(leave);
+  EXPECT_TRUE(leave->synthetic);
+  EXPECT_FALSE(leave->in_range);
+  EXPECT_FALSE(leave->tip);
+  EXPECT_EQ(leave->time_us, 1000 + default_proximity_timeout_us);
+  EXPECT_EQ(leave->x, s.x);
+  EXPECT_FALSE(d.expire(10000000)) << "one leave per stay in range";
+}
+
+TEST(HidPenDecoder, OtherShortAndUnknownReports) {
+  PenDecoder d(parse_descriptor(mouse_pen));
+  PenSample s;
+  EXPECT_EQ(d.decode(Bytes{0x03, 0x04, 0x00}, 0, s), ReportStatus::not_pen);
+  EXPECT_EQ(d.decode(Bytes{0x07, 0x00}, 0, s), ReportStatus::unknown_id);
+  EXPECT_EQ(d.decode(Bytes{0x09, 0x01, 0x00}, 0, s), ReportStatus::too_short);
+  EXPECT_EQ(d.decode(Bytes{}, 0, s), ReportStatus::too_short);
+  EXPECT_EQ(d.decode(Bytes{0x09, 0x01, 0, 0, 0, 0, 0, 0, 0xaa, 0xbb}, 0, s), ReportStatus::pen) << "extra bytes are ignored";
+}
+
+TEST(HidPenDecoder, AQuirkRowGivesTheRealPressureRange) {
+  // The XP-Pen G430 declares pressure 0..1023 and sends up to 2047 (../shared/notes/hid.md §4.5).
+  PenDecoder plain(parse_descriptor(mouse_pen));
+  PenDecoder g430(parse_descriptor(mouse_pen), {0x28bd, 0x0075, {}});
+  ASSERT_NE(g430.quirk(), nullptr);
+  const Bytes report = {0x09, 0x01, 0, 0, 0, 0, 0xff, 0x03};
+  EXPECT_EQ(decode(plain, report).pressure, 1.0);
+  EXPECT_NEAR(decode(g430, report).pressure, 1023.0 / 2047.0, 1e-12);
+}
+
+// The real recordings: every report of every file decodes to a pen sample or is another of the
+// device's reports, and every value stays in its range.
+TEST(HidPenDecoder, EveryCorpusReportDecodesInRange) {
+  const auto files = test::hid_corpus_files();
+  if (files.empty()) GTEST_SKIP() << "no HID corpus at " << test::hid_corpus_dir().string();
+  std::map<ReportStatus, std::size_t> counts;
+  std::size_t reports = 0, tips = 0, with_tilt = 0, jumps = 0;
+  for (const auto& file : files) {
+    const Recording r = load_recording(file.string());
+    PenDecoder d(parse_descriptor(r.descriptor), {r.vendor, r.product, {}});
+    PenSample previous;
+    bool previous_in_range = false;
+    for (const RecordedReport& report : r.reports) {
+      ++reports;
+      PenSample s;
+      const ReportStatus status = d.decode(report.bytes, report.time_us, s);
+      ++counts[status];
+      if (status != ReportStatus::pen) {
+        EXPECT_EQ(status, ReportStatus::not_pen) << file.filename().string() << ":" << report.line;
+        continue;
+      }
+      ASSERT_TRUE(s.x >= 0.0 && s.x <= 1.0 && s.y >= 0.0 && s.y <= 1.0) << file.filename().string() << ":" << report.line;
+      ASSERT_TRUE(s.pressure >= 0.0 && s.pressure <= 1.0) << file.filename().string() << ":" << report.line;
+      ASSERT_TRUE(std::abs(s.tilt_x) <= 90.0 && std::abs(s.tilt_y) <= 90.0) << file.filename().string() << ":" << report.line;
+      ASSERT_TRUE(!s.tip || s.in_range) << file.filename().string() << ":" << report.line;
+      tips += s.tip;
+      with_tilt += s.has_tilt && (s.tilt_x != 0.0 || s.tilt_y != 0.0);
+      // Positions while in range move little between reports 2-8 ms apart; a jump of a fifth of the
+      // tablet happens only where two dumps were joined in one file.
+      if (previous_in_range && s.in_range && s.report_id == previous.report_id &&
+          (std::abs(s.x - previous.x) > 0.2 || std::abs(s.y - previous.y) > 0.2))
+        ++jumps;
+      previous = s;
+      previous_in_range = s.in_range;
+    }
+  }
+  std::printf("hid corpus: %zu reports: %zu pen (%zu touching, %zu with tilt), %zu other; %zu jumps over 0.2\n", reports,
+              counts[ReportStatus::pen], tips, with_tilt, counts[ReportStatus::not_pen], jumps);
+  EXPECT_EQ(reports, 213848u);
+  EXPECT_GT(counts[ReportStatus::pen], 190000u);
+}
+
+// Hand-checked first reports of known tablets (raw bytes read off the E: lines by hand).
+class KnownTablets : public ::testing::Test {
+ protected:
+  static PenSample first(const std::string& name) {
+    const auto path = test::hid_corpus_dir() / name;
+    const Recording r = load_recording(path.string());
+    PenDecoder d(parse_descriptor(r.descriptor), {r.vendor, r.product, {}});
+    PenSample s;
+    EXPECT_EQ(d.decode(r.reports.at(0).bytes, r.reports[0].time_us, s), ReportStatus::pen);
+    return s;
+  }
+  void SetUp() override {
+    if (!std::filesystem::is_directory(test::hid_corpus_dir())) GTEST_SKIP() << "no HID corpus at " << test::hid_corpus_dir().string();
+  }
+};
+
+TEST_F(KnownTablets, Huion580AsAMouse) {
+  // 09 00 8c 03 6d 03 00 00: report 9, X 0x038c and Y 0x036d of 2048, no pressure.
+  const PenSample s = first("digimend_Huion_580_if0.hid");
+  EXPECT_EQ(s.report_id, 9);
+  EXPECT_NEAR(s.x, 908.0 / 2048.0, 1e-12);
+  EXPECT_NEAR(s.y, 877.0 / 2048.0, 1e-12);
+  EXPECT_EQ(s.pressure, 0.0);
+  EXPECT_FALSE(s.tip);
+  EXPECT_TRUE(s.in_range);
+}
+
+TEST_F(KnownTablets, XpPenG430) {
+  // 09 00 70 46 a9 5c 00 00: X 0x4670 and Y 0x5ca9 of 32767.
+  const PenSample s = first("digimend_XP-Pen_G430_if0.hid");
+  EXPECT_NEAR(s.x, 18032.0 / 32767.0, 1e-12);
+  EXPECT_NEAR(s.y, 23721.0 / 32767.0, 1e-12);
+  EXPECT_FALSE(s.tip);
+}
+
+TEST_F(KnownTablets, HuionHs610InItsFullResolutionMode) {
+  // 08 80 6f 53 34 38 00 00 00 00 d6 12: X 0x00536f of 50800, Y 0x003834 of 31750, tilt -42 and
+  // -(18) degrees (Y tilt is reported upside down).
+  const PenSample s = first("uclogic_v2_Huion_HS610_if0.hid");
+  EXPECT_EQ(s.x_raw, 21359);
+  EXPECT_NEAR(s.x, 21359.0 / 50800.0, 1e-12);
+  EXPECT_NEAR(s.y, 14388.0 / 31750.0, 1e-12);
+  EXPECT_EQ(s.tilt_x, -42.0);
+  EXPECT_EQ(s.tilt_y, -18.0);
+  EXPECT_TRUE(s.in_range);
+}
+
+}  // namespace
+}  // namespace sks::hid
