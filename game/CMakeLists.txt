@@ -22,6 +22,7 @@ add_library(sketchstage_game STATIC
   commands/studio_command.cpp
   commands/studio_window_command.cpp
   commands/gestures_command.cpp
+  commands/hid_command.cpp
 )
 target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_render sketchstage_platform
                       PRIVATE nlohmann_json::nlohmann_json)

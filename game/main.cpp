@@ -100,6 +100,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   eval_cmd->add_flag("--json", gestures_eval.json, "Print one JSON object");
 
+  auto* hid_cmd = app.add_subcommand("hid", "Pen tablets: decode captured HID reports");
+  hid_cmd->require_subcommand(1);
+  HidDecodeOptions hid_decode;
+  auto* hid_decode_cmd = hid_cmd->add_subcommand("decode", "One line per input report of a hid-recorder capture; pen reports decoded");
+  hid_decode_cmd->add_option("file", hid_decode.input_path, "Capture (.hid, hid-recorder text)")->required()->check(CLI::ExistingFile);
+  hid_decode_cmd->add_flag("--json", hid_decode.json, "One JSON object per line; the summary goes to stderr");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*draw_cmd) return run_draw(draw);
@@ -123,6 +130,7 @@ int main(int argc, char** argv) {
     if (*train_cmd) return run_gestures_train(gestures_train);
     if (*classify_cmd) return run_gestures_classify(gestures_classify);
     if (*eval_cmd) return run_gestures_eval(gestures_eval);
+    if (*hid_decode_cmd) return run_hid_decode(hid_decode);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sketchstage: %s\n", e.what());
     return 1;

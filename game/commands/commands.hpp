@@ -70,6 +70,11 @@ struct GesturesEvalOptions {
   bool json = false;
 };
 
+struct HidDecodeOptions {
+  std::string input_path;  // a hid-recorder capture
+  bool json = false;
+};
+
 int run_draw(const DrawOptions& options);
 int run_studio(const StudioOptions& options);
 int run_studio_window(const StudioOptions& options);
@@ -80,5 +85,6 @@ int run_hash(const HashOptions& options);
 int run_gestures_train(const GesturesTrainOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);
+int run_hid_decode(const HidDecodeOptions& options);
 
 }  // namespace sks::game

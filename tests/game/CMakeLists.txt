@@ -79,3 +79,25 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/gestures)
   set_tests_properties(cli_gestures_eval_json PROPERTIES
                        PASS_REGULAR_EXPRESSION "\"accuracy\":0\\.99[0-9]*.*\"k\":3.*\"recognizer\":\"combined\".*\"rejected\":0")
 endif()
+
+# HID captures: a made-up pen-as-mouse tablet (report 9: buttons, X/Y 0..32767, pressure 0..1023),
+# one pen report and one of an undescribed ID; a bad line named; a real recording when ../shared is there.
+set(pen_descriptor "62 05 01 09 02 a1 01 85 09 09 01 a1 00 05 09 19 01 29 03 15 00 25 01 95 03 75 01 81 02 95 05 81 01 05 01 09 30 09 31 26 ff 7f 95 02 75 10 81 02 05 0d 09 30 26 ff 03 95 01 75 10 81 02 c0 c0")
+file(WRITE ${cli_dir}/pen.hid "N: made-up tablet\nI: 3 1234 5678\nR: ${pen_descriptor}\nE: 000001.500000 8 09 01 ff 3f ff 7f ff 01\nE: 000001.504000 2 05 00\n")
+file(WRITE ${cli_dir}/bad_pen.hid "N: made-up tablet\nR: ${pen_descriptor}\nE: 000001.500000 8 09 01 ff\n")
+add_test(NAME cli_hid_decode_json COMMAND ${cli} hid decode ${cli_dir}/pen.hid --json)
+set_tests_properties(cli_hid_decode_json PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\{\"t\":1\\.500000,\"pen\":true,\"report_id\":9,\"x\":0\\.499985,\"y\":1\\.000000,\"pressure\":0\\.499511,\"tip\":true,\"barrel\":false,\"barrel2\":false,\"eraser\":false,\"in_range\":true\\}\n\\{\"t\":1\\.504000,\"pen\":false\\}")
+add_test(NAME cli_hid_decode_text COMMAND ${cli} hid decode ${cli_dir}/pen.hid)
+set_tests_properties(cli_hid_decode_text PROPERTIES PASS_REGULAR_EXPRESSION "decoded 2 reports, 1 pen reports \\(pen found\\)")
+add_test(NAME cli_hid_decode_names_the_bad_line COMMAND ${cli} hid decode ${cli_dir}/bad_pen.hid)
+set_tests_properties(cli_hid_decode_names_the_bad_line PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_hid_decode_message COMMAND ${cli} hid decode ${cli_dir}/bad_pen.hid)
+set_tests_properties(cli_hid_decode_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_pen\\.hid:3: the stated length is 8 bytes but 3 follow")
+if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices)
+  add_test(NAME cli_hid_decode_hs610_vendor_mode
+           COMMAND ${cli} hid decode ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices/uclogic_v2_Huion_HS610_if0.hid --json)
+  set_tests_properties(cli_hid_decode_hs610_vendor_mode PROPERTIES PASS_REGULAR_EXPRESSION
+    "^\\{\"t\":31\\.575968,\"pen\":true,\"report_id\":8,\"x\":0\\.420453,\"y\":0\\.453165,.*\"tilt_x\":-42\\.00,\"tilt_y\":-18\\.00\\}.*decoded 9155 reports, 9155 pen reports \\(pen found, UC-Logic v2 mode\\)")
+endif()
