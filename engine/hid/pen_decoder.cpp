@@ -1,6 +1,7 @@
 #include "engine/hid/pen_decoder.hpp"
 
 #include <array>
+#include <cmath>
 #include <utility>
 
 #include "engine/hid/field_value.hpp"
@@ -33,6 +34,7 @@ double normalise(std::int64_t value, std::int64_t min, std::int64_t max) {
 double tilt_degrees(const PenValue& v, std::int64_t raw) {
   const std::int64_t clamped = raw < v.logical_min ? v.logical_min : (raw > v.logical_max ? v.logical_max : raw);
   const double degrees = v.degrees_offset + v.degrees_per_unit * static_cast<double>(clamped);
+  if (!std::isfinite(degrees)) return 0.0;
   return degrees < -90.0 ? -90.0 : (degrees > 90.0 ? 90.0 : degrees);
 }
 

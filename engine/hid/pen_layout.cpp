@@ -114,10 +114,11 @@ void set_tilt_scale(const Field& field, PenValue& value) {
     if (unit == 0x12) scale *= 180.0 / pi;
     value.degrees_per_unit = physical / logical * scale;
     value.degrees_offset = (static_cast<double>(field.physical_min) - static_cast<double>(field.logical_min) * physical / logical) * scale;
-  } else {
-    value.degrees_per_unit = 128.0 / logical;
-    value.degrees_offset = -64.0 - static_cast<double>(field.logical_min) * value.degrees_per_unit;
+    // An absurd exponent (a fuzzed or broken descriptor) says nothing; fall back to the logical range.
+    if (std::isfinite(value.degrees_per_unit) && std::isfinite(value.degrees_offset) && value.degrees_per_unit != 0.0) return;
   }
+  value.degrees_per_unit = 128.0 / logical;
+  value.degrees_offset = -64.0 - static_cast<double>(field.logical_min) * value.degrees_per_unit;
 }
 
 PenLayout find_pens(const ReportLayout& layout) {

@@ -100,6 +100,9 @@ TEST(HidPenLayout, TiltWithoutAnAngleUnitSpansSixtyFourDegrees) {
   f.unit_exponent = -2;
   set_tilt_scale(f, v);
   EXPECT_NEAR(v.degrees_offset + v.degrees_per_unit * 127, 89.95, 0.01);
+  f.unit_exponent = 400;  // 10^400 degrees per unit is no unit at all
+  set_tilt_scale(f, v);
+  EXPECT_DOUBLE_EQ(v.degrees_offset + v.degrees_per_unit * 127, 64.0);
 }
 
 // The corpus: which devices have a pen, of which kind. Every device file there is a pen tablet or
