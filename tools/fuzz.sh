@@ -11,7 +11,8 @@ cmake --build --preset gcc-release --target sketchstage > /dev/null
 
 work=build/fuzz-corpus
 artifacts=build/fuzz-artifacts
-mkdir -p "$work/script" "$work/journal" "$work/contour_document" "$work/gesture_set" "$work/labelled_strokes" "$artifacts"
+mkdir -p "$work/script" "$work/journal" "$work/contour_document" "$work/gesture_set" "$work/labelled_strokes" \
+  "$work/hid_descriptor" "$work/hid_recording" "$artifacts"
 cp tools/fuzz/corpus/contour_document/* "$work/contour_document/"
 # Stroke seeds: three made-up gestures, two strokes each; the gesture-set seed is trained from
 # them, so it always matches the current format.
@@ -29,7 +30,24 @@ for script in tools/fuzz/corpus/script/*.txt assets/scripts/*.txt; do
   build/gcc-release/game/sketchstage record --script "$script" --out "$work/journal/$(basename "$script" .txt).ssrec" > /dev/null
 done
 
-for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes; do
+# HID seeds: a made-up pen-as-mouse tablet and a digitizer pen with tilt, as raw descriptors and as
+# captures; with ../shared there, its real captures (read in place, copied only into build/).
+mouse_pen="05 01 09 02 a1 01 85 09 09 01 a1 00 05 09 19 01 29 03 15 00 25 01 95 03 75 01 81 02 95 05 81 01 05 01 09 30 09 31 26 ff 7f 95 02 75 10 81 02 05 0d 09 30 26 ff 03 95 01 75 10 81 02 c0 c0"
+digitizer_pen="05 0d 09 02 a1 01 85 02 09 20 a1 00 09 42 09 44 09 3c 09 45 09 32 15 00 25 01 75 01 95 05 81 02 95 03 81 03 a4 05 01 09 30 09 31 26 ff 7f 75 10 95 02 81 02 b4 05 0d 09 30 26 ff 0f 95 01 81 02 09 3d 09 3e 16 d8 dc 26 28 23 55 0e 65 14 95 02 81 02 c0 c0"
+hex_to_bytes() { for b in $1; do printf "\\x$b"; done; }
+hex_to_bytes "$mouse_pen" > "$work/hid_descriptor/mouse_pen.bin"
+hex_to_bytes "$digitizer_pen" > "$work/hid_descriptor/digitizer_pen.bin"
+printf 'N: mouse pen\nI: 3 28bd 0075\nR: %s %s\nE: 000001.500000 8 09 01 ff 3f ff 7f ff 01\nE: 000001.504000 2 05 00\n' \
+  "$(echo $mouse_pen | wc -w)" "$mouse_pen" > "$work/hid_recording/mouse_pen.hid"
+printf 'N: digitizer pen\nI: 18 056a 5087\nR: %s %s\nE: 000000.000100 12 02 11 00 40 00 20 00 08 94 11 48 f4\nE: 000000.200000 12 02 00 00 40 00 20 00 00 00 00 00 00\n' \
+  "$(echo $digitizer_pen | wc -w)" "$digitizer_pen" > "$work/hid_recording/digitizer_pen.hid"
+if [ -d ../shared/data/hid/devices ]; then
+  for f in ../shared/data/hid/devices/hidtools_*.hid ../shared/data/hid/devices/uclogic_v2_*.hid; do
+    head -n 300 "$f" > "$work/hid_recording/$(basename "$f")"
+  done
+fi
+
+for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording; do
   corpus="$work/${target#fuzz_}"
   log="$artifacts/$target.log"
   echo "fuzz: $target for ${seconds}s"

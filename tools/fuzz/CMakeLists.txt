@@ -5,3 +5,10 @@ foreach(target fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set f
   target_link_libraries(${target} PRIVATE sketchstage_session)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The HID parsers need only the engine.
+foreach(target fuzz_hid_descriptor fuzz_hid_recording)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE sketchstage_engine)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
