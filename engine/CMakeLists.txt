@@ -4,6 +4,12 @@ add_library(sketchstage_engine STATIC
   input/event.cpp
   input/keys.cpp
   input/script.cpp
+  hid/recording.cpp
+  hid/descriptor.cpp
+  hid/pen_layout.cpp
+  hid/pen_decoder.cpp
+  hid/quirks.cpp
+  hid/uclogic.cpp
   journal/journal_writer.cpp
   journal/journal_reader.cpp
   journal/journal_codec.cpp

@@ -1,0 +1,11 @@
+# The HID tests in their own executable: `ctest -R Hid` runs them without building the rest.
+sketchstage_test(hid_tests
+  SOURCES
+    recording_test.cpp
+    descriptor_test.cpp
+    field_value_test.cpp
+    pen_layout_test.cpp
+    pen_decoder_test.cpp
+    quirks_test.cpp
+    uclogic_test.cpp
+  LIBS sketchstage_engine nlohmann_json::nlohmann_json)
