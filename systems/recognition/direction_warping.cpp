@@ -8,7 +8,7 @@ namespace sks::recognition {
 
 namespace {
 
-constexpr std::size_t steps = warping_points - 1;
+constexpr std::size_t steps = template_points - 1;
 constexpr std::size_t width = 2 * warping_band + 1;
 constexpr double unreachable = std::numeric_limits<double>::infinity();
 

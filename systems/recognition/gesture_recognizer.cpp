@@ -33,39 +33,64 @@ std::vector<double> rubine_distances(const RubineModel& m, const FeatureVector& 
 }
 
 // The least warping distance from the examples of class c to the candidate, or a value above
-// `give_up_above` when it is larger. The template matcher's nearest example goes first: it is
-// likely the nearest here too, and the others may then give up early.
-double nearest_warping(const TemplateModel& m, std::size_t c, std::size_t template_nearest, const StrokeShape& candidate, double give_up_above) {
+// `give_up_above` when it is larger; `first` is what the template matcher's nearest example gave.
+double nearest_warping(const TemplateModel& m, std::size_t c, std::size_t template_nearest, double first, const StrokeShape& candidate,
+                       double give_up_above) {
   const auto& examples = m.classes[c].examples;
-  double nearest = warping_distance(m, c, examples[template_nearest], candidate, give_up_above);
+  double nearest = first;
   for (std::size_t e = 0; e < examples.size(); ++e)
     if (e != template_nearest) nearest = std::min(nearest, warping_distance(m, c, examples[e], candidate, std::min(nearest, give_up_above)));
   return nearest;
 }
 
+// The second smallest of `bounds` over the classes other than `c`: a class whose score is above it
+// has two others nearer.
+double second_smallest_other(const std::vector<double>& bounds, std::size_t c) {
+  double least = std::numeric_limits<double>::infinity(), second = least;
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    if (i == c) continue;
+    if (bounds[i] < least) {
+      second = least;
+      least = bounds[i];
+    } else if (bounds[i] < second) {
+      second = bounds[i];
+    }
+  }
+  return second;
+}
+
 // Per class, the template distance squared and the warping distance, each over its unit, for
-// every class that can still be one of the two nearest; the others are left infinite. Classes are
-// taken in order of template distance, so the warping (most of the cost) is computed for few.
+// every class that can still be one of the two nearest; the others are left infinite.
+// The warping is most of the cost, so it is bounded early: the template's two nearest classes get
+// an upper bound from their template-nearest example first, and then each class in order of
+// template distance gives up as soon as two other classes are sure to be nearer.
 std::vector<double> shape_scores(const TemplateModel& m, const TemplateResult& t, const StrokeShape& candidate) {
   const double template_scale = template_unit_squared(m), warping_scale = warping_unit(m);
   const std::size_t classes = t.class_distances.size();
-  std::vector<double> base(classes), score(classes, std::numeric_limits<double>::infinity());
+  std::vector<double> base(classes), bound(classes, std::numeric_limits<double>::infinity()), first(classes);
   std::vector<std::size_t> order(classes);
   for (std::size_t c = 0; c < classes; ++c) {
     base[c] = t.class_distances[c] * t.class_distances[c] / template_scale;
     order[c] = c;
   }
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return base[a] < base[b]; });
-  double best = std::numeric_limits<double>::infinity(), second = best;
-  for (const std::size_t c : order) {
-    if (base[c] >= second) break;  // warping only adds: neither this class nor any later one can be nearer
-    score[c] = base[c] + nearest_warping(m, c, t.nearest_examples[c], candidate, (second - base[c]) * warping_scale) / warping_scale;
-    if (score[c] < best) {
-      second = best;
-      best = score[c];
-    } else if (score[c] < second) {
-      second = score[c];
+  for (std::size_t i = 0; i < order.size() && i < 2; ++i) {
+    const std::size_t c = order[i];
+    first[c] = warping_distance(m, c, m.classes[c].examples[t.nearest_examples[c]], candidate, std::numeric_limits<double>::infinity());
+    bound[c] = base[c] + first[c] / warping_scale;
+  }
+  std::vector<double> score(classes, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t c = order[i];
+    const double others = second_smallest_other(bound, c);
+    if (base[c] >= others) {
+      if (i >= 2) break;  // warping only adds, and later classes are further still
+      continue;
     }
+    const double room = (others - base[c]) * warping_scale;
+    if (i >= 2) first[c] = warping_distance(m, c, m.classes[c].examples[t.nearest_examples[c]], candidate, room);
+    score[c] = base[c] + nearest_warping(m, c, t.nearest_examples[c], first[c], candidate, room) / warping_scale;
+    bound[c] = std::min(bound[c], score[c]);
   }
   return score;
 }

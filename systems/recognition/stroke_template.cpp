@@ -66,16 +66,6 @@ std::size_t unit_steps(const StrokePoints& r, std::array<double, Size>& v) {
   return nonzero;
 }
 
-DirectionVector directions_of(const StrokePoints& r) {
-  DirectionVector v{};
-  const std::size_t nonzero = unit_steps(r, v);
-  if (nonzero > 0) {
-    const double scale = 1.0 / std::sqrt(static_cast<double>(nonzero));
-    for (double& x : v) x *= scale;
-  }
-  return v;
-}
-
 }  // namespace
 
 TemplateVector make_template_vector(const StrokePoints& points) {
@@ -85,20 +75,23 @@ TemplateVector make_template_vector(const StrokePoints& points) {
 
 StepVector make_step_vector(const StrokePoints& points) {
   StepVector v{};
-  if (!points.empty()) unit_steps(resample(points, warping_points), v);
+  if (!points.empty()) unit_steps(resample(points, template_points), v);
   return v;
 }
 
 StrokeShape make_stroke_shape(const StrokePoints& points) {
   if (points.empty()) return {};
-  StrokeShape shape = shape_of_resampled(resample(points, template_points));
-  shape.steps = make_step_vector(points);
-  return shape;
+  return shape_of_resampled(resample(points, template_points));
 }
 
 StrokeShape shape_of_resampled(const StrokePoints& resampled) {
   if (resampled.size() != template_points) return {};
-  return {positions_of(resampled), directions_of(resampled), make_step_vector(resampled)};
+  StrokeShape shape{positions_of(resampled), {}, {}};
+  const std::size_t nonzero = unit_steps(resampled, shape.steps);
+  // The template's directions are the same steps scaled to unit length as a whole.
+  const double scale = nonzero > 0 ? 1.0 / std::sqrt(static_cast<double>(nonzero)) : 0.0;
+  for (std::size_t i = 0; i < shape.steps.size(); ++i) shape.directions[i] = shape.steps[i] * scale;
+  return shape;
 }
 
 double similarity_any_rotation(const RotationFit& fit) { return std::sqrt(fit.a * fit.a + fit.b * fit.b); }

@@ -19,11 +19,9 @@ using TemplateVector = std::array<double, 2 * template_points>;  // x0, y0, x1, 
 // blur, such as a square bracket against a curly brace.
 using DirectionVector = std::array<double, 2 * (template_points - 1)>;
 
-// The unit directions of the steps between warping_points points resampled along the path (a zero
-// step stays zero), for elastic matching (direction_warping.hpp): a coarser resampling than the
-// template's, since warping costs grow with the square of the points and gain nothing from more.
-inline constexpr std::size_t warping_points = 32;
-using StepVector = std::array<double, 2 * (warping_points - 1)>;
+// The unit directions of the same steps, each on its own (a zero step stays zero), for elastic
+// matching (direction_warping.hpp), which compares steps one by one.
+using StepVector = DirectionVector;
 
 struct StrokeShape {
   TemplateVector positions{};
@@ -61,6 +59,8 @@ std::array<double, 2 * N> centred_unit_vector(const StrokePoints& r) {
 
 TemplateVector make_template_vector(const StrokePoints& points);
 StrokeShape make_stroke_shape(const StrokePoints& points);
+// The steps of a stroke resampled to template_points points.
+// The steps of a stroke resampled to template_points points.
 StepVector make_step_vector(const StrokePoints& points);
 // The shape of a stroke already resampled to template_points points.
 StrokeShape shape_of_resampled(const StrokePoints& resampled);

@@ -9,7 +9,13 @@ namespace sks::recognition {
 
 namespace {
 
-double chord(double similarity) { return std::sqrt(std::max(0.0, 2.0 - 2.0 * similarity)); }
+// The squared chord distance between two unit vectors of this cosine similarity: no sqrt, since
+// only the sum of two of them is ever rooted.
+double chord_squared(double similarity) { return std::max(0.0, 2.0 - 2.0 * similarity); }
+
+double similarity(const RotationFit& fit, bool any_rotation) {
+  return any_rotation ? similarity_any_rotation(fit) : similarity_within_45_degrees(fit);
+}
 
 // The direction term only adds, so an example whose position term alone is no nearer than the
 // class's best so far cannot win: its direction fit is skipped. The result is exact.
@@ -23,13 +29,11 @@ Nearest class_distance(const TemplateClass& c, const StrokeShape& candidate) {
   std::size_t nearest = 0;
   for (std::size_t i = 0; i < c.examples.size(); ++i) {
     const StrokeShape& e = c.examples[i];
-    const RotationFit p = rotation_fit(e.positions, candidate.positions);
-    const double sp = chord(c.rotation_invariant ? similarity_any_rotation(p) : similarity_within_45_degrees(p));
-    if (sp * sp >= best_squared) continue;
-    const RotationFit d = rotation_fit(e.directions, candidate.directions);
-    const double sd = chord(c.rotation_invariant ? similarity_any_rotation(d) : similarity_within_45_degrees(d));
-    if (sp * sp + sd * sd < best_squared) {
-      best_squared = sp * sp + sd * sd;
+    const double positions = chord_squared(similarity(rotation_fit(e.positions, candidate.positions), c.rotation_invariant));
+    if (positions >= best_squared) continue;
+    const double both = positions + chord_squared(similarity(rotation_fit(e.directions, candidate.directions), c.rotation_invariant));
+    if (both < best_squared) {
+      best_squared = both;
       nearest = i;
     }
   }
@@ -73,9 +77,7 @@ double warping_unit(const TemplateModel& model) {
 }
 
 double fit_distance(const RotationFit& p, const RotationFit& d, bool any_rotation) {
-  const double sp = chord(any_rotation ? similarity_any_rotation(p) : similarity_within_45_degrees(p));
-  const double sd = chord(any_rotation ? similarity_any_rotation(d) : similarity_within_45_degrees(d));
-  return std::sqrt(sp * sp + sd * sd);
+  return std::sqrt(chord_squared(similarity(p, any_rotation)) + chord_squared(similarity(d, any_rotation)));
 }
 
 double shape_distance(const StrokeShape& stored, const StrokeShape& candidate, bool any_rotation) {

@@ -23,8 +23,8 @@ StepVector ell(double share) {
 // The cost of matching step i with step i only, the path warping improves on.
 double diagonal_cost(const StepVector& a, const StepVector& b) {
   double sum = 0.0;
-  for (std::size_t i = 0; i < warping_points - 1; ++i) sum += 1.0 - (a[2 * i] * b[2 * i] + a[2 * i + 1] * b[2 * i + 1]);
-  return sum / static_cast<double>(warping_points - 1);
+  for (std::size_t i = 0; i < template_points - 1; ++i) sum += 1.0 - (a[2 * i] * b[2 * i] + a[2 * i + 1] * b[2 * i + 1]);
+  return sum / static_cast<double>(template_points - 1);
 }
 
 TEST(DirectionWarping, AStrokeMatchesItselfAtNoCost) {
