@@ -15,6 +15,7 @@ add_library(sketchstage_engine STATIC
   journal/journal_codec.cpp
   core/atomic_file.cpp
   core/content_hash.cpp
+  core/portable_math.cpp
   sim/verify.cpp
 )
 target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgConfig::XXHASH)

@@ -30,7 +30,6 @@ add_library(sketchstage_systems STATIC
   posture/posturing_system.cpp
   posture/ghost_contour_system.cpp
   posture/ghost_tracking.cpp
-  recognition/portable_math.cpp
   recognition/point_filter.cpp
   recognition/rubine_features.cpp
   recognition/symmetric_matrix.cpp

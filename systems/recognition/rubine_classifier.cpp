@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "systems/recognition/portable_math.hpp"
+#include "engine/core/portable_math.hpp"
 
 namespace sks::recognition {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "systems/recognition/point_filter.hpp"
-#include "systems/recognition/portable_math.hpp"
+#include "engine/core/portable_math.hpp"
 
 namespace sks::recognition {
 

@@ -7,6 +7,7 @@ sketchstage_test(engine_tests
     core/state_hasher_test.cpp
     core/prng_test.cpp
     core/atomic_file_test.cpp
+    core/portable_math_test.cpp
     time/fixed_timestep_test.cpp
     input/quantize_test.cpp
     input/keys_test.cpp

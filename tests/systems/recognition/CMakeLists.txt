@@ -1,6 +1,5 @@
 sketchstage_test(recognition_tests
   SOURCES
-    portable_math_test.cpp
     point_filter_test.cpp
     rubine_features_test.cpp
     symmetric_matrix_test.cpp

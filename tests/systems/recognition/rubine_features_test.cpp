@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "systems/recognition/portable_math.hpp"
+#include "engine/core/portable_math.hpp"
 
 namespace sks::recognition {
 namespace {

@@ -1,10 +1,10 @@
-#include "systems/recognition/portable_math.hpp"
+#include "engine/core/portable_math.hpp"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-namespace sks::recognition {
+namespace sks {
 namespace {
 
 TEST(PortableMath, Atan2AgreesWithLibmToAFewUlps) {
@@ -36,5 +36,20 @@ TEST(PortableMath, ExpAgreesWithLibmRelatively) {
   EXPECT_TRUE(std::isinf(portable_exp(800.0)));
 }
 
+TEST(PortableMath, SinAndCosAgreeWithLibmToAFewUlps) {
+  for (int i = -20000; i <= 20000; ++i) {
+    const double x = i * 0.0137;
+    EXPECT_NEAR(portable_sin(x), std::sin(x), 4e-16) << x;
+    EXPECT_NEAR(portable_cos(x), std::cos(x), 4e-16) << x;
+  }
+  EXPECT_EQ(portable_sin(0.0), 0.0);
+  EXPECT_EQ(portable_cos(0.0), 1.0);
+  EXPECT_NEAR(portable_sin(1e-300), 1e-300, 1e-315);
+  EXPECT_NEAR(portable_sin(pi / 2.0), 1.0, 1e-16);
+  EXPECT_NEAR(portable_cos(pi), -1.0, 1e-16);
+  EXPECT_NEAR(portable_sin(-pi / 6.0), -0.5, 2e-16);
+  EXPECT_TRUE(std::isnan(portable_sin(INFINITY)));
+}
+
 }  // namespace
-}  // namespace sks::recognition
+}  // namespace sks
