@@ -45,6 +45,8 @@ add_library(sketchstage_systems STATIC
   recognition/gesture_eval.cpp
   recognition/gesture_classifier.cpp
   recognition/gesture_recognition_system.cpp
+  building/building_frame.cpp
+  building/skeleton_deformation.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -1,0 +1,6 @@
+sketchstage_test(building_tests
+  SOURCES
+    building_frame_test.cpp
+    skeleton_deformation_test.cpp
+  LIBS sketchstage_systems
+  PROPERTIES LABELS building)
