@@ -47,6 +47,7 @@ add_library(sketchstage_systems STATIC
   recognition/gesture_recognition_system.cpp
   building/building_frame.cpp
   building/skeleton_deformation.cpp
+  building/deformation_easing.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -2,5 +2,6 @@ sketchstage_test(building_tests
   SOURCES
     building_frame_test.cpp
     skeleton_deformation_test.cpp
+    deformation_easing_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS building)
