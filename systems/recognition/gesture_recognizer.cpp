@@ -59,40 +59,59 @@ double second_smallest_other(const std::vector<double>& bounds, std::size_t c) {
   return second;
 }
 
-// Per class, the template distance squared and the warping distance, each over its unit, for
-// every class that can still be one of the two nearest; the others are left infinite.
-// The warping is most of the cost, so it is bounded early: the template's two nearest classes get
-// an upper bound from their template-nearest example first, and then each class in order of
-// template distance gives up as soon as two other classes are sure to be nearer.
-std::vector<double> shape_scores(const TemplateModel& m, const TemplateResult& t, const StrokeShape& candidate) {
+// The shape part of the combined decision. score[c]: class c's template distance squared plus
+// its warping distance, each over its unit, for every class that can still be one of the two
+// nearest; the others are left infinite, and so is template[c] where it was not needed.
+struct ShapeScores {
+  std::vector<double> score;
+  std::vector<double> template_distance;
+};
+
+// Most of the cost is in the template's direction fits and in the warping, so both are done only
+// for classes that can still be one of the two nearest. Classes go in order of their position
+// terms (a lower bound of the whole score); the first two give the first bounds, and each class
+// after gives up as soon as two other classes are sure to be nearer.
+ShapeScores shape_scores(const TemplateModel& m, const StrokeShape& candidate) {
   const double template_scale = template_unit_squared(m), warping_scale = warping_unit(m);
-  const std::size_t classes = t.class_distances.size();
-  std::vector<double> base(classes), bound(classes, std::numeric_limits<double>::infinity()), first(classes);
-  std::vector<std::size_t> order(classes);
+  const std::size_t classes = m.classes.size();
+  constexpr double unknown = std::numeric_limits<double>::infinity();
+  ShapeScores out{std::vector<double>(classes, unknown), std::vector<double>(classes, unknown)};
+  std::vector<std::vector<double>> terms(classes);
+  std::vector<double> lower(classes), bound(classes, unknown), first(classes, unknown), base(classes, unknown);
+  std::vector<std::size_t> order(classes), nearest(classes, 0);
   for (std::size_t c = 0; c < classes; ++c) {
-    base[c] = t.class_distances[c] * t.class_distances[c] / template_scale;
+    terms[c] = position_terms(m.classes[c], candidate);
+    lower[c] = *std::min_element(terms[c].begin(), terms[c].end()) / template_scale;
     order[c] = c;
   }
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return base[a] < base[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lower[a] < lower[b]; });
+  const auto match = [&](std::size_t c) {
+    const ClassMatch t = match_class(m.classes[c], candidate, terms[c]);
+    out.template_distance[c] = t.distance;
+    nearest[c] = t.example;
+    base[c] = t.distance * t.distance / template_scale;
+  };
   for (std::size_t i = 0; i < order.size() && i < 2; ++i) {
     const std::size_t c = order[i];
-    first[c] = warping_distance(m, c, m.classes[c].examples[t.nearest_examples[c]], candidate, std::numeric_limits<double>::infinity());
+    match(c);
+    first[c] = warping_distance(m, c, m.classes[c].examples[nearest[c]], candidate, unknown);
     bound[c] = base[c] + first[c] / warping_scale;
   }
-  std::vector<double> score(classes, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::size_t c = order[i];
     const double others = second_smallest_other(bound, c);
-    if (base[c] >= others) {
-      if (i >= 2) break;  // warping only adds, and later classes are further still
+    if (lower[c] >= others) {
+      if (i >= 2) break;  // later classes lie further still
       continue;
     }
+    if (i >= 2) match(c);
+    if (base[c] >= others) continue;
     const double room = (others - base[c]) * warping_scale;
-    if (i >= 2) first[c] = warping_distance(m, c, m.classes[c].examples[t.nearest_examples[c]], candidate, room);
-    score[c] = base[c] + nearest_warping(m, c, t.nearest_examples[c], first[c], candidate, room) / warping_scale;
-    bound[c] = std::min(bound[c], score[c]);
+    if (i >= 2) first[c] = warping_distance(m, c, m.classes[c].examples[nearest[c]], candidate, room);
+    out.score[c] = base[c] + nearest_warping(m, c, nearest[c], first[c], candidate, room) / warping_scale;
+    bound[c] = std::min(bound[c], out.score[c]);
   }
-  return score;
+  return out;
 }
 
 // Each recognizer's errors when its own training examples are left out one at a time, Laplace
@@ -179,14 +198,15 @@ Recognition recognize(const GestureRecognizer& recognizer, const StrokePoints& p
     return out;
   }
   const StrokeShape candidate = make_stroke_shape(points);
-  const TemplateResult t = classify_template(recognizer.templates, candidate);
   if (kind == RecognizerKind::templates) {
+    const TemplateResult t = classify_template(recognizer.templates, candidate);
     out.best = t.best;
     out.score = t.distance;
     out.accepted = t.accepted;
     return out;
   }
-  const std::vector<double> shape = shape_scores(recognizer.templates, t, candidate);
+  const ShapeScores scores = shape_scores(recognizer.templates, candidate);
+  const std::vector<double>& shape = scores.score;
   std::size_t best = 0;
   for (std::size_t c = 1; c < shape.size(); ++c)
     if (shape[c] < shape[best]) best = c;
@@ -206,7 +226,7 @@ Recognition recognize(const GestureRecognizer& recognizer, const StrokePoints& p
       out.score = other;
     }
   }
-  out.accepted = t.class_distances[out.best] <= template_rejection_limit(recognizer.templates);
+  out.accepted = scores.template_distance[out.best] <= template_rejection_limit(recognizer.templates);
   return out;
 }
 

@@ -17,29 +17,6 @@ double similarity(const RotationFit& fit, bool any_rotation) {
   return any_rotation ? similarity_any_rotation(fit) : similarity_within_45_degrees(fit);
 }
 
-// The direction term only adds, so an example whose position term alone is no nearer than the
-// class's best so far cannot win: its direction fit is skipped. The result is exact.
-struct Nearest {
-  double distance = std::numeric_limits<double>::infinity();
-  std::size_t example = 0;
-};
-
-Nearest class_distance(const TemplateClass& c, const StrokeShape& candidate) {
-  double best_squared = std::numeric_limits<double>::infinity();
-  std::size_t nearest = 0;
-  for (std::size_t i = 0; i < c.examples.size(); ++i) {
-    const StrokeShape& e = c.examples[i];
-    const double positions = chord_squared(similarity(rotation_fit(e.positions, candidate.positions), c.rotation_invariant));
-    if (positions >= best_squared) continue;
-    const double both = positions + chord_squared(similarity(rotation_fit(e.directions, candidate.directions), c.rotation_invariant));
-    if (both < best_squared) {
-      best_squared = both;
-      nearest = i;
-    }
-  }
-  return {std::sqrt(best_squared), nearest};
-}
-
 // Mean nearest warping distance within classes; between classes only when no class has two
 // examples (it costs all n^2 pairs, and only then is it the unit).
 void measure_warping(TemplateModel& model, const std::vector<const StrokeShape*>& all, const std::vector<std::size_t>& class_of) {
@@ -160,12 +137,36 @@ double template_rejection_limit(const TemplateModel& model) {
   return template_between_factor * model.between_class_distance;
 }
 
+std::vector<double> position_terms(const TemplateClass& c, const StrokeShape& candidate) {
+  std::vector<double> terms(c.examples.size());
+  for (std::size_t i = 0; i < c.examples.size(); ++i)
+    terms[i] = chord_squared(similarity(rotation_fit(c.examples[i].positions, candidate.positions), c.rotation_invariant));
+  return terms;
+}
+
+// The direction term only adds, so an example whose position term alone is no nearer than the
+// class's best so far cannot win: its direction fit is skipped. The result is exact.
+ClassMatch match_class(const TemplateClass& c, const StrokeShape& candidate, std::span<const double> position_terms) {
+  double best_squared = std::numeric_limits<double>::infinity();
+  std::size_t nearest = 0;
+  for (std::size_t i = 0; i < c.examples.size(); ++i) {
+    if (position_terms[i] >= best_squared) continue;
+    const double both =
+        position_terms[i] + chord_squared(similarity(rotation_fit(c.examples[i].directions, candidate.directions), c.rotation_invariant));
+    if (both < best_squared) {
+      best_squared = both;
+      nearest = i;
+    }
+  }
+  return {std::sqrt(best_squared), nearest};
+}
+
 TemplateResult classify_template(const TemplateModel& model, const StrokeShape& candidate) {
   TemplateResult result;
   result.class_distances.resize(model.classes.size());
   result.nearest_examples.resize(model.classes.size());
   for (std::size_t c = 0; c < model.classes.size(); ++c) {
-    const Nearest n = class_distance(model.classes[c], candidate);
+    const ClassMatch n = match_class(model.classes[c], candidate, position_terms(model.classes[c], candidate));
     result.class_distances[c] = n.distance;
     result.nearest_examples[c] = n.example;
     if (result.class_distances[c] < result.class_distances[result.best]) result.best = c;

@@ -8,6 +8,7 @@
 // from each other (leave-one-out), so the limit follows the user's own consistency.
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "systems/recognition/direction_warping.hpp"
@@ -62,6 +63,16 @@ TemplateModel train_templates(const std::vector<std::vector<StrokePoints>>& exam
 TemplateModel train_template_shapes(const std::vector<std::vector<StrokeShape>>& examples, std::vector<double>* pairwise);
 
 TemplateResult classify_template(const TemplateModel& model, const StrokeShape& candidate);
+
+// classify_template one class at a time, for a caller that needs only some classes exactly: the
+// position term of each example (its squared chord distance at the class's rotation; their least
+// is a lower bound of the class's squared distance), and then the nearest example from them.
+struct ClassMatch {
+  double distance = 0.0;
+  std::size_t example = 0;
+};
+std::vector<double> position_terms(const TemplateClass& c, const StrokeShape& candidate);
+ClassMatch match_class(const TemplateClass& c, const StrokeShape& candidate, std::span<const double> position_terms);
 
 // direction_warping from `stored` of class `c` to `candidate`, turned by the class's rotation rule.
 double warping_distance(const TemplateModel& model, std::size_t c, const StrokeShape& stored, const StrokeShape& candidate,
