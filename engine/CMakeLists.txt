@@ -16,3 +16,4 @@ target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgCon
 # GPU back end (GL loader, shaders, image files) and platform back ends (GLFW window, OSMesa).
 add_subdirectory(gfx)
 add_subdirectory(platform)
+add_subdirectory(gltf)

@@ -9,6 +9,14 @@ add_library(sketchstage_session STATIC
 )
 target_link_libraries(sketchstage_session PUBLIC sketchstage_systems)
 
+# The presentation site: glTF scenes read into buildings, scenery, viewpoints and the sun.
+add_library(sketchstage_scene STATIC
+  scene/building_settings.cpp
+  scene/presentation_scene.cpp
+  scene/scene_setup.cpp
+)
+target_link_libraries(sketchstage_scene PUBLIC sketchstage_engine sketchstage_gltf PRIVATE nlohmann_json::nlohmann_json)
+
 # The application: the subcommands and the command line.
 add_library(sketchstage_game STATIC
   user_data.cpp
@@ -22,8 +30,9 @@ add_library(sketchstage_game STATIC
   commands/studio_command.cpp
   commands/studio_window_command.cpp
   commands/gestures_command.cpp
+  commands/scene_command.cpp
 )
-target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_render sketchstage_platform
+target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_scene sketchstage_render sketchstage_platform
                       PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(sketchstage main.cpp)

@@ -100,6 +100,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   eval_cmd->add_flag("--json", gestures_eval.json, "Print one JSON object");
 
+  auto* scene_cmd = app.add_subcommand("scene", "Presentation scenes (glTF)");
+  scene_cmd->require_subcommand(1);
+  std::string scene_path;
+  auto* scene_check_cmd = scene_cmd->add_subcommand("check", "Load a glTF scene and print what it holds, or the first fault");
+  scene_check_cmd->add_option("file", scene_path, "glTF scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*draw_cmd) return run_draw(draw);
@@ -123,6 +129,7 @@ int main(int argc, char** argv) {
     if (*train_cmd) return run_gestures_train(gestures_train);
     if (*classify_cmd) return run_gestures_classify(gestures_classify);
     if (*eval_cmd) return run_gestures_eval(gestures_eval);
+    if (*scene_check_cmd) return run_scene_check(scene_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sketchstage: %s\n", e.what());
     return 1;

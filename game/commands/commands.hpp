@@ -80,5 +80,7 @@ int run_hash(const HashOptions& options);
 int run_gestures_train(const GesturesTrainOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);
+// `scene check FILE`: loads a presentation scene and prints its summary.
+int run_scene_check(const std::string& path);
 
 }  // namespace sks::game

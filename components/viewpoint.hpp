@@ -1,0 +1,39 @@
+#pragma once
+// One of the walkthrough's fixed viewpoints: a glTF camera node, in document order. The camera
+// looks down its local -z with +y up, as in glTF.
+
+#include <cstdint>
+#include <string>
+#include <tuple>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+namespace sks {
+
+struct Viewpoint {
+  static constexpr std::uint16_t component_id = 53;
+  static constexpr const char* component_name = "Viewpoint";
+
+  std::uint32_t order = 0;  // 0 for the first camera node in the file
+  std::uint32_t node = 0;   // glTF node index
+  std::string name;
+  glm::vec3 position{0.0f};                          // world, metres
+  glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};     // world rotation of the camera (w, x, y, z)
+  bool orthographic = false;
+  float yfov = 0.8f;          // perspective: vertical field of view, radians
+  float aspect_ratio = 0.0f;  // 0: the viewport's
+  float xmag = 1.0f;          // orthographic half extents, metres
+  float ymag = 1.0f;
+  float znear = 0.1f;
+  float zfar = 0.0f;          // 0: infinite
+
+  static constexpr auto fields() {
+    return std::make_tuple(&Viewpoint::order, &Viewpoint::node, &Viewpoint::name, &Viewpoint::position,
+                           &Viewpoint::orientation, &Viewpoint::orthographic, &Viewpoint::yfov,
+                           &Viewpoint::aspect_ratio, &Viewpoint::xmag, &Viewpoint::ymag, &Viewpoint::znear,
+                           &Viewpoint::zfar);
+  }
+};
+
+}  // namespace sks

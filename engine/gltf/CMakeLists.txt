@@ -1,0 +1,17 @@
+# glTF 2.0 scene I/O through tinygltf (header-only; compiled once in tinygltf_implementation.cpp).
+add_library(sketchstage_gltf STATIC
+  tinygltf_implementation.cpp
+  glb_container.cpp
+  confined_files.cpp
+  accessor_reader.cpp
+  node_graph.cpp
+  file_checks.cpp
+  scene_reader.cpp
+  gltf_loader.cpp
+  extras_writer.cpp
+)
+target_include_directories(sketchstage_gltf SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+# Identical in every file that includes tiny_gltf.h, so its classes agree between them.
+target_compile_definitions(sketchstage_gltf PRIVATE
+  TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE TINYGLTF_NO_FS)
+target_link_libraries(sketchstage_gltf PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)

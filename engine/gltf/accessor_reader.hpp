@@ -1,0 +1,30 @@
+#pragma once
+// Reads the two kinds of accessor a triangle mesh needs, positions and indices, checking what
+// tinygltf 2.7 leaves unchecked: accessor, buffer-view and buffer indices, component types and
+// element types, strides, alignment, every byte range against what is really there, sparse
+// substitutions, finite positions and indices below the vertex count. Faults name the JSON
+// pointer of the object at fault, e.g. "/accessors/3: byteOffset + ... exceeds bufferView 2".
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <tiny_gltf.h>
+
+namespace sks::gltf {
+
+// Any buffer view: its buffer exists and holds it, its stride is allowed.
+void check_buffer_view(const tinygltf::Model& model, int view, const std::string& file);
+
+// Any accessor, whatever it holds: types, ranges, alignment, sparse data, and every float finite.
+void check_accessor(const tinygltf::Model& model, int accessor, const std::string& file);
+
+// `user` is the pointer that referred to the accessor (for "does not exist" faults).
+std::vector<glm::vec3> read_positions(const tinygltf::Model& model, int accessor, const std::string& user,
+                                      const std::string& file);
+
+std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor, std::size_t vertex_count,
+                                        const std::string& user, const std::string& file);
+
+}  // namespace sks::gltf

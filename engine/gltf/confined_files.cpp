@@ -1,0 +1,127 @@
+#include "engine/gltf/confined_files.hpp"
+
+#include <system_error>
+
+#include "engine/core/atomic_file.hpp"
+#include "engine/gltf/gltf_error.hpp"
+
+namespace sks::gltf {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// RFC 3986 scheme: a letter, then letters, digits, '+', '-' or '.', then ':'.
+bool has_scheme(const std::string& uri) {
+  if (uri.empty() || !((uri[0] >= 'a' && uri[0] <= 'z') || (uri[0] >= 'A' && uri[0] <= 'Z'))) return false;
+  for (char c : uri) {
+    if (c == ':') return true;
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return false;
+}
+
+// Resolves symbolic links as far as the path exists; true when the result lies in `folder`.
+bool inside(const fs::path& folder, const std::string& path) {
+  if (folder.empty()) return false;
+  std::error_code error;
+  const fs::path resolved = fs::weakly_canonical(fs::path(path), error);
+  if (error) return false;
+  auto f = folder.begin();
+  auto p = resolved.begin();
+  for (; f != folder.end(); ++f, ++p)
+    if (p == resolved.end() || *f != *p) return false;
+  return p != resolved.end();
+}
+
+bool file_exists(const std::string& path, void* user) {
+  const auto& confined = *static_cast<const ConfinedFolder*>(user);
+  std::error_code error;
+  return inside(confined.folder, path) && fs::is_regular_file(path, error);
+}
+
+// No `~` or `$VAR` expansion: tinygltf's default runs wordexp over the URI.
+std::string expand_nothing(const std::string& path, void*) { return path; }
+
+bool read_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  const auto& confined = *static_cast<const ConfinedFolder*>(user);
+  if (!inside(confined.folder, path)) {
+    if (err) *err += "refused to read outside the glTF's folder: " + path + "\n";
+    return false;
+  }
+  std::error_code error;
+  const auto size = fs::file_size(path, error);
+  if (error || size > confined.max_file_bytes) {
+    if (err) *err += "cannot read " + path + "\n";
+    return false;
+  }
+  try {
+    *out = read_whole_file(path);
+  } catch (const std::runtime_error& e) {
+    if (err) *err += std::string(e.what()) + "\n";
+    return false;
+  }
+  return true;
+}
+
+bool write_nothing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "the loader writes no files\n";
+  return false;
+}
+
+}  // namespace
+
+std::string percent_decoded(const std::string& uri) {
+  std::string decoded;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    const int hi = uri[i] == '%' && i + 2 < uri.size() ? hex_digit(uri[i + 1]) : -1;
+    const int lo = hi >= 0 ? hex_digit(uri[i + 2]) : -1;
+    if (lo < 0) {
+      decoded += uri[i];
+      continue;
+    }
+    decoded += static_cast<char>(hi * 16 + lo);
+    i += 2;
+  }
+  return decoded;
+}
+
+void check_uri_syntax(const std::string& uri, const std::string& file, const std::string& pointer) {
+  if (uri.rfind("data:", 0) == 0) return;
+  for (std::size_t i = 0; i < uri.size(); ++i)
+    if (uri[i] == '%' && (i + 2 >= uri.size() || hex_digit(uri[i + 1]) < 0 || hex_digit(uri[i + 2]) < 0))
+      fail(file, pointer, "malformed percent escape in the URI");
+}
+
+void check_uri(const std::string& uri, const std::string& file, const std::string& pointer) {
+  if (uri.rfind("data:", 0) == 0) return;
+  check_uri_syntax(uri, file, pointer);
+  const std::string decoded = percent_decoded(uri);
+  if (decoded.empty()) fail(file, pointer, "empty URI");
+  if (has_scheme(decoded)) fail(file, pointer, "'" + uri + "' is a URL; only paths relative to the file are read");
+  if (decoded[0] == '/' || decoded.find('\\') != std::string::npos)
+    fail(file, pointer, "'" + uri + "' is an absolute or Windows path; only paths relative to the file are read");
+  if (decoded.find('\0') != std::string::npos) fail(file, pointer, "the URI holds a NUL character");
+  for (const fs::path& part : fs::path(decoded))
+    if (part == "..") fail(file, pointer, "'" + uri + "' leaves the file's folder (..)");
+}
+
+tinygltf::FsCallbacks confined_callbacks(const ConfinedFolder& folder) {
+  tinygltf::FsCallbacks callbacks{};
+  callbacks.FileExists = &file_exists;
+  callbacks.ExpandFilePath = &expand_nothing;
+  callbacks.ReadWholeFile = &read_file;
+  callbacks.WriteWholeFile = &write_nothing;
+  callbacks.user_data = const_cast<ConfinedFolder*>(&folder);
+  return callbacks;
+}
+
+}  // namespace sks::gltf

@@ -1,0 +1,32 @@
+#pragma once
+// The only files a glTF may make the loader read: relative paths inside the glTF's own folder.
+// URIs are checked before tinygltf sees them (no scheme, no absolute path, no `..`, after
+// percent-decoding, as tinygltf decodes them), and tinygltf's file access goes through callbacks
+// that refuse anything whose resolved path (symbolic links followed) leaves the folder.
+
+#include <filesystem>
+#include <string>
+
+#include <tiny_gltf.h>
+
+namespace sks::gltf {
+
+// Throws GltfError "file: pointer: why" unless `uri` is a data: URI or a safe relative path.
+void check_uri(const std::string& uri, const std::string& file, const std::string& pointer);
+
+// Throws unless every %XX escape of `uri` is well formed (data: URIs are not checked).
+void check_uri_syntax(const std::string& uri, const std::string& file, const std::string& pointer);
+
+// `uri` with its %XX escapes decoded (check_uri first: it refuses malformed escapes).
+std::string percent_decoded(const std::string& uri);
+
+// The folder external files may come from; an empty folder allows none (bytes loaded from memory).
+struct ConfinedFolder {
+  std::filesystem::path folder;  // canonical
+  std::size_t max_file_bytes = std::size_t{1} << 30;
+};
+
+// Callbacks for tinygltf::TinyGLTF::SetFsCallbacks; `folder` must outlive the load.
+tinygltf::FsCallbacks confined_callbacks(const ConfinedFolder& folder);
+
+}  // namespace sks::gltf

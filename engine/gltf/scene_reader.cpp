@@ -1,0 +1,209 @@
+#include "engine/gltf/scene_reader.hpp"
+
+#include <cmath>
+
+#include "engine/gltf/accessor_reader.hpp"
+#include "engine/gltf/file_checks.hpp"
+#include "engine/gltf/gltf_error.hpp"
+#include "engine/gltf/node_graph.hpp"
+
+namespace sks::gltf {
+
+namespace {
+
+using nlohmann::json;
+
+// Enough for any site; a file claiming more is refused before it can exhaust memory.
+constexpr std::size_t max_triangles = std::size_t{1} << 25;
+
+std::string pointer(const char* array, std::size_t i) { return std::string("/") + array + "/" + std::to_string(i); }
+
+// Triangles of one primitive as index triples into `positions`.
+void triangulate(int mode, const std::vector<std::uint32_t>& in, std::vector<std::uint32_t>& out, const std::string& where,
+                 const std::string& file) {
+  if (mode == TINYGLTF_MODE_TRIANGLES) {
+    if (in.size() % 3 != 0) fail(file, where, std::to_string(in.size()) + " vertices do not make whole triangles");
+    out = in;
+  } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+    for (std::size_t i = 2; i < in.size(); ++i) {
+      const bool odd = i % 2 == 1;  // every other triangle is flipped to keep one winding
+      out.insert(out.end(), {in[i - 2], odd ? in[i] : in[i - 1], odd ? in[i - 1] : in[i]});
+    }
+  } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+    for (std::size_t i = 2; i < in.size(); ++i) out.insert(out.end(), {in[0], in[i - 1], in[i]});
+  }
+}
+
+glm::vec4 base_color(const tinygltf::Model& model, int material, const std::string& where, const std::string& file) {
+  if (material < 0) return glm::vec4(1.0f);
+  if (static_cast<std::size_t>(material) >= model.materials.size())
+    fail(file, where + "/material", "material " + std::to_string(material) + " does not exist");
+  const std::vector<double>& f = model.materials[static_cast<std::size_t>(material)].pbrMetallicRoughness.baseColorFactor;
+  const std::string mp = pointer("materials", static_cast<std::size_t>(material)) + "/pbrMetallicRoughness/baseColorFactor";
+  if (f.size() != 4) fail(file, mp, "must have 4 numbers");
+  for (double v : f)
+    if (!(v >= 0.0 && v <= 1.0)) fail(file, mp, "numbers must be 0 to 1");
+  return glm::vec4(glm::dvec4(f[0], f[1], f[2], f[3]));
+}
+
+TriangleMesh read_mesh(const tinygltf::Model& model, int mesh_index, const glm::dmat4& world, std::size_t& triangles,
+                       const std::string& file) {
+  const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(mesh_index)];
+  const std::string mp = pointer("meshes", static_cast<std::size_t>(mesh_index));
+  const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
+  TriangleMesh out;
+  for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+    const tinygltf::Primitive& prim = mesh.primitives[p];
+    const std::string pp = mp + "/primitives/" + std::to_string(p);
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode > TINYGLTF_MODE_TRIANGLE_FAN) fail(file, pp + "/mode", "unknown mode " + std::to_string(mode));
+    const auto position = prim.attributes.find("POSITION");
+    if (p == 0) out.base_color = base_color(model, prim.material, pp, file);
+    // Points and lines are not part of a building's surface; a primitive without positions is drawn as nothing.
+    if (mode < TINYGLTF_MODE_TRIANGLES || position == prim.attributes.end()) continue;
+    const std::vector<glm::vec3> local = read_positions(model, position->second, pp + "/attributes/POSITION", file);
+    std::vector<std::uint32_t> order;
+    if (prim.indices >= 0) {
+      order = read_indices(model, prim.indices, local.size(), pp + "/indices", file);
+    } else {
+      order.resize(local.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+    }
+    std::vector<std::uint32_t> tris;
+    triangulate(mode, order, tris, pp, file);
+    triangles += tris.size() / 3;
+    if (triangles > max_triangles) fail(file, pp, "the scene has more than " + std::to_string(max_triangles) + " triangles");
+    const auto base = static_cast<std::uint32_t>(out.positions.size());
+    for (std::size_t i = 0; i < local.size(); ++i) {
+      const glm::dvec4 w = world * glm::dvec4(glm::dvec3(local[i]), 1.0);
+      const glm::vec3 v(w);
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        fail(file, pp + "/attributes/POSITION", "position " + std::to_string(i) + " is not finite in world space");
+      out.positions.push_back(v);
+    }
+    for (std::size_t t = 0; t < tris.size(); t += 3)
+      out.indices.insert(out.indices.end(), {base + tris[t], base + tris[t + (mirrored ? 2 : 1)], base + tris[t + (mirrored ? 1 : 2)]});
+  }
+  return out;
+}
+
+Camera read_camera(const tinygltf::Camera& c, std::size_t index, const std::string& file) {
+  const std::string cp = pointer("cameras", index);
+  Camera out;
+  if (c.type == "perspective") {
+    const tinygltf::PerspectiveCamera& p = c.perspective;
+    if (!(p.yfov > 0.0 && std::isfinite(p.yfov))) fail(file, cp + "/perspective/yfov", "must be above 0");
+    if (!(p.znear > 0.0 && std::isfinite(p.znear))) fail(file, cp + "/perspective/znear", "must be above 0");
+    if (!(p.zfar == 0.0 || (p.zfar > p.znear && std::isfinite(p.zfar)))) fail(file, cp + "/perspective/zfar", "must be above znear");
+    if (!(p.aspectRatio >= 0.0 && std::isfinite(p.aspectRatio))) fail(file, cp + "/perspective/aspectRatio", "must be above 0");
+    out.yfov = p.yfov;
+    out.aspect_ratio = p.aspectRatio;
+    out.znear = p.znear;
+    out.zfar = p.zfar;
+  } else if (c.type == "orthographic") {
+    const tinygltf::OrthographicCamera& o = c.orthographic;
+    if (!(o.xmag != 0.0 && std::isfinite(o.xmag) && o.ymag != 0.0 && std::isfinite(o.ymag)))
+      fail(file, cp + "/orthographic", "xmag and ymag must be finite and not zero");
+    if (!(o.znear >= 0.0 && o.zfar > o.znear && std::isfinite(o.zfar))) fail(file, cp + "/orthographic/zfar", "must be above znear");
+    out.orthographic = true;
+    out.xmag = std::abs(o.xmag);
+    out.ymag = std::abs(o.ymag);
+    out.znear = o.znear;
+    out.zfar = o.zfar;
+  } else {
+    fail(file, cp + "/type", "must be perspective or orthographic");
+  }
+  return out;
+}
+
+const json* find_path(const json& object, std::initializer_list<const char*> keys) {
+  const json* at = &object;
+  for (const char* key : keys) {
+    if (!at->is_object()) return nullptr;
+    const auto it = at->find(key);
+    if (it == at->end()) return nullptr;
+    at = &*it;
+  }
+  return at;
+}
+
+std::vector<Light> read_lights(const json& root, const std::string& file) {
+  std::vector<Light> lights;
+  const json* list = find_path(root, {"extensions", "KHR_lights_punctual", "lights"});
+  if (list == nullptr) return lights;
+  const std::string lp = "/extensions/KHR_lights_punctual/lights";
+  if (!list->is_array()) fail(file, lp, "must be an array");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const json& l = (*list)[i];
+    const std::string at = lp + "/" + std::to_string(i);
+    if (!l.is_object()) fail(file, at, "must be an object");
+    Light light;
+    const json* type = find_path(l, {"type"});
+    if (type == nullptr || !type->is_string()) fail(file, at + "/type", "missing or not a string");
+    const auto& t = type->get_ref<const std::string&>();
+    if (t == "directional") light.type = Light::Type::directional;
+    else if (t == "point") light.type = Light::Type::point;
+    else if (t == "spot") light.type = Light::Type::spot;
+    else fail(file, at + "/type", "must be directional, point or spot");
+    if (const json* color = find_path(l, {"color"})) {
+      if (!color->is_array() || color->size() != 3) fail(file, at + "/color", "must be 3 numbers");
+      for (int c = 0; c < 3; ++c) {
+        const json& v = (*color)[static_cast<std::size_t>(c)];
+        if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 1.0)) fail(file, at + "/color", "numbers must be 0 to 1");
+        light.color[c] = v.get<double>();
+      }
+    }
+    if (const json* intensity = find_path(l, {"intensity"})) {
+      if (!intensity->is_number() || !(intensity->get<double>() >= 0.0 && std::isfinite(intensity->get<double>())))
+        fail(file, at + "/intensity", "must be a number of at least 0");
+      light.intensity = intensity->get<double>();
+    }
+    lights.push_back(light);
+  }
+  return lights;
+}
+
+}  // namespace
+
+Scene read_scene(const tinygltf::Model& model, const json& root, const std::string& file) {
+  check_file(model, file);
+  for (std::size_t c = 0; c < model.cameras.size(); ++c) read_camera(model.cameras[c], c, file);
+  const std::vector<Light> lights = read_lights(root, file);
+  const json* json_nodes = find_path(root, {"nodes"});
+
+  Scene out;
+  out.file_node_count = model.nodes.size();
+  out.file_light_count = lights.size();
+  std::size_t triangles = 0;
+  for (const PlacedNode& placed : place_scene_nodes(model, scene_roots(model, file), file)) {
+    const auto i = static_cast<std::size_t>(placed.index);
+    const tinygltf::Node& n = model.nodes[i];
+    const std::string np = pointer("nodes", i);
+    Node node;
+    node.index = static_cast<std::uint32_t>(i);
+    node.name = n.name;
+    node.world = placed.world;
+    if (n.mesh >= 0) {
+      if (static_cast<std::size_t>(n.mesh) >= model.meshes.size()) fail(file, np + "/mesh", "mesh " + std::to_string(n.mesh) + " does not exist");
+      node.mesh = read_mesh(model, n.mesh, placed.world, triangles, file);
+    }
+    if (n.camera >= 0) {
+      if (static_cast<std::size_t>(n.camera) >= model.cameras.size())
+        fail(file, np + "/camera", "camera " + std::to_string(n.camera) + " does not exist");
+      node.camera = read_camera(model.cameras[static_cast<std::size_t>(n.camera)], static_cast<std::size_t>(n.camera), file);
+    }
+    const json* json_node = json_nodes != nullptr && json_nodes->is_array() && i < json_nodes->size() ? &(*json_nodes)[i] : nullptr;
+    if (json_node != nullptr) {
+      if (const json* light = find_path(*json_node, {"extensions", "KHR_lights_punctual", "light"})) {
+        if (!light->is_number_integer() || light->get<std::int64_t>() < 0 || light->get<std::uint64_t>() >= lights.size())
+          fail(file, np + "/extensions/KHR_lights_punctual/light", "light " + light->dump() + " does not exist");
+        node.light = lights[light->get<std::size_t>()];
+      }
+      if (const json* extras = find_path(*json_node, {"extras"})) node.extras_json = extras->dump();
+    }
+    out.nodes.push_back(std::move(node));
+  }
+  return out;
+}
+
+}  // namespace sks::gltf

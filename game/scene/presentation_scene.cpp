@@ -1,0 +1,146 @@
+#include "game/scene/presentation_scene.hpp"
+
+#include <array>
+#include <cctype>
+#include <cmath>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "engine/gltf/extras_writer.hpp"
+#include "engine/gltf/gltf_error.hpp"
+#include "engine/gltf/gltf_loader.hpp"
+#include "game/scene/building_settings.hpp"
+
+namespace sks::game {
+
+namespace {
+
+constexpr std::array<const char*, 25> scenery_words{
+    "ground", "terrain", "plane", "grass", "lawn",  "garden", "tree",  "trees", "plant", "plants", "bush", "hedge",
+    "water",  "pond",    "lake",  "river", "pool",  "road",   "street", "path", "court", "courts", "tennis", "playground", "fence"};
+
+std::string node_pointer(std::uint32_t i) { return "/nodes/" + std::to_string(i); }
+
+SceneMesh to_mesh(gltf::TriangleMesh&& m) {
+  SceneMesh out;
+  out.positions = std::move(m.positions);
+  out.indices = std::move(m.indices);
+  out.base_color = m.base_color;
+  return out;
+}
+
+// The node's rotation without its scale; refused when it cannot be a camera's or light's frame.
+glm::dquat rotation_of(const gltf::Node& node, const std::string& file) {
+  glm::dmat3 r(node.world);
+  for (int c = 0; c < 3; ++c) {
+    const double length = glm::length(r[c]);
+    if (!(length > 1e-9)) gltf::fail(file, node_pointer(node.index), "a camera or light with a zero scale has no direction");
+    r[c] /= length;
+  }
+  if (glm::determinant(r) < 0.0) gltf::fail(file, node_pointer(node.index), "a camera or light may not be mirrored");
+  return glm::normalize(glm::quat_cast(r));
+}
+
+Viewpoint to_viewpoint(const gltf::Node& node, std::uint32_t order, const std::string& file) {
+  const gltf::Camera& c = *node.camera;
+  Viewpoint v;
+  v.order = order;
+  v.node = node.index;
+  v.name = node.name;
+  v.position = glm::vec3(node.world[3]);
+  v.orientation = glm::quat(rotation_of(node, file));
+  v.orthographic = c.orthographic;
+  v.yfov = static_cast<float>(c.yfov);
+  v.aspect_ratio = static_cast<float>(c.aspect_ratio);
+  v.xmag = static_cast<float>(c.xmag);
+  v.ymag = static_cast<float>(c.ymag);
+  v.znear = static_cast<float>(c.znear);
+  v.zfar = static_cast<float>(c.zfar);
+  return v;
+}
+
+}  // namespace
+
+bool is_scenery_name(const std::string& name) {
+  std::string word;
+  auto matches = [&] {
+    while (!word.empty() && std::isdigit(static_cast<unsigned char>(word.back()))) word.pop_back();
+    for (const char* w : scenery_words)
+      if (word == w) return true;
+    return false;
+  };
+  for (char c : name) {
+    if (std::isalnum(static_cast<unsigned char>(c))) {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else {
+      if (matches()) return true;
+      word.clear();
+    }
+  }
+  return matches();
+}
+
+std::size_t PresentationScene::triangle_count() const {
+  std::size_t n = 0;
+  for (const SceneBuilding& b : buildings) n += b.mesh.triangle_count();
+  for (const SceneScenery& s : scenery) n += s.mesh.triangle_count();
+  return n;
+}
+
+PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::string& file) {
+  PresentationScene out;
+  out.file_node_count = scene.file_node_count;
+  out.file_light_count = scene.file_light_count;
+  for (const gltf::Node& node : scene.nodes) {
+    const BuildingSettings settings = read_building_settings(node.extras_json, node_pointer(node.index), file);
+    if (node.mesh) {
+      const NodeRole role = settings.role ? *settings.role
+                            : settings.present || !is_scenery_name(node.name) ? NodeRole::building
+                                                                              : NodeRole::scenery;
+      gltf::TriangleMesh mesh = *node.mesh;
+      if (role == NodeRole::building) {
+        SceneBuilding b;
+        b.building.node = node.index;
+        b.building.name = node.name;
+        b.building.importance = settings.importance;
+        b.building.deformation = settings.deformation;
+        b.mesh = to_mesh(std::move(mesh));
+        b.extras_json = node.extras_json;
+        out.buildings.push_back(std::move(b));
+      } else {
+        out.scenery.push_back(SceneScenery{Scenery{node.index, node.name}, to_mesh(std::move(mesh))});
+      }
+    }
+    if (node.camera) out.viewpoints.push_back(to_viewpoint(node, static_cast<std::uint32_t>(out.viewpoints.size()), file));
+    if (node.light && node.light->type == gltf::Light::Type::directional && !out.sun.from_file) {
+      out.sun.direction = glm::vec3(rotation_of(node, file) * glm::dvec3(0.0, 0.0, -1.0));  // lights shine down local -z
+      out.sun.color = glm::vec3(node.light->color);
+      out.sun.intensity = static_cast<float>(node.light->intensity);
+      out.sun.from_file = true;
+      out.sun.node = node.index;
+    }
+  }
+  return out;
+}
+
+PresentationScene load_presentation_scene(const std::filesystem::path& path) {
+  return make_presentation_scene(gltf::load_gltf(path), path.string());
+}
+
+void save_presentation_scene(const PresentationScene& scene, const std::filesystem::path& source,
+                             const std::filesystem::path& target) {
+  std::vector<gltf::ExtrasEdit> edits;
+  for (const SceneBuilding& b : scene.buildings)
+    edits.push_back({b.building.node, "sketchstage", building_settings_json(b.extras_json, b.building.importance, b.building.deformation)});
+  gltf::write_extras(source, target, edits);
+}
+
+std::string scene_summary(const PresentationScene& scene) {
+  auto count = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
+  return count(scene.file_node_count, "node", "nodes") + ", " + count(scene.buildings.size(), "building", "buildings") + ", " +
+         std::to_string(scene.scenery.size()) + " scenery, " + count(scene.viewpoints.size(), "camera", "cameras") + ", " +
+         count(scene.file_light_count, "light", "lights") + (scene.sun.from_file ? " (sun from the file)" : " (default sun)") + ", " +
+         count(scene.triangle_count(), "triangle", "triangles");
+}
+
+}  // namespace sks::game
