@@ -51,6 +51,7 @@ target_link_libraries(sketchstage_flags INTERFACE glm::glm)
 add_subdirectory(engine)
 add_subdirectory(systems)
 add_subdirectory(game)
+add_subdirectory(tools/demo_site)
 
 if(SKETCHSTAGE_BUILD_TESTS)
   enable_testing()

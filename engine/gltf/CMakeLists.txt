@@ -11,7 +11,7 @@ add_library(sketchstage_gltf STATIC
   extras_writer.cpp
 )
 target_include_directories(sketchstage_gltf SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
-# Identical in every file that includes tiny_gltf.h, so its classes agree between them.
-target_compile_definitions(sketchstage_gltf PRIVATE
+# Identical in every file that includes tiny_gltf.h (tests too), so its classes agree between them.
+target_compile_definitions(sketchstage_gltf PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE TINYGLTF_NO_FS)
 target_link_libraries(sketchstage_gltf PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)

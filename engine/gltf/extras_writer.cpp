@@ -51,6 +51,8 @@ void write_extras(const fs::path& source, const fs::path& target, const std::vec
     root = ordered::parse(text.begin(), text.end());
   } catch (const ordered::parse_error& e) {
     fail(file, "byte " + std::to_string(e.byte), "not valid JSON");
+  } catch (const ordered::exception& e) {
+    fail(file, "", std::string("unreadable JSON: ") + e.what());
   }
   if (!root.is_object() || !root.contains("nodes") || !root["nodes"].is_array()) fail(file, "/nodes", "missing or not an array");
   if (refers_to_files(root) && !same_folder(source, target))

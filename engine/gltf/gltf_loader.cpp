@@ -56,6 +56,8 @@ json parse_json(std::string_view text, const std::string& file) {
     return root;
   } catch (const json::parse_error& e) {
     fail(file, "byte " + std::to_string(e.byte), "not valid JSON");
+  } catch (const json::exception& e) {
+    fail(file, "", std::string("unreadable JSON: ") + e.what());  // a number beyond double range, say
   }
 }
 

@@ -17,3 +17,4 @@ sketchstage_test(engine_tests
   LIBS sketchstage_engine)
 
 add_subdirectory(platform)
+add_subdirectory(gltf)

@@ -8,6 +8,7 @@ sketchstage_test(game_tests
     studio_start_test.cpp
     studio_posturing_test.cpp
   LIBS sketchstage_game)
+add_subdirectory(scene)
 
 add_executable(game_window_tests window_replay_test.cpp)
 target_link_libraries(game_window_tests PRIVATE sketchstage_game)
@@ -47,6 +48,17 @@ add_test(NAME cli_help COMMAND ${cli} --help)
 set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "verify")
 add_test(NAME cli_draw_without_display COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DOUT=${cli_dir}/nodisplay.ssrec
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_draw_without_display.cmake)
+
+# Scenes: the summary of the shipped demo site, and a refused file's one-line message.
+set(demo_site ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf)
+file(WRITE ${cli_dir}/cyclic.gltf "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"children\":[1]},{\"children\":[0]}]}")
+add_test(NAME cli_scene_check_demo_site COMMAND ${cli} scene check ${demo_site})
+set_tests_properties(cli_scene_check_demo_site PROPERTIES
+                     PASS_REGULAR_EXPRESSION "29 nodes, 16 buildings, 8 scenery, 4 cameras, 1 light \\(sun from the file\\), [0-9]+ triangles")
+add_test(NAME cli_scene_check_refuses_a_cycle COMMAND ${cli} scene check ${cli_dir}/cyclic.gltf)
+set_tests_properties(cli_scene_check_refuses_a_cycle PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_scene_check_names_the_fault COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DSCENE=${cli_dir}/cyclic.gltf
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_scene_error.cmake)
 
 set(studio_script ${CMAKE_SOURCE_DIR}/assets/scripts/studio_animal.txt)
 add_test(NAME cli_studio_saves_and_exports

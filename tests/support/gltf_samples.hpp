@@ -1,0 +1,60 @@
+#pragma once
+// Small glTF files for tests: one triangle (or a quad) with its buffer in a data: URI, as JSON to
+// be broken on purpose, and the folder of the shared sample files.
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace sks::test {
+
+inline std::string base64(const std::vector<std::uint8_t>& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t n = static_cast<std::uint32_t>(bytes[i]) << 16 |
+                            (i + 1 < bytes.size() ? static_cast<std::uint32_t>(bytes[i + 1]) << 8 : 0u) |
+                            (i + 2 < bytes.size() ? static_cast<std::uint32_t>(bytes[i + 2]) : 0u);
+    out += table[(n >> 18) & 63];
+    out += table[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? table[n & 63] : '=';
+  }
+  return out;
+}
+
+// A quad of 4 vertices (36 bytes of floats at 0) and 6 uint16 indices (at 48) in buffer 0;
+// node 0 "tower" holds mesh 0, node 1 a camera; `positions` may be changed first.
+inline nlohmann::json quad_gltf(std::vector<float> positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}) {
+  std::vector<std::uint8_t> bytes(60, 0);
+  std::memcpy(bytes.data(), positions.data(), 48);
+  const std::uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
+  std::memcpy(bytes.data() + 48, indices, 12);
+  using nlohmann::json;
+  return json{
+      {"asset", {{"version", "2.0"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0, 1}}}}},
+      {"nodes", {{{"name", "tower"}, {"mesh", 0}, {"translation", {10, 0, 0}}}, {{"name", "view"}, {"camera", 0}}}},
+      {"cameras", {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
+      {"accessors",
+       {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
+        {{"bufferView", 1}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
+      {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}}, {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 12}}}},
+      {"buffers", {{{"byteLength", 60}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}}},
+  };
+}
+
+inline void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+inline std::filesystem::path shared_gltf_dir() { return std::filesystem::path(SKETCHSTAGE_SHARED_DATA_DIR) / "gltf"; }
+
+}  // namespace sks::test
