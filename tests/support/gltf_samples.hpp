@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 namespace sks::test {
 
@@ -54,6 +56,19 @@ inline nlohmann::json quad_gltf(std::vector<float> positions = {0, 0, 0, 1, 0, 0
 inline void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
+
+// A fresh folder per test, removed after it.
+class SceneFolderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("sks-scene-" + std::to_string(::getpid()) + "-" +
+                                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
 
 inline std::filesystem::path shared_gltf_dir() { return std::filesystem::path(SKETCHSTAGE_SHARED_DATA_DIR) / "gltf"; }
 

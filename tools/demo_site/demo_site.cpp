@@ -171,7 +171,10 @@ DemoSiteFiles make_demo_site(const std::string& bin_name) {
     const float x = prng.next_unit_float() * 230.0f - 115.0f;
     const float z = prng.next_unit_float() * 170.0f - 85.0f;
     if (!clear_of(keep, x, z)) continue;
-    trees.append(tree(6.0f + prng.next_unit_float() * 5.0f, 1.8f + prng.next_unit_float() * 1.2f, 8), {x, 0, z});
+    // Drawn one statement each: the order of a call's arguments differs between compilers.
+    const float height = 6.0f + prng.next_unit_float() * 5.0f;
+    const float crown = 1.8f + prng.next_unit_float() * 1.2f;
+    trees.append(tree(height, crown, 8), {x, 0, z});
     keep.push_back({x, z, 1, 1});
     ++placed;
   }

@@ -5,3 +5,6 @@ foreach(target fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set f
   target_link_libraries(${target} PRIVATE sketchstage_session)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+add_executable(fuzz_scene fuzz_scene.cpp)
+target_link_libraries(fuzz_scene PRIVATE sketchstage_scene)
+target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)

@@ -17,20 +17,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class ExtrasWriterTest : public ::testing::Test {
+class ExtrasWriterTest : public test::SceneFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sks-extras-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   static json read_json(const fs::path& path) {
     std::ifstream in(path);
     return json::parse(in);
   }
-  fs::path dir_;
 };
 
 TEST_F(ExtrasWriterTest, SetsOnlyTheExtrasAndKeepsTheirOtherMembers) {

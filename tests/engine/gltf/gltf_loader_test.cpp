@@ -17,16 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class GltfLoaderTest : public ::testing::Test {
+class GltfLoaderTest : public test::SceneFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sks-gltf-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // The loader's message for `doc`, or "" when it loads.
   std::string error_of(const json& doc) {
     const fs::path path = dir_ / "scene.gltf";
@@ -38,7 +30,6 @@ class GltfLoaderTest : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 
 TEST_F(GltfLoaderTest, ReadsTheQuadInWorldSpace) {

@@ -13,17 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class PresentationSceneTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sks-scene-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class PresentationSceneTest : public test::SceneFolderTest {};
 
 TEST(SceneryNames, FollowTheDocumentedRule) {
   for (const char* name : {"Ground", "Tree.012", "tree01", "swimming_pool", "Tennis Court 2", "garden_trees", "Plane"})
