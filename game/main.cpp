@@ -116,6 +116,11 @@ int main(int argc, char** argv) {
   auto* hid_decode_cmd = hid_cmd->add_subcommand("decode", "One line per input report of a hid-recorder capture; pen reports decoded");
   hid_decode_cmd->add_option("file", hid_decode.input_path, "Capture (.hid, hid-recorder text)")->required()->check(CLI::ExistingFile);
   hid_decode_cmd->add_flag("--json", hid_decode.json, "One JSON object per line; the summary goes to stderr");
+  auto* scene_cmd = app.add_subcommand("scene", "Presentation scenes (glTF)");
+  scene_cmd->require_subcommand(1);
+  std::string scene_path;
+  auto* scene_check_cmd = scene_cmd->add_subcommand("check", "Load a glTF scene and print what it holds, or the first fault");
+  scene_check_cmd->add_option("file", scene_path, "glTF scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -142,6 +147,7 @@ int main(int argc, char** argv) {
     if (*classify_cmd) return run_gestures_classify(gestures_classify);
     if (*eval_cmd) return run_gestures_eval(gestures_eval);
     if (*hid_decode_cmd) return run_hid_decode(hid_decode);
+    if (*scene_check_cmd) return run_scene_check(scene_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sketchstage: %s\n", e.what());
     return 1;

@@ -97,5 +97,7 @@ int run_gestures_draw(const GesturesDrawOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);
 int run_hid_decode(const HidDecodeOptions& options);
+// `scene check FILE`: loads a presentation scene and prints its summary.
+int run_scene_check(const std::string& path);
 
 }  // namespace sks::game

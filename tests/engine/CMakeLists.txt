@@ -19,3 +19,4 @@ sketchstage_test(engine_tests
 
 add_subdirectory(hid)
 add_subdirectory(platform)
+add_subdirectory(gltf)
