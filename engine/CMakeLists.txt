@@ -16,6 +16,7 @@ add_library(sketchstage_engine STATIC
   core/atomic_file.cpp
   core/content_hash.cpp
   core/portable_math.cpp
+  core/vertex_normals.cpp
   sim/verify.cpp
 )
 target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgConfig::XXHASH)

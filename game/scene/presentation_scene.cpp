@@ -6,6 +6,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "engine/core/vertex_normals.hpp"
 #include "engine/gltf/extras_writer.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/gltf_loader.hpp"
@@ -25,6 +26,7 @@ SceneMesh to_mesh(gltf::TriangleMesh&& m) {
   SceneMesh out;
   out.positions = std::move(m.positions);
   out.indices = std::move(m.indices);
+  out.normals = vertex_normals(out.positions, out.indices);
   out.base_color = m.base_color;
   return out;
 }

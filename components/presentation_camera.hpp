@@ -1,0 +1,38 @@
+#pragma once
+// The presentation's camera, a singleton: where it is now, and the move between two viewpoints
+// it may be making (position interpolated, orientation by slerp, eased in and out).
+// Looks down its local -z with +y up, as glTF cameras do.
+
+#include <cstdint>
+#include <tuple>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+namespace sks {
+
+struct PresentationCamera {
+  static constexpr std::uint16_t component_id = 57;
+  static constexpr const char* component_name = "PresentationCamera";
+
+  glm::vec3 position{0.0f, 30.0f, 120.0f};           // world, metres
+  glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};     // world rotation (w, x, y, z)
+  float yfov = 0.8f;                                  // vertical field of view, radians
+  float znear = 0.5f;
+  float zfar = 2000.0f;
+
+  std::uint32_t viewpoint = 0;         // the viewpoint it is at, or moving to
+  std::uint32_t from_viewpoint = 0;    // where the current move started
+  std::uint32_t move_tick = 0;         // ticks into the move
+  std::uint32_t move_ticks = 0;        // its length; 0: not moving
+
+  bool moving() const { return move_ticks > 0 && move_tick < move_ticks; }
+
+  static constexpr auto fields() {
+    return std::make_tuple(&PresentationCamera::position, &PresentationCamera::orientation, &PresentationCamera::yfov,
+                           &PresentationCamera::znear, &PresentationCamera::zfar, &PresentationCamera::viewpoint,
+                           &PresentationCamera::from_viewpoint, &PresentationCamera::move_tick, &PresentationCamera::move_ticks);
+  }
+};
+
+}  // namespace sks
