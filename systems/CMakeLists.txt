@@ -48,6 +48,7 @@ add_library(sketchstage_systems STATIC
   building/building_frame.cpp
   building/skeleton_deformation.cpp
   building/deformation_easing.cpp
+  building/building_shape_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -3,5 +3,6 @@ sketchstage_test(building_tests
     building_frame_test.cpp
     skeleton_deformation_test.cpp
     deformation_easing_test.cpp
+    building_shape_system_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS building)
