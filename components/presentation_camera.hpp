@@ -21,17 +21,21 @@ struct PresentationCamera {
   float znear = 0.5f;
   float zfar = 2000.0f;
 
-  std::uint32_t viewpoint = 0;         // the viewpoint it is at, or moving to
-  std::uint32_t from_viewpoint = 0;    // where the current move started
-  std::uint32_t move_tick = 0;         // ticks into the move
-  std::uint32_t move_ticks = 0;        // its length; 0: not moving
+  std::uint32_t viewpoint = 0;  // the viewpoint it is at, or moving to
+  // Where the current move started (a viewpoint, or wherever an earlier move was interrupted).
+  glm::vec3 from_position{0.0f};
+  glm::quat from_orientation{1.0f, 0.0f, 0.0f, 0.0f};
+  float from_yfov = 0.8f;
+  std::uint32_t move_tick = 0;   // ticks into the move
+  std::uint32_t move_ticks = 0;  // its length; 0: not moving
 
   bool moving() const { return move_ticks > 0 && move_tick < move_ticks; }
 
   static constexpr auto fields() {
     return std::make_tuple(&PresentationCamera::position, &PresentationCamera::orientation, &PresentationCamera::yfov,
                            &PresentationCamera::znear, &PresentationCamera::zfar, &PresentationCamera::viewpoint,
-                           &PresentationCamera::from_viewpoint, &PresentationCamera::move_tick, &PresentationCamera::move_ticks);
+                           &PresentationCamera::from_position, &PresentationCamera::from_orientation, &PresentationCamera::from_yfov,
+                           &PresentationCamera::move_tick, &PresentationCamera::move_ticks);
   }
 };
 

@@ -49,6 +49,8 @@ add_library(sketchstage_systems STATIC
   building/skeleton_deformation.cpp
   building/deformation_easing.cpp
   building/building_shape_system.cpp
+  camera/quaternion_slerp.cpp
+  camera/camera_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -1,0 +1,85 @@
+#include "systems/camera/camera_system.hpp"
+
+#include <optional>
+
+#include "components/presentation_camera.hpp"
+#include "components/viewpoint.hpp"
+#include "systems/camera/quaternion_slerp.hpp"
+
+namespace sks::systems {
+
+namespace {
+
+std::optional<Viewpoint> viewpoint_at(const ecs::World& world, std::uint32_t order) {
+  const ecs::Pool<Viewpoint>* pool = world.find_pool<Viewpoint>();
+  if (pool == nullptr) return std::nullopt;
+  for (std::uint32_t i = 0; i < pool->size(); ++i)
+    if (pool->read_at(i).order == order) return pool->read_at(i);
+  return std::nullopt;
+}
+
+void place_at(PresentationCamera& camera, const Viewpoint& v) {
+  camera.position = v.position;
+  camera.orientation = v.orientation;
+  camera.yfov = v.yfov;
+  camera.znear = v.znear;
+  if (v.zfar > 0.0f) camera.zfar = v.zfar;
+}
+
+// Smoothstep: the move starts and ends at rest.
+double eased(double t) { return t * t * (3.0 - 2.0 * t); }
+
+// The camera, placed at the first viewpoint when there is none yet; false without viewpoints.
+bool ensure_camera(ecs::World& world) {
+  if (world.read_singleton<PresentationCamera>() != nullptr) return true;
+  const std::optional<Viewpoint> first = viewpoint_at(world, 0);
+  if (!first) return false;
+  place_at(world.singleton<PresentationCamera>(), *first);
+  return true;
+}
+
+}  // namespace
+
+std::uint32_t viewpoint_count(const ecs::World& world) {
+  const ecs::Pool<Viewpoint>* pool = world.find_pool<Viewpoint>();
+  return pool == nullptr ? 0 : static_cast<std::uint32_t>(pool->size());
+}
+
+void move_camera(ecs::World& world) {
+  if (world.read_singleton<PresentationCamera>() == nullptr) {
+    ensure_camera(world);
+    return;
+  }
+  if (!world.read_singleton<PresentationCamera>()->moving()) return;
+  PresentationCamera& camera = world.singleton<PresentationCamera>();
+  const std::optional<Viewpoint> target = viewpoint_at(world, camera.viewpoint);
+  if (!target) {
+    camera.move_ticks = 0;
+    return;
+  }
+  ++camera.move_tick;
+  if (camera.move_tick >= camera.move_ticks) {
+    place_at(camera, *target);
+    camera.move_tick = camera.move_ticks = 0;
+    return;
+  }
+  const double u = eased(static_cast<double>(camera.move_tick) / static_cast<double>(camera.move_ticks));
+  const glm::dvec3 from(camera.from_position), to(target->position);
+  camera.position = glm::vec3(from + (to - from) * u);
+  camera.orientation = glm::quat(camera::slerp(glm::dquat(camera.from_orientation), glm::dquat(target->orientation), u));
+  camera.yfov = static_cast<float>(camera.from_yfov + (static_cast<double>(target->yfov) - camera.from_yfov) * u);
+}
+
+void start_camera_move(ecs::World& world, std::uint32_t order) {
+  const std::uint32_t count = viewpoint_count(world);
+  if (count == 0 || !ensure_camera(world)) return;
+  PresentationCamera& camera = world.singleton<PresentationCamera>();
+  camera.viewpoint = order % count;
+  camera.from_position = camera.position;
+  camera.from_orientation = camera.orientation;
+  camera.from_yfov = camera.yfov;
+  camera.move_tick = 0;
+  camera.move_ticks = camera_move_ticks;
+}
+
+}  // namespace sks::systems
