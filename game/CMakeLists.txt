@@ -1,4 +1,12 @@
-# The drawing session without any GPU or window: what record, verify, hash and the fuzzers need.
+# The presentation site: glTF scenes read into buildings, scenery, viewpoints and the sun.
+add_library(sketchstage_scene STATIC
+  scene/building_settings.cpp
+  scene/presentation_scene.cpp
+  scene/scene_setup.cpp
+)
+target_link_libraries(sketchstage_scene PUBLIC sketchstage_engine sketchstage_gltf PRIVATE nlohmann_json::nlohmann_json)
+
+# The sessions (drawing, studio, presentation) without any GPU or window: what record, verify, hash and the fuzzers need.
 add_library(sketchstage_session STATIC
   session.cpp
   session_input.cpp
@@ -7,16 +15,9 @@ add_library(sketchstage_session STATIC
   studio_start.cpp
   studio_recovery.cpp
   gesture_drawing.cpp
+  presentation_session.cpp
 )
-target_link_libraries(sketchstage_session PUBLIC sketchstage_systems)
-
-# The presentation site: glTF scenes read into buildings, scenery, viewpoints and the sun.
-add_library(sketchstage_scene STATIC
-  scene/building_settings.cpp
-  scene/presentation_scene.cpp
-  scene/scene_setup.cpp
-)
-target_link_libraries(sketchstage_scene PUBLIC sketchstage_engine sketchstage_gltf PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sketchstage_session PUBLIC sketchstage_systems sketchstage_scene)
 
 # The application: the subcommands and the command line.
 add_library(sketchstage_game STATIC

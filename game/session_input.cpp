@@ -5,6 +5,7 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/input/script.hpp"
+#include "game/presentation_session.hpp"
 #include "game/session.hpp"
 #include "game/studio_session.hpp"
 #include "game/studio_start.hpp"
@@ -30,6 +31,7 @@ Simulation make_session_simulation(const SessionInput& input) {
   if (!input.journal || input.journal->header.mode == "draw") return make_drawing_simulation(input.seed);
   const journal::JournalHeader& header = input.journal->header;
   if (header.mode == studio_mode) return make_studio_simulation(input.seed, studio_start_skeleton(header, input.path));
+  if (header.mode == presentation_mode) return presentation_simulation_for(header, input.path);
   throw std::runtime_error(input.path + ": recorded in mode '" + header.mode + "', which this build of sketchstage does not know");
 }
 

@@ -51,6 +51,7 @@ add_library(sketchstage_systems STATIC
   building/building_shape_system.cpp
   camera/quaternion_slerp.cpp
   camera/camera_system.cpp
+  camera/walkthrough_keys.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -1,0 +1,88 @@
+#include "game/presentation_session.hpp"
+
+#include <stdexcept>
+
+#include "components/building.hpp"
+#include "components/deformed_mesh.hpp"
+#include "components/edit_history.hpp"
+#include "components/gesture.hpp"
+#include "components/pointer.hpp"
+#include "components/presentation_camera.hpp"
+#include "components/scene_mesh.hpp"
+#include "components/selected.hpp"
+#include "components/shown_deformation.hpp"
+#include "components/stroke.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/core/content_hash.hpp"
+#include "game/recording.hpp"
+#include "game/scene/scene_setup.hpp"
+#include "systems/building/building_shape_system.hpp"
+#include "systems/camera/camera_system.hpp"
+#include "systems/camera/walkthrough_keys.hpp"
+#include "systems/pointer/pointer_system.hpp"
+#include "systems/recognition/gesture_classifier.hpp"
+#include "systems/recognition/gesture_recognition_system.hpp"
+#include "systems/strokes/stroke_capture_system.hpp"
+
+namespace sks::game {
+
+namespace {
+
+std::uint64_t file_hash(const std::filesystem::path& path) { return content_hash(read_whole_file(path.string())); }
+
+}  // namespace
+
+std::filesystem::path presentation_gesture_set_path() {
+  return std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets" / "gestures" / "presentation.json";
+}
+
+Simulation make_presentation_simulation(std::uint64_t seed, const PresentationScene& scene, const std::string& gestures_json) {
+  Simulation simulation(
+      {
+          {"pointer", systems::update_pointer},
+          {"strokes", systems::capture_strokes},
+          {"gestures", systems::recognize_gestures},
+          {"walkthrough", systems::walk_viewpoints_by_keys},
+          {"camera", systems::move_camera},
+          {"buildings", systems::shape_buildings},
+      },
+      seed);
+  ecs::World& world = simulation.world();
+  // Every pool exists from tick 0, so each tick's hash has the same parts.
+  world.register_component<PointerState>();
+  world.register_component<KeyboardState>();
+  world.register_component<Stroke>();
+  world.register_component<StrokeCapture>();
+  world.register_component<Gesture>();
+  world.register_component<DrawingHint>();
+  world.register_component<ShownDeformation>();
+  world.register_component<DeformedMesh>();
+  world.register_component<PresentationCamera>();
+  world.register_component<Selected>();
+  world.singleton<recognition::GestureClassifier>().set_json = gestures_json;
+  add_scene_to_world(world, scene);
+  // The site as the file left it, before the first input arrives.
+  systems::move_camera(world);
+  systems::shape_buildings(world);
+  return simulation;
+}
+
+journal::JournalHeader presentation_journal_header(const std::filesystem::path& scene_path, std::uint64_t seed) {
+  journal::JournalHeader header = make_journal_header("live", seed, presentation_mode);
+  header.scene = std::filesystem::absolute(scene_path).lexically_normal().string();
+  header.scene_hash = file_hash(scene_path);
+  return header;
+}
+
+Simulation presentation_simulation_for(const journal::JournalHeader& header, const std::string& journal_path) {
+  const std::filesystem::path scene = header.scene;
+  if (!std::filesystem::exists(scene))
+    throw std::runtime_error(journal_path + ": the presentation's scene " + header.scene + " is not there");
+  if (file_hash(scene) != header.scene_hash)
+    throw std::runtime_error(journal_path + ": the presentation's scene " + header.scene + " has changed since it was recorded");
+  const std::vector<std::uint8_t> set = read_whole_file(presentation_gesture_set_path().string());
+  return make_presentation_simulation(header.seed, load_presentation_scene(scene),
+                                      std::string(reinterpret_cast<const char*>(set.data()), set.size()));
+}
+
+}  // namespace sks::game

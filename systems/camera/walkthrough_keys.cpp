@@ -1,0 +1,25 @@
+#include "systems/camera/walkthrough_keys.hpp"
+
+#include "components/presentation_camera.hpp"
+#include "engine/input/input_frame.hpp"
+#include "engine/input/keys.hpp"
+#include "systems/camera/camera_system.hpp"
+
+namespace sks::systems {
+
+void walk_viewpoints_by_keys(ecs::World& world) {
+  const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
+  if (frame == nullptr) return;
+  for (const input::InputEvent& e : frame->events) {
+    if (e.kind != input::EventKind::key_down || (e.mods & input::key_mod::ctrl) != 0) continue;
+    const std::uint32_t count = viewpoint_count(world);
+    if (count == 0) return;
+    const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
+    const std::uint32_t at = camera == nullptr ? 0 : camera->viewpoint;
+    if (e.key == input::key::right || e.key == input::key::page_down || e.key == 'N') start_camera_move(world, at + 1);
+    else if (e.key == input::key::left || e.key == input::key::page_up || e.key == 'P') start_camera_move(world, at + count - 1);
+    else if (e.key == input::key::home) start_camera_move(world, 0);
+  }
+}
+
+}  // namespace sks::systems

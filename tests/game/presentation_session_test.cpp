@@ -1,0 +1,115 @@
+#include "game/presentation_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "components/building.hpp"
+#include "components/deformed_mesh.hpp"
+#include "components/gesture.hpp"
+#include "components/presentation_camera.hpp"
+#include "components/stroke.hpp"
+#include "components/viewpoint.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/input/script.hpp"
+#include "engine/journal/journal_reader.hpp"
+#include "engine/journal/journal_writer.hpp"
+#include "engine/sim/track_player.hpp"
+#include "engine/sim/verify.hpp"
+#include "game/session.hpp"
+#include "game/session_input.hpp"
+#include "systems/camera/camera_system.hpp"
+#include "tests/engine/journal/journal_test_support.hpp"
+
+namespace sks::game {
+namespace {
+
+const std::filesystem::path site = std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets/scenes/demo_site.gltf";
+
+std::string shipped_gestures() {
+  const std::vector<std::uint8_t> bytes = read_whole_file(presentation_gesture_set_path().string());
+  return std::string(bytes.begin(), bytes.end());
+}
+
+Simulation demo(const std::string& gestures = "") { return make_presentation_simulation(0, load_presentation_scene(site), gestures); }
+
+void play(Simulation& simulation, const std::string& script) {
+  const input::InputTrack track = input::parse_script(script, "test.txt", tick_rate);
+  TrackPlayer player(simulation, track);
+  while (!player.finished()) player.step();
+}
+
+TEST(PresentationSession, TheSiteIsShownAsTheFileLeftItFromTheFirstViewpoint) {
+  Simulation s = demo();
+  ecs::World& world = s.world();
+  std::size_t buildings = 0;
+  world.view<const Building>().each([&](ecs::Entity e, const Building&) {
+    ++buildings;
+    EXPECT_TRUE(world.has<DeformedMesh>(e));
+  });
+  EXPECT_EQ(buildings, 16u);
+  const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
+  ASSERT_NE(camera, nullptr);
+  EXPECT_EQ(camera->viewpoint, 0u);
+  EXPECT_FALSE(camera->moving());
+}
+
+TEST(PresentationSession, TheRightArrowWalksToTheNextViewpoint) {
+  Simulation s = demo();
+  play(s, "at 5 key right\nat " + std::to_string(6 + systems::camera_move_ticks) + " end\n");
+  const PresentationCamera& camera = *s.world().read_singleton<PresentationCamera>();
+  EXPECT_EQ(camera.viewpoint, 1u);
+  EXPECT_FALSE(camera.moving());
+  s.world().view<const Viewpoint>().each([&](const Viewpoint& v) {
+    if (v.order == 1) {
+      EXPECT_EQ(camera.position, v.position);
+    }
+  });
+}
+
+TEST(PresentationSession, AFinishedStrokeIsRecognisedWithTheShippedSet) {
+  Simulation s = demo(shipped_gestures());
+  std::string up;
+  for (int i = 0; i <= 12; ++i) up += "at " + std::to_string(10 + i) + " pen " + (i ? "move" : "down") + " 640 " + std::to_string(500 - 20 * i) + "\n";
+  play(s, up + "at 23 pen up 640 260\nat 30 end\n");
+  std::vector<std::string> names;
+  s.world().view<const Gesture>().each([&](const Gesture& g) { names.push_back(g.name); });
+  ASSERT_EQ(names.size(), 1u);
+  EXPECT_EQ(names[0], "up");
+}
+
+TEST(PresentationSession, ARecordedPresentationVerifiesAndNamesAChangedScene) {
+  test::TempDir dir;
+  const std::filesystem::path copy = dir / "site.gltf";
+  std::filesystem::copy_file(site, copy);
+  std::filesystem::copy_file(site.parent_path() / "demo_site.bin", dir / "demo_site.bin");
+  const std::filesystem::path journal_path = dir / "talk.ssrec";
+  {
+    Simulation s = make_presentation_simulation(0, load_presentation_scene(copy), shipped_gestures());
+    journal::JournalWriter writer(journal_path, presentation_journal_header(copy, 0));
+    const input::InputTrack track = input::parse_script("at 3 key right\nat 40 key left\nat 60 end\n", "talk.txt", tick_rate);
+    TrackPlayer player(s, track);
+    player.attach_recorder(&writer);
+    while (!player.finished()) {
+      const std::uint32_t tick = player.step();
+      writer.end_tick(tick, s.world().state_hash());
+    }
+    writer.close();
+  }
+  const SessionInput input = load_session_input(journal_path.string());
+  Simulation replay = make_session_simulation(input);
+  const VerifyReport report = verify_journal(*input.journal, replay);
+  EXPECT_FALSE(report.divergence.has_value()) << describe(*report.divergence);
+  EXPECT_EQ(report.ticks_verified, 61u);
+
+  write_file_atomically(copy, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>("{}"), 2));
+  try {
+    make_session_simulation(input);
+    FAIL() << "a changed scene replays";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("has changed since it was recorded"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sks::game
