@@ -1,6 +1,7 @@
 #pragma once
 // The presentation's camera, a singleton: where it is now, and the move between two viewpoints
-// it may be making (position interpolated, orientation by slerp, eased in and out).
+// it may be making (position swung around the site's centre, orientation by slerp, eased in and
+// out).
 // Looks down its local -z with +y up, as glTF cameras do.
 
 #include <cstdint>
@@ -24,6 +25,7 @@ struct PresentationCamera {
   std::uint32_t viewpoint = 0;  // the viewpoint it is at, or moving to
   // Where the current move started (a viewpoint, or wherever an earlier move was interrupted).
   glm::vec3 from_position{0.0f};
+  glm::vec3 orbit_centre{0.0f};  // the site's centre: the move's position swings around it
   glm::quat from_orientation{1.0f, 0.0f, 0.0f, 0.0f};
   float from_yfov = 0.8f;
   std::uint32_t move_tick = 0;   // ticks into the move
@@ -34,7 +36,7 @@ struct PresentationCamera {
   static constexpr auto fields() {
     return std::make_tuple(&PresentationCamera::position, &PresentationCamera::orientation, &PresentationCamera::yfov,
                            &PresentationCamera::znear, &PresentationCamera::zfar, &PresentationCamera::viewpoint,
-                           &PresentationCamera::from_position, &PresentationCamera::from_orientation, &PresentationCamera::from_yfov,
+                           &PresentationCamera::from_position, &PresentationCamera::orbit_centre, &PresentationCamera::from_orientation, &PresentationCamera::from_yfov,
                            &PresentationCamera::move_tick, &PresentationCamera::move_ticks);
   }
 };

@@ -1,8 +1,12 @@
 #include "systems/camera/camera_system.hpp"
 
+#include <limits>
 #include <optional>
 
+#include <glm/common.hpp>
+
 #include "components/presentation_camera.hpp"
+#include "components/scene_mesh.hpp"
 #include "components/viewpoint.hpp"
 #include "systems/camera/quaternion_slerp.hpp"
 
@@ -24,6 +28,20 @@ void place_at(PresentationCamera& camera, const Viewpoint& v) {
   camera.yfov = v.yfov;
   camera.znear = v.znear;
   if (v.zfar > 0.0f) camera.zfar = v.zfar;
+}
+
+// The middle of the bounding box of everything drawn, at ground level, or the origin for an empty site.
+glm::vec3 site_centre(const ecs::World& world) {
+  const ecs::Pool<SceneMesh>* pool = world.find_pool<SceneMesh>();
+  if (pool == nullptr) return glm::vec3(0.0f);
+  glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+  for (std::uint32_t i = 0; i < pool->size(); ++i)
+    for (const glm::vec3& p : pool->read_at(i).positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  if (!(lo.x <= hi.x)) return glm::vec3(0.0f);
+  return {0.5f * (lo.x + hi.x), lo.y, 0.5f * (lo.z + hi.z)};
 }
 
 // Smoothstep: the move starts and ends at rest.
@@ -64,8 +82,7 @@ void move_camera(ecs::World& world) {
     return;
   }
   const double u = eased(static_cast<double>(camera.move_tick) / static_cast<double>(camera.move_ticks));
-  const glm::dvec3 from(camera.from_position), to(target->position);
-  camera.position = glm::vec3(from + (to - from) * u);
+  camera.position = glm::vec3(camera::swing(glm::dvec3(camera.orbit_centre), glm::dvec3(camera.from_position), glm::dvec3(target->position), u));
   camera.orientation = glm::quat(camera::slerp(glm::dquat(camera.from_orientation), glm::dquat(target->orientation), u));
   camera.yfov = static_cast<float>(camera.from_yfov + (static_cast<double>(target->yfov) - camera.from_yfov) * u);
 }
@@ -76,6 +93,7 @@ void start_camera_move(ecs::World& world, std::uint32_t order) {
   PresentationCamera& camera = world.singleton<PresentationCamera>();
   camera.viewpoint = order % count;
   camera.from_position = camera.position;
+  camera.orbit_centre = site_centre(world);
   camera.from_orientation = camera.orientation;
   camera.from_yfov = camera.yfov;
   camera.move_tick = 0;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "engine/core/portable_math.hpp"
 
 namespace sks::camera {
@@ -36,6 +38,29 @@ glm::dquat slerp(const glm::dquat& a_in, const glm::dquat& b_in, double t) {
   if (s < 1e-9) return normalised(weighted(a, 1.0 - t, b, t));
   const double theta = portable_atan2(s, c);
   return normalised(weighted(a, portable_sin((1.0 - t) * theta) / s, b, portable_sin(t * theta) / s));
+}
+
+glm::dvec3 swing(const glm::dvec3& centre, const glm::dvec3& from, const glm::dvec3& to, double t) {
+  const glm::dvec3 a = from - centre, b = to - centre;
+  const double ra = std::sqrt(glm::dot(a, a)), rb = std::sqrt(glm::dot(b, b));
+  if (ra <= 0.0 || rb <= 0.0) return from + (to - from) * t;
+  const glm::dvec3 ua = a / ra, ub = b / rb;
+  const double c = glm::dot(ua, ub);
+  glm::dvec3 axis = glm::cross(ua, ub);
+  double s = std::sqrt(glm::dot(axis, axis));
+  const double radius = ra + (rb - ra) * t;
+  if (s < 1e-9 && c > 0.0) return centre + (ua + (ub - ua) * t) * radius;  // the same direction
+  if (s < 1e-9) {
+    axis = glm::dvec3(0.0, 1.0, 0.0);
+    s = 0.0;
+  } else {
+    axis /= s;
+  }
+  const double angle = portable_atan2(s, c) * t;
+  const double ca = portable_cos(angle), sa = portable_sin(angle);
+  // Rodrigues about the axis (exact for the opposite case too, where any perpendicular axis is a great circle).
+  const glm::dvec3 turned = ua * ca + glm::cross(axis, ua) * sa + axis * (glm::dot(axis, ua) * (1.0 - ca));
+  return centre + turned * radius;
 }
 
 double rotation_angle(const glm::dquat& a, const glm::dquat& b) {

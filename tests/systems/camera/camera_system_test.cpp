@@ -47,7 +47,8 @@ TEST(CameraSystem, AMoveIsEasedAndEndsExactlyOnTheViewpoint) {
   EXPECT_EQ(c.position, glm::vec3(100, 20, 0));
   EXPECT_EQ(c.viewpoint, 1u);
   EXPECT_LT(xs.front(), 0.1f) << "eased in";
-  EXPECT_NEAR(xs[camera_move_ticks / 2 - 1], 50.0f, 2.0f);
+  EXPECT_GT(xs[camera_move_ticks / 2 - 1], 30.0f);
+  EXPECT_LT(xs[camera_move_ticks / 2 - 1], 70.0f);
   EXPECT_GT(xs[camera_move_ticks - 2], 99.9f) << "eased out";
   for (std::size_t i = 1; i < xs.size(); ++i) EXPECT_GE(xs[i], xs[i - 1]);
   const glm::dquat mid = camera::slerp(glm::dquat(1, 0, 0, 0), glm::angleAxis(1.5, glm::dvec3(0, 1, 0)), 0.5);

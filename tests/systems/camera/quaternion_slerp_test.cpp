@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 namespace sks::camera {
 namespace {
 
@@ -34,6 +36,18 @@ TEST(QuaternionSlerp, UnitLengthAndNearlyEqualRotations) {
   const glm::dquat far = slerp(about_y(0.0), glm::angleAxis(3.0, glm::normalize(glm::dvec3(1, 1, 0))), 0.3);
   EXPECT_NEAR(far.w * far.w + far.x * far.x + far.y * far.y + far.z * far.z, 1.0, 1e-15);
   EXPECT_NEAR(rotation_angle(about_y(0.0), far), 0.9, 1e-9);
+}
+
+TEST(QuaternionSlerp, ASwingKeepsItsDistanceFromTheCentre) {
+  const glm::dvec3 centre{10, 0, 10}, from{110, 20, 10}, to{10, 20, 110};
+  const glm::dvec3 mid = swing(centre, from, to, 0.5);
+  EXPECT_NEAR(glm::length(mid - centre), glm::length(from - centre), 1e-9);
+  EXPECT_NEAR(mid.x, mid.z, 1e-9) << "halfway round";
+  const glm::dvec3 end = swing(centre, from, to, 1.0);
+  EXPECT_NEAR(glm::length(end - to), 0.0, 1e-9);
+  const glm::dvec3 opposite = swing(centre, {110, 0, 10}, {-90, 0, 10}, 0.5);
+  EXPECT_NEAR(glm::length(opposite - centre), 100.0, 1e-9);
+  EXPECT_NEAR(std::fabs(opposite.z - 10.0), 100.0, 1e-9) << "around, not through";
 }
 
 }  // namespace
