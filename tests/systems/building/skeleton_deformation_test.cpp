@@ -52,6 +52,28 @@ TEST(SkeletonDeformation, AQuarterBendEndsOnAQuarterCircle) {
   expect_near(bent.position({5, 60, 0}), {r, r - 5, 0}, 1e-9);
 }
 
+TEST(SkeletonDeformation, StretchKeepsTheBaseFixed) {
+  BuildingDeformation d;
+  d.stretch = 0.4;
+  const SkeletonDeformation shrunk(tower, d);
+  for (const glm::dvec3 p : {glm::dvec3{5, 0, 3}, glm::dvec3{-5, 0, -3}, glm::dvec3{0, 0, 0}}) expect_near(shrunk.position(p), p, 1e-12);
+}
+
+// The roof's normal turns by exactly the bend angle, toward the bend direction, for any angle.
+TEST(SkeletonDeformation, ABendOfAngleATurnsTheTopNormalByA) {
+  for (const double angle : {5.0, 20.0, 35.0, 60.0}) {
+    for (const double direction : {0.0, 45.0, 200.0}) {
+      BuildingDeformation d;
+      d.bend_angle_deg = angle;
+      d.bend_direction_deg = direction;
+      const glm::dvec3 n = SkeletonDeformation(tower, d).vertex({1, 60, -1}, {0, 1, 0}).normal;
+      EXPECT_NEAR(std::acos(n.y) * 180.0 / pi, angle, 1e-6) << angle << " " << direction;
+      const double toward = std::atan2(-n.z, n.x) * 180.0 / pi;
+      EXPECT_NEAR(std::remainder(toward - direction, 360.0), 0.0, 1e-6) << angle << " " << direction;
+    }
+  }
+}
+
 TEST(SkeletonDeformation, BendDirectionTurnsAnticlockwiseFromAbove) {
   BuildingDeformation d;
   d.bend_angle_deg = 30.0;
