@@ -52,6 +52,8 @@ add_library(sketchstage_systems STATIC
   camera/quaternion_slerp.cpp
   camera/camera_system.cpp
   camera/walkthrough_keys.cpp
+  presentation/screen_projection.cpp
+  presentation/id_buffer.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -1,0 +1,103 @@
+#include "systems/presentation/id_buffer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "components/building.hpp"
+#include "components/deformed_mesh.hpp"
+#include "components/presentation_camera.hpp"
+#include "components/scene_mesh.hpp"
+
+namespace sks::presentation {
+
+namespace {
+
+struct Projected {
+  double x = 0.0, y = 0.0;  // buffer pixels
+  double inverse_depth = 0.0;
+  bool in_front = false;
+};
+
+double edge(const Projected& a, const Projected& b, double px, double py) { return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x); }
+
+// Calls cover(x, y, depth) for every buffer pixel whose centre lies in the triangle. Triangles
+// reaching behind the near plane are left out: the site lies in front of every viewpoint.
+template <class Cover>
+void rasterise(const Projected& a, const Projected& b, const Projected& c, int width, int height, Cover&& cover) {
+  if (!a.in_front || !b.in_front || !c.in_front) return;
+  const double area = edge(a, b, c.x, c.y);
+  if (area == 0.0) return;
+  const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
+  const int x1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}))));
+  const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
+  const int y1 = std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const double px = x + 0.5, py = y + 0.5;
+      const double wa = edge(b, c, px, py) / area, wb = edge(c, a, px, py) / area, wc = edge(a, b, px, py) / area;
+      if (wa < 0.0 || wb < 0.0 || wc < 0.0) continue;
+      // 1/depth is linear on the screen: interpolate it, not the depth.
+      cover(x, y, 1.0 / (wa * a.inverse_depth + wb * b.inverse_depth + wc * c.inverse_depth));
+    }
+}
+
+}  // namespace
+
+IdBuffer::IdBuffer(const ecs::World& world, int scale) : scale_(std::max(1, scale)) {
+  const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
+  const ecs::Pool<Building>* pool = world.find_pool<Building>();
+  if (camera == nullptr || pool == nullptr) return;
+  width_ = static_cast<int>(canvas_width) / scale_;
+  height_ = static_cast<int>(canvas_height) / scale_;
+  ids_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), no_building);
+  depth_.assign(ids_.size(), std::numeric_limits<double>::infinity());
+  const ScreenProjection projection(*camera);
+  std::vector<ecs::Entity> entities(pool->entities().begin(), pool->entities().end());
+  std::sort(entities.begin(), entities.end(), [](ecs::Entity a, ecs::Entity b) { return a.index < b.index; });
+  std::vector<std::uint8_t> mine(ids_.size());
+  std::vector<Projected> points;
+  for (const ecs::Entity e : entities) {
+    const SceneMesh* mesh = world.find_read<SceneMesh>(e);
+    if (mesh == nullptr) continue;
+    const DeformedMesh* shown = world.find_read<DeformedMesh>(e);
+    const std::vector<glm::vec3>& positions = shown != nullptr && shown->positions.size() == mesh->positions.size() ? shown->positions : mesh->positions;
+    points.clear();
+    for (const glm::vec3& p : positions) {
+      const std::optional<ScreenPoint> s = projection.project(glm::dvec3(p));
+      points.push_back(s ? Projected{s->pixel.x / scale_, s->pixel.y / scale_, 1.0 / s->depth, true} : Projected{});
+    }
+    const std::uint32_t id = static_cast<std::uint32_t>(buildings_.size());
+    BuildingRaster raster{e, 0, 0};
+    std::fill(mine.begin(), mine.end(), std::uint8_t{0});
+    for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3)
+      rasterise(points[mesh->indices[t]], points[mesh->indices[t + 1]], points[mesh->indices[t + 2]], width_, height_,
+                [&](int x, int y, double depth) {
+                  const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
+                  if (!mine[i]) {
+                    mine[i] = 1;
+                    ++raster.covered;
+                  }
+                  if (depth < depth_[i]) {
+                    depth_[i] = depth;
+                    ids_[i] = id;
+                  }
+                });
+    buildings_.push_back(raster);
+  }
+  for (const std::uint32_t id : ids_)
+    if (id != no_building) ++buildings_[id].visible;
+}
+
+std::uint32_t IdBuffer::at(int x, int y) const {
+  if (x < 0 || y < 0 || x >= width_ || y >= height_) return no_building;
+  return ids_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)];
+}
+
+std::optional<ecs::Entity> IdBuffer::building_at(const glm::dvec2& canvas_pixel) const {
+  const std::uint32_t id = at(static_cast<int>(std::floor(canvas_pixel.x / scale_)), static_cast<int>(std::floor(canvas_pixel.y / scale_)));
+  if (id == no_building) return std::nullopt;
+  return buildings_[id].entity;
+}
+
+}  // namespace sks::presentation
