@@ -6,8 +6,10 @@
 #include "components/deformed_mesh.hpp"
 #include "components/edit_history.hpp"
 #include "components/gesture.hpp"
+#include "components/operator_command.hpp"
 #include "components/pointer.hpp"
 #include "components/presentation_camera.hpp"
+#include "components/presentation_mode.hpp"
 #include "components/scene_mesh.hpp"
 #include "components/selected.hpp"
 #include "components/shown_deformation.hpp"
@@ -19,6 +21,7 @@
 #include "systems/building/building_shape_system.hpp"
 #include "systems/camera/camera_system.hpp"
 #include "systems/camera/walkthrough_keys.hpp"
+#include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/pointer/pointer_system.hpp"
 #include "systems/recognition/gesture_classifier.hpp"
 #include "systems/recognition/gesture_recognition_system.hpp"
@@ -42,6 +45,8 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
           {"pointer", systems::update_pointer},
           {"strokes", systems::capture_strokes},
           {"gestures", systems::recognize_gestures},
+          {"dispatch", systems::dispatch_gestures},
+          {"operators", systems::apply_operator_commands},
           {"walkthrough", systems::walk_viewpoints_by_keys},
           {"camera", systems::move_camera},
           {"buildings", systems::shape_buildings},
@@ -59,6 +64,8 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
   world.register_component<DeformedMesh>();
   world.register_component<PresentationCamera>();
   world.register_component<Selected>();
+  world.register_component<OperatorCommand>();
+  world.singleton<PresentationMode>();
   world.singleton<recognition::GestureClassifier>().set_json = gestures_json;
   add_scene_to_world(world, scene);
   // The site as the file left it, before the first input arrives.

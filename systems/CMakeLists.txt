@@ -54,6 +54,8 @@ add_library(sketchstage_systems STATIC
   camera/walkthrough_keys.cpp
   presentation/screen_projection.cpp
   presentation/id_buffer.cpp
+  dispatch/building_operators.cpp
+  dispatch/operator_dispatch.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

@@ -9,6 +9,7 @@ sketchstage_test(game_tests
     studio_posturing_test.cpp
     gesture_drawing_test.cpp
     presentation_session_test.cpp
+    presentation_operators_test.cpp
   LIBS sketchstage_game)
 add_subdirectory(scene)
 

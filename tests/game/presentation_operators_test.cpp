@@ -1,0 +1,210 @@
+// The presentation end to end, scripted: on the demo site from its first viewpoint, select a
+// building and stretch, bend, twist, inflate and deflate it with strokes, walk to the next
+// viewpoint with a chevron, each checked in the World; and the whole presentation's journal
+// verifies bit for bit.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "components/building.hpp"
+#include "components/deformed_mesh.hpp"
+#include "components/presentation_camera.hpp"
+#include "components/presentation_mode.hpp"
+#include "components/selected.hpp"
+#include "components/shown_deformation.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/input/script.hpp"
+#include "engine/journal/journal_reader.hpp"
+#include "engine/journal/journal_writer.hpp"
+#include "engine/sim/track_player.hpp"
+#include "engine/sim/verify.hpp"
+#include "game/presentation_session.hpp"
+#include "game/session.hpp"
+#include "game/session_input.hpp"
+#include "systems/camera/camera_system.hpp"
+#include "systems/dispatch/operator_dispatch.hpp"
+#include "systems/presentation/id_buffer.hpp"
+#include "tests/engine/journal/journal_test_support.hpp"
+
+namespace sks::game {
+namespace {
+
+const std::filesystem::path site = std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets/scenes/demo_site.gltf";
+
+std::string shipped_gestures() {
+  const std::vector<std::uint8_t> bytes = read_whole_file(presentation_gesture_set_path().string());
+  return std::string(bytes.begin(), bytes.end());
+}
+
+// The most visible building from the first viewpoint, with its visible pixels' box on the canvas.
+struct Target {
+  ecs::Entity entity;
+  glm::dvec2 low{1e9}, high{-1e9};
+  glm::dvec2 centre() const { return 0.5 * (low + high); }
+};
+
+Target most_visible(const ecs::World& world) {
+  const presentation::IdBuffer ids(world);
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < ids.buildings().size(); ++i)
+    if (ids.buildings()[i].visible > ids.buildings()[best].visible) best = i;
+  Target t{ids.buildings()[best].entity};
+  for (int y = 0; y < ids.height(); ++y)
+    for (int x = 0; x < ids.width(); ++x)
+      if (ids.at(x, y) == best) {
+        t.low = glm::min(t.low, glm::dvec2(4 * x + 2, 4 * y + 2));
+        t.high = glm::max(t.high, glm::dvec2(4 * x + 2, 4 * y + 2));
+      }
+  return t;
+}
+
+// Script lines of a pen stroke through `points`, one sample per tick from `tick`.
+class Script {
+ public:
+  // Events from a little after the simulation's next tick on.
+  explicit Script(const Simulation& s) : tick(static_cast<int>(s.next_tick()) + 5) {}
+
+  std::string text;
+  int tick;
+
+  void stroke(const std::vector<glm::dvec2>& points) {
+    for (std::size_t i = 0; i < points.size(); ++i)
+      text += "at " + std::to_string(tick++) + " pen " + (i == 0 ? "down " : "move ") + std::to_string(points[i].x) + " " +
+              std::to_string(points[i].y) + "\n";
+    text += "at " + std::to_string(tick++) + " pen up " + std::to_string(points.back().x) + " " + std::to_string(points.back().y) + "\n";
+    tick += 3;
+  }
+  void line(glm::dvec2 from, glm::dvec2 to, int samples = 14) {
+    std::vector<glm::dvec2> p;
+    for (int i = 0; i <= samples; ++i) p.push_back(from + (to - from) * (static_cast<double>(i) / samples));
+    stroke(p);
+  }
+  void tap(glm::dvec2 at) { stroke({at, at + glm::dvec2(1, 1)}); }
+  void circle(glm::dvec2 centre, double radius, bool clockwise) {
+    std::vector<glm::dvec2> p;
+    for (int i = 0; i <= 36; ++i) {
+      const double a = -1.5708 + (clockwise ? 1 : -1) * 6.2832 * i / 36.0;  // from the top, y down
+      p.push_back(centre + radius * glm::dvec2(std::cos(a), std::sin(a)));
+    }
+    stroke(p);
+  }
+  void key(const std::string& name) { text += "at " + std::to_string(tick++) + " key " + name + "\n"; }
+  void wait(int ticks) { tick += ticks; }
+  std::string done() const { return text + "at " + std::to_string(tick + 120) + " end\n"; }
+};
+
+void play(Simulation& s, const std::string& script) {
+  const input::InputTrack track = input::parse_script(script, "presentation.txt", tick_rate);
+  TrackPlayer player(s, track);
+  while (!player.finished()) player.step();
+}
+
+Simulation demo() { return make_presentation_simulation(0, load_presentation_scene(site), shipped_gestures()); }
+
+const BuildingDeformation& target_of(Simulation& s, ecs::Entity e) { return s.world().read<Building>(e).deformation; }
+
+TEST(PresentationOperators, ATapSelectsAndAnUpwardStrokeStretches) {
+  Simulation s = demo();
+  const Target t = most_visible(s.world());
+  Script script(s);
+  script.tap(t.centre());
+  script.line(t.centre() + glm::dvec2(0, 40), t.centre() - glm::dvec2(0, 80));
+  play(s, script.done());
+  EXPECT_TRUE(s.world().has<Selected>(t.entity));
+  EXPECT_EQ(s.world().read_singleton<PresentationMode>()->state, PresentationState::sketch);
+  EXPECT_GT(target_of(s, t.entity).stretch, 1.2) << systems::presentation_hud_line(s.world());
+  EXPECT_EQ(s.world().read<ShownDeformation>(t.entity).deformation, target_of(s, t.entity)) << "animated to the end";
+}
+
+TEST(PresentationOperators, SidewaysBendsCirclesTwistAndUndoTakesItBack) {
+  Simulation s = demo();
+  const Target t = most_visible(s.world());
+  Script script(s);
+  script.tap(t.centre());
+  script.line(t.centre() - glm::dvec2(60, 0), t.centre() + glm::dvec2(60, 0));
+  play(s, script.done());
+  const BuildingDeformation bent = target_of(s, t.entity);
+  EXPECT_GT(bent.bend_angle_deg, 10.0) << systems::presentation_hud_line(s.world());
+  Script more(s);
+  more.circle(t.centre(), 50, true);
+  play(s, more.done());
+  EXPECT_LT(target_of(s, t.entity).twist_deg, -10.0) << "clockwise on screen is clockwise from above";
+  Script undo(s);
+  undo.key("Z ctrl");
+  play(s, undo.done());
+  EXPECT_EQ(target_of(s, t.entity), bent);
+}
+
+TEST(PresentationOperators, InflationModeInflatesFromInsideAndDeflatesFromOutside) {
+  Simulation s = demo();
+  const Target t = most_visible(s.world());
+  const double width = t.high.x - t.low.x;
+  Script script(s);
+  script.tap(t.centre());
+  script.key("I");
+  script.line(t.centre(), t.centre() + glm::dvec2(width, 0));          // from inside out
+  script.line(t.centre() + glm::dvec2(-width, 30), t.centre() + glm::dvec2(0, 30));  // from outside in
+  play(s, script.done());
+  const BuildingDeformation& d = target_of(s, t.entity);
+  ASSERT_EQ(d.bumps.size(), 2u) << systems::presentation_hud_line(s.world());
+  EXPECT_GT(d.bumps[0].amount, 0.0);
+  EXPECT_LT(d.bumps[1].amount, 0.0);
+  EXPECT_GT(d.bumps[0].height, d.bumps[1].height) << "the second stroke was lower on the screen";
+}
+
+TEST(PresentationOperators, ARejectedStrokeChangesNothingAndSaysSo) {
+  Simulation s = demo();
+  const Target t = most_visible(s.world());
+  Script script(s);
+  script.tap(t.centre());
+  script.stroke({t.centre(), t.centre() + glm::dvec2(40, 5), t.centre() + glm::dvec2(0, 10), t.centre() + glm::dvec2(40, 15),
+                 t.centre() + glm::dvec2(0, 20), t.centre() + glm::dvec2(40, 25), t.centre() + glm::dvec2(0, 30)});
+  const BuildingDeformation before = target_of(s, t.entity);
+  play(s, script.done());
+  EXPECT_EQ(target_of(s, t.entity), before);
+  EXPECT_NE(systems::presentation_hud_line(s.world()).find("not a gesture"), std::string::npos) << systems::presentation_hud_line(s.world());
+}
+
+TEST(PresentationOperators, AChevronWalksToTheNextViewpoint) {
+  Simulation s = demo();
+  Script script(s);
+  script.stroke({{600, 300}, {640, 330}, {680, 360}, {640, 390}, {600, 420}});
+  script.wait(static_cast<int>(systems::camera_move_ticks));
+  play(s, script.done());
+  EXPECT_EQ(s.world().read_singleton<PresentationCamera>()->viewpoint, 1u) << systems::presentation_hud_line(s.world());
+}
+
+TEST(PresentationOperators, AWholePresentationVerifiesBitForBit) {
+  test::TempDir dir;
+  const std::filesystem::path journal_path = dir / "talk.ssrec";
+  Simulation s = demo();
+  const Target t = most_visible(s.world());
+  Script script(s);
+  script.tap(t.centre());
+  script.line(t.centre() + glm::dvec2(0, 40), t.centre() - glm::dvec2(0, 80));
+  script.circle(t.centre(), 50, false);
+  script.key("right");
+  script.wait(100);
+  {
+    journal::JournalWriter writer(journal_path, presentation_journal_header(site, 0));
+    const input::InputTrack track = input::parse_script(script.done(), "talk.txt", tick_rate);
+    TrackPlayer player(s, track);
+    player.attach_recorder(&writer);
+    while (!player.finished()) {
+      const std::uint32_t tick = player.step();
+      writer.end_tick(tick, s.world().state_hash());
+    }
+    writer.close();
+  }
+  const SessionInput input = load_session_input(journal_path.string());
+  Simulation replay = make_session_simulation(input);
+  const VerifyReport report = verify_journal(*input.journal, replay);
+  EXPECT_FALSE(report.divergence.has_value()) << describe(*report.divergence);
+  EXPECT_EQ(report.ticks_verified, input.journal->tick_count());
+}
+
+}  // namespace
+}  // namespace sks::game
