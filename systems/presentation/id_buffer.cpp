@@ -21,13 +21,15 @@ struct Projected {
 
 double edge(const Projected& a, const Projected& b, double px, double py) { return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x); }
 
-// Calls cover(x, y, depth) for every buffer pixel whose centre lies in the triangle. Triangles
-// reaching behind the near plane are left out: the site lies in front of every viewpoint.
+// Calls cover(x, y, depth) for every buffer pixel whose centre lies in the triangle. Only
+// triangles facing the camera: a building is closed, so its front faces cover all it covers and
+// are nearer than its back faces. Triangles reaching behind the near plane are left out: the site
+// lies in front of every viewpoint.
 template <class Cover>
 void rasterise(const Projected& a, const Projected& b, const Projected& c, int width, int height, Cover&& cover) {
   if (!a.in_front || !b.in_front || !c.in_front) return;
   const double area = edge(a, b, c.x, c.y);
-  if (area == 0.0) return;
+  if (!(area < 0.0)) return;  // y runs down the buffer: counter-clockwise in the world is negative here
   const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
   const int x1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}))));
   const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
@@ -35,10 +37,10 @@ void rasterise(const Projected& a, const Projected& b, const Projected& c, int w
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const double px = x + 0.5, py = y + 0.5;
-      const double wa = edge(b, c, px, py) / area, wb = edge(c, a, px, py) / area, wc = edge(a, b, px, py) / area;
-      if (wa < 0.0 || wb < 0.0 || wc < 0.0) continue;
+      const double ea = edge(b, c, px, py), eb = edge(c, a, px, py), ec = edge(a, b, px, py);
+      if (ea > 0.0 || eb > 0.0 || ec > 0.0) continue;  // outside: an edge value of the other sign than the area
       // 1/depth is linear on the screen: interpolate it, not the depth.
-      cover(x, y, 1.0 / (wa * a.inverse_depth + wb * b.inverse_depth + wc * c.inverse_depth));
+      cover(x, y, area / (ea * a.inverse_depth + eb * b.inverse_depth + ec * c.inverse_depth));
     }
 }
 
@@ -55,7 +57,8 @@ IdBuffer::IdBuffer(const ecs::World& world, int scale) : scale_(std::max(1, scal
   const ScreenProjection projection(*camera);
   std::vector<ecs::Entity> entities(pool->entities().begin(), pool->entities().end());
   std::sort(entities.begin(), entities.end(), [](ecs::Entity a, ecs::Entity b) { return a.index < b.index; });
-  std::vector<std::uint8_t> mine(ids_.size());
+  // Which building last covered each pixel: counts each building's pixels once, without clearing.
+  std::vector<std::uint32_t> stamp(ids_.size(), no_building);
   std::vector<Projected> points;
   for (const ecs::Entity e : entities) {
     const SceneMesh* mesh = world.find_read<SceneMesh>(e);
@@ -69,13 +72,12 @@ IdBuffer::IdBuffer(const ecs::World& world, int scale) : scale_(std::max(1, scal
     }
     const std::uint32_t id = static_cast<std::uint32_t>(buildings_.size());
     BuildingRaster raster{e, 0, 0};
-    std::fill(mine.begin(), mine.end(), std::uint8_t{0});
     for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3)
       rasterise(points[mesh->indices[t]], points[mesh->indices[t + 1]], points[mesh->indices[t + 2]], width_, height_,
                 [&](int x, int y, double depth) {
                   const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-                  if (!mine[i]) {
-                    mine[i] = 1;
+                  if (stamp[i] != id) {
+                    stamp[i] = id;
                     ++raster.covered;
                   }
                   if (depth < depth_[i]) {
