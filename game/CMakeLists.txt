@@ -33,6 +33,7 @@ add_library(sketchstage_game STATIC
   commands/studio_window_command.cpp
   commands/gestures_command.cpp
   commands/gestures_draw_command.cpp
+  commands/present_command.cpp
   commands/hid_command.cpp
   commands/scene_command.cpp
 )

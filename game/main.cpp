@@ -76,6 +76,13 @@ int main(int argc, char** argv) {
   studio_cmd->add_option("--save", studio.save_path, "Contour document to write at the end (JSON); in the window, where Ctrl+S saves");
   studio_cmd->add_option("--svg", studio.svg_path, "SVG of the final contour");
 
+  PresentOptions present;
+  auto* present_cmd = app.add_subcommand("present", "Present a site of buildings (glTF) from its viewpoints, deformed by sketched gestures");
+  present_cmd->add_option("scene", present.scene_path, "Scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+  present_cmd->add_option("--script", present.script_path, "Run a scripted presentation off-screen")->required()->check(CLI::ExistingFile);
+  present_cmd->add_option("--record", present.record_path, "Journal to write");
+  present_cmd->add_option("--save", present.save_path, "Scene to write with the presented deformations (glTF)");
+
   auto* gestures_cmd = app.add_subcommand("gestures", "Train, apply and evaluate gesture recognizers");
   gestures_cmd->require_subcommand(1);
   GesturesTrainOptions gestures_train;
@@ -142,6 +149,7 @@ int main(int argc, char** argv) {
     }
     if (*record_cmd) return run_record(record);
     if (*hash_cmd) return run_hash(hash);
+    if (*present_cmd) return run_present_script(present);
     if (*train_cmd) return run_gestures_train(gestures_train);
     if (*gdraw_cmd) return run_gestures_draw(gestures_draw);
     if (*classify_cmd) return run_gestures_classify(gestures_classify);

@@ -74,6 +74,21 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
   return simulation;
 }
 
+PresentationScene presented_scene(const PresentationScene& loaded, const ecs::World& world) {
+  PresentationScene out = loaded;
+  const ecs::Pool<Building>* pool = world.find_pool<Building>();
+  if (pool == nullptr) return out;
+  for (std::uint32_t i = 0; i < pool->size(); ++i) {
+    const Building& now = pool->read_at(i);
+    for (SceneBuilding& b : out.buildings)
+      if (b.building.node == now.node) {
+        b.building.deformation = now.deformation;
+        b.building.importance = now.importance;
+      }
+  }
+  return out;
+}
+
 journal::JournalHeader presentation_journal_header(const std::filesystem::path& scene_path, std::uint64_t seed) {
   journal::JournalHeader header = make_journal_header("live", seed, presentation_mode);
   header.scene = std::filesystem::absolute(scene_path).lexically_normal().string();

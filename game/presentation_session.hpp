@@ -24,6 +24,10 @@ std::filesystem::path presentation_gesture_set_path();
 // `gestures_json`: a gesture set (empty: strokes are not recognised).
 Simulation make_presentation_simulation(std::uint64_t seed, const PresentationScene& scene, const std::string& gestures_json);
 
+// The loaded scene with each building's deformation and importance as the World has them now,
+// to save with save_presentation_scene.
+PresentationScene presented_scene(const PresentationScene& loaded, const ecs::World& world);
+
 // The journal header of a presentation of `scene_path`: mode, absolute scene path, content hash.
 journal::JournalHeader presentation_journal_header(const std::filesystem::path& scene_path, std::uint64_t seed);
 

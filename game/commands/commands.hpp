@@ -56,6 +56,13 @@ struct GesturesTrainOptions {
   std::size_t per_class = 0;
 };
 
+struct PresentOptions {
+  std::string scene_path;
+  std::optional<std::string> script_path;  // a scripted presentation, off-screen
+  std::optional<std::string> record_path;  // the journal to write
+  std::optional<std::string> save_path;    // the presented deformations, as glTF
+};
+
 struct GesturesDrawOptions {
   std::string classes;  // comma-separated, in the order they are asked for
   std::size_t per_class = 5;
@@ -93,6 +100,7 @@ int run_verify(const std::string& input_path);
 int run_record(const RecordOptions& options);
 int run_hash(const HashOptions& options);
 int run_gestures_train(const GesturesTrainOptions& options);
+int run_present_script(const PresentOptions& options);
 int run_gestures_draw(const GesturesDrawOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);

@@ -49,7 +49,7 @@ BuildingDeformation twist(const BuildingDeformation& d, double circle_size, doub
 
 BuildingDeformation bump(const BuildingDeformation& d, double level, double reach, bool inflate) {
   BuildingDeformation out = d;
-  const double amount = std::clamp((inflate ? 1.0 : -1.0) * (0.2 + reach), max_deflation, max_inflation);
+  const double amount = std::clamp((inflate ? 1.0 : -1.0) * (0.1 + 0.4 * reach), max_deflation, max_inflation);
   out.bumps.push_back({std::clamp(level, 0.0, 1.0), bump_extent, amount});
   return out;
 }

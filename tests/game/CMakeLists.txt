@@ -122,3 +122,16 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices)
   set_tests_properties(cli_hid_decode_hs610_vendor_mode PROPERTIES PASS_REGULAR_EXPRESSION
     "^\\{\"t\":31\\.575968,\"pen\":true,\"report_id\":8,\"x\":0\\.420453,\"y\":0\\.453165,.*\"tilt_x\":-42\\.00,\"tilt_y\":-18\\.00\\}.*decoded 9155 reports, 9155 pen reports \\(pen found, UC-Logic v2 mode\\)")
 endif()
+
+# A scripted presentation of the demo site: recorded, verified, its deformations saved and opened again.
+set(present_dir ${cli_dir}/present)
+file(MAKE_DIRECTORY ${present_dir})
+file(COPY ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.bin DESTINATION ${present_dir})
+add_test(NAME cli_present_script
+         COMMAND ${cli} present ${present_dir}/demo_site.gltf --script ${CMAKE_SOURCE_DIR}/assets/scripts/presentation_walkthrough.txt
+                 --record ${present_dir}/talk.ssrec --save ${present_dir}/presented.gltf)
+set_tests_properties(cli_present_script PROPERTIES FIXTURES_SETUP presentation PASS_REGULAR_EXPRESSION "present: 1081 ticks")
+add_test(NAME cli_present_verifies COMMAND ${cli} verify ${present_dir}/talk.ssrec)
+set_tests_properties(cli_present_verifies PROPERTIES FIXTURES_REQUIRED presentation PASS_REGULAR_EXPRESSION "verified 1081 ticks")
+add_test(NAME cli_present_saved_scene_opens COMMAND ${cli} scene check ${present_dir}/presented.gltf)
+set_tests_properties(cli_present_saved_scene_opens PROPERTIES FIXTURES_REQUIRED presentation PASS_REGULAR_EXPRESSION "16 buildings")
