@@ -127,10 +127,13 @@ endif()
 set(present_dir ${cli_dir}/present)
 file(MAKE_DIRECTORY ${present_dir})
 file(COPY ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.bin DESTINATION ${present_dir})
+add_test(NAME cli_present_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${present_dir}/talk.ssrec ${present_dir}/presented.gltf)
+set_tests_properties(cli_present_clean PROPERTIES FIXTURES_SETUP presentation_clean)
 add_test(NAME cli_present_script
          COMMAND ${cli} present ${present_dir}/demo_site.gltf --script ${CMAKE_SOURCE_DIR}/assets/scripts/presentation_walkthrough.txt
                  --record ${present_dir}/talk.ssrec --save ${present_dir}/presented.gltf)
-set_tests_properties(cli_present_script PROPERTIES FIXTURES_SETUP presentation PASS_REGULAR_EXPRESSION "present: 1081 ticks")
+set_tests_properties(cli_present_script PROPERTIES FIXTURES_SETUP presentation FIXTURES_REQUIRED presentation_clean
+                     PASS_REGULAR_EXPRESSION "present: 1081 ticks")
 add_test(NAME cli_present_verifies COMMAND ${cli} verify ${present_dir}/talk.ssrec)
 set_tests_properties(cli_present_verifies PROPERTIES FIXTURES_REQUIRED presentation PASS_REGULAR_EXPRESSION "verified 1081 ticks")
 add_test(NAME cli_present_saved_scene_opens COMMAND ${cli} scene check ${present_dir}/presented.gltf)
