@@ -32,14 +32,29 @@ std::vector<double> rubine_distances(const RubineModel& m, const FeatureVector& 
   return d;
 }
 
-// The least warping distance from the examples of class c to the candidate, or a value above
-// `give_up_above` when it is larger; `first` is what the template matcher's nearest example gave.
+// The least warping distance from class c's examples to the candidate, or a value above
+// `give_up_above` when it is larger. Warping re-ranks the examples nearest in position: the
+// template's nearest one (`first` is its distance) and the next warping_candidates - 1 by position
+// term; one further away in position is not the warping's nearest either (on the development data,
+// warping every example instead changes no result), and this bounds the cost per class.
 double nearest_warping(const TemplateModel& m, std::size_t c, std::size_t template_nearest, double first, const StrokeShape& candidate,
-                       double give_up_above) {
+                       double give_up_above, const std::vector<double>& position_terms) {
   const auto& examples = m.classes[c].examples;
+  std::array<std::size_t, warping_candidates - 1> next;
+  std::size_t count = 0;
+  for (std::size_t e = 0; e < examples.size(); ++e) {
+    if (e == template_nearest) continue;
+    // Insertion into the short list, kept in order of position term (ties: the earlier example).
+    std::size_t at = count;
+    while (at > 0 && position_terms[e] < position_terms[next[at - 1]]) --at;
+    if (at >= next.size()) continue;
+    for (std::size_t k = std::min(count, next.size() - 1); k > at; --k) next[k] = next[k - 1];
+    next[at] = e;
+    count = std::min(count + 1, next.size());
+  }
   double nearest = first;
-  for (std::size_t e = 0; e < examples.size(); ++e)
-    if (e != template_nearest) nearest = std::min(nearest, warping_distance(m, c, examples[e], candidate, std::min(nearest, give_up_above)));
+  for (std::size_t k = 0; k < count; ++k)
+    nearest = std::min(nearest, warping_distance(m, c, examples[next[k]], candidate, std::min(nearest, give_up_above)));
   return nearest;
 }
 
@@ -108,7 +123,7 @@ ShapeScores shape_scores(const TemplateModel& m, const StrokeShape& candidate) {
     if (base[c] >= others) continue;
     const double room = (others - base[c]) * warping_scale;
     if (i >= 2) first[c] = warping_distance(m, c, m.classes[c].examples[nearest[c]], candidate, room);
-    out.score[c] = base[c] + nearest_warping(m, c, nearest[c], first[c], candidate, room) / warping_scale;
+    out.score[c] = base[c] + nearest_warping(m, c, nearest[c], first[c], candidate, room, terms[c]) / warping_scale;
     bound[c] = std::min(bound[c], out.score[c]);
   }
   return out;

@@ -23,6 +23,9 @@
 
 namespace sks::recognition {
 
+// Examples per class the combined decision warps: the nearest few in position (gesture_recognizer.cpp).
+inline constexpr std::size_t warping_candidates = 3;
+
 // protractor: the published baseline (no rejection), for comparison on the same splits.
 enum class RecognizerKind { rubine, templates, combined, protractor };
 
