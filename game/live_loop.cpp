@@ -23,6 +23,17 @@ void run_tick(const LiveSession& s, const TickObserver& after_tick) {
 
 }  // namespace
 
+platform::GlfwWindow open_session_window(const platform::WindowOptions& options, journal::JournalWriter& writer,
+                                         const std::filesystem::path& journal_path) {
+  try {
+    return platform::GlfwWindow(options);
+  } catch (...) {
+    writer.close();
+    std::filesystem::remove(journal_path);
+    throw;
+  }
+}
+
 void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
   s.window.set_event_sink([&gate = s.gate](const input::InputEvent& e) { gate.submit(e); });
   FixedTimestep timestep(tick_rate);

@@ -6,6 +6,7 @@
 // close itself), so the journal ends with everything the user did.
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <span>
 
@@ -31,5 +32,11 @@ struct LiveSession {
 using TickObserver = std::function<void(std::uint32_t tick, std::span<const input::InputEvent> events)>;
 
 void run_live_loop(const LiveSession& session, const TickObserver& after_tick = {});
+
+// The window of a live session whose journal `writer` at `journal_path` is already open (so that a
+// bad path fails before a window appears). When the window cannot open, there is no session: the
+// empty journal is closed and removed, and the error goes on.
+platform::GlfwWindow open_session_window(const platform::WindowOptions& options, journal::JournalWriter& writer,
+                                         const std::filesystem::path& journal_path);
 
 }  // namespace sks::game

@@ -1,5 +1,4 @@
 #include <cstdio>
-#include <optional>
 
 #include "engine/input/input_gate.hpp"
 #include "engine/journal/journal_writer.hpp"
@@ -19,22 +18,14 @@ int run_draw(const DrawOptions& options) {
   journal::JournalWriter writer(journal_path, make_journal_header("live", 0));
   platform::WindowOptions window_options;
   window_options.title = "sketchstage draw (Ctrl+Z undo, Ctrl+Shift+Z redo)";
-  std::optional<platform::GlfwWindow> window;
-  try {
-    window.emplace(window_options);
-  } catch (...) {
-    // No window, no session: leave no empty journal behind.
-    writer.close();
-    std::filesystem::remove(journal_path);
-    throw;
-  }
-  window->make_current();
-  render::StrokeRenderer renderer(window->gl());
+  platform::GlfwWindow window = open_session_window(window_options, writer, journal_path);
+  window.make_current();
+  render::StrokeRenderer renderer(window.gl());
   input::InputGate gate;
   gate.attach_recorder(&writer);
   std::fprintf(stderr, "recording to %s\n", journal_path.c_str());
   Simulation simulation = make_drawing_simulation(0);
-  run_live_loop({*window, gate, writer, simulation, renderer});
+  run_live_loop({window, gate, writer, simulation, renderer});
   writer.close();
   std::printf("recorded %u ticks to %s (replay: sketchstage replay %s)\n", writer.ticks_written(), journal_path.c_str(),
               journal_path.c_str());

@@ -3,7 +3,6 @@
 // the journal (`gestures train --data JOURNAL --classes ... --per-class N`).
 
 #include <cstdio>
-#include <optional>
 #include <stdexcept>
 
 #include "engine/input/input_gate.hpp"
@@ -52,27 +51,20 @@ int run_gestures_draw(const GesturesDrawOptions& options) {
   journal::JournalWriter writer(journal_path, make_journal_header("live", 0));
   platform::WindowOptions window_options;
   window_options.title = "sketchstage gestures: " + drawing_prompt(plan, 0);
-  std::optional<platform::GlfwWindow> window;
-  try {
-    window.emplace(window_options);
-  } catch (...) {
-    writer.close();
-    std::filesystem::remove(journal_path);
-    throw;
-  }
-  window->make_current();
-  render::StrokeRenderer renderer(window->gl());
+  platform::GlfwWindow window = open_session_window(window_options, writer, journal_path);
+  window.make_current();
+  render::StrokeRenderer renderer(window.gl());
   input::InputGate gate;
   gate.attach_recorder(&writer);
   std::fprintf(stderr, "recording to %s\n%s\n", journal_path.c_str(), drawing_prompt(plan, 0).c_str());
   Simulation simulation = make_drawing_simulation(0);
   std::size_t drawn = 0;
-  run_live_loop({*window, gate, writer, simulation, renderer}, [&](std::uint32_t, std::span<const input::InputEvent>) {
+  run_live_loop({window, gate, writer, simulation, renderer}, [&](std::uint32_t, std::span<const input::InputEvent>) {
     const std::size_t now = count_drawn_strokes(simulation.world());
     if (now == drawn) return;
     drawn = now;
     const std::string prompt = drawing_prompt(plan, drawn);
-    window->set_title("sketchstage gestures: " + prompt);
+    window.set_title("sketchstage gestures: " + prompt);
     std::fprintf(stderr, "%s\n", prompt.c_str());
   });
   writer.close();

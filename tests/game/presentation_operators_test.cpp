@@ -28,16 +28,12 @@
 #include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/presentation/id_buffer.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
+#include "tests/game/presentation_test_support.hpp"
 
 namespace sks::game {
 namespace {
 
 const std::filesystem::path site = std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets/scenes/demo_site.gltf";
-
-std::string shipped_gestures() {
-  const std::vector<std::uint8_t> bytes = read_whole_file(presentation_gesture_set_path().string());
-  return std::string(bytes.begin(), bytes.end());
-}
 
 // The most visible building from the first viewpoint, with its visible pixels' box on the canvas.
 struct Target {
@@ -102,7 +98,7 @@ void play(Simulation& s, const std::string& script) {
   while (!player.finished()) player.step();
 }
 
-Simulation demo() { return make_presentation_simulation(0, load_presentation_scene(site), shipped_gestures()); }
+Simulation demo() { return make_presentation_simulation(0, load_presentation_scene(site), test::shipped_gestures()); }
 
 const BuildingDeformation& target_of(Simulation& s, ecs::Entity e) { return s.world().read<Building>(e).deformation; }
 
@@ -188,17 +184,7 @@ TEST(PresentationOperators, AWholePresentationVerifiesBitForBit) {
   script.circle(t.centre(), 50, false);
   script.key("right");
   script.wait(100);
-  {
-    journal::JournalWriter writer(journal_path, presentation_journal_header(site, 0));
-    const input::InputTrack track = input::parse_script(script.done(), "talk.txt", tick_rate);
-    TrackPlayer player(s, track);
-    player.attach_recorder(&writer);
-    while (!player.finished()) {
-      const std::uint32_t tick = player.step();
-      writer.end_tick(tick, s.world().state_hash());
-    }
-    writer.close();
-  }
+  test::record_presentation(s, site, script.done(), journal_path);
   const SessionInput input = load_session_input(journal_path.string());
   Simulation replay = make_session_simulation(input);
   const VerifyReport report = verify_journal(*input.journal, replay);

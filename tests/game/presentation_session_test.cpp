@@ -20,16 +20,12 @@
 #include "game/session_input.hpp"
 #include "systems/camera/camera_system.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
+#include "tests/game/presentation_test_support.hpp"
 
 namespace sks::game {
 namespace {
 
 const std::filesystem::path site = std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets/scenes/demo_site.gltf";
-
-std::string shipped_gestures() {
-  const std::vector<std::uint8_t> bytes = read_whole_file(presentation_gesture_set_path().string());
-  return std::string(bytes.begin(), bytes.end());
-}
 
 Simulation demo(const std::string& gestures = "") { return make_presentation_simulation(0, load_presentation_scene(site), gestures); }
 
@@ -68,7 +64,7 @@ TEST(PresentationSession, TheRightArrowWalksToTheNextViewpoint) {
 }
 
 TEST(PresentationSession, AFinishedStrokeIsRecognisedWithTheShippedSet) {
-  Simulation s = demo(shipped_gestures());
+  Simulation s = demo(test::shipped_gestures());
   std::string up;
   for (int i = 0; i <= 12; ++i) up += "at " + std::to_string(10 + i) + " pen " + (i ? "move" : "down") + " 640 " + std::to_string(500 - 20 * i) + "\n";
   play(s, up + "at 23 pen up 640 260\nat 30 end\n");
@@ -85,16 +81,8 @@ TEST(PresentationSession, ARecordedPresentationVerifiesAndNamesAChangedScene) {
   std::filesystem::copy_file(site.parent_path() / "demo_site.bin", dir / "demo_site.bin");
   const std::filesystem::path journal_path = dir / "talk.ssrec";
   {
-    Simulation s = make_presentation_simulation(0, load_presentation_scene(copy), shipped_gestures());
-    journal::JournalWriter writer(journal_path, presentation_journal_header(copy, 0));
-    const input::InputTrack track = input::parse_script("at 3 key right\nat 40 key left\nat 60 end\n", "talk.txt", tick_rate);
-    TrackPlayer player(s, track);
-    player.attach_recorder(&writer);
-    while (!player.finished()) {
-      const std::uint32_t tick = player.step();
-      writer.end_tick(tick, s.world().state_hash());
-    }
-    writer.close();
+    Simulation s = make_presentation_simulation(0, load_presentation_scene(copy), test::shipped_gestures());
+    test::record_presentation(s, copy, "at 3 key right\nat 40 key left\nat 60 end\n", journal_path);
   }
   const SessionInput input = load_session_input(journal_path.string());
   Simulation replay = make_session_simulation(input);
