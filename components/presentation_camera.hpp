@@ -28,6 +28,8 @@ struct PresentationCamera {
   glm::vec3 orbit_centre{0.0f};  // the site's centre: the move's position swings around it
   glm::quat from_orientation{1.0f, 0.0f, 0.0f, 0.0f};
   float from_yfov = 0.8f;
+  bool orbiting = false;           // the presenter is dragging with the right button
+  glm::vec2 orbit_from{0.0f};      // canvas pixels where the drag was on the last tick
   std::uint32_t move_tick = 0;   // ticks into the move
   std::uint32_t move_ticks = 0;  // its length; 0: not moving
 
@@ -36,7 +38,7 @@ struct PresentationCamera {
   static constexpr auto fields() {
     return std::make_tuple(&PresentationCamera::position, &PresentationCamera::orientation, &PresentationCamera::yfov,
                            &PresentationCamera::znear, &PresentationCamera::zfar, &PresentationCamera::viewpoint,
-                           &PresentationCamera::from_position, &PresentationCamera::orbit_centre, &PresentationCamera::from_orientation, &PresentationCamera::from_yfov,
+                           &PresentationCamera::from_position, &PresentationCamera::orbit_centre, &PresentationCamera::from_orientation, &PresentationCamera::from_yfov, &PresentationCamera::orbiting, &PresentationCamera::orbit_from,
                            &PresentationCamera::move_tick, &PresentationCamera::move_ticks);
   }
 };

@@ -20,6 +20,7 @@
 #include "game/scene/scene_setup.hpp"
 #include "systems/building/building_shape_system.hpp"
 #include "systems/camera/camera_system.hpp"
+#include "systems/camera/free_orbit.hpp"
 #include "systems/camera/walkthrough_keys.hpp"
 #include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/pointer/pointer_system.hpp"
@@ -48,6 +49,7 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
           {"dispatch", systems::dispatch_gestures},
           {"operators", systems::apply_operator_commands},
           {"walkthrough", systems::walk_viewpoints_by_keys},
+          {"orbit", systems::orbit_camera},
           {"camera", systems::move_camera},
           {"buildings", systems::shape_buildings},
       },

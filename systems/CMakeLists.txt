@@ -52,6 +52,7 @@ add_library(sketchstage_systems STATIC
   camera/quaternion_slerp.cpp
   camera/camera_system.cpp
   camera/walkthrough_keys.cpp
+  camera/free_orbit.cpp
   presentation/screen_projection.cpp
   presentation/id_buffer.cpp
   dispatch/building_operators.cpp

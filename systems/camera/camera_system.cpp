@@ -44,17 +44,19 @@ glm::vec3 site_centre(const ecs::World& world) {
   return {0.5f * (lo.x + hi.x), lo.y, 0.5f * (lo.z + hi.z)};
 }
 
-// Smoothstep: the move starts and ends at rest.
-double eased(double t) { return t * t * (3.0 - 2.0 * t); }
-
 // The camera, placed at the first viewpoint when there is none yet; false without viewpoints.
 bool ensure_camera(ecs::World& world) {
   if (world.read_singleton<PresentationCamera>() != nullptr) return true;
   const std::optional<Viewpoint> first = viewpoint_at(world, 0);
   if (!first) return false;
-  place_at(world.singleton<PresentationCamera>(), *first);
+  PresentationCamera& camera = world.singleton<PresentationCamera>();
+  place_at(camera, *first);
+  camera.orbit_centre = site_centre(world);
   return true;
 }
+
+// Smoothstep: the move starts and ends at rest.
+double eased(double t) { return t * t * (3.0 - 2.0 * t); }
 
 }  // namespace
 
