@@ -10,6 +10,10 @@ add_library(sketchstage_engine STATIC
   hid/pen_decoder.cpp
   hid/quirks.cpp
   hid/uclogic.cpp
+  hid/tablet_area.cpp
+  hid/pressure_curve.cpp
+  hid/pen_events.cpp
+  hid/capture_track.cpp
   journal/journal_writer.cpp
   journal/journal_reader.cpp
   journal/journal_codec.cpp

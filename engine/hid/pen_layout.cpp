@@ -35,6 +35,12 @@ PenValue value_of(const Field& field, std::uint32_t element, bool with_id) {
   v.is_signed = field.is_signed();
   v.logical_min = field.logical_min;
   v.logical_max = field.logical_max;
+  // Units 0x11 (cm) and 0x13 (inch) as hid-input reads them; any other unit is not a length.
+  if ((field.unit == 0x11 || field.unit == 0x13) && field.physical_max > field.physical_min) {
+    const double mm = static_cast<double>(field.physical_max - field.physical_min) * std::pow(10.0, field.unit_exponent) *
+                      (field.unit == 0x11 ? 10.0 : 25.4);
+    if (std::isfinite(mm) && mm > 0.0) v.length_mm = mm;
+  }
   return v;
 }
 

@@ -22,6 +22,9 @@ struct PenValue {
   // Tilt only: degrees = degrees_offset + degrees_per_unit * value.
   double degrees_per_unit = 0.0;
   double degrees_offset = 0.0;
+  // X and Y only: the physical extent in mm when the unit is cm or inch, else 0 (the tablet's
+  // aspect then comes from the logical range).
+  double length_mm = 0.0;
 
   bool present() const { return bit_size > 0; }
 };

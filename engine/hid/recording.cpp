@@ -152,6 +152,21 @@ Recording load_recording(const std::string& path) {
   return parse_recording(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
 }
 
+bool looks_like_recording(std::string_view text) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+    if (line.empty() || line[0] == '#') continue;
+    return line.size() >= 2 && line[1] == ':' && std::string_view("NIREPD").find(line[0]) != std::string_view::npos;
+  }
+  return false;
+}
+
 std::string format_recording(const Recording& recording) {
   std::string out;
   char buf[64];

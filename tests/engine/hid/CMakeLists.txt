@@ -8,4 +8,8 @@ sketchstage_test(hid_tests
     pen_decoder_test.cpp
     quirks_test.cpp
     uclogic_test.cpp
+    tablet_area_test.cpp
+    pressure_curve_test.cpp
+    pen_events_test.cpp
+    capture_track_test.cpp
   LIBS sketchstage_engine nlohmann_json::nlohmann_json)

@@ -74,6 +74,15 @@ TEST(HidRecording, FormatRoundTrips) {
   EXPECT_EQ(back.reports[0].time_us, r.reports[0].time_us);
 }
 
+TEST(HidRecording, ACaptureIsToldFromAnInputScript) {
+  EXPECT_TRUE(looks_like_recording("# made by hid-recorder\n\nN: Pen\nR: 2 05 0d\n"));
+  EXPECT_TRUE(looks_like_recording("  R: 2 05 0d\r\n"));
+  EXPECT_FALSE(looks_like_recording("# a script\nat 1 pen down 10 10\n"));
+  EXPECT_FALSE(looks_like_recording("X: what\n"));
+  EXPECT_FALSE(looks_like_recording(""));
+  EXPECT_FALSE(looks_like_recording("# only comments\n"));
+}
+
 TEST(HidRecording, EveryCorpusFileParses) {
   const auto files = test::hid_corpus_files();
   if (files.empty()) GTEST_SKIP() << "no HID corpus at " << test::hid_corpus_dir().string();
