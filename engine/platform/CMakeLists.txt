@@ -10,3 +10,13 @@ add_library(sketchstage_platform STATIC
 target_link_libraries(sketchstage_platform
   PUBLIC sketchstage_gfx sketchstage_engine
   PRIVATE glfw PkgConfig::OSMESA)
+
+# HID devices through hidapi's hidraw back end: enumeration, hot-plug rescans, non-blocking
+# reads, and what sysfs adds (report descriptors). Parsing stays in engine/hid, which knows no hidapi.
+add_library(sketchstage_hid_transport STATIC
+  hidraw_sysfs.cpp
+  hid_device_watch.cpp
+  hidapi_enumerator.cpp
+  hid_reader.cpp
+)
+target_link_libraries(sketchstage_hid_transport PUBLIC sketchstage_engine PRIVATE PkgConfig::HIDAPI)

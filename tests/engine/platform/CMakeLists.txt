@@ -10,3 +10,11 @@ sketchstage_test(platform_tests
 add_executable(window_tests glfw_window_test.cpp)
 target_link_libraries(window_tests PRIVATE sketchstage_platform)
 sketchstage_window_test(window_tests platform window)
+
+# The HID transport on its own: `ctest -R Hid` runs it with the decoder's tests, no GL needed.
+sketchstage_test(hid_transport_tests
+  SOURCES
+    hidraw_sysfs_test.cpp
+    hid_device_watch_test.cpp
+    hid_reader_test.cpp
+  LIBS sketchstage_hid_transport)
