@@ -33,9 +33,11 @@ add_library(sketchstage_game STATIC
   commands/gestures_command.cpp
   commands/gestures_draw_command.cpp
   commands/hid_command.cpp
+  commands/hid_device_command.cpp
   commands/scene_command.cpp
 )
 target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_scene sketchstage_render sketchstage_platform
+                      sketchstage_hid_transport
                       PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(sketchstage main.cpp)

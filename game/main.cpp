@@ -53,9 +53,15 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("file", verify_path, "Journal (.ssrec)")->required()->check(CLI::ExistingFile);
 
   RecordOptions record;
-  auto* record_cmd = app.add_subcommand("record", "Turn an input script into a journal with state hashes");
-  record_cmd->add_option("--script", record.script_path, "Input script")->required()->check(CLI::ExistingFile);
+  auto* record_cmd = app.add_subcommand("record", "Turn an input script or a pen capture into a journal with state hashes");
+  auto* record_script = record_cmd->add_option("--script", record.script_path, "Input script")->check(CLI::ExistingFile);
+  auto* record_hid = record_cmd->add_option("--hid", record.hid_path, "Pen capture (.hid, hid-recorder text), drawn through the pen mapping")
+                         ->check(CLI::ExistingFile)->excludes(record_script);
   record_cmd->add_option("--out", record.out_path, "Journal to write (.ssrec); replaced only when complete")->required();
+  record_cmd->add_option("--area", record.area, "With --hid: the tablet area mapped onto the canvas, LEFT,TOP,RIGHT,BOTTOM in fractions")
+      ->needs(record_hid);
+  record_cmd->add_option("--softness", record.softness, "With --hid: the pressure curve, -1 (firm) to 1 (soft); 0 is linear")
+      ->capture_default_str()->check(CLI::Range(-1.0, 1.0))->needs(record_hid);
 
   HashOptions hash;
   auto* hash_cmd = app.add_subcommand("hash", "Print 'tick hash' lines for a journal or script");
@@ -110,8 +116,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   eval_cmd->add_flag("--json", gestures_eval.json, "Print one JSON object");
 
-  auto* hid_cmd = app.add_subcommand("hid", "Pen tablets: decode captured HID reports");
+  auto* hid_cmd = app.add_subcommand("hid", "Pen tablets: list them, capture their HID reports, decode captures");
   hid_cmd->require_subcommand(1);
+  auto* hid_list_cmd = hid_cmd->add_subcommand("list", "The HID devices plugged in: vid:pid, name, interface, whether a pen was found");
+  HidCaptureOptions hid_capture;
+  auto* hid_capture_cmd = hid_cmd->add_subcommand("capture", "Record a device's raw reports to a hid-recorder capture");
+  hid_capture_cmd->add_option("--device", hid_capture.device, "An index from `hid list` or a /dev/hidrawN path")->required();
+  hid_capture_cmd->add_option("--out", hid_capture.out_path, "Capture to write (.hid); replaced only when complete")->required();
+  hid_capture_cmd->add_option("--seconds", hid_capture.seconds, "How long to capture (Ctrl+C stops early)")
+      ->capture_default_str()->check(CLI::Range(0.001, 86400.0));
   HidDecodeOptions hid_decode;
   auto* hid_decode_cmd = hid_cmd->add_subcommand("decode", "One line per input report of a hid-recorder capture; pen reports decoded");
   hid_decode_cmd->add_option("file", hid_decode.input_path, "Capture (.hid, hid-recorder text)")->required()->check(CLI::ExistingFile);
@@ -140,13 +153,21 @@ int main(int argc, char** argv) {
       }
       return run_studio(studio);
     }
-    if (*record_cmd) return run_record(record);
+    if (*record_cmd) {
+      if (!record.script_path && !record.hid_path) {
+        std::fprintf(stderr, "sketchstage: record needs --script or --hid\n");
+        return 2;
+      }
+      return run_record(record);
+    }
     if (*hash_cmd) return run_hash(hash);
     if (*train_cmd) return run_gestures_train(gestures_train);
     if (*gdraw_cmd) return run_gestures_draw(gestures_draw);
     if (*classify_cmd) return run_gestures_classify(gestures_classify);
     if (*eval_cmd) return run_gestures_eval(gestures_eval);
     if (*hid_decode_cmd) return run_hid_decode(hid_decode);
+    if (*hid_list_cmd) return run_hid_list();
+    if (*hid_capture_cmd) return run_hid_capture(hid_capture);
     if (*scene_check_cmd) return run_scene_check(scene_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sketchstage: %s\n", e.what());

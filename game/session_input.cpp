@@ -4,12 +4,37 @@
 #include <string_view>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/hid/recording.hpp"
 #include "engine/input/script.hpp"
 #include "game/session.hpp"
 #include "game/studio_session.hpp"
 #include "game/studio_start.hpp"
 
 namespace sks::game {
+
+namespace {
+
+SessionInput capture_input(std::string_view text, const std::string& path, const hid::PenMappingSettings& settings) {
+  SessionInput input;
+  input.path = path;
+  hid::CaptureTrackSummary summary;
+  input.track = hid::capture_track(hid::parse_recording(text, path), settings, tick_rate, path, &summary);
+  input.capture = summary;
+  return input;
+}
+
+std::string_view as_text(const std::vector<std::uint8_t>& bytes) {
+  return std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+}  // namespace
+
+SessionInput load_capture_input(const std::string& path, const hid::PenMappingSettings& settings) {
+  const std::vector<std::uint8_t> bytes = read_whole_file(path);
+  if (!hid::looks_like_recording(as_text(bytes)))
+    throw std::runtime_error(path + ": not a pen capture (hid-recorder text: N:, I:, R:, E: lines)");
+  return capture_input(as_text(bytes), path, settings);
+}
 
 SessionInput load_session_input(const std::string& path) {
   SessionInput input;
@@ -21,7 +46,8 @@ SessionInput load_session_input(const std::string& path) {
     input.seed = input.journal->header.seed;
     return input;
   }
-  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  const std::string_view text = as_text(bytes);
+  if (hid::looks_like_recording(text)) return capture_input(text, path, {});
   input.track = input::parse_script(text, path, tick_rate);
   return input;
 }

@@ -1,10 +1,11 @@
 #pragma once
-// Opens what `replay`, `verify`, `record` and `hash` are given: a journal (by its magic bytes)
-// or a text input script.
+// Opens what `replay`, `verify`, `record` and `hash` are given: a journal (by its magic bytes),
+// a pen capture (hid-recorder text, docs/hid.md) or a text input script.
 
 #include <optional>
 #include <string>
 
+#include "engine/hid/capture_track.hpp"
 #include "engine/input/input_track.hpp"
 #include "engine/journal/journal_reader.hpp"
 #include "engine/sim/simulation.hpp"
@@ -16,11 +17,17 @@ struct SessionInput {
   input::InputTrack track;
   std::optional<journal::JournalContents> journal;  // set when the file is a journal
   std::uint64_t seed = 0;
+  std::optional<hid::CaptureTrackSummary> capture;  // set when the file is a pen capture
 };
 
 // Throws std::runtime_error with a message naming the file and the fault. A damaged journal is
 // not an error here: its complete chunks are used and `journal->damage` says what was lost.
 SessionInput load_session_input(const std::string& path);
+
+// A pen capture as a drawing session's input: its reports decoded and mapped with `settings`
+// (engine/hid/capture_track.hpp). Throws std::runtime_error naming the file, for a file that is
+// not a capture too.
+SessionInput load_capture_input(const std::string& path, const hid::PenMappingSettings& settings = {});
 
 // A fresh simulation of the kind the input was recorded in: a drawing session, or a studio
 // session from the document it started with (scripts are drawing sessions; `sketchstage studio

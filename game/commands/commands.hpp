@@ -25,8 +25,11 @@ struct ReplayOptions {
 };
 
 struct RecordOptions {
-  std::string script_path;
+  std::optional<std::string> script_path;  // exactly one of script_path and hid_path
+  std::optional<std::string> hid_path;     // a pen capture (hid-recorder text)
   std::string out_path;
+  std::optional<std::string> area;         // with hid_path: "LEFT,TOP,RIGHT,BOTTOM", fractions of the tablet
+  double softness = 0.0;                   // with hid_path: the pressure curve's parameter, -1..1
 };
 
 struct HashOptions {
@@ -80,6 +83,12 @@ struct GesturesEvalOptions {
   bool json = false;
 };
 
+struct HidCaptureOptions {
+  std::string device;  // an index from `hid list` or a /dev/hidrawN path
+  std::string out_path;
+  double seconds = 10.0;
+};
+
 struct HidDecodeOptions {
   std::string input_path;  // a hid-recorder capture
   bool json = false;
@@ -97,6 +106,8 @@ int run_gestures_draw(const GesturesDrawOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);
 int run_hid_decode(const HidDecodeOptions& options);
+int run_hid_list();
+int run_hid_capture(const HidCaptureOptions& options);
 // `scene check FILE`: loads a presentation scene and prints its summary.
 int run_scene_check(const std::string& path);
 

@@ -12,8 +12,8 @@ namespace sks::game {
 int run_verify(const std::string& input_path) {
   const SessionInput input = load_session_input(input_path);
   if (!input.journal) {
-    std::fprintf(stderr, "%s: a script has no recorded hashes to verify; record it first (sketchstage record)\n",
-                 input_path.c_str());
+    std::fprintf(stderr, "%s: %s has no recorded hashes to verify; record it first (sketchstage record)\n",
+                 input_path.c_str(), input.capture ? "a pen capture" : "a script");
     return 1;
   }
   Simulation simulation = make_session_simulation(input);

@@ -8,6 +8,7 @@ sketchstage_test(game_tests
     studio_start_test.cpp
     studio_posturing_test.cpp
     gesture_drawing_test.cpp
+    session_input_test.cpp
   LIBS sketchstage_game)
 add_subdirectory(scene)
 
@@ -114,9 +115,41 @@ set_tests_properties(cli_hid_decode_names_the_bad_line PROPERTIES WILL_FAIL TRUE
 add_test(NAME cli_hid_decode_message COMMAND ${cli} hid decode ${cli_dir}/bad_pen.hid)
 set_tests_properties(cli_hid_decode_message PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_pen\\.hid:3: the stated length is 8 bytes but 3 follow")
+# Devices: this machine may have none, and `hid list` says so with exit 0; capture names what is wrong.
+add_test(NAME cli_hid_list COMMAND ${cli} hid list)
+set_tests_properties(cli_hid_list PROPERTIES PASS_REGULAR_EXPRESSION "no HID devices found|[0-9]+ HID devices, [0-9]+ with a pen")
+add_test(NAME cli_hid_capture_bad_index COMMAND ${cli} hid capture --device 9999 --out ${cli_dir}/none.hid --seconds 1)
+set_tests_properties(cli_hid_capture_bad_index PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_hid_capture_index_message COMMAND ${cli} hid capture --device 9999 --out ${cli_dir}/none.hid --seconds 1)
+set_tests_properties(cli_hid_capture_index_message PROPERTIES PASS_REGULAR_EXPRESSION "no HID device 9999 \\(`sketchstage hid list` shows [0-9]+\\)")
+add_test(NAME cli_hid_capture_missing_node_message COMMAND ${cli} hid capture --device /dev/hidraw987 --out ${cli_dir}/none.hid)
+set_tests_properties(cli_hid_capture_missing_node_message PROPERTIES PASS_REGULAR_EXPRESSION "cannot open /dev/hidraw987: no such device")
+add_test(NAME cli_hid_capture_bad_id_message COMMAND ${cli} hid capture --device /dev/sda --out ${cli_dir}/none.hid)
+set_tests_properties(cli_hid_capture_bad_id_message PROPERTIES PASS_REGULAR_EXPRESSION "neither an index from `sketchstage hid list` nor a /dev/hidrawN path")
+# A capture drives a session: record it into a journal, which verifies; hash reads the capture as it is.
+file(WRITE ${cli_dir}/stroke.hid "N: made-up tablet\nI: 3 1234 5678\nR: ${pen_descriptor}\nE: 000000.100000 8 09 01 00 40 00 40 00 02\nE: 000000.120000 8 09 01 00 48 00 40 00 03\nE: 000000.140000 8 09 00 00 50 00 40 00 00\n")
+add_test(NAME cli_record_hid COMMAND ${cli} record --hid ${cli_dir}/stroke.hid --out ${cli_dir}/stroke.ssrec --area 0,0,1,1 --softness 0.3)
+set_tests_properties(cli_record_hid PROPERTIES FIXTURES_SETUP hid_journal
+                     PASS_REGULAR_EXPRESSION "recorded 15 ticks \\(4 events from 3 pen reports of 3\\)")
+add_test(NAME cli_verify_hid_journal COMMAND ${cli} verify ${cli_dir}/stroke.ssrec)
+set_tests_properties(cli_verify_hid_journal PROPERTIES FIXTURES_REQUIRED hid_journal PASS_REGULAR_EXPRESSION "verified 15 ticks")
+add_test(NAME cli_hash_hid COMMAND ${cli} hash ${cli_dir}/stroke.hid --every 100)
+set_tests_properties(cli_hash_hid PROPERTIES PASS_REGULAR_EXPRESSION "^0 [0-9a-f]+\n14 [0-9a-f]+\n$")
+add_test(NAME cli_record_hid_bad_area COMMAND ${cli} record --hid ${cli_dir}/stroke.hid --out ${cli_dir}/bad_area.ssrec --area 0,0,1)
+set_tests_properties(cli_record_hid_bad_area PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_record_hid_refuses_a_script COMMAND ${cli} record --hid ${demo} --out ${cli_dir}/not_hid.ssrec)
+set_tests_properties(cli_record_hid_refuses_a_script PROPERTIES PASS_REGULAR_EXPRESSION "demo\\.txt: not a pen capture")
 if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices)
   add_test(NAME cli_hid_decode_hs610_vendor_mode
            COMMAND ${cli} hid decode ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices/uclogic_v2_Huion_HS610_if0.hid --json)
   set_tests_properties(cli_hid_decode_hs610_vendor_mode PROPERTIES PASS_REGULAR_EXPRESSION
     "^\\{\"t\":31\\.575968,\"pen\":true,\"report_id\":8,\"x\":0\\.420453,\"y\":0\\.453165,.*\"tilt_x\":-42\\.00,\"tilt_y\":-18\\.00\\}.*decoded 9155 reports, 9155 pen reports \\(pen found, UC-Logic v2 mode\\)")
+endif()
+if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices)
+  add_test(NAME cli_record_hid_hs610 COMMAND ${cli} record --hid ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices/uclogic_v2_Huion_HS610_if0.hid
+           --out ${cli_dir}/hs610.ssrec)
+  set_tests_properties(cli_record_hid_hs610 PROPERTIES FIXTURES_SETUP hs610_journal
+                       PASS_REGULAR_EXPRESSION "recorded [0-9]+ ticks \\([0-9]+ events from 9155 pen reports of 9155\\)")
+  add_test(NAME cli_verify_hid_hs610 COMMAND ${cli} verify ${cli_dir}/hs610.ssrec)
+  set_tests_properties(cli_verify_hid_hs610 PROPERTIES FIXTURES_REQUIRED hs610_journal PASS_REGULAR_EXPRESSION "verified [0-9]+ ticks")
 endif()

@@ -73,7 +73,10 @@ TEST(Verify, RecordingNeverReplacesAGoodFileWhenTheScriptIsBad) {
   const std::string bad = (dir / "bad.txt").string();
   const std::string text = "at 1 pen down 1 1\nat 0 pen up 1 1\n";
   write_file_atomically(bad, std::vector<std::uint8_t>(text.begin(), text.end()));
-  EXPECT_THROW(run_record({bad, path.string()}), std::runtime_error);
+  RecordOptions options;
+  options.script_path = bad;
+  options.out_path = path.string();
+  EXPECT_THROW(run_record(options), std::runtime_error);
   EXPECT_EQ(read_whole_file(path), good);
 }
 
