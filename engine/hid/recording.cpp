@@ -90,6 +90,15 @@ std::uint64_t parse_time(LineReader& reader) {
   return seconds * 1000000u + micros;
 }
 
+// The line that starts at `pos` (without its '\n'); `pos` moves past it.
+std::string_view next_line(std::string_view text, std::size_t& pos) {
+  std::size_t end = text.find('\n', pos);
+  if (end == std::string_view::npos) end = text.size();
+  const std::string_view line = text.substr(pos, end - pos);
+  pos = end + 1;
+  return line;
+}
+
 }  // namespace
 
 Recording parse_recording(std::string_view text, std::string_view source_name) {
@@ -98,10 +107,7 @@ Recording parse_recording(std::string_view text, std::string_view source_name) {
   std::size_t number = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
+    std::string_view line = next_line(text, pos);
     ++number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty() || line[0] == '#') continue;
@@ -155,10 +161,7 @@ Recording load_recording(const std::string& path) {
 bool looks_like_recording(std::string_view text) {
   std::size_t pos = 0;
   while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
+    std::string_view line = next_line(text, pos);
     while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
     if (line.empty() || line[0] == '#') continue;
