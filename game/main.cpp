@@ -121,6 +121,15 @@ int main(int argc, char** argv) {
   std::string scene_path;
   auto* scene_check_cmd = scene_cmd->add_subcommand("check", "Load a glTF scene and print what it holds, or the first fault");
   scene_check_cmd->add_option("file", scene_path, "glTF scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+  SceneImageOptions scene_render;
+  std::string scene_render_size = "1280x720";
+  auto* scene_render_cmd = scene_cmd->add_subcommand("render", "Render one frame of a scene from a viewpoint to a PNG, off-screen");
+  scene_render_cmd->add_option("file", scene_render.scene_path, "glTF scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+  scene_render_cmd->add_option("--out", scene_render.out_path, "PNG to write")->required();
+  scene_render_cmd->add_option("--size", scene_render_size, "Frame size WxH")->capture_default_str();
+  scene_render_cmd->add_option("--viewpoint", scene_render.viewpoint, "Viewpoint, 0 for the file's first camera")->capture_default_str();
+  scene_render_cmd->add_flag("--no-shadows", scene_render.no_shadows, "Skip the shadow pass");
+  scene_render_cmd->add_option("--hud", scene_render.hud, "A HUD line to draw at the top-left");
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -148,6 +157,13 @@ int main(int argc, char** argv) {
     if (*eval_cmd) return run_gestures_eval(gestures_eval);
     if (*hid_decode_cmd) return run_hid_decode(hid_decode);
     if (*scene_check_cmd) return run_scene_check(scene_path);
+    if (*scene_render_cmd) {
+      if (!parse_size(scene_render_size, scene_render.width, scene_render.height)) {
+        std::fprintf(stderr, "sketchstage: --size '%s' is not WxH (for example 1280x720)\n", scene_render_size.c_str());
+        return 2;
+      }
+      return run_scene_render(scene_render);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sketchstage: %s\n", e.what());
     return 1;

@@ -58,7 +58,29 @@ namespace sks::gl {
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                        \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)    \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)            \
-  X(PFNGLDRAWARRAYSPROC, DrawArrays)
+  X(PFNGLDRAWARRAYSPROC, DrawArrays)                              \
+  X(PFNGLDRAWELEMENTSPROC, DrawElements)                          \
+  X(PFNGLUNIFORM1IPROC, Uniform1i)                                \
+  X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                  \
+  X(PFNGLDEPTHFUNCPROC, DepthFunc)                                \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                \
+  X(PFNGLCOLORMASKPROC, ColorMask)                                \
+  X(PFNGLCULLFACEPROC, CullFace)                                  \
+  X(PFNGLFRONTFACEPROC, FrontFace)                                \
+  X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                        \
+  X(PFNGLGENTEXTURESPROC, GenTextures)                            \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures)                      \
+  X(PFNGLBINDTEXTUREPROC, BindTexture)                            \
+  X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                        \
+  X(PFNGLTEXIMAGE2DPROC, TexImage2D)                              \
+  X(PFNGLTEXPARAMETERIPROC, TexParameteri)                        \
+  X(PFNGLTEXPARAMETERFVPROC, TexParameterfv)                      \
+  X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                    \
+  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)              \
+  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                    \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)          \
+  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)      \
+  X(PFNGLDRAWBUFFERPROC, DrawBuffer)
 
 struct Api {
 #define SKS_GL_MEMBER(type, name) type name = nullptr;

@@ -80,6 +80,16 @@ struct GesturesEvalOptions {
   bool json = false;
 };
 
+struct SceneImageOptions {
+  std::string scene_path;
+  std::string out_path;      // PNG
+  int width = 1280;
+  int height = 720;
+  std::uint32_t viewpoint = 0;  // in document order
+  bool no_shadows = false;
+  std::string hud;           // a HUD line over the top-left corner; empty: none
+};
+
 struct HidDecodeOptions {
   std::string input_path;  // a hid-recorder capture
   bool json = false;
@@ -99,5 +109,7 @@ int run_gestures_eval(const GesturesEvalOptions& options);
 int run_hid_decode(const HidDecodeOptions& options);
 // `scene check FILE`: loads a presentation scene and prints its summary.
 int run_scene_check(const std::string& path);
+// `scene render FILE --out PNG`: one frame of the site from a viewpoint, rendered off-screen.
+int run_scene_render(const SceneImageOptions& options);
 
 }  // namespace sks::game

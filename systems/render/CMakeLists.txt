@@ -1,9 +1,18 @@
-# Read-only rendering of the World: strokes, the studio's contour and overlays, the pointer.
+# Read-only rendering of the World: strokes, the studio's contour and overlays, the pointer; the
+# presentation site with its shadows and HUD line.
 add_library(sketchstage_render STATIC
   stroke_geometry.cpp
   stroke_renderer.cpp
   finished_stroke_cache.cpp
   stroke_font.cpp
   studio_overlay.cpp
+  shape_vertex_layout.cpp
+  hud_line.cpp
+  shown_geometry.cpp
+  light_frustum.cpp
+  scene_camera.cpp
+  shadow_map.cpp
+  scene_mesh_buffers.cpp
+  scene_renderer.cpp
 )
 target_link_libraries(sketchstage_render PUBLIC sketchstage_gfx sketchstage_engine sketchstage_systems)

@@ -41,6 +41,19 @@ inline constexpr Rgb codon_convex_minimum{0.12f, 0.56f, 0.24f};   // m+
 inline constexpr Rgb codon_concave_maximum{0.56f, 0.22f, 0.66f};  // M-
 inline constexpr float word_height = 16.0f;
 
+// The presentation scene (linear; the scene's shader writes sRGB).
+inline constexpr Rgb sky{0.52f, 0.68f, 0.90f};                 // the background
+inline constexpr Rgb sky_light{0.34f, 0.40f, 0.50f};           // hemisphere term from above
+inline constexpr Rgb ground_light{0.16f, 0.14f, 0.11f};        // and from below (bounced)
+inline constexpr float reference_sun_lux = 3.0f;               // KHR_lights_punctual intensity drawn at full sun
+inline constexpr Rgb selection{1.0f, 0.55f, 0.12f};            // the selected building's tint and rim
+inline constexpr int selection_fade_ticks = 12;                // the highlight fades in over these
+// The HUD line, in framebuffer pixels at a 720-pixel-high frame (it scales with the height).
+inline constexpr float hud_text_height = 16.0f;
+inline constexpr float hud_margin = 10.0f;
+inline constexpr float hud_padding = 6.0f;
+inline constexpr float hud_half_width = 1.0f;
+
 // Strokes are drawn with GL_MIN blending, which composes exactly only for ink darker than paper
 // in every channel.
 static_assert(ink.r <= paper.r && ink.g <= paper.g && ink.b <= paper.b);

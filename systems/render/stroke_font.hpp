@@ -1,7 +1,8 @@
 #pragma once
-// A tiny stroke font for the studio's overlays (node weights, edge ranks, the codon word): digits
-// in seven-segment style, + - . and the letters M m r w. Each glyph is a few polylines drawn as
-// capsules, so text needs no texture and stays sharp at any zoom. Other characters advance as spaces.
+// A stroke font for overlays and the presentation's HUD line: every printable ASCII character,
+// digits in seven-segment style (the studio's node weights). Each glyph is a few polylines drawn
+// as capsules, so text needs no texture and stays sharp at any zoom. A space, control characters
+// and anything outside ASCII advance as spaces.
 
 #include <span>
 #include <string_view>
@@ -15,7 +16,8 @@ namespace sks::render {
 
 inline constexpr float glyph_advance = 0.85f;  // per character, in glyph heights
 
-// The glyph's polylines in a cell 0.6 wide and 1 high, y down; empty for a space or an unknown character.
+// The glyph's polylines in a cell 0.6 wide, capitals 1 high from the top, y down (descenders reach
+// 1.2); empty for a space or a character without a glyph.
 std::vector<std::vector<glm::vec2>> glyph_strokes(char c);
 
 // Width of `text` at `height` canvas pixels.

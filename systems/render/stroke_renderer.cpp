@@ -7,19 +7,13 @@
 #include "components/pointer.hpp"
 #include "engine/input/event.hpp"
 #include "systems/render/render_style.hpp"
+#include "systems/render/shape_vertex_layout.hpp"
 #include "systems/render/stroke_shaders.hpp"
 #include "systems/render/studio_overlay.hpp"
 
 namespace sks::render {
 
 namespace {
-
-static_assert(sizeof(ShapeVertex) == 8 * sizeof(float), "ShapeVertex must be tightly packed floats");
-
-void set_vertex_attribute(const gl::Api& api, GLuint location, std::size_t offset) {
-  api.EnableVertexAttribArray(location);
-  api.VertexAttribPointer(location, 2, GL_FLOAT, GL_FALSE, sizeof(ShapeVertex), reinterpret_cast<const void*>(offset));
-}
 
 bool pointer_is_shown(const PointerState& pointer) { return pointer.in_range || !pointer.from_pen; }
 
@@ -35,20 +29,9 @@ StrokeRenderer::StrokeRenderer(const gl::Api& api)
       vertex_buffer_(api),
       finished_array_(api),
       finished_buffer_(api) {
-  bind_vertex_layout(vertex_array_, vertex_buffer_);
-  bind_vertex_layout(finished_array_, finished_buffer_);
+  bind_shape_vertex_layout(api_, vertex_array_, vertex_buffer_);
+  bind_shape_vertex_layout(api_, finished_array_, finished_buffer_);
   gl::check_error(api_, "StrokeRenderer set-up");
-}
-
-void StrokeRenderer::bind_vertex_layout(const gfx::VertexArray& array, const gfx::Buffer& buffer) {
-  api_.BindVertexArray(array.id());
-  api_.BindBuffer(GL_ARRAY_BUFFER, buffer.id());
-  set_vertex_attribute(api_, 0, offsetof(ShapeVertex, position));
-  set_vertex_attribute(api_, 1, offsetof(ShapeVertex, start));
-  set_vertex_attribute(api_, 2, offsetof(ShapeVertex, end));
-  set_vertex_attribute(api_, 3, offsetof(ShapeVertex, radii));
-  api_.BindVertexArray(0);
-  api_.BindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 void StrokeRenderer::render(const ecs::World& world, int framebuffer_width, int framebuffer_height) {

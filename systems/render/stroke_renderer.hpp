@@ -44,7 +44,6 @@ class StrokeRenderer {
     style::Rgba colour;
   };
 
-  void bind_vertex_layout(const gfx::VertexArray& array, const gfx::Buffer& buffer);
   void clear(const gfx::CanvasFit& fit, int framebuffer_width, int framebuffer_height) const;
   // Finished strokes go to the cache (uploaded when it changes); strokes still being drawn are
   // tessellated into the per-frame vertices.

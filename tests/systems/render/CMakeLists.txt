@@ -7,3 +7,10 @@ sketchstage_test(render_tests
     studio_overlay_test.cpp
   LIBS sketchstage_render sketchstage_platform
   PROPERTIES LABELS render)
+
+# The presentation site rendered headless (OSMesa), loaded through the game's scene reader.
+sketchstage_test(scene_render_tests
+  SOURCES
+    scene_renderer_test.cpp
+  LIBS sketchstage_render sketchstage_platform sketchstage_scene
+  PROPERTIES LABELS render)

@@ -5,10 +5,30 @@
 namespace sks::render {
 namespace {
 
-TEST(StrokeFont, EveryCharacterTheOverlaysWriteHasAGlyph) {
-  for (const char c : std::string("0123456789+-.Mmrw")) EXPECT_FALSE(glyph_strokes(c).empty()) << c;
-  EXPECT_TRUE(glyph_strokes(' ').empty());
-  EXPECT_TRUE(glyph_strokes('?').empty()) << "unknown characters advance as spaces";
+TEST(StrokeFont, EveryPrintableAsciiCharacterHasAGlyphOrIsASpace) {
+  for (char c = ' '; c <= '~'; ++c) {
+    if (c == ' ') EXPECT_TRUE(glyph_strokes(c).empty());
+    else EXPECT_FALSE(glyph_strokes(c).empty()) << "'" << c << "'";
+  }
+  for (const char c : {'\t', '\n', '\x7f', '\xe9'}) EXPECT_TRUE(glyph_strokes(c).empty()) << "advance as spaces";
+}
+
+TEST(StrokeFont, EveryGlyphStaysInItsCell) {
+  for (char c = '!'; c <= '~'; ++c)
+    for (const auto& line : glyph_strokes(c)) {
+      EXPECT_FALSE(line.empty()) << "'" << c << "' has an empty polyline";
+      for (const glm::vec2 p : line) {
+        EXPECT_GE(p.x, 0.0f) << c;
+        EXPECT_LE(p.x, 0.6f) << c;
+        EXPECT_GE(p.y, 0.0f) << c;
+        EXPECT_LE(p.y, 1.2f + 1e-6f) << c;
+      }
+    }
+}
+
+TEST(StrokeFont, NoTwoCharactersShareAGlyph) {
+  for (char a = '!'; a <= '~'; ++a)
+    for (char b = static_cast<char>(a + 1); b <= '~'; ++b) EXPECT_NE(glyph_strokes(a), glyph_strokes(b)) << a << " " << b;
 }
 
 TEST(StrokeFont, DigitsLightTheirSevenSegments) {

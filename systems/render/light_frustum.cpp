@@ -1,0 +1,58 @@
+#include "systems/render/light_frustum.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace sks::render {
+
+namespace {
+
+// The window's side is rounded up to 1/16 of the next power of two: bounds that grow a little
+// keep the same texel size, and when it does change it is by at most about 1/16.
+float quantized_side(float side) {
+  const float step = std::exp2(std::ceil(std::log2(std::max(side, 1.0f)))) / 16.0f;
+  return std::ceil(side / step) * step;
+}
+
+// PCF reads a texel beyond the one it hits; leave a margin so the site's edge never reads the border.
+constexpr int margin_texels = 2;
+// Depth slack beyond the bounds, metres, so caps of the box are not clipped by rounding.
+constexpr float depth_margin = 1.0f;
+
+}  // namespace
+
+LightFrustum fit_light_frustum(glm::vec3 sun_direction, const SiteBounds& bounds, int map_size) {
+  const float length = glm::length(sun_direction);
+  const glm::vec3 d = length > 1e-6f ? sun_direction / length : glm::vec3(0.0f, -1.0f, 0.0f);
+  const glm::vec3 up = std::abs(d.y) > 0.99f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+  LightFrustum f;
+  f.view = glm::lookAt(glm::vec3(0.0f), d, up);
+
+  const glm::vec3 lo = bounds.empty ? glm::vec3(-0.5f) : bounds.min;
+  const glm::vec3 hi = bounds.empty ? glm::vec3(0.5f) : bounds.max;
+  glm::vec3 light_min(std::numeric_limits<float>::max());
+  glm::vec3 light_max(std::numeric_limits<float>::lowest());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p{(corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z};
+    const glm::vec3 q = glm::vec3(f.view * glm::vec4(p, 1.0f));
+    light_min = glm::min(light_min, q);
+    light_max = glm::max(light_max, q);
+  }
+
+  const float side = quantized_side(std::max(light_max.x - light_min.x, light_max.y - light_min.y));
+  f.texel_size = side / static_cast<float>(map_size - 2 * margin_texels);
+  const float half = 0.5f * f.texel_size * static_cast<float>(map_size);
+  const float cx = std::round(0.5f * (light_min.x + light_max.x) / f.texel_size) * f.texel_size;
+  const float cy = std::round(0.5f * (light_min.y + light_max.y) / f.texel_size) * f.texel_size;
+  // View space looks down -z: the nearest point has the largest z.
+  f.projection = glm::ortho(cx - half, cx + half, cy - half, cy + half, -light_max.z - depth_margin,
+                            -light_min.z + depth_margin);
+  f.view_projection = f.projection * f.view;
+  return f;
+}
+
+}  // namespace sks::render

@@ -1,0 +1,27 @@
+#pragma once
+// The sun's orthographic frustum for the shadow map, fitted to the site's bounds. Its window is
+// a square whose side is rounded up to coarse steps and whose centre moves in whole texels, so a
+// world point always lands on the same place within a texel: shadow edges do not crawl while a
+// building deforms and the bounds change a little (and the camera never enters into it at all).
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "systems/render/shown_geometry.hpp"
+
+namespace sks::render {
+
+struct LightFrustum {
+  glm::mat4 view{1.0f};
+  glm::mat4 projection{1.0f};
+  glm::mat4 view_projection{1.0f};
+  float texel_size = 1.0f;  // metres covered by one shadow-map texel
+
+  bool operator==(const LightFrustum&) const = default;
+};
+
+// `sun_direction`: the way the light travels (need not be unit; a zero vector shines straight
+// down). Empty bounds give a 1 m box at the origin.
+LightFrustum fit_light_frustum(glm::vec3 sun_direction, const SiteBounds& bounds, int map_size);
+
+}  // namespace sks::render

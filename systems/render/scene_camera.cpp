@@ -1,0 +1,64 @@
+#include "systems/render/scene_camera.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "components/presentation_camera.hpp"
+#include "components/viewpoint.hpp"
+
+namespace sks::render {
+
+namespace {
+
+glm::mat4 view_of(glm::vec3 position, glm::quat orientation) {
+  return glm::inverse(glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(glm::normalize(orientation)));
+}
+
+SceneCamera from_viewpoint(const Viewpoint& v, float aspect) {
+  SceneCamera camera{v.position, view_of(v.position, v.orientation), glm::mat4(1.0f)};
+  if (v.orthographic)
+    camera.projection = glm::ortho(-v.ymag * aspect, v.ymag * aspect, -v.ymag, v.ymag, v.znear, v.zfar > 0.0f ? v.zfar : 1e4f);
+  else if (v.zfar > 0.0f)
+    camera.projection = glm::perspective(v.yfov, aspect, v.znear, v.zfar);
+  else
+    camera.projection = glm::infinitePerspective(v.yfov, aspect, v.znear);
+  return camera;
+}
+
+// The viewpoint of that order, or of the lowest order when none is asked for; null if there is none.
+const Viewpoint* find_viewpoint(const ecs::World& world, std::optional<std::uint32_t> order) {
+  const ecs::Pool<Viewpoint>* pool = world.find_pool<Viewpoint>();
+  if (pool == nullptr) return nullptr;
+  const Viewpoint* best = nullptr;
+  for (std::uint32_t pos = 0; pos < pool->size(); ++pos) {
+    const Viewpoint& v = pool->read_at(pos);
+    if (order ? v.order == *order : (best == nullptr || v.order < best->order)) best = &v;
+    if (order && best != nullptr) break;
+  }
+  return best;
+}
+
+}  // namespace
+
+SceneCamera scene_camera(const ecs::World& world, float aspect, std::optional<std::uint32_t> viewpoint) {
+  if (viewpoint) {
+    const Viewpoint* v = find_viewpoint(world, viewpoint);
+    if (v == nullptr) {
+      const ecs::Pool<Viewpoint>* pool = world.find_pool<Viewpoint>();
+      throw std::runtime_error("viewpoint " + std::to_string(*viewpoint) + ": the scene has " +
+                               std::to_string(pool != nullptr ? pool->size() : 0) + " viewpoints");
+    }
+    return from_viewpoint(*v, aspect);
+  }
+  const PresentationCamera* presentation = world.read_singleton<PresentationCamera>();
+  if (presentation == nullptr) {
+    if (const Viewpoint* first = find_viewpoint(world, std::nullopt)) return from_viewpoint(*first, aspect);
+  }
+  const PresentationCamera c = presentation != nullptr ? *presentation : PresentationCamera{};
+  return {c.position, view_of(c.position, c.orientation), glm::perspective(c.yfov, aspect, c.znear, c.zfar)};
+}
+
+}  // namespace sks::render

@@ -1,0 +1,93 @@
+#include "systems/render/scene_mesh_buffers.hpp"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "components/scene_mesh.hpp"
+#include "systems/render/shown_geometry.hpp"
+
+namespace sks::render {
+
+namespace {
+constexpr GLsizei vertex_stride = 6 * sizeof(float);
+}  // namespace
+
+bool SceneMeshBuffers::update(const ecs::World& world) {
+  const ecs::Pool<SceneMesh>* pool = world.find_pool<SceneMesh>();
+  const std::size_t count = pool != nullptr ? pool->size() : 0;
+  std::map<ecs::Entity, std::unique_ptr<Mesh>> previous;
+  for (std::unique_ptr<Mesh>& mesh : meshes_) previous.emplace(mesh->entity, std::move(mesh));
+  bool changed = previous.size() != count;
+  std::vector<std::unique_ptr<Mesh>> next;
+  next.reserve(count);
+  for (std::uint32_t pos = 0; pos < count; ++pos) {
+    const ecs::Entity entity = pool->entities()[pos];
+    const SceneMesh& scene_mesh = pool->read_at(pos);
+    const auto found = previous.find(entity);
+    if (found == previous.end()) {
+      next.push_back(make_mesh(world, entity, scene_mesh));
+      changed = true;
+      continue;
+    }
+    std::unique_ptr<Mesh> mesh = std::move(found->second);
+    const DeformedMesh* deformed = world.find_read<DeformedMesh>(entity);
+    if ((deformed != nullptr) != mesh->deformed || (deformed != nullptr && deformed->revision != mesh->revision)) {
+      upload_vertices(world, scene_mesh, *mesh);
+      changed = true;
+    }
+    next.push_back(std::move(mesh));
+  }
+  meshes_ = std::move(next);
+  return changed;
+}
+
+std::unique_ptr<SceneMeshBuffers::Mesh> SceneMeshBuffers::make_mesh(const ecs::World& world, ecs::Entity entity,
+                                                                    const SceneMesh& scene_mesh) {
+  // An index past the vertices would make the GPU read outside the buffer.
+  if (!scene_mesh.indices.empty() &&
+      *std::max_element(scene_mesh.indices.begin(), scene_mesh.indices.end()) >= scene_mesh.positions.size())
+    throw std::logic_error("SceneMesh of entity " + std::to_string(entity.index) + ": an index is past its " +
+                           std::to_string(scene_mesh.positions.size()) + " vertices");
+  auto mesh = std::make_unique<Mesh>(api_);
+  mesh->entity = entity;
+  mesh->base_colour = scene_mesh.base_color;
+  mesh->index_count = static_cast<GLsizei>(scene_mesh.indices.size());
+  api_.BindVertexArray(mesh->array.id());
+  api_.BindBuffer(GL_ARRAY_BUFFER, mesh->vertices.id());
+  api_.EnableVertexAttribArray(0);
+  api_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, vertex_stride, nullptr);
+  api_.EnableVertexAttribArray(1);
+  api_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, vertex_stride, reinterpret_cast<const void*>(3 * sizeof(float)));
+  // The element buffer binding is part of the vertex array's state.
+  api_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh->indices.id());
+  api_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_mesh.indices.size() * sizeof(std::uint32_t)),
+                  scene_mesh.indices.data(), GL_STATIC_DRAW);
+  api_.BindVertexArray(0);
+  api_.BindBuffer(GL_ARRAY_BUFFER, 0);
+  api_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  upload_vertices(world, scene_mesh, *mesh);
+  return mesh;
+}
+
+void SceneMeshBuffers::upload_vertices(const ecs::World& world, const SceneMesh& scene_mesh, Mesh& mesh) {
+  const ShownGeometry shown = shown_geometry(world, mesh.entity, scene_mesh);
+  mesh.deformed = shown.deformed != nullptr;
+  mesh.revision = mesh.deformed ? shown.deformed->revision : 0;
+  staging_.clear();
+  staging_.reserve(shown.positions.size() * 6);
+  for (std::size_t i = 0; i < shown.positions.size(); ++i) {
+    const glm::vec3 p = shown.positions[i];
+    const glm::vec3 n = shown.normals[i];
+    staging_.insert(staging_.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+  }
+  // A deformed building changes again and again; a static one never does.
+  api_.BindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
+  api_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(staging_.size() * sizeof(float)), staging_.data(),
+                  mesh.deformed ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+  api_.BindBuffer(GL_ARRAY_BUFFER, 0);
+  ++upload_count_;
+}
+
+}  // namespace sks::render

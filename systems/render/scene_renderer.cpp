@@ -1,0 +1,169 @@
+#include "systems/render/scene_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "components/selected.hpp"
+#include "components/sun.hpp"
+#include "systems/render/render_style.hpp"
+#include "systems/render/scene_camera.hpp"
+#include "systems/render/scene_shaders.hpp"
+
+namespace sks::render {
+
+namespace {
+
+// Slope-scaled depth bias of the shadow pass: GL units of depth slope and of depth resolution.
+constexpr float shadow_slope_bias = 1.5f;
+constexpr float shadow_constant_bias = 2.0f;
+
+float srgb_byte_value(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+void set(const gl::Api& api, GLint location, style::Rgb c) { api.Uniform3f(location, c.r, c.g, c.b); }
+void set(const gl::Api& api, GLint location, glm::vec3 v) { api.Uniform3f(location, v.x, v.y, v.z); }
+void set(const gl::Api& api, GLint location, const glm::mat4& m) {
+  api.UniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(m));
+}
+
+void draw_mesh(const gl::Api& api, const SceneMeshBuffers::Mesh& mesh) {
+  api.BindVertexArray(mesh.array.id());
+  api.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(int shadow_map_size) : SceneRenderer(gl::current(), shadow_map_size) {}
+
+SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
+    : api_(api),
+      shadow_program_(api, "scene shadow pass", shaders::shadow_vertex, shaders::shadow_fragment),
+      lit_program_(api, "scene lit pass", shaders::lit_vertex, shaders::lit_fragment),
+      shadow_light_uniform_(shadow_program_.uniform("u_light")),
+      lit_{lit_program_.uniform("u_view_projection"), lit_program_.uniform("u_shadow_map"),
+           lit_program_.uniform("u_light"),           lit_program_.uniform("u_shadow_texel"),
+           lit_program_.uniform("u_shadow_step"),     lit_program_.uniform("u_shadows"),
+           lit_program_.uniform("u_to_sun"),          lit_program_.uniform("u_sun"),
+           lit_program_.uniform("u_sky"),             lit_program_.uniform("u_ground"),
+           lit_program_.uniform("u_base_colour"),     lit_program_.uniform("u_camera"),
+           lit_program_.uniform("u_highlight"),       lit_program_.uniform("u_highlight_colour")},
+      shadow_map_(api, shadow_map_size),
+      meshes_(api),
+      hud_(api) {
+  gl::check_error(api_, "SceneRenderer set-up");
+}
+
+void SceneRenderer::render(const ecs::World& world, int framebuffer_width, int framebuffer_height,
+                           const SceneRenderOptions& options) {
+  stats_ = {};
+  if (framebuffer_width <= 0 || framebuffer_height <= 0) return;
+  if (update_geometry(world)) shadow_map_current_ = false;
+  if (options.shadows && !shadow_map_current_) draw_shadow_map();
+  draw_lit(world, framebuffer_width, framebuffer_height, options);
+  gl::check_error(api_, "SceneRenderer::render");
+}
+
+void SceneRenderer::render_hud_line(std::string_view text, int framebuffer_width, int framebuffer_height) {
+  hud_.render(text, framebuffer_width, framebuffer_height);
+}
+
+void SceneRenderer::render_shadow_pass(const ecs::World& world) {
+  update_geometry(world);
+  draw_shadow_map();
+  gl::check_error(api_, "SceneRenderer::render_shadow_pass");
+}
+
+bool SceneRenderer::update_geometry(const ecs::World& world) {
+  const bool meshes_changed = meshes_.update(world);
+  if (meshes_changed) bounds_ = site_bounds(world);
+  const Sun* sun = world.read_singleton<Sun>();
+  const LightFrustum frustum =
+      fit_light_frustum(sun != nullptr ? sun->direction : Sun{}.direction, bounds_, shadow_map_.size());
+  const bool frustum_changed = !(frustum == frustum_);
+  frustum_ = frustum;
+  return meshes_changed || frustum_changed;
+}
+
+void SceneRenderer::draw_shadow_map() {
+  shadow_map_.begin();
+  api_.Enable(GL_DEPTH_TEST);
+  api_.DepthFunc(GL_LESS);
+  // Closed buildings and trees cast from their back faces, so their lit faces never meet their
+  // own depth; single-sided flat scenery (ground, courts, water) faces the sun and casts nothing.
+  api_.Enable(GL_CULL_FACE);
+  api_.CullFace(GL_FRONT);
+  api_.Enable(GL_POLYGON_OFFSET_FILL);
+  api_.PolygonOffset(shadow_slope_bias, shadow_constant_bias);
+  shadow_program_.use();
+  set(api_, shadow_light_uniform_, frustum_.view_projection);
+  for (const auto& mesh : meshes_.meshes()) draw_mesh(api_, *mesh);
+  api_.Disable(GL_POLYGON_OFFSET_FILL);
+  api_.CullFace(GL_BACK);
+  api_.BindVertexArray(0);
+  shadow_map_.end();
+  shadow_map_current_ = true;
+  stats_.shadow_pass = true;
+}
+
+void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options) {
+  const SceneCamera camera =
+      scene_camera(world, static_cast<float>(width) / static_cast<float>(height), options.viewpoint);
+  const Sun* found_sun = world.read_singleton<Sun>();
+  const Sun sun = found_sun != nullptr ? *found_sun : Sun{};
+  const float sun_length = glm::length(sun.direction);
+  const glm::vec3 to_sun = sun_length > 1e-6f ? -sun.direction / sun_length : glm::vec3(0.0f, 1.0f, 0.0f);
+
+  api_.Viewport(0, 0, width, height);
+  api_.Disable(GL_SCISSOR_TEST);
+  api_.Disable(GL_BLEND);
+  api_.DepthMask(GL_TRUE);
+  api_.ClearColor(srgb_byte_value(style::sky.r), srgb_byte_value(style::sky.g), srgb_byte_value(style::sky.b), 1.0f);
+  api_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  api_.Enable(GL_DEPTH_TEST);
+  api_.DepthFunc(GL_LESS);
+  api_.Enable(GL_CULL_FACE);
+  api_.CullFace(GL_BACK);
+
+  lit_program_.use();
+  api_.ActiveTexture(GL_TEXTURE0);
+  api_.BindTexture(GL_TEXTURE_2D, shadow_map_.texture());
+  api_.Uniform1i(lit_.shadow_map, 0);
+  api_.Uniform1i(lit_.shadows, options.shadows ? 1 : 0);
+  set(api_, lit_.view_projection, camera.projection * camera.view);
+  set(api_, lit_.light, frustum_.view_projection);
+  api_.Uniform1f(lit_.shadow_texel, frustum_.texel_size);
+  const float step = 1.0f / static_cast<float>(shadow_map_.size());
+  api_.Uniform2f(lit_.shadow_step, step, step);
+  set(api_, lit_.to_sun, to_sun);
+  set(api_, lit_.sun, sun.color * (std::max(sun.intensity, 0.0f) / style::reference_sun_lux));
+  set(api_, lit_.sky, style::sky_light);
+  set(api_, lit_.ground, style::ground_light);
+  set(api_, lit_.camera, camera.position);
+  set(api_, lit_.highlight_colour, style::selection);
+  for (const auto& mesh : meshes_.meshes()) {
+    set(api_, lit_.base_colour, glm::vec3(mesh->base_colour));
+    api_.Uniform1f(lit_.highlight, highlight(world, mesh->entity));
+    draw_mesh(api_, *mesh);
+    ++stats_.draws;
+  }
+  api_.BindVertexArray(0);
+  api_.BindTexture(GL_TEXTURE_2D, 0);
+  api_.UseProgram(0);
+  api_.Disable(GL_CULL_FACE);
+  api_.Disable(GL_DEPTH_TEST);
+}
+
+float SceneRenderer::highlight(const ecs::World& world, ecs::Entity entity) const {
+  const Selected* selected = world.find_read<Selected>(entity);
+  if (selected == nullptr) return 0.0f;
+  if (world.tick() < selected->since_tick) return 1.0f;
+  const float since = static_cast<float>(world.tick() - selected->since_tick);
+  return std::min(1.0f, since / static_cast<float>(style::selection_fade_ticks));
+}
+
+}  // namespace sks::render

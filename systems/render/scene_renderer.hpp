@@ -1,0 +1,84 @@
+#pragma once
+// Draws the presentation site: a shadow pass from the sun into a depth map fitted to the site,
+// then one lit pass (sun with PCF shadows on everything, ground included; a sky term; the
+// selected building tinted with a rim), gamma-correct, into the current framebuffer. Reads the
+// World, never writes it; the same World and size give the same pixels every time. Meshes are
+// uploaded once and again only when their DeformedMesh changes; the shadow map is rendered again
+// only when the drawn geometry or the sun changes.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "engine/ecs/world.hpp"
+#include "engine/gfx/gl.hpp"
+#include "engine/gfx/shader_program.hpp"
+#include "systems/render/hud_line.hpp"
+#include "systems/render/light_frustum.hpp"
+#include "systems/render/scene_mesh_buffers.hpp"
+#include "systems/render/shadow_map.hpp"
+
+namespace sks::render {
+
+struct SceneRenderOptions {
+  bool shadows = true;
+  std::optional<std::uint32_t> viewpoint;  // draw from this Viewpoint (its `order`), not the camera
+};
+
+struct SceneFrameStats {
+  bool shadow_pass = false;  // the shadow map was rendered for this frame
+  std::size_t draws = 0;     // meshes drawn in the lit pass
+};
+
+class SceneRenderer {
+ public:
+  inline static constexpr int default_shadow_map_size = 2048;
+
+  // Uses the GL table of the current context (gl::current()), which must be current for every
+  // later call and for the destructor. Throws if there is none or a shader does not build.
+  explicit SceneRenderer(int shadow_map_size = default_shadow_map_size);
+  SceneRenderer(const gl::Api& api, int shadow_map_size = default_shadow_map_size);
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  // One frame into the current framebuffer, width x height pixels. Throws std::runtime_error
+  // when options.viewpoint names no viewpoint.
+  void render(const ecs::World& world, int framebuffer_width, int framebuffer_height,
+              const SceneRenderOptions& options = {});
+  // `text` over the top-left corner of what render() drew.
+  void render_hud_line(std::string_view text, int framebuffer_width, int framebuffer_height);
+
+  // Renders the shadow map now, cached or not (benchmarks measure it alone).
+  void render_shadow_pass(const ecs::World& world);
+
+  const SceneFrameStats& last_frame() const { return stats_; }
+  std::size_t upload_count() const { return meshes_.upload_count(); }
+
+ private:
+  struct LitUniforms {
+    GLint view_projection, shadow_map, light, shadow_texel, shadow_step, shadows, to_sun, sun, sky, ground,
+        base_colour, camera, highlight, highlight_colour;
+  };
+
+  // Uploads what changed; true when the shadow map must be rendered again.
+  bool update_geometry(const ecs::World& world);
+  void draw_shadow_map();
+  void draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options);
+  float highlight(const ecs::World& world, ecs::Entity entity) const;
+
+  const gl::Api& api_;
+  gfx::ShaderProgram shadow_program_;
+  gfx::ShaderProgram lit_program_;
+  GLint shadow_light_uniform_;
+  LitUniforms lit_;
+  ShadowMap shadow_map_;
+  SceneMeshBuffers meshes_;
+  HudLine hud_;
+  SiteBounds bounds_;
+  LightFrustum frustum_;
+  bool shadow_map_current_ = false;
+  SceneFrameStats stats_;
+};
+
+}  // namespace sks::render

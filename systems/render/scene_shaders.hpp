@@ -1,0 +1,89 @@
+#pragma once
+// GLSL for the presentation scene: a depth-only pass from the sun into the shadow map, and one
+// lit pass (Lambert sun with 3x3 PCF shadows, a hemisphere sky term, the selection's tint and
+// rim) that writes sRGB, since the default framebuffers we draw into are not sRGB-capable.
+
+namespace sks::render::shaders {
+
+inline constexpr const char* shadow_vertex = R"glsl(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_light;
+void main() { gl_Position = u_light * vec4(a_position, 1.0); }
+)glsl";
+
+inline constexpr const char* shadow_fragment = R"glsl(#version 330 core
+void main() {}
+)glsl";
+
+inline constexpr const char* lit_vertex = R"glsl(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_view_projection;
+out vec3 v_world;
+out vec3 v_normal;
+void main() {
+  v_world = a_position;
+  v_normal = a_normal;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
+)glsl";
+
+// Shadow lookups move the receiver along its normal by about a texel, more where the sun grazes
+// it (normal-offset shadows), and compare a hair closer to the light: together with the shadow
+// pass's slope-scaled polygon offset this keeps lit faces free of acne without detaching shadows.
+// Each sampler2DShadow tap is a hardware 2x2 comparison, so 3x3 taps soften edges over 1.5 texels.
+inline constexpr const char* lit_fragment = R"glsl(#version 330 core
+in vec3 v_world;
+in vec3 v_normal;
+
+uniform sampler2DShadow u_shadow_map;
+uniform mat4 u_light;
+uniform float u_shadow_texel;     // metres per texel
+uniform vec2 u_shadow_step;       // 1 / map size
+uniform int u_shadows;
+uniform vec3 u_to_sun;
+uniform vec3 u_sun;               // irradiance, linear
+uniform vec3 u_sky;
+uniform vec3 u_ground;
+uniform vec3 u_base_colour;
+uniform vec3 u_camera;
+uniform float u_highlight;        // 0..1
+uniform vec3 u_highlight_colour;
+
+out vec4 frag_colour;
+
+float lit_fraction(vec3 n, float n_dot_l) {
+  if (u_shadows == 0) return 1.0;
+  vec3 p = v_world + n * (1.5 * u_shadow_texel * (1.0 - n_dot_l) + 0.5 * u_shadow_texel);
+  vec4 q = u_light * vec4(p, 1.0);
+  vec3 s = q.xyz / q.w * 0.5 + 0.5;
+  if (s.z > 1.0) return 1.0;
+  float depth = s.z - 0.0005;
+  float sum = 0.0;
+  for (int y = -1; y <= 1; ++y)
+    for (int x = -1; x <= 1; ++x) sum += texture(u_shadow_map, vec3(s.xy + vec2(x, y) * u_shadow_step, depth));
+  return sum / 9.0;
+}
+
+vec3 srgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+void main() {
+  vec3 n = normalize(v_normal);
+  float n_dot_l = max(dot(n, u_to_sun), 0.0);
+  float shadow = n_dot_l > 0.0 ? lit_fraction(n, n_dot_l) : 0.0;
+  vec3 ambient = mix(u_ground, u_sky, 0.5 + 0.5 * n.y);
+  vec3 colour = u_base_colour * (ambient + u_sun * (n_dot_l * shadow));
+  if (u_highlight > 0.0) {
+    float facing = max(dot(n, normalize(u_camera - v_world)), 0.0);
+    float rim = pow(1.0 - facing, 3.0);
+    colour = mix(colour, u_highlight_colour * (0.4 + 0.6 * n_dot_l * shadow), 0.35 * u_highlight);
+    colour += u_highlight_colour * rim * 0.8 * u_highlight;
+  }
+  frag_colour = vec4(srgb(colour), 1.0);
+}
+)glsl";
+
+}  // namespace sks::render::shaders

@@ -1,0 +1,35 @@
+#pragma once
+// What the scene renderer draws for a mesh entity, and the box around all of it: a building's
+// DeformedMesh where it has one (same vertex order as its SceneMesh, whose indices apply), its
+// SceneMesh's rest positions and normals otherwise.
+
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "components/deformed_mesh.hpp"
+#include "components/scene_mesh.hpp"
+#include "engine/ecs/world.hpp"
+
+namespace sks::render {
+
+struct ShownGeometry {
+  std::span<const glm::vec3> positions;
+  std::span<const glm::vec3> normals;
+  const DeformedMesh* deformed = nullptr;  // null: the rest geometry
+};
+
+// Throws std::logic_error when a DeformedMesh does not match its SceneMesh's vertex count, or a
+// mesh's normals do not match its positions (the systems that fill them must keep them so).
+ShownGeometry shown_geometry(const ecs::World& world, ecs::Entity entity, const SceneMesh& mesh);
+
+struct SiteBounds {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+  bool empty = true;  // no vertex at all
+};
+
+// The axis-aligned box around the shown geometry of every SceneMesh entity.
+SiteBounds site_bounds(const ecs::World& world);
+
+}  // namespace sks::render

@@ -1,0 +1,235 @@
+#include "systems/render/scene_renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "components/building.hpp"
+#include "components/deformed_mesh.hpp"
+#include "components/scene_mesh.hpp"
+#include "components/selected.hpp"
+#include "components/sun.hpp"
+#include "engine/gfx/image_io.hpp"
+#include "engine/platform/headless_context.hpp"
+#include "game/scene/presentation_scene.hpp"
+#include "game/scene/scene_setup.hpp"
+#include "systems/render/scene_camera.hpp"
+
+namespace sks::render {
+namespace {
+
+const std::filesystem::path source_dir = SKETCHSTAGE_SOURCE_DIR;
+
+int luminance(const std::uint8_t* p) { return (p[0] * 3 + p[1] * 6 + p[2]) / 10; }
+
+int different_pixels(const gfx::Rgba8Image& a, const gfx::Rgba8Image& b, int tolerance = 0) {
+  int count = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); i += 4)
+    for (std::size_t c = 0; c < 3; ++c)
+      if (std::abs(a.pixels[i + c] - b.pixels[i + c]) > tolerance) {
+        ++count;
+        break;
+      }
+  return count;
+}
+
+struct ScreenPoint {
+  int x = -1;
+  int y = -1;
+  bool on_screen = false;
+};
+
+ScreenPoint project(const ecs::World& world, glm::vec3 p, int width, int height,
+                    std::optional<std::uint32_t> viewpoint = {}) {
+  const SceneCamera camera = scene_camera(world, static_cast<float>(width) / static_cast<float>(height), viewpoint);
+  const glm::vec4 clip = camera.projection * camera.view * glm::vec4(p, 1.0f);
+  if (clip.w <= 0.0f) return {};
+  const float x = (clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(width);
+  const float y = (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(height);
+  const ScreenPoint s{static_cast<int>(x), static_cast<int>(y), true};
+  return {s.x, s.y, s.x >= 0 && s.y >= 0 && s.x < width && s.y < height};
+}
+
+class DemoSiteRendering : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { scene_ = new game::PresentationScene(game::load_presentation_scene(demo_site())); }
+  static void TearDownTestSuite() {
+    delete scene_;
+    scene_ = nullptr;
+  }
+  static std::filesystem::path demo_site() { return source_dir / "assets/scenes/demo_site.gltf"; }
+
+  void SetUp() override {
+    game::add_scene_to_world(world_, *scene_);
+    world_.set_tick(600);
+  }
+
+  gfx::Rgba8Image render(const SceneRenderOptions& options = {}) {
+    renderer_.render(world_, width_, height_, options);
+    return context_.read_pixels();
+  }
+
+  ecs::Entity building(std::size_t i) {
+    std::size_t seen = 0;
+    ecs::Entity found;
+    world_.view<const Building>().each([&](ecs::Entity e, const Building&) {
+      if (seen++ == i) found = e;
+    });
+    return found;
+  }
+
+  static game::PresentationScene* scene_;
+  const int width_ = 320;
+  const int height_ = 180;
+  platform::HeadlessContext context_{{320, 180}};
+  SceneRenderer renderer_{context_.gl(), 1024};
+  ecs::World world_;
+};
+
+game::PresentationScene* DemoSiteRendering::scene_ = nullptr;
+
+TEST_F(DemoSiteRendering, ShowsTheSiteUnderTheSky) {
+  const gfx::Rgba8Image image = render();
+  EXPECT_EQ(renderer_.last_frame().draws, scene_->buildings.size() + scene_->scenery.size());
+  EXPECT_TRUE(renderer_.last_frame().shadow_pass);
+  // The sky fills the top rows; the site (not sky-coloured) a row below the horizon.
+  const std::uint8_t* sky = image.pixel(width_ / 2, 2);
+  EXPECT_GT(sky[2], sky[0]) << "blue sky";
+  EXPECT_GT(different_pixels(image, gfx::Rgba8Image{width_, height_, std::vector<std::uint8_t>(image.pixels.size(), 0)}), 0);
+  int site = 0;
+  for (int x = 0; x < width_; ++x) site += (image.pixel(x, height_ * 4 / 5)[2] != sky[2]) ? 1 : 0;
+  EXPECT_GT(site, width_ * 9 / 10);
+}
+
+// Each tower's axis at half its height casts its shadow onto the ground down the sun's direction;
+// where the overview sees that point, shadows on must darken it.
+TEST_F(DemoSiteRendering, TowersCastShadowsOntoTheGround) {
+  const std::uint32_t overview = 1;
+  const gfx::Rgba8Image lit = render({false, overview});
+  const gfx::Rgba8Image shadowed = render({true, overview});
+  EXPECT_GT(different_pixels(lit, shadowed, 8), width_ * height_ / 50);
+  const glm::vec3 d = glm::normalize(world_.read_singleton<Sun>()->direction);
+  int seen = 0;
+  int darkened = 0;
+  for (const game::SceneBuilding& b : scene_->buildings) {
+    glm::vec3 lo = b.mesh.positions[0];
+    glm::vec3 hi = lo;
+    for (const glm::vec3& p : b.mesh.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    const glm::vec3 mid{0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y), 0.5f * (lo.z + hi.z)};
+    const glm::vec3 on_ground = mid - d * ((mid.y - lo.y) / d.y);
+    const ScreenPoint s = project(world_, on_ground, width_, height_, overview);
+    if (!s.on_screen) continue;
+    ++seen;
+    if (luminance(shadowed.pixel(s.x, s.y)) < luminance(lit.pixel(s.x, s.y)) * 3 / 4) ++darkened;
+  }
+  ASSERT_GE(seen, 3);
+  EXPECT_GE(darkened * 2, seen) << darkened << " of " << seen << " shadow points are darkened";
+}
+
+TEST_F(DemoSiteRendering, TurningTheSunMovesTheShadows) {
+  const gfx::Rgba8Image before = render();
+  world_.singleton<Sun>().direction = glm::normalize(glm::vec3(0.5f, -0.6f, 0.3f));
+  const gfx::Rgba8Image after = render();
+  EXPECT_TRUE(renderer_.last_frame().shadow_pass) << "a new sun needs a new shadow map";
+  EXPECT_GT(different_pixels(before, after, 8), width_ * height_ / 50);
+}
+
+TEST_F(DemoSiteRendering, TheSelectedBuildingAndOnlyItChanges) {
+  const gfx::Rgba8Image plain = render();
+  world_.emplace<Selected>(building(0), Selected{0});
+  const gfx::Rgba8Image selected = render();
+  EXPECT_FALSE(renderer_.last_frame().shadow_pass) << "selecting changes no geometry";
+  // Only where the building is: everything outside its projected box is as it was.
+  const game::SceneBuilding& b = scene_->buildings[0];
+  int min_x = width_, min_y = height_, max_x = -1, max_y = -1;
+  for (const glm::vec3& p : b.mesh.positions) {
+    const ScreenPoint s = project(world_, p, width_, height_);
+    min_x = std::min(min_x, s.x);
+    min_y = std::min(min_y, s.y);
+    max_x = std::max(max_x, s.x);
+    max_y = std::max(max_y, s.y);
+  }
+  int inside = 0;
+  int outside = 0;
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      const std::uint8_t* a = plain.pixel(x, y);
+      const std::uint8_t* c = selected.pixel(x, y);
+      if (a[0] == c[0] && a[1] == c[1] && a[2] == c[2]) continue;
+      (x >= min_x - 1 && x <= max_x + 1 && y >= min_y - 1 && y <= max_y + 1 ? inside : outside) += 1;
+    }
+  EXPECT_GT(inside, 20);
+  EXPECT_EQ(outside, 0);
+}
+
+TEST_F(DemoSiteRendering, ADeformedBuildingChangesItsSilhouetteAndIsUploadedOncePerRevision) {
+  const gfx::Rgba8Image rest = render();
+  const std::size_t uploads = renderer_.upload_count();
+  const ecs::Entity tower = building(0);
+  const SceneMesh& mesh = world_.read<SceneMesh>(tower);
+  float base = mesh.positions[0].y;
+  for (const glm::vec3& p : mesh.positions) base = std::min(base, p.y);
+  DeformedMesh deformed{mesh.positions, mesh.normals, 1};
+  for (glm::vec3& p : deformed.positions) p.y = base + (p.y - base) * 1.6f;  // stretched up
+  world_.emplace<DeformedMesh>(tower, deformed);
+  const gfx::Rgba8Image stretched = render();
+  EXPECT_EQ(renderer_.upload_count(), uploads + 1);
+  EXPECT_TRUE(renderer_.last_frame().shadow_pass);
+  EXPECT_GT(different_pixels(rest, stretched, 8), 50);
+
+  const gfx::Rgba8Image again = render();
+  EXPECT_EQ(renderer_.upload_count(), uploads + 1) << "the same revision is not uploaded again";
+  EXPECT_FALSE(renderer_.last_frame().shadow_pass) << "nor is the shadow map rendered again";
+  EXPECT_EQ(different_pixels(stretched, again), 0);
+
+  world_.get<DeformedMesh>(tower) = DeformedMesh{mesh.positions, mesh.normals, 2};
+  const gfx::Rgba8Image back = render();
+  EXPECT_EQ(renderer_.upload_count(), uploads + 2);
+  EXPECT_EQ(different_pixels(rest, back), 0) << "the rest shape again, the rest picture again";
+}
+
+TEST_F(DemoSiteRendering, TheSameWorldGivesTheSamePixelsInAFreshRenderer) {
+  const gfx::Rgba8Image first = render();
+  gfx::Rgba8Image second;
+  {
+    SceneRenderer fresh(context_.gl(), 1024);
+    fresh.render(world_, width_, height_);
+    second = context_.read_pixels();
+  }
+  EXPECT_EQ(first.pixels, second.pixels);
+}
+
+TEST_F(DemoSiteRendering, AskingForAViewpointTheSceneLacksThrows) {
+  EXPECT_THROW(renderer_.render(world_, width_, height_, {true, 99u}), std::runtime_error);
+}
+
+// Golden images (tests/systems/render/golden): small, compared with a tolerance so that another
+// llvmpipe build may differ by rounding. SKETCHSTAGE_UPDATE_GOLDEN=1 writes them anew.
+class DemoSiteGolden : public DemoSiteRendering, public ::testing::WithParamInterface<std::uint32_t> {};
+
+TEST_P(DemoSiteGolden, MatchesTheReferenceImage) {
+  const std::uint32_t viewpoint = GetParam();
+  const gfx::Rgba8Image image = render({true, viewpoint});
+  const std::filesystem::path golden =
+      source_dir / "tests/systems/render/golden" / ("demo_site_viewpoint_" + std::to_string(viewpoint) + ".png");
+  const char* update = std::getenv("SKETCHSTAGE_UPDATE_GOLDEN");
+  if (update != nullptr && std::string(update) == "1") gfx::write_png(golden, image.width, image.height, image.pixels);
+  const gfx::Rgba8Image expected = gfx::read_image_rgba8(golden);
+  ASSERT_EQ(expected.width, image.width);
+  ASSERT_EQ(expected.height, image.height);
+  EXPECT_LE(different_pixels(expected, image, 12), width_ * height_ / 200) << "more than 0.5% of pixels differ";
+}
+
+INSTANTIATE_TEST_SUITE_P(TwoViewpoints, DemoSiteGolden, ::testing::Values(0u, 1u));
+
+}  // namespace
+}  // namespace sks::render
