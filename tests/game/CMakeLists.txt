@@ -50,7 +50,7 @@ set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "verify")
 add_test(NAME cli_draw_without_display COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DOUT=${cli_dir}/nodisplay.ssrec
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_draw_without_display.cmake)
 
-# Scenes: the summary of the shipped demo site, and a refused file's one-line message.
+# Scenes: the summary of the shipped demo site, a refused file's one-line message, a rendered frame.
 set(demo_site ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf)
 file(WRITE ${cli_dir}/cyclic.gltf "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"children\":[1]},{\"children\":[0]}]}")
 add_test(NAME cli_scene_check_demo_site COMMAND ${cli} scene check ${demo_site})
@@ -60,6 +60,10 @@ add_test(NAME cli_scene_check_refuses_a_cycle COMMAND ${cli} scene check ${cli_d
 set_tests_properties(cli_scene_check_refuses_a_cycle PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_scene_check_names_the_fault COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DSCENE=${cli_dir}/cyclic.gltf
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_scene_error.cmake)
+add_test(NAME cli_scene_render_writes_a_png COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DSCENE=${demo_site} -DDIR=${cli_dir}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_scene_render.cmake)
+add_test(NAME cli_scene_render_bad_size COMMAND ${cli} scene render ${demo_site} --out ${cli_dir}/bad.png --size 3x)
+set_tests_properties(cli_scene_render_bad_size PROPERTIES WILL_FAIL TRUE)
 
 set(studio_script ${CMAKE_SOURCE_DIR}/assets/scripts/studio_animal.txt)
 add_test(NAME cli_studio_saves_and_exports

@@ -5,6 +5,11 @@ sketchstage_test(render_tests
     finished_stroke_cache_test.cpp
     stroke_font_test.cpp
     studio_overlay_test.cpp
+    shown_geometry_test.cpp
+    light_frustum_test.cpp
+    scene_camera_test.cpp
+    hud_line_test.cpp
+    scene_mesh_buffers_test.cpp
   LIBS sketchstage_render sketchstage_platform
   PROPERTIES LABELS render)
 

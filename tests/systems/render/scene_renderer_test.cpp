@@ -208,6 +208,14 @@ TEST_F(DemoSiteRendering, TheSameWorldGivesTheSamePixelsInAFreshRenderer) {
   EXPECT_EQ(first.pixels, second.pixels);
 }
 
+TEST_F(DemoSiteRendering, RenderingDoesNotChangeTheWorld) {
+  world_.emplace<Selected>(building(2), Selected{590});
+  const std::uint64_t before = world_.state_hash(ecs::HashMode::full).combined;
+  render();
+  renderer_.render_hud_line("mode: present", width_, height_);
+  EXPECT_EQ(world_.state_hash(ecs::HashMode::full).combined, before);
+}
+
 TEST_F(DemoSiteRendering, AskingForAViewpointTheSceneLacksThrows) {
   EXPECT_THROW(renderer_.render(world_, width_, height_, {true, 99u}), std::runtime_error);
 }

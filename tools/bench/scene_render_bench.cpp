@@ -1,0 +1,63 @@
+// Frame time of the demo site at 1280x720 under OSMesa (llvmpipe) with a 2048x2048 shadow map:
+// the shadow map cached (the usual frame: geometry and sun unchanged), rendered again every frame
+// (a building deforming), no shadows, and the shadow pass alone. Each frame ends in glFinish, so
+// real time is the frame's wall time; llvmpipe rasterises on its own threads, so CPU time (this
+// thread only) undercounts.
+
+#include <benchmark/benchmark.h>
+
+#include "engine/platform/headless_context.hpp"
+#include "game/scene/presentation_scene.hpp"
+#include "game/scene/scene_setup.hpp"
+#include "systems/render/scene_renderer.hpp"
+
+namespace sks::bench {
+namespace {
+
+constexpr int width = 1280;
+constexpr int height = 720;
+
+struct DemoSite {
+  DemoSite() {
+    game::add_scene_to_world(world, game::load_presentation_scene(SKETCHSTAGE_SOURCE_DIR "/assets/scenes/demo_site.gltf"));
+  }
+  ecs::World world;
+  platform::HeadlessContext context{{width, height}};
+  render::SceneRenderer renderer{context.gl()};
+};
+
+enum class Shadows { cached, every_frame, off };
+
+void frame(benchmark::State& state, Shadows shadows) {
+  DemoSite site;
+  site.renderer.render(site.world, width, height);  // uploads and the first shadow map
+  site.context.gl().Finish();
+  for (auto _ : state) {
+    if (shadows == Shadows::every_frame) site.renderer.render_shadow_pass(site.world);
+    site.renderer.render(site.world, width, height, {shadows != Shadows::off, {}});
+    site.renderer.render_hud_line("mode: present  gesture: none", width, height);
+    site.context.gl().Finish();
+  }
+  state.SetLabel("1280x720, shadow map 2048");
+}
+
+void BM_SceneFrameShadowMapCached(benchmark::State& state) { frame(state, Shadows::cached); }
+void BM_SceneFrameShadowMapEveryFrame(benchmark::State& state) { frame(state, Shadows::every_frame); }
+void BM_SceneFrameNoShadows(benchmark::State& state) { frame(state, Shadows::off); }
+BENCHMARK(BM_SceneFrameShadowMapCached)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SceneFrameShadowMapEveryFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SceneFrameNoShadows)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ShadowPass(benchmark::State& state) {
+  DemoSite site;
+  site.renderer.render(site.world, width, height);
+  for (auto _ : state) {
+    site.renderer.render_shadow_pass(site.world);
+    site.context.gl().Finish();
+  }
+  state.SetLabel("2048x2048 depth, demo site");
+}
+BENCHMARK(BM_ShadowPass)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace sks::bench
