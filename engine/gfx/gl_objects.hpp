@@ -1,6 +1,7 @@
 #pragma once
-// Owning handles for GL buffer, vertex-array, texture and framebuffer objects. Like every GL object they belong to the
-// context that was current when they were made, which must be current again when they die.
+// Owning handles for GL buffer, vertex-array, texture and framebuffer objects. Like every GL object
+// they belong to the context that was current when they were made, which must be current again
+// when they die.
 
 #include <GL/glcorearb.h>
 
@@ -8,12 +9,14 @@
 
 namespace sks::gfx {
 
-class Buffer {
+// `Kind` says how one object of its kind is made and deleted.
+template <class Kind>
+class GlObject {
  public:
-  explicit Buffer(const gl::Api& api) : api_(api) { api_.GenBuffers(1, &id_); }
-  ~Buffer() { api_.DeleteBuffers(1, &id_); }
-  Buffer(const Buffer&) = delete;
-  Buffer& operator=(const Buffer&) = delete;
+  explicit GlObject(const gl::Api& api) : api_(api) { Kind::make(api_, id_); }
+  ~GlObject() { Kind::remove(api_, id_); }
+  GlObject(const GlObject&) = delete;
+  GlObject& operator=(const GlObject&) = delete;
   GLuint id() const { return id_; }
 
  private:
@@ -21,43 +24,26 @@ class Buffer {
   GLuint id_ = 0;
 };
 
-class VertexArray {
- public:
-  explicit VertexArray(const gl::Api& api) : api_(api) { api_.GenVertexArrays(1, &id_); }
-  ~VertexArray() { api_.DeleteVertexArrays(1, &id_); }
-  VertexArray(const VertexArray&) = delete;
-  VertexArray& operator=(const VertexArray&) = delete;
-  GLuint id() const { return id_; }
-
- private:
-  const gl::Api& api_;
-  GLuint id_ = 0;
+struct BufferKind {
+  static void make(const gl::Api& api, GLuint& id) { api.GenBuffers(1, &id); }
+  static void remove(const gl::Api& api, GLuint& id) { api.DeleteBuffers(1, &id); }
+};
+struct VertexArrayKind {
+  static void make(const gl::Api& api, GLuint& id) { api.GenVertexArrays(1, &id); }
+  static void remove(const gl::Api& api, GLuint& id) { api.DeleteVertexArrays(1, &id); }
+};
+struct TextureKind {
+  static void make(const gl::Api& api, GLuint& id) { api.GenTextures(1, &id); }
+  static void remove(const gl::Api& api, GLuint& id) { api.DeleteTextures(1, &id); }
+};
+struct FramebufferKind {
+  static void make(const gl::Api& api, GLuint& id) { api.GenFramebuffers(1, &id); }
+  static void remove(const gl::Api& api, GLuint& id) { api.DeleteFramebuffers(1, &id); }
 };
 
-class Texture {
- public:
-  explicit Texture(const gl::Api& api) : api_(api) { api_.GenTextures(1, &id_); }
-  ~Texture() { api_.DeleteTextures(1, &id_); }
-  Texture(const Texture&) = delete;
-  Texture& operator=(const Texture&) = delete;
-  GLuint id() const { return id_; }
-
- private:
-  const gl::Api& api_;
-  GLuint id_ = 0;
-};
-
-class Framebuffer {
- public:
-  explicit Framebuffer(const gl::Api& api) : api_(api) { api_.GenFramebuffers(1, &id_); }
-  ~Framebuffer() { api_.DeleteFramebuffers(1, &id_); }
-  Framebuffer(const Framebuffer&) = delete;
-  Framebuffer& operator=(const Framebuffer&) = delete;
-  GLuint id() const { return id_; }
-
- private:
-  const gl::Api& api_;
-  GLuint id_ = 0;
-};
+using Buffer = GlObject<BufferKind>;
+using VertexArray = GlObject<VertexArrayKind>;
+using Texture = GlObject<TextureKind>;
+using Framebuffer = GlObject<FramebufferKind>;
 
 }  // namespace sks::gfx
