@@ -1,8 +1,8 @@
 // Frame time of the demo site at 1280x720 under OSMesa (llvmpipe) with a 2048x2048 shadow map:
 // the shadow map cached (the usual frame: geometry and sun unchanged), rendered again every frame
 // (a building deforming), no shadows, and the shadow pass alone. Each frame ends in glFinish, so
-// real time is the frame's wall time; llvmpipe rasterises on its own threads, so CPU time (this
-// thread only) undercounts.
+// real time is the frame's wall time; CPU time is the whole process's (llvmpipe rasterises on its
+// own threads), the steadier figure on a shared machine.
 
 #include <benchmark/benchmark.h>
 
@@ -44,9 +44,9 @@ void frame(benchmark::State& state, Shadows shadows) {
 void BM_SceneFrameShadowMapCached(benchmark::State& state) { frame(state, Shadows::cached); }
 void BM_SceneFrameShadowMapEveryFrame(benchmark::State& state) { frame(state, Shadows::every_frame); }
 void BM_SceneFrameNoShadows(benchmark::State& state) { frame(state, Shadows::off); }
-BENCHMARK(BM_SceneFrameShadowMapCached)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SceneFrameShadowMapEveryFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SceneFrameNoShadows)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SceneFrameShadowMapCached)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_SceneFrameShadowMapEveryFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_SceneFrameNoShadows)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_ShadowPass(benchmark::State& state) {
   DemoSite site;
@@ -57,7 +57,7 @@ void BM_ShadowPass(benchmark::State& state) {
   }
   state.SetLabel("2048x2048 depth, demo site");
 }
-BENCHMARK(BM_ShadowPass)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ShadowPass)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 }  // namespace sks::bench
