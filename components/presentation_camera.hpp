@@ -1,6 +1,7 @@
 #pragma once
 // The presentation's camera, a singleton: where it is now, and the move between two viewpoints
-// it may be making (position interpolated, orientation by slerp, eased in and out).
+// it may be making (position swung around the site's centre, orientation by slerp, eased in and
+// out).
 // Looks down its local -z with +y up, as glTF cameras do.
 
 #include <cstdint>
@@ -21,17 +22,24 @@ struct PresentationCamera {
   float znear = 0.5f;
   float zfar = 2000.0f;
 
-  std::uint32_t viewpoint = 0;         // the viewpoint it is at, or moving to
-  std::uint32_t from_viewpoint = 0;    // where the current move started
-  std::uint32_t move_tick = 0;         // ticks into the move
-  std::uint32_t move_ticks = 0;        // its length; 0: not moving
+  std::uint32_t viewpoint = 0;  // the viewpoint it is at, or moving to
+  // Where the current move started (a viewpoint, or wherever an earlier move was interrupted).
+  glm::vec3 from_position{0.0f};
+  glm::vec3 orbit_centre{0.0f};  // the site's centre: the move's position swings around it
+  glm::quat from_orientation{1.0f, 0.0f, 0.0f, 0.0f};
+  float from_yfov = 0.8f;
+  bool orbiting = false;           // the presenter is dragging with the right button
+  glm::vec2 orbit_from{0.0f};      // canvas pixels where the drag was on the last tick
+  std::uint32_t move_tick = 0;   // ticks into the move
+  std::uint32_t move_ticks = 0;  // its length; 0: not moving
 
   bool moving() const { return move_ticks > 0 && move_tick < move_ticks; }
 
   static constexpr auto fields() {
     return std::make_tuple(&PresentationCamera::position, &PresentationCamera::orientation, &PresentationCamera::yfov,
                            &PresentationCamera::znear, &PresentationCamera::zfar, &PresentationCamera::viewpoint,
-                           &PresentationCamera::from_viewpoint, &PresentationCamera::move_tick, &PresentationCamera::move_ticks);
+                           &PresentationCamera::from_position, &PresentationCamera::orbit_centre, &PresentationCamera::from_orientation, &PresentationCamera::from_yfov, &PresentationCamera::orbiting, &PresentationCamera::orbit_from,
+                           &PresentationCamera::move_tick, &PresentationCamera::move_ticks);
   }
 };
 

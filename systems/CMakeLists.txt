@@ -48,6 +48,15 @@ add_library(sketchstage_systems STATIC
   building/building_frame.cpp
   building/skeleton_deformation.cpp
   building/deformation_easing.cpp
+  building/building_shape_system.cpp
+  camera/quaternion_slerp.cpp
+  camera/camera_system.cpp
+  camera/walkthrough_keys.cpp
+  camera/free_orbit.cpp
+  presentation/screen_projection.cpp
+  presentation/id_buffer.cpp
+  dispatch/building_operators.cpp
+  dispatch/operator_dispatch.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 
