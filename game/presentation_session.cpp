@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "components/automatic_layout.hpp"
 #include "components/building.hpp"
 #include "components/deformed_mesh.hpp"
 #include "components/edit_history.hpp"
@@ -19,6 +20,7 @@
 #include "systems/building/building_shape_system.hpp"
 #include "systems/camera/camera_system.hpp"
 #include "systems/camera/walkthrough_keys.hpp"
+#include "systems/layout/automatic_layout_system.hpp"
 #include "systems/pointer/pointer_system.hpp"
 #include "systems/recognition/gesture_classifier.hpp"
 #include "systems/recognition/gesture_recognition_system.hpp"
@@ -44,6 +46,7 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
           {"gestures", systems::recognize_gestures},
           {"walkthrough", systems::walk_viewpoints_by_keys},
           {"camera", systems::move_camera},
+          {"layout", systems::run_automatic_layout},
           {"buildings", systems::shape_buildings},
       },
       seed);
@@ -59,6 +62,7 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
   world.register_component<DeformedMesh>();
   world.register_component<PresentationCamera>();
   world.register_component<Selected>();
+  world.register_component<AutomaticLayout>();
   world.singleton<recognition::GestureClassifier>().set_json = gestures_json;
   add_scene_to_world(world, scene);
   // The site as the file left it, before the first input arrives.

@@ -54,6 +54,11 @@ add_library(sketchstage_systems STATIC
   camera/walkthrough_keys.cpp
   presentation/screen_projection.cpp
   presentation/id_buffer.cpp
+  presentation/occlusion.cpp
+  layout/bend_lean.cpp
+  layout/layout_forces.cpp
+  layout/layout_integrator.cpp
+  layout/automatic_layout_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 

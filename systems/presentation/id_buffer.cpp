@@ -44,7 +44,7 @@ void rasterise(const Projected& a, const Projected& b, const Projected& c, int w
 
 }  // namespace
 
-IdBuffer::IdBuffer(const ecs::World& world, int scale) : scale_(std::max(1, scale)) {
+IdBuffer::IdBuffer(const ecs::World& world, int scale, bool keep_coverage) : scale_(std::max(1, scale)) {
   const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
   const ecs::Pool<Building>* pool = world.find_pool<Building>();
   if (camera == nullptr || pool == nullptr) return;
@@ -70,6 +70,7 @@ IdBuffer::IdBuffer(const ecs::World& world, int scale) : scale_(std::max(1, scal
     const std::uint32_t id = static_cast<std::uint32_t>(buildings_.size());
     BuildingRaster raster{e, 0, 0};
     std::fill(mine.begin(), mine.end(), std::uint8_t{0});
+    if (keep_coverage) coverage_starts_.push_back(coverage_.size());
     for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3)
       rasterise(points[mesh->indices[t]], points[mesh->indices[t + 1]], points[mesh->indices[t + 2]], width_, height_,
                 [&](int x, int y, double depth) {
@@ -77,6 +78,7 @@ IdBuffer::IdBuffer(const ecs::World& world, int scale) : scale_(std::max(1, scal
                   if (!mine[i]) {
                     mine[i] = 1;
                     ++raster.covered;
+                    if (keep_coverage) coverage_.push_back(static_cast<std::uint32_t>(i));
                   }
                   if (depth < depth_[i]) {
                     depth_[i] = depth;
@@ -87,6 +89,12 @@ IdBuffer::IdBuffer(const ecs::World& world, int scale) : scale_(std::max(1, scal
   }
   for (const std::uint32_t id : ids_)
     if (id != no_building) ++buildings_[id].visible;
+}
+
+std::span<const std::uint32_t> IdBuffer::coverage(std::uint32_t index) const {
+  if (index >= coverage_starts_.size()) return {};
+  const std::size_t end = index + 1 < coverage_starts_.size() ? coverage_starts_[index + 1] : coverage_.size();
+  return std::span<const std::uint32_t>(coverage_).subspan(coverage_starts_[index], end - coverage_starts_[index]);
 }
 
 std::uint32_t IdBuffer::at(int x, int y) const {

@@ -8,5 +8,6 @@ add_executable(sketchstage_bench
   contour_bench.cpp
   posturing_bench.cpp
   recognition_bench.cpp
+  layout_bench.cpp
 )
 target_link_libraries(sketchstage_bench PRIVATE sketchstage_game benchmark::benchmark benchmark::benchmark_main)

@@ -43,6 +43,28 @@ TEST(IdBuffer, PicksThroughTheDeformedGeometry) {
   EXPECT_EQ(IdBuffer(world).building_at(above), e);
 }
 
+TEST(IdBuffer, KeepsEachBuildingsCoverageWhenAskedAndOnlyThen) {
+  ecs::World world;
+  test::add_box(world, 0, -100, 40, 10, 30);
+  test::add_box(world, 10, -60, 10, 10, 20);
+  test::place_camera(world, {0, 10, 0});
+  const IdBuffer plain(world);
+  EXPECT_TRUE(plain.coverage(0).empty());
+  const IdBuffer kept(world, 4, true);
+  for (std::uint32_t b = 0; b < 2; ++b) {
+    EXPECT_EQ(kept.buildings()[b].covered, plain.buildings()[b].covered);
+    EXPECT_EQ(kept.buildings()[b].visible, plain.buildings()[b].visible);
+    ASSERT_EQ(kept.coverage(b).size(), kept.buildings()[b].covered);
+    std::uint64_t nearest = 0;
+    for (const std::uint32_t p : kept.coverage(b)) {
+      ASSERT_LT(p, static_cast<std::uint32_t>(kept.width() * kept.height()));
+      if (kept.at_index(p) == b) ++nearest;
+    }
+    EXPECT_EQ(nearest, kept.buildings()[b].visible) << "a building is nearest only where it covers";
+  }
+  EXPECT_TRUE(kept.coverage(2).empty());
+}
+
 TEST(IdBuffer, NothingWithoutACamera) {
   ecs::World world;
   test::add_box(world, 0, -60, 10, 10, 20);
