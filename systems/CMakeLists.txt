@@ -57,6 +57,11 @@ add_library(sketchstage_systems STATIC
   presentation/id_buffer.cpp
   dispatch/building_operators.cpp
   dispatch/operator_dispatch.cpp
+  presentation/occlusion.cpp
+  layout/bend_lean.cpp
+  layout/layout_forces.cpp
+  layout/layout_integrator.cpp
+  layout/automatic_layout_system.cpp
 )
 target_link_libraries(sketchstage_systems PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
 
