@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "components/automatic_layout.hpp"
 #include "components/building.hpp"
 #include "components/deformed_mesh.hpp"
 #include "components/gesture.hpp"
@@ -19,6 +20,7 @@
 #include "engine/input/keys.hpp"
 #include "systems/camera/camera_system.hpp"
 #include "systems/dispatch/building_operators.hpp"
+#include "systems/layout/automatic_layout_system.hpp"
 #include "systems/presentation/id_buffer.hpp"
 #include "systems/presentation/screen_projection.hpp"
 
@@ -221,6 +223,17 @@ void apply_keys(ecs::World& world, PresentationMode& mode) {
       select(world, std::nullopt, 0);
       mode.state = PresentationState::viewing;
       mode.feedback = "nothing selected";
+    } else if (!ctrl && e.key == 'L') {
+      const AutomaticLayout* layout = world.read_singleton<AutomaticLayout>();
+      if (layout != nullptr && layout->running()) {
+        stop_automatic_layout(world);
+        mode.state = selected_building(world) ? PresentationState::sketch : PresentationState::viewing;
+        mode.feedback = "automatic layout stopped";
+      } else {
+        start_automatic_layout(world);
+        mode.state = PresentationState::automatic_layout;
+        mode.feedback = "automatic layout: moving occluders out of the way";
+      }
     } else if (!ctrl && e.key == 'I' && selected_building(world)) {
       mode.state = mode.state == PresentationState::inflation ? PresentationState::sketch : PresentationState::inflation;
       mode.feedback = mode.state == PresentationState::inflation ? "inflation mode: stroke across the outline" : "sketch mode";
@@ -243,6 +256,13 @@ void dispatch_gestures(ecs::World& world) {
   if (mode.state == PresentationState::camera_move) {
     if (camera != nullptr && camera->moving()) return;
     mode.state = mode.after_move;
+  }
+  if (mode.state == PresentationState::automatic_layout) {
+    const AutomaticLayout* layout = world.read_singleton<AutomaticLayout>();
+    if (layout == nullptr || !layout->running()) {
+      mode.state = selected_building(world) ? PresentationState::sketch : PresentationState::viewing;
+      mode.feedback = "automatic layout settled";
+    }
   }
   std::vector<std::pair<std::uint32_t, ecs::Entity>> waiting;
   world.view<const Stroke, const Gesture>().each([&](ecs::Entity e, const Stroke& s, const Gesture&) {

@@ -9,7 +9,8 @@
 //   outside deflates it;
 //   a rejected stroke changes nothing and says so.
 // A deformation becomes an OperatorCommand entity; apply_operator_commands applies it. Keys:
-// Escape deselects, I toggles inflation mode, Ctrl+Z / Ctrl+Shift+Z undo and redo operators.
+// Escape deselects, I toggles inflation mode, L starts or stops the automatic layout,
+// Ctrl+Z / Ctrl+Shift+Z undo and redo operators.
 // Strokes are hidden once taken: a gesture disappears when it has done its work.
 
 #include "engine/ecs/world.hpp"

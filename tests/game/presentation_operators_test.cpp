@@ -173,6 +173,19 @@ TEST(PresentationOperators, AChevronWalksToTheNextViewpoint) {
   EXPECT_EQ(s.world().read_singleton<PresentationCamera>()->viewpoint, 1u) << systems::presentation_hud_line(s.world());
 }
 
+TEST(PresentationOperators, LStartsTheAutomaticLayoutWhichSettlesAndHandsBack) {
+  Simulation s = demo();
+  Script script(s);
+  script.key("L");
+  play(s, script.text + "at " + std::to_string(script.tick + 1) + " end\n");
+  EXPECT_EQ(s.world().read_singleton<PresentationMode>()->state, PresentationState::automatic_layout);
+  Script later(s);
+  later.wait(900);
+  play(s, later.done());
+  EXPECT_EQ(s.world().read_singleton<PresentationMode>()->state, PresentationState::viewing) << systems::presentation_hud_line(s.world());
+  EXPECT_NE(systems::presentation_hud_line(s.world()).find("settled"), std::string::npos);
+}
+
 TEST(PresentationOperators, AWholePresentationVerifiesBitForBit) {
   test::TempDir dir;
   const std::filesystem::path journal_path = dir / "talk.ssrec";
