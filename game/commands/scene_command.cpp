@@ -8,6 +8,7 @@
 #include "game/commands/commands.hpp"
 #include "game/scene/presentation_scene.hpp"
 #include "game/scene/scene_setup.hpp"
+#include "systems/building/building_shape_system.hpp"
 #include "systems/render/scene_renderer.hpp"
 
 namespace sks::game {
@@ -30,6 +31,7 @@ int run_scene_render(const SceneImageOptions& options) {
                              (scene.viewpoints.empty() ? "" : " (0 to " + std::to_string(scene.viewpoints.size() - 1) + ")"));
   ecs::World world;
   add_scene_to_world(world, scene);
+  systems::shape_buildings(world);  // the buildings as the file's deformations shape them
   platform::HeadlessContext context({options.width, options.height});
   context.make_current();
   render::SceneRenderer renderer(context.gl());
