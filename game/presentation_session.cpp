@@ -38,8 +38,10 @@ std::uint64_t file_hash(const std::filesystem::path& path) { return content_hash
 
 }  // namespace
 
-std::filesystem::path presentation_gesture_set_path() {
-  return std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets" / "gestures" / "presentation.json";
+std::string presentation_gesture_set_text() {
+  const std::vector<std::uint8_t> bytes =
+      read_whole_file((std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets" / "gestures" / "presentation.json").string());
+  return std::string(bytes.begin(), bytes.end());
 }
 
 Simulation make_presentation_simulation(std::uint64_t seed, const PresentationScene& scene, const std::string& gestures_json) {
@@ -108,9 +110,7 @@ Simulation presentation_simulation_for(const journal::JournalHeader& header, con
     throw std::runtime_error(journal_path + ": the presentation's scene " + header.scene + " is not there");
   if (file_hash(scene) != header.scene_hash)
     throw std::runtime_error(journal_path + ": the presentation's scene " + header.scene + " has changed since it was recorded");
-  const std::vector<std::uint8_t> set = read_whole_file(presentation_gesture_set_path().string());
-  return make_presentation_simulation(header.seed, load_presentation_scene(scene),
-                                      std::string(reinterpret_cast<const char*>(set.data()), set.size()));
+  return make_presentation_simulation(header.seed, load_presentation_scene(scene), presentation_gesture_set_text());
 }
 
 }  // namespace sks::game

@@ -18,8 +18,8 @@ namespace sks::game {
 
 inline constexpr const char* presentation_mode = "presentation";
 
-// The shipped gesture set the presentation recognises strokes with.
-std::filesystem::path presentation_gesture_set_path();
+// The shipped gesture set the presentation recognises strokes with, as JSON text.
+std::string presentation_gesture_set_text();
 
 // `gestures_json`: a gesture set (empty: strokes are not recognised).
 Simulation make_presentation_simulation(std::uint64_t seed, const PresentationScene& scene, const std::string& gestures_json);

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <optional>
 
-#include "engine/core/atomic_file.hpp"
 #include "engine/core/hex.hpp"
 #include "engine/input/script.hpp"
 #include "engine/journal/journal_writer.hpp"
@@ -18,19 +17,10 @@
 
 namespace sks::game {
 
-namespace {
-
-std::string gesture_set_text() {
-  const std::vector<std::uint8_t> bytes = read_whole_file(presentation_gesture_set_path().string());
-  return std::string(bytes.begin(), bytes.end());
-}
-
-}  // namespace
-
 int run_present_script(const PresentOptions& options) {
   const PresentationScene scene = load_presentation_scene(options.scene_path);
   const input::InputTrack track = input::load_script(*options.script_path, tick_rate);
-  Simulation simulation = make_presentation_simulation(0, scene, gesture_set_text());
+  Simulation simulation = make_presentation_simulation(0, scene, presentation_gesture_set_text());
   TrackPlayer player(simulation, track);
   std::optional<journal::JournalWriter> journal;
   if (options.record_path) {

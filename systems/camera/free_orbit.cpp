@@ -10,6 +10,7 @@
 #include "engine/core/portable_math.hpp"
 #include "engine/input/input_frame.hpp"
 #include "engine/input/quantize.hpp"
+#include "systems/camera/quaternion_slerp.hpp"
 
 namespace sks::systems {
 
@@ -25,12 +26,6 @@ glm::dquat about(const glm::dvec3& unit_axis, double angle) {
   return {portable_cos(0.5 * angle), unit_axis.x * s, unit_axis.y * s, unit_axis.z * s};
 }
 
-glm::dvec3 turned(const glm::dquat& q, const glm::dvec3& v) {
-  const glm::dvec3 u(q.x, q.y, q.z);
-  const glm::dvec3 t = glm::cross(u, v) * 2.0;
-  return v + t * q.w + glm::cross(u, t);
-}
-
 // Turns the camera about the centre: yaw about +y, then pitch about its right, the pitch limited
 // so that the elevation stays between the bounds.
 void orbit(PresentationCamera& c, double yaw, double pitch) {
@@ -41,12 +36,12 @@ void orbit(PresentationCamera& c, double yaw, double pitch) {
   const double elevation = portable_atan2(offset.y, horizontal);
   pitch = std::clamp(elevation + pitch, lowest, highest) - elevation;
   const glm::dquat turn_y = about({0.0, 1.0, 0.0}, yaw);
-  offset = turned(turn_y, offset);
+  offset = camera::rotate(turn_y, offset);
   orientation = turn_y * orientation;
-  const glm::dvec3 right = turned(orientation, {1.0, 0.0, 0.0});
+  const glm::dvec3 right = camera::rotate(orientation, {1.0, 0.0, 0.0});
   // A positive pitch raises the camera: a turn about its right by minus the pitch moves the offset up.
   const glm::dquat turn_x = about(glm::normalize(glm::dvec3(right.x, 0.0, right.z)), -pitch);
-  offset = turned(turn_x, offset);
+  offset = camera::rotate(turn_x, offset);
   orientation = turn_x * orientation;
   c.position = glm::vec3(centre + offset);
   c.orientation = glm::quat(orientation);

@@ -63,6 +63,12 @@ glm::dvec3 swing(const glm::dvec3& centre, const glm::dvec3& from, const glm::dv
   return centre + turned * radius;
 }
 
+glm::dvec3 rotate(const glm::dquat& q, const glm::dvec3& v) {
+  const glm::dvec3 u(q.x, q.y, q.z);
+  const glm::dvec3 t = glm::cross(u, v) * 2.0;
+  return v + t * q.w + glm::cross(u, t);
+}
+
 double rotation_angle(const glm::dquat& a, const glm::dquat& b) {
   const double c = std::min(1.0, std::fabs(dot(normalised(a), normalised(b))));
   return 2.0 * portable_atan2(std::sqrt(1.0 - c * c), c);

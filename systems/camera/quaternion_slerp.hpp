@@ -15,6 +15,9 @@ glm::dquat slerp(const glm::dquat& a, const glm::dquat& b, double t);
 // a camera swings around the site instead of cutting through it.
 glm::dvec3 swing(const glm::dvec3& centre, const glm::dvec3& from, const glm::dvec3& to, double t);
 
+// v turned by the unit quaternion q: v + 2w (q x v) + 2 q x (q x v).
+glm::dvec3 rotate(const glm::dquat& q, const glm::dvec3& v);
+
 // The angle between two rotations, radians, 0 to pi.
 double rotation_angle(const glm::dquat& a, const glm::dquat& b);
 

@@ -5,17 +5,11 @@
 #include <glm/geometric.hpp>
 
 #include "engine/core/portable_math.hpp"
+#include "systems/camera/quaternion_slerp.hpp"
 
 namespace sks::presentation {
 
 namespace {
-
-// The rotation of a unit quaternion applied to v: v + 2 w (q x v) + 2 q x (q x v).
-glm::dvec3 rotate(const glm::dquat& q, const glm::dvec3& v) {
-  const glm::dvec3 u(q.x, q.y, q.z);
-  const glm::dvec3 t = glm::cross(u, v) * 2.0;
-  return v + t * q.w + glm::cross(u, t);
-}
 
 glm::dquat unit(const glm::quat& q) {
   const glm::dquat d(q);
@@ -34,9 +28,9 @@ glm::dvec3 ray_direction_of(const glm::dvec3& right, const glm::dvec3& up, const
 ScreenProjection::ScreenProjection(const PresentationCamera& camera) {
   const glm::dquat q = unit(camera.orientation);
   eye_ = glm::dvec3(camera.position);
-  right_ = rotate(q, {1.0, 0.0, 0.0});
-  up_ = rotate(q, {0.0, 1.0, 0.0});
-  forward_ = rotate(q, {0.0, 0.0, -1.0});
+  right_ = camera::rotate(q, {1.0, 0.0, 0.0});
+  up_ = camera::rotate(q, {0.0, 1.0, 0.0});
+  forward_ = camera::rotate(q, {0.0, 0.0, -1.0});
   const double half = 0.5 * static_cast<double>(camera.yfov);
   focal_ = 0.5 * canvas_height * portable_cos(half) / portable_sin(half);
   znear_ = camera.znear > 0.0f ? camera.znear : 0.1;

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/core/atomic_file.hpp"
 #include "engine/input/script.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/sim/track_player.hpp"
@@ -14,10 +13,7 @@
 
 namespace sks::test {
 
-inline std::string shipped_gestures() {
-  const std::vector<std::uint8_t> bytes = read_whole_file(game::presentation_gesture_set_path().string());
-  return std::string(bytes.begin(), bytes.end());
-}
+inline std::string shipped_gestures() { return game::presentation_gesture_set_text(); }
 
 // Plays `script` on `simulation`, a presentation of `scene_path`, recording it to `journal_path`.
 inline void record_presentation(Simulation& simulation, const std::filesystem::path& scene_path, const std::string& script,

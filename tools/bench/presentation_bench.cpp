@@ -3,7 +3,6 @@
 #include <string>
 
 #include "components/building.hpp"
-#include "engine/core/atomic_file.hpp"
 #include "engine/input/event.hpp"
 #include "engine/input/quantize.hpp"
 #include "game/presentation_session.hpp"
@@ -14,11 +13,6 @@ namespace {
 
 game::PresentationScene demo_site() {
   return game::load_presentation_scene(std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets/scenes/demo_site.gltf");
-}
-
-std::string shipped_gestures() {
-  const std::vector<std::uint8_t> bytes = read_whole_file(game::presentation_gesture_set_path().string());
-  return std::string(bytes.begin(), bytes.end());
 }
 
 input::InputEvent pen(input::EventKind kind, std::uint32_t tick, float x, float y) {
@@ -36,7 +30,7 @@ input::InputEvent pen(input::EventKind kind, std::uint32_t tick, float x, float 
 // its hint is recognised again), and one building easing into a new twist (its mesh deformed
 // again). Strokes of 60 samples are drawn over and over.
 void BM_PresentationTickDuringAGesture(benchmark::State& state) {
-  Simulation s = game::make_presentation_simulation(0, demo_site(), shipped_gestures());
+  Simulation s = game::make_presentation_simulation(0, demo_site(), game::presentation_gesture_set_text());
   ecs::Entity tower;
   s.world().view<const Building>().each([&](ecs::Entity e, const Building&) { tower = e; });
   std::uint32_t sample = 0;
