@@ -23,6 +23,7 @@ target_link_libraries(sketchstage_session PUBLIC sketchstage_systems sketchstage
 add_library(sketchstage_game STATIC
   user_data.cpp
   live_loop.cpp
+  session_view.cpp
   unfinished_sessions.cpp
   commands/verify_command.cpp
   commands/record_command.cpp
@@ -34,6 +35,8 @@ add_library(sketchstage_game STATIC
   commands/gestures_command.cpp
   commands/gestures_draw_command.cpp
   commands/present_command.cpp
+  commands/present_window_command.cpp
+  window_playback.cpp
   commands/hid_command.cpp
   commands/hid_device_command.cpp
   commands/scene_command.cpp

@@ -14,6 +14,7 @@ volatile std::sig_atomic_t stop_requested = 0;
 void request_stop(int) { stop_requested = 1; }
 
 void run_tick(const LiveSession& s, const TickObserver& after_tick) {
+  s.view.before_tick(s.simulation.world());
   const std::uint32_t tick = s.simulation.next_tick();
   const std::span<const input::InputEvent> events = s.gate.take(tick);
   s.simulation.step(events);
@@ -48,7 +49,7 @@ void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
     last_us = now_us;
     for (std::uint32_t i = 0; i < due; ++i) run_tick(s, after_tick);
     const platform::PixelSize size = s.window.framebuffer_size();
-    s.renderer.render(s.simulation.world(), size.width, size.height);
+    s.view.draw(s.simulation.world(), size.width, size.height, timestep.interpolation());
     s.window.swap_buffers();
   }
   s.window.poll_events();

@@ -1,7 +1,7 @@
 #pragma once
-// The loop of a live session, shared by `draw` and `studio`: poll the window, run the ticks that
+// The loop of a live session, shared by `draw`, `studio` and `present`: poll the window, run the ticks that
 // are due at the fixed rate with the gate's events (which the gate's recorder journals), close
-// each tick with its state hash, render, swap. It ends when the window closes or on Ctrl+C /
+// each tick with its state hash, draw between the last two ticks, swap. It ends when the window closes or on Ctrl+C /
 // SIGTERM, with one last tick that takes what arrived since the previous one (the last key, the
 // close itself), so the journal ends with everything the user did.
 
@@ -15,7 +15,7 @@
 #include "engine/journal/journal_writer.hpp"
 #include "engine/platform/glfw_window.hpp"
 #include "engine/sim/simulation.hpp"
-#include "systems/render/stroke_renderer.hpp"
+#include "systems/render/view.hpp"
 
 namespace sks::game {
 
@@ -24,7 +24,7 @@ struct LiveSession {
   input::InputGate& gate;
   journal::JournalWriter& writer;
   Simulation& simulation;
-  render::StrokeRenderer& renderer;
+  render::View& view;
 };
 
 // Called after each tick with the events it took: for what lies outside the simulation (saving a

@@ -85,9 +85,18 @@ int main(int argc, char** argv) {
   PresentOptions present;
   auto* present_cmd = app.add_subcommand("present", "Present a site of buildings (glTF) from its viewpoints, deformed by sketched gestures");
   present_cmd->add_option("scene", present.scene_path, "Scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
-  present_cmd->add_option("--script", present.script_path, "Run a scripted presentation off-screen")->required()->check(CLI::ExistingFile);
-  present_cmd->add_option("--record", present.record_path, "Journal to write");
-  present_cmd->add_option("--save", present.save_path, "Scene to write with the presented deformations (glTF)");
+  std::string present_size = "1280x720";
+  auto* present_script = present_cmd->add_option("--script", present.script_path, "Play a scripted presentation (in a window; off-screen with --headless)")
+      ->check(CLI::ExistingFile);
+  present_cmd->add_flag("--headless", present.headless, "With --script: off-screen, no window")->needs(present_script);
+  present_cmd->add_option("--viewpoint", present.viewpoint, "Live: the viewpoint to start at, 0 for the file's first camera")
+      ->capture_default_str()->excludes(present_script);
+  present_cmd->add_option("--record", present.record_path, "Journal to write (live default: a new file in the user data folder)");
+  present_cmd->add_option("--save", present.save_path,
+                          "Scene to write with the presented deformations (glTF); live, where Ctrl+S writes (default SCENE-presented.gltf)");
+  present_cmd->add_option("--frames", present.frames_dir, "With --script: folder to write PNG frames into")->needs(present_script);
+  present_cmd->add_option("--every", present.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
+  present_cmd->add_option("--size", present_size, "Window or frame size WxH")->capture_default_str();
 
   auto* gestures_cmd = app.add_subcommand("gestures", "Train, apply and evaluate gesture recognizers");
   gestures_cmd->require_subcommand(1);
@@ -143,13 +152,18 @@ int main(int argc, char** argv) {
   scene_check_cmd->add_option("file", scene_path, "glTF scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
   SceneImageOptions scene_render;
   std::string scene_render_size = "1280x720";
-  auto* scene_render_cmd = scene_cmd->add_subcommand("render", "Render one frame of a scene from a viewpoint to a PNG, off-screen");
-  scene_render_cmd->add_option("file", scene_render.scene_path, "glTF scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
-  scene_render_cmd->add_option("--out", scene_render.out_path, "PNG to write")->required();
-  scene_render_cmd->add_option("--size", scene_render_size, "Frame size WxH")->capture_default_str();
-  scene_render_cmd->add_option("--viewpoint", scene_render.viewpoint, "Viewpoint, 0 for the file's first camera")->capture_default_str();
-  scene_render_cmd->add_flag("--no-shadows", scene_render.no_shadows, "Skip the shadow pass");
-  scene_render_cmd->add_option("--hud", scene_render.hud, "A HUD line to draw at the top-left");
+  const auto add_render_options = [&](CLI::App* cmd) {
+    cmd->add_option("file", scene_render.scene_path, "glTF scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--out", scene_render.out_path, "Image to write: PNG, or linear-light OpenEXR for a .exr name")->required();
+    cmd->add_option("--size", scene_render_size, "Frame size WxH")->capture_default_str();
+    cmd->add_option("--viewpoint", scene_render.viewpoint, "Viewpoint, 0 for the file's first camera")->capture_default_str();
+    cmd->add_flag("--no-shadows", scene_render.no_shadows, "Skip the shadow pass");
+    cmd->add_option("--hud", scene_render.hud, "A HUD line to draw at the top-left");
+  };
+  auto* scene_render_cmd = scene_cmd->add_subcommand("render", "Render one frame of a scene from a viewpoint to an image, off-screen");
+  add_render_options(scene_render_cmd);
+  auto* render_cmd = app.add_subcommand("render", "Render one frame of a scene from a viewpoint to an image, off-screen (as `scene render`)");
+  add_render_options(render_cmd);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -177,7 +191,13 @@ int main(int argc, char** argv) {
       return run_record(record);
     }
     if (*hash_cmd) return run_hash(hash);
-    if (*present_cmd) return run_present_script(present);
+    if (*present_cmd) {
+      if (!parse_size(present_size, present.width, present.height)) {
+        std::fprintf(stderr, "sketchstage: --size '%s' is not WxH (for example 1280x720)\n", present_size.c_str());
+        return 2;
+      }
+      return present.script_path ? run_present_script(present) : run_present_window(present);
+    }
     if (*train_cmd) return run_gestures_train(gestures_train);
     if (*gdraw_cmd) return run_gestures_draw(gestures_draw);
     if (*classify_cmd) return run_gestures_classify(gestures_classify);
@@ -186,7 +206,7 @@ int main(int argc, char** argv) {
     if (*hid_list_cmd) return run_hid_list();
     if (*hid_capture_cmd) return run_hid_capture(hid_capture);
     if (*scene_check_cmd) return run_scene_check(scene_path);
-    if (*scene_render_cmd) {
+    if (*scene_render_cmd || *render_cmd) {
       if (!parse_size(scene_render_size, scene_render.width, scene_render.height)) {
         std::fprintf(stderr, "sketchstage: --size '%s' is not WxH (for example 1280x720)\n", scene_render_size.c_str());
         return 2;

@@ -7,6 +7,7 @@ add_library(sketchstage_gfx STATIC
   canvas_fit.cpp
   shader_program.cpp
   image_io.cpp
+  float_target.cpp
 )
 target_link_libraries(sketchstage_gfx
   PUBLIC sketchstage_engine

@@ -61,9 +61,15 @@ struct GesturesTrainOptions {
 
 struct PresentOptions {
   std::string scene_path;
-  std::optional<std::string> script_path;  // a scripted presentation, off-screen
-  std::optional<std::string> record_path;  // the journal to write
-  std::optional<std::string> save_path;    // the presented deformations, as glTF
+  std::optional<std::string> script_path;  // a scripted presentation; without it, the live window
+  bool headless = false;                   // with script_path: off-screen
+  std::uint32_t viewpoint = 0;             // live: the viewpoint to start at
+  std::optional<std::string> record_path;  // the journal to write (live default: a new file)
+  std::optional<std::string> save_path;    // the presented deformations, as glTF (live: where Ctrl+S writes)
+  std::optional<std::string> frames_dir;   // with script_path: PNG frames
+  std::uint32_t every = 1;
+  int width = 1280;
+  int height = 720;
 };
 
 struct GesturesDrawOptions {
@@ -98,7 +104,7 @@ struct HidCaptureOptions {
 
 struct SceneImageOptions {
   std::string scene_path;
-  std::string out_path;      // PNG
+  std::string out_path;      // PNG, or OpenEXR (linear float) for a .exr name
   int width = 1280;
   int height = 720;
   std::uint32_t viewpoint = 0;  // in document order
@@ -120,6 +126,7 @@ int run_record(const RecordOptions& options);
 int run_hash(const HashOptions& options);
 int run_gestures_train(const GesturesTrainOptions& options);
 int run_present_script(const PresentOptions& options);
+int run_present_window(const PresentOptions& options);
 int run_gestures_draw(const GesturesDrawOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);

@@ -5,13 +5,13 @@
 #include "engine/sim/track_player.hpp"
 #include "engine/platform/glfw_window.hpp"
 #include "engine/platform/headless_context.hpp"
-#include "engine/time/fixed_timestep.hpp"
 #include "game/commands/commands.hpp"
 #include "game/frame_writer.hpp"
 #include "game/progress_bar.hpp"
 #include "game/session.hpp"
 #include "game/session_input.hpp"
-#include "systems/render/stroke_renderer.hpp"
+#include "game/session_view.hpp"
+#include "game/window_playback.hpp"
 
 namespace sks::game {
 
@@ -32,7 +32,7 @@ void print_summary(const char* how, std::uint32_t ticks, const FrameWriter& fram
 int replay_headless(const ReplayOptions& options, const SessionInput& input) {
   platform::HeadlessContext context({options.width, options.height});
   context.make_current();
-  render::StrokeRenderer renderer(context.gl());
+  const std::unique_ptr<render::View> view = make_session_view(input, context.gl());
   FrameWriter frames(options.frames_dir, options.every);
   Simulation simulation = make_session_simulation(input);
   TrackPlayer player(simulation, input.track);
@@ -41,7 +41,7 @@ int replay_headless(const ReplayOptions& options, const SessionInput& input) {
   while (!player.finished()) {
     const std::uint32_t tick = player.step();
     if (frames.wants(tick, ticks)) {
-      renderer.render(simulation.world(), options.width, options.height);
+      view->draw(simulation.world(), options.width, options.height, 1.0);
       frames.write(tick, context.read_pixels());
     }
     progress.update(tick + 1, ticks);
@@ -57,37 +57,17 @@ int replay_in_window(const ReplayOptions& options, const SessionInput& input) {
   window_options.height = options.height;
   platform::GlfwWindow window(window_options);
   window.make_current();
-  render::StrokeRenderer renderer(window.gl());
+  const std::unique_ptr<render::View> view = make_session_view(input, window.gl());
   FrameWriter frames(options.frames_dir, options.every);
   Simulation simulation = make_session_simulation(input);
   TrackPlayer player(simulation, input.track);
-  FixedTimestep timestep(tick_rate);
   const std::uint32_t ticks = player.tick_count();
-  std::uint64_t last_us = window.time_us();
-  // Hold the last frame for a moment so the end of the session can be seen.
-  const std::uint32_t hold_ticks = tick_rate;
-  std::uint32_t held = 0;
-  while (!window.should_close() && held < hold_ticks) {
-    window.poll_events();
-    const std::uint64_t now_us = window.time_us();
-    const std::uint32_t due = timestep.advance(static_cast<double>(now_us - last_us) * 1e-6, options.speed);
-    last_us = now_us;
-    for (std::uint32_t i = 0; i < due; ++i) {
-      if (player.finished()) {
-        ++held;
-        continue;
-      }
-      const std::uint32_t tick = player.step();
-      if (frames.wants(tick, ticks)) {
-        const platform::PixelSize size = window.framebuffer_size();
-        renderer.render(simulation.world(), size.width, size.height);
-        frames.write(tick, window.read_back_buffer());
-      }
-    }
+  play_in_window({window, player, simulation, *view, options.speed}, [&](std::uint32_t tick) {
+    if (!frames.wants(tick, ticks)) return;
     const platform::PixelSize size = window.framebuffer_size();
-    renderer.render(simulation.world(), size.width, size.height);
-    window.swap_buffers();
-  }
+    view->draw(simulation.world(), size.width, size.height, 1.0);
+    frames.write(tick, window.read_back_buffer());
+  });
   print_summary("in a window", simulation.next_tick(), frames, simulation);
   return 0;
 }

@@ -1,8 +1,11 @@
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
 #include "engine/ecs/world.hpp"
+#include "engine/gfx/float_target.hpp"
 #include "engine/gfx/image_io.hpp"
 #include "engine/platform/headless_context.hpp"
 #include "game/commands/commands.hpp"
@@ -12,6 +15,16 @@
 #include "systems/render/scene_renderer.hpp"
 
 namespace sks::game {
+
+namespace {
+
+bool is_exr_name(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".exr";
+}
+
+}  // namespace
 
 int run_scene_check(const std::string& path) {
   const PresentationScene scene = load_presentation_scene(path);
@@ -35,13 +48,28 @@ int run_scene_render(const SceneImageOptions& options) {
   platform::HeadlessContext context({options.width, options.height});
   context.make_current();
   render::SceneRenderer renderer(context.gl());
-  renderer.render(world, options.width, options.height, {!options.no_shadows, options.viewpoint});
-  renderer.render_hud_line(options.hud, options.width, options.height);
-  const gfx::Rgba8Image image = context.read_pixels();
-  gfx::write_png(options.out_path, image.width, image.height, image.pixels);
-  std::printf("%s: viewpoint %u '%s' rendered %dx%d to %s\n", options.scene_path.c_str(), options.viewpoint,
+  render::SceneRenderOptions render_options;
+  render_options.shadows = !options.no_shadows;
+  render_options.viewpoint = options.viewpoint;
+  const bool exr = is_exr_name(options.out_path);
+  if (exr) {
+    // Linear light into float pixels: an EXR keeps what an 8-bit PNG would clip and round.
+    const gfx::FloatTarget target(context.gl(), options.width, options.height);
+    target.bind();
+    render_options.linear = true;
+    renderer.render(world, options.width, options.height, render_options);
+    renderer.render_hud_line(options.hud, options.width, options.height);
+    const gfx::RgbaFloatImage image = target.read();
+    gfx::write_exr(options.out_path, image.width, image.height, image.pixels);
+  } else {
+    renderer.render(world, options.width, options.height, render_options);
+    renderer.render_hud_line(options.hud, options.width, options.height);
+    const gfx::Rgba8Image image = context.read_pixels();
+    gfx::write_png(options.out_path, image.width, image.height, image.pixels);
+  }
+  std::printf("%s: viewpoint %u '%s' rendered %dx%d to %s (%s)\n", options.scene_path.c_str(), options.viewpoint,
               scene.viewpoints[options.viewpoint].name.c_str(), options.width, options.height,
-              options.out_path.c_str());
+              options.out_path.c_str(), exr ? "OpenEXR, linear float" : "PNG, sRGB");
   return 0;
 }
 

@@ -14,5 +14,7 @@ add_library(sketchstage_render STATIC
   shadow_map.cpp
   scene_mesh_buffers.cpp
   scene_renderer.cpp
+  camera_blend.cpp
+  presentation_view.cpp
 )
 target_link_libraries(sketchstage_render PUBLIC sketchstage_gfx sketchstage_engine sketchstage_systems)

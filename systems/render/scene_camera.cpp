@@ -57,7 +57,10 @@ SceneCamera scene_camera(const ecs::World& world, float aspect, std::optional<st
   if (presentation == nullptr) {
     if (const Viewpoint* first = find_viewpoint(world, std::nullopt)) return from_viewpoint(*first, aspect);
   }
-  const PresentationCamera c = presentation != nullptr ? *presentation : PresentationCamera{};
+  return scene_camera(presentation != nullptr ? *presentation : PresentationCamera{}, aspect);
+}
+
+SceneCamera scene_camera(const PresentationCamera& c, float aspect) {
   return {c.position, view_of(c.position, c.orientation), glm::perspective(c.yfov, aspect, c.znear, c.zfar)};
 }
 

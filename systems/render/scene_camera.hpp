@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "components/presentation_camera.hpp"
 #include "engine/ecs/world.hpp"
 
 namespace sks::render {
@@ -24,5 +25,8 @@ struct SceneCamera {
 // no viewpoint is seen from PresentationCamera's defaults. Throws std::runtime_error when
 // `viewpoint` names an order no Viewpoint has.
 SceneCamera scene_camera(const ecs::World& world, float aspect, std::optional<std::uint32_t> viewpoint = {});
+
+// The view of one presentation camera pose.
+SceneCamera scene_camera(const PresentationCamera& camera, float aspect);
 
 }  // namespace sks::render

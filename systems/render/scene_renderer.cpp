@@ -8,6 +8,7 @@
 
 #include "components/selected.hpp"
 #include "components/sun.hpp"
+#include "engine/gfx/canvas_fit.hpp"
 #include "systems/render/render_style.hpp"
 #include "systems/render/scene_camera.hpp"
 #include "systems/render/scene_shaders.hpp"
@@ -51,7 +52,8 @@ SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
            lit_program_.uniform("u_to_sun"),          lit_program_.uniform("u_sun"),
            lit_program_.uniform("u_sky"),             lit_program_.uniform("u_ground"),
            lit_program_.uniform("u_base_colour"),     lit_program_.uniform("u_camera"),
-           lit_program_.uniform("u_highlight"),       lit_program_.uniform("u_highlight_colour")},
+           lit_program_.uniform("u_highlight"),       lit_program_.uniform("u_highlight_colour"),
+           lit_program_.uniform("u_linear")},
       shadow_map_(api, shadow_map_size),
       meshes_(api),
       hud_(api) {
@@ -111,19 +113,29 @@ void SceneRenderer::draw_shadow_map() {
 }
 
 void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options) {
-  const SceneCamera camera =
-      scene_camera(world, static_cast<float>(width) / static_cast<float>(height), options.viewpoint);
+  const gfx::CanvasFit area = options.canvas ? gfx::fit_canvas(width, height) : gfx::CanvasFit{0, 0, width, height};
+  const float aspect = static_cast<float>(area.width) / static_cast<float>(area.height);
+  const SceneCamera camera = options.camera ? scene_camera(*options.camera, aspect) : scene_camera(world, aspect, options.viewpoint);
   const Sun* found_sun = world.read_singleton<Sun>();
   const Sun sun = found_sun != nullptr ? *found_sun : Sun{};
   const float sun_length = glm::length(sun.direction);
   const glm::vec3 to_sun = sun_length > 1e-6f ? -sun.direction / sun_length : glm::vec3(0.0f, 1.0f, 0.0f);
+  const auto encoded = [&](float linear) { return options.linear ? linear : srgb_byte_value(linear); };
 
   api_.Viewport(0, 0, width, height);
   api_.Disable(GL_SCISSOR_TEST);
   api_.Disable(GL_BLEND);
   api_.DepthMask(GL_TRUE);
-  api_.ClearColor(srgb_byte_value(style::sky.r), srgb_byte_value(style::sky.g), srgb_byte_value(style::sky.b), 1.0f);
+  if (options.canvas) {
+    api_.ClearColor(style::letterbox.r, style::letterbox.g, style::letterbox.b, 1.0f);
+    api_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    api_.Enable(GL_SCISSOR_TEST);
+    api_.Scissor(area.x, height - area.y - area.height, area.width, area.height);
+    api_.Viewport(area.x, height - area.y - area.height, area.width, area.height);
+  }
+  api_.ClearColor(encoded(style::sky.r), encoded(style::sky.g), encoded(style::sky.b), 1.0f);
   api_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  api_.Disable(GL_SCISSOR_TEST);
   api_.Enable(GL_DEPTH_TEST);
   api_.DepthFunc(GL_LESS);
   api_.Enable(GL_CULL_FACE);
@@ -134,6 +146,7 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   api_.BindTexture(GL_TEXTURE_2D, shadow_map_.texture());
   api_.Uniform1i(lit_.shadow_map, 0);
   api_.Uniform1i(lit_.shadows, options.shadows ? 1 : 0);
+  api_.Uniform1i(lit_.linear, options.linear ? 1 : 0);
   set(api_, lit_.view_projection, camera.projection * camera.view);
   set(api_, lit_.light, frustum_.view_projection);
   api_.Uniform1f(lit_.shadow_texel, frustum_.texel_size);

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string_view>
 
+#include "components/presentation_camera.hpp"
 #include "engine/ecs/world.hpp"
 #include "engine/gfx/gl.hpp"
 #include "engine/gfx/shader_program.hpp"
@@ -24,6 +25,11 @@ namespace sks::render {
 struct SceneRenderOptions {
   bool shadows = true;
   std::optional<std::uint32_t> viewpoint;  // draw from this Viewpoint (its `order`), not the camera
+  std::optional<PresentationCamera> camera;  // draw from this pose, not the World's (frames between ticks)
+  // Into the 1280x720 canvas fitted into the framebuffer with bars beside it, as the pointer is
+  // mapped (the live presentation); otherwise the whole framebuffer at its own aspect.
+  bool canvas = false;
+  bool linear = false;  // linear light out, for float targets (EXR), instead of sRGB
 };
 
 struct SceneFrameStats {
@@ -58,7 +64,7 @@ class SceneRenderer {
  private:
   struct LitUniforms {
     GLint view_projection, shadow_map, light, shadow_texel, shadow_step, shadows, to_sun, sun, sky, ground,
-        base_colour, camera, highlight, highlight_colour;
+        base_colour, camera, highlight, highlight_colour, linear;
   };
 
   // Uploads what changed; true when the shadow map must be rendered again.

@@ -49,6 +49,7 @@ uniform vec3 u_base_colour;
 uniform vec3 u_camera;
 uniform float u_highlight;        // 0..1
 uniform vec3 u_highlight_colour;
+uniform int u_linear;             // 1: linear light out (float targets), 0: sRGB
 
 out vec4 frag_colour;
 
@@ -82,7 +83,7 @@ void main() {
     colour = mix(colour, u_highlight_colour * (0.4 + 0.6 * n_dot_l * shadow), 0.35 * u_highlight);
     colour += u_highlight_colour * rim * 0.8 * u_highlight;
   }
-  frag_colour = vec4(srgb(colour), 1.0);
+  frag_colour = vec4(u_linear != 0 ? colour : srgb(colour), 1.0);
 }
 )glsl";
 

@@ -37,10 +37,21 @@ StrokeRenderer::StrokeRenderer(const gl::Api& api)
 void StrokeRenderer::render(const ecs::World& world, int framebuffer_width, int framebuffer_height) {
   const gfx::CanvasFit fit = gfx::fit_canvas(framebuffer_width, framebuffer_height);
   if (fit.width <= 0 || fit.height <= 0) return;  // a minimised window has nothing to draw into
+  clear(fit, framebuffer_width, framebuffer_height);
+  draw_ink(world, fit, framebuffer_height);
+}
+
+void StrokeRenderer::render_over(const ecs::World& world, int framebuffer_width, int framebuffer_height) {
+  const gfx::CanvasFit fit = gfx::fit_canvas(framebuffer_width, framebuffer_height);
+  if (fit.width <= 0 || fit.height <= 0) return;
+  draw_ink(world, fit, framebuffer_height);
+}
+
+void StrokeRenderer::draw_ink(const ecs::World& world, const gfx::CanvasFit& fit, int framebuffer_height) {
   // Canvas pixels per framebuffer pixel: edges fade over one framebuffer pixel at any scale.
   const float feather = static_cast<float>(gfx::canvas_width) / static_cast<float>(fit.width);
-
-  clear(fit, framebuffer_width, framebuffer_height);
+  api_.Disable(GL_DEPTH_TEST);
+  api_.Disable(GL_CULL_FACE);
   vertices_.clear();
   const DrawRange strokes = build_strokes(world, feather);
   const std::vector<OverlayDraw> overlay = build_overlay(world, feather);

@@ -13,10 +13,11 @@
 #include "systems/render/finished_stroke_cache.hpp"
 #include "systems/render/render_style.hpp"
 #include "systems/render/stroke_geometry.hpp"
+#include "systems/render/view.hpp"
 
 namespace sks::render {
 
-class StrokeRenderer {
+class StrokeRenderer final : public View {
  public:
   // Uses the GL table of the current context (gl::current()), which must stay current, or be
   // made current again, for every later call and for the destructor. Throws if there is none or
@@ -28,6 +29,13 @@ class StrokeRenderer {
 
   // Renders one frame into the current framebuffer of that size (pixels).
   void render(const ecs::World& world, int framebuffer_width, int framebuffer_height);
+  // The strokes and the pointer over what the framebuffer holds (the presentation's 3D view),
+  // without the paper. Ink composes by GL_MIN, so it shows over anything lighter than itself.
+  void render_over(const ecs::World& world, int framebuffer_width, int framebuffer_height);
+  // The canvas has nothing that moves between ticks: every frame is the last tick's.
+  void draw(const ecs::World& world, int framebuffer_width, int framebuffer_height, double) override {
+    render(world, framebuffer_width, framebuffer_height);
+  }
 
  private:
   struct DrawRange {
@@ -45,6 +53,7 @@ class StrokeRenderer {
   };
 
   void clear(const gfx::CanvasFit& fit, int framebuffer_width, int framebuffer_height) const;
+  void draw_ink(const ecs::World& world, const gfx::CanvasFit& fit, int framebuffer_height);
   // Finished strokes go to the cache (uploaded when it changes); strokes still being drawn are
   // tessellated into the per-frame vertices.
   DrawRange build_strokes(const ecs::World& world, float feather);

@@ -11,6 +11,7 @@ sketchstage_test(game_tests
     presentation_session_test.cpp
     presentation_operators_test.cpp
     session_input_test.cpp
+    commands/scene_command_test.cpp
   LIBS sketchstage_game)
 add_subdirectory(scene)
 
@@ -85,6 +86,12 @@ target_compile_definitions(studio_window_tests PRIVATE SKETCHSTAGE_BINARY="$<TAR
 add_dependencies(studio_window_tests sketchstage)
 sketchstage_window_test(studio_window_tests game window)
 
+add_executable(present_window_tests present_window_test.cpp)
+target_link_libraries(present_window_tests PRIVATE sketchstage_game)
+target_compile_definitions(present_window_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
+add_dependencies(present_window_tests sketchstage)
+sketchstage_window_test(present_window_tests game window)
+
 # Gesture sets from the command line: train, classify, a bad line named, eval on the development data.
 set(down "{\"gesture\":\"down\",\"points\":[[0,0,0],[1,30,30],[0,60,60],[1,90,90]]}")
 set(right "{\"gesture\":\"right\",\"points\":[[0,0,0],[30,1,30],[60,0,60],[90,1,90]]}")
@@ -156,13 +163,21 @@ endif()
 set(present_dir ${cli_dir}/present)
 file(MAKE_DIRECTORY ${present_dir})
 file(COPY ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.bin DESTINATION ${present_dir})
-add_test(NAME cli_present_clean COMMAND ${CMAKE_COMMAND} -E rm -f ${present_dir}/talk.ssrec ${present_dir}/presented.gltf)
+add_test(NAME cli_present_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${present_dir}/talk.ssrec ${present_dir}/presented.gltf
+         ${present_dir}/frames)
 set_tests_properties(cli_present_clean PROPERTIES FIXTURES_SETUP presentation_clean)
 add_test(NAME cli_present_script
          COMMAND ${cli} present ${present_dir}/demo_site.gltf --script ${CMAKE_SOURCE_DIR}/assets/scripts/presentation_walkthrough.txt
-                 --record ${present_dir}/talk.ssrec --save ${present_dir}/presented.gltf)
+                 --headless --record ${present_dir}/talk.ssrec --save ${present_dir}/presented.gltf
+                 --frames ${present_dir}/frames --every 270 --size 320x180)
 set_tests_properties(cli_present_script PROPERTIES FIXTURES_SETUP presentation FIXTURES_REQUIRED presentation_clean
-                     PASS_REGULAR_EXPRESSION "present: 1081 ticks")
+                     PASS_REGULAR_EXPRESSION "present: 1081 of 1081 ticks headless.*wrote 5 frames to ")
+add_test(NAME cli_present_frames_are_pngs_of_the_size
+         COMMAND ${CMAKE_COMMAND} -DFRAME=${present_dir}/frames/frame_000540.png -DWIDTH=320 -DHEIGHT=180
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_png_size.cmake)
+set_tests_properties(cli_present_frames_are_pngs_of_the_size PROPERTIES FIXTURES_REQUIRED presentation)
+add_test(NAME cli_present_headless_needs_a_script COMMAND ${cli} present ${present_dir}/demo_site.gltf --headless)
+set_tests_properties(cli_present_headless_needs_a_script PROPERTIES PASS_REGULAR_EXPRESSION "--headless requires --script")
 add_test(NAME cli_present_verifies COMMAND ${cli} verify ${present_dir}/talk.ssrec)
 set_tests_properties(cli_present_verifies PROPERTIES FIXTURES_REQUIRED presentation PASS_REGULAR_EXPRESSION "verified 1081 ticks")
 add_test(NAME cli_present_saved_scene_opens COMMAND ${cli} scene check ${present_dir}/presented.gltf)

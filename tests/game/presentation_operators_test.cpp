@@ -33,72 +33,14 @@
 namespace sks::game {
 namespace {
 
-const std::filesystem::path site = std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets/scenes/demo_site.gltf";
+using test::most_visible;
+using test::play;
+using test::Script;
+using test::Target;
 
-// The most visible building from the first viewpoint, with its visible pixels' box on the canvas.
-struct Target {
-  ecs::Entity entity;
-  glm::dvec2 low{1e9}, high{-1e9};
-  glm::dvec2 centre() const { return 0.5 * (low + high); }
-};
+const std::filesystem::path site = test::demo_site_path();
 
-Target most_visible(const ecs::World& world) {
-  const presentation::IdBuffer ids(world);
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < ids.buildings().size(); ++i)
-    if (ids.buildings()[i].visible > ids.buildings()[best].visible) best = i;
-  Target t{ids.buildings()[best].entity};
-  for (int y = 0; y < ids.height(); ++y)
-    for (int x = 0; x < ids.width(); ++x)
-      if (ids.at(x, y) == best) {
-        t.low = glm::min(t.low, glm::dvec2(4 * x + 2, 4 * y + 2));
-        t.high = glm::max(t.high, glm::dvec2(4 * x + 2, 4 * y + 2));
-      }
-  return t;
-}
-
-// Script lines of a pen stroke through `points`, one sample per tick from `tick`.
-class Script {
- public:
-  // Events from a little after the simulation's next tick on.
-  explicit Script(const Simulation& s) : tick(static_cast<int>(s.next_tick()) + 5) {}
-
-  std::string text;
-  int tick;
-
-  void stroke(const std::vector<glm::dvec2>& points) {
-    for (std::size_t i = 0; i < points.size(); ++i)
-      text += "at " + std::to_string(tick++) + " pen " + (i == 0 ? "down " : "move ") + std::to_string(points[i].x) + " " +
-              std::to_string(points[i].y) + "\n";
-    text += "at " + std::to_string(tick++) + " pen up " + std::to_string(points.back().x) + " " + std::to_string(points.back().y) + "\n";
-    tick += 3;
-  }
-  void line(glm::dvec2 from, glm::dvec2 to, int samples = 14) {
-    std::vector<glm::dvec2> p;
-    for (int i = 0; i <= samples; ++i) p.push_back(from + (to - from) * (static_cast<double>(i) / samples));
-    stroke(p);
-  }
-  void tap(glm::dvec2 at) { stroke({at, at + glm::dvec2(1, 1)}); }
-  void circle(glm::dvec2 centre, double radius, bool clockwise) {
-    std::vector<glm::dvec2> p;
-    for (int i = 0; i <= 36; ++i) {
-      const double a = -1.5708 + (clockwise ? 1 : -1) * 6.2832 * i / 36.0;  // from the top, y down
-      p.push_back(centre + radius * glm::dvec2(std::cos(a), std::sin(a)));
-    }
-    stroke(p);
-  }
-  void key(const std::string& name) { text += "at " + std::to_string(tick++) + " key " + name + "\n"; }
-  void wait(int ticks) { tick += ticks; }
-  std::string done() const { return text + "at " + std::to_string(tick + 120) + " end\n"; }
-};
-
-void play(Simulation& s, const std::string& script) {
-  const input::InputTrack track = input::parse_script(script, "presentation.txt", tick_rate);
-  TrackPlayer player(s, track);
-  while (!player.finished()) player.step();
-}
-
-Simulation demo() { return make_presentation_simulation(0, load_presentation_scene(site), test::shipped_gestures()); }
+Simulation demo() { return test::demo_presentation(); }
 
 const BuildingDeformation& target_of(Simulation& s, ecs::Entity e) { return s.world().read<Building>(e).deformation; }
 

@@ -8,7 +8,6 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "components/skeleton.hpp"
@@ -24,20 +23,14 @@ namespace sks::game {
 namespace {
 
 using test::run;
+using test::skip_without_display;
+using test::wait_exit;
 using test::wait_for;
 
 // `sketchstage studio ARGS...` with its user data in `data_home`.
 pid_t start_studio(const std::string& data_home, std::vector<std::string> args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setenv("XDG_DATA_HOME", data_home.c_str(), 1);
-    std::vector<char*> argv{const_cast<char*>("sketchstage"), const_cast<char*>("studio")};
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(SKETCHSTAGE_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
+  args.insert(args.begin(), "studio");
+  return test::start_sketchstage(SKETCHSTAGE_BINARY, args, data_home);
 }
 
 // Drags from inside the oval (640, 330) straight up out of it, to (640, 150).
@@ -45,14 +38,6 @@ void drag_up_out_of_the_oval() {
   ASSERT_TRUE(run("xdotool mousemove --sync 640 330 && sleep 0.1 && xdotool mousedown 1"));
   for (int i = 1; i <= 12; ++i) ASSERT_TRUE(run("sleep 0.03 && xdotool mousemove --sync 640 " + std::to_string(330 - 15 * i)));
   ASSERT_TRUE(run("sleep 0.1 && xdotool mouseup 1 && sleep 0.3"));
-}
-
-bool skip_without_display() { return std::getenv("DISPLAY") == nullptr || !run("command -v xdotool > /dev/null"); }
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  if (::waitpid(pid, &status, 0) != pid) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 TEST(StudioWindow, AStrokeGrowsTheShapeCtrlSSavesAndTheJournalVerifies) {

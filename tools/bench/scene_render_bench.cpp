@@ -32,9 +32,11 @@ void frame(benchmark::State& state, Shadows shadows) {
   DemoSite site;
   site.renderer.render(site.world, width, height);  // uploads and the first shadow map
   site.context.gl().Finish();
+  render::SceneRenderOptions options;
+  options.shadows = shadows != Shadows::off;
   for (auto _ : state) {
     if (shadows == Shadows::every_frame) site.renderer.render_shadow_pass(site.world);
-    site.renderer.render(site.world, width, height, {shadows != Shadows::off, {}});
+    site.renderer.render(site.world, width, height, options);
     site.renderer.render_hud_line("mode: present  gesture: none", width, height);
     site.context.gl().Finish();
   }

@@ -4,6 +4,7 @@ sketchstage_test(platform_tests
     glfw_input_test.cpp
     glfw_no_display_test.cpp
     ../gfx/image_io_test.cpp
+    ../gfx/float_target_test.cpp
   LIBS sketchstage_platform glfw
   PROPERTIES LABELS platform)
 

@@ -10,6 +10,7 @@ sketchstage_test(render_tests
     scene_camera_test.cpp
     hud_line_test.cpp
     scene_mesh_buffers_test.cpp
+    camera_blend_test.cpp
   LIBS sketchstage_render sketchstage_platform
   PROPERTIES LABELS render)
 
@@ -17,5 +18,6 @@ sketchstage_test(render_tests
 sketchstage_test(scene_render_tests
   SOURCES
     scene_renderer_test.cpp
-  LIBS sketchstage_render sketchstage_platform sketchstage_scene
+    presentation_view_test.cpp
+  LIBS sketchstage_render sketchstage_platform sketchstage_scene sketchstage_session
   PROPERTIES LABELS render)

@@ -26,6 +26,13 @@ namespace {
 
 const std::filesystem::path source_dir = SKETCHSTAGE_SOURCE_DIR;
 
+SceneRenderOptions options(bool shadows, std::optional<std::uint32_t> viewpoint) {
+  SceneRenderOptions o;
+  o.shadows = shadows;
+  o.viewpoint = viewpoint;
+  return o;
+}
+
 int luminance(const std::uint8_t* p) { return (p[0] * 3 + p[1] * 6 + p[2]) / 10; }
 
 int different_pixels(const gfx::Rgba8Image& a, const gfx::Rgba8Image& b, int tolerance = 0) {
@@ -111,8 +118,8 @@ TEST_F(DemoSiteRendering, ShowsTheSiteUnderTheSky) {
 // where the overview sees that point, shadows on must darken it.
 TEST_F(DemoSiteRendering, TowersCastShadowsOntoTheGround) {
   const std::uint32_t overview = 1;
-  const gfx::Rgba8Image lit = render({false, overview});
-  const gfx::Rgba8Image shadowed = render({true, overview});
+  const gfx::Rgba8Image lit = render(options(false, overview));
+  const gfx::Rgba8Image shadowed = render(options(true, overview));
   EXPECT_GT(different_pixels(lit, shadowed, 8), width_ * height_ / 50);
   const glm::vec3 d = glm::normalize(world_.read_singleton<Sun>()->direction);
   int seen = 0;
@@ -217,7 +224,7 @@ TEST_F(DemoSiteRendering, RenderingDoesNotChangeTheWorld) {
 }
 
 TEST_F(DemoSiteRendering, AskingForAViewpointTheSceneLacksThrows) {
-  EXPECT_THROW(renderer_.render(world_, width_, height_, {true, 99u}), std::runtime_error);
+  EXPECT_THROW(renderer_.render(world_, width_, height_, options(true, 99u)), std::runtime_error);
 }
 
 // Golden images (tests/systems/render/golden): small, compared with a tolerance so that another
@@ -226,7 +233,7 @@ class DemoSiteGolden : public DemoSiteRendering, public ::testing::WithParamInte
 
 TEST_P(DemoSiteGolden, MatchesTheReferenceImage) {
   const std::uint32_t viewpoint = GetParam();
-  const gfx::Rgba8Image image = render({true, viewpoint});
+  const gfx::Rgba8Image image = render(options(true, viewpoint));
   const std::filesystem::path golden =
       source_dir / "tests/systems/render/golden" / ("demo_site_viewpoint_" + std::to_string(viewpoint) + ".png");
   const char* update = std::getenv("SKETCHSTAGE_UPDATE_GOLDEN");

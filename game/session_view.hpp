@@ -1,0 +1,16 @@
+#pragma once
+// The view a session is drawn with: a presentation shows its site in 3D, every other session
+// (drawing, studio) its canvas.
+
+#include <memory>
+
+#include "engine/gfx/gl.hpp"
+#include "game/session_input.hpp"
+#include "systems/render/view.hpp"
+
+namespace sks::game {
+
+// Needs the context of `api` current, like the view's every later call.
+std::unique_ptr<render::View> make_session_view(const SessionInput& input, const gl::Api& api);
+
+}  // namespace sks::game
