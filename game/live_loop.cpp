@@ -1,7 +1,11 @@
 #include "game/live_loop.hpp"
 
 #include <csignal>
+#include <cstdio>
+#include <optional>
+#include <vector>
 
+#include "engine/platform/hidapi_enumerator.hpp"
 #include "engine/time/fixed_timestep.hpp"
 #include "game/session.hpp"
 
@@ -22,6 +26,10 @@ void run_tick(const LiveSession& s, const TickObserver& after_tick) {
   if (after_tick) after_tick(tick, events);
 }
 
+void say_what_changed(platform::LiveTablets& tablets) {
+  for (const std::string& message : tablets.take_messages()) std::fprintf(stderr, "%s\n", message.c_str());
+}
+
 }  // namespace
 
 platform::GlfwWindow open_session_window(const platform::WindowOptions& options, journal::JournalWriter& writer,
@@ -36,7 +44,19 @@ platform::GlfwWindow open_session_window(const platform::WindowOptions& options,
 }
 
 void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
-  s.window.set_event_sink([&gate = s.gate](const input::InputEvent& e) { gate.submit(e); });
+  platform::HidapiEnumerator enumerator;
+  std::optional<platform::LiveTablets> own_tablets;
+  if (s.tablets == nullptr) own_tablets.emplace(enumerator, platform::open_hidraw_device, [&window = s.window] { return window.time_us(); });
+  platform::LiveTablets& tablets = s.tablets != nullptr ? *s.tablets : *own_tablets;
+  // While a tablet pen is in range, the system pointer it moves is the same pen again.
+  s.window.set_event_sink([&gate = s.gate, &tablets](const input::InputEvent& e) {
+    if (!(input::is_mouse(e.kind) && tablets.pen_in_range())) gate.submit(e);
+  });
+  std::vector<input::InputEvent> pen_events;
+  tablets.poll(pen_events);
+  for (const input::InputEvent& e : pen_events) s.gate.submit(e);
+  say_what_changed(tablets);
+  std::fprintf(stderr, "input: %s\n", tablets.input_description().c_str());
   FixedTimestep timestep(tick_rate);
   std::uint64_t last_us = s.window.time_us();
   stop_requested = 0;
@@ -44,6 +64,10 @@ void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
   std::signal(SIGTERM, request_stop);
   while (!s.window.should_close() && stop_requested == 0) {
     s.window.poll_events();
+    pen_events.clear();
+    tablets.poll(pen_events);
+    for (const input::InputEvent& e : pen_events) s.gate.submit(e);
+    say_what_changed(tablets);
     const std::uint64_t now_us = s.window.time_us();
     const std::uint32_t due = timestep.advance(static_cast<double>(now_us - last_us) * 1e-6);
     last_us = now_us;

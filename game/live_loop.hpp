@@ -14,6 +14,7 @@
 #include "engine/input/input_gate.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/platform/glfw_window.hpp"
+#include "engine/platform/live_tablets.hpp"
 #include "engine/sim/simulation.hpp"
 #include "systems/render/view.hpp"
 
@@ -25,6 +26,9 @@ struct LiveSession {
   journal::JournalWriter& writer;
   Simulation& simulation;
   render::View& view;
+  // Pen tablets read live; none given: every tablet plugged in, through hidapi. The mouse is the
+  // pen whenever no tablet pen is in range, and the loop says on stderr which input it uses.
+  platform::LiveTablets* tablets = nullptr;
 };
 
 // Called after each tick with the events it took: for what lies outside the simulation (saving a

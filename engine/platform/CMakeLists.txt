@@ -18,5 +18,6 @@ add_library(sketchstage_hid_transport STATIC
   hid_device_watch.cpp
   hidapi_enumerator.cpp
   hid_reader.cpp
+  live_tablets.cpp
 )
 target_link_libraries(sketchstage_hid_transport PUBLIC sketchstage_engine PRIVATE PkgConfig::HIDAPI)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/platform/host_clock.hpp"
+#include "engine/platform/report_source.hpp"
 
 struct hid_device_;
 
@@ -20,12 +21,7 @@ class HidOpenError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct TimedReport {
-  std::uint64_t time_us = 0;
-  std::vector<std::uint8_t> bytes;  // the report ID first when the device uses IDs
-};
-
-class HidReader {
+class HidReader final : public ReportSource {
  public:
   // Throws HidOpenError.
   HidReader(const std::string& path, HostClock clock);
@@ -35,10 +31,10 @@ class HidReader {
 
   // Appends every report waiting (at most `max_reports`). False once the device has gone
   // (unplugged, or a read error, in error()); the reader is closed then and stays so.
-  bool drain(std::vector<TimedReport>& out, std::size_t max_reports = 4096);
+  bool drain(std::vector<TimedReport>& out, std::size_t max_reports = 4096) override;
 
   const std::string& path() const { return path_; }
-  const std::string& error() const { return error_; }
+  const std::string& error() const override { return error_; }
 
  private:
   std::string path_;

@@ -9,6 +9,7 @@ add_executable(sketchstage_bench
   posturing_bench.cpp
   recognition_bench.cpp
   presentation_bench.cpp
+  presentation_frame_bench.cpp
   scene_render_bench.cpp
   layout_bench.cpp
 )

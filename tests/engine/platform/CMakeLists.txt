@@ -18,4 +18,5 @@ sketchstage_test(hid_transport_tests
     hidraw_sysfs_test.cpp
     hid_device_watch_test.cpp
     hid_reader_test.cpp
+    live_tablets_test.cpp
   LIBS sketchstage_hid_transport)

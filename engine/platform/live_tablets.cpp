@@ -1,0 +1,107 @@
+#include "engine/platform/live_tablets.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <utility>
+
+#include "engine/hid/descriptor.hpp"
+#include "engine/hid/pen_decoder.hpp"
+#include "engine/platform/hid_reader.hpp"
+#include "engine/platform/hidraw_sysfs.hpp"
+
+namespace sks::platform {
+
+struct LiveTablets::Tablet {
+  HidDeviceInfo device;
+  std::string name;
+  std::unique_ptr<ReportSource> reports;
+  hid::PenDecoder decoder;
+  hid::PenEventMapper mapper;
+  bool stopped = false;  // its device has gone; removed after its last events
+};
+
+OpenedDevice open_hidraw_device(const HidDeviceInfo& device, const HostClock& clock) {
+  OpenedDevice opened;
+  const std::optional<unsigned> number = hidraw_number(device.path);
+  if (!number) throw HidOpenError(device.path + ": not a hidraw node, so its report descriptor cannot be read");
+  opened.descriptor = read_report_descriptor(default_sysfs_root, *number);
+  const std::optional<HidUevent> uevent = read_hid_uevent(default_sysfs_root, *number);
+  opened.name = uevent && !uevent->name.empty() ? uevent->name : device.manufacturer + " " + device.product_name;
+  opened.reports = std::make_unique<HidReader>(device.path, clock);
+  return opened;
+}
+
+LiveTablets::LiveTablets(HidEnumerator& enumerator, DeviceOpener opener, HostClock clock, const hid::PenMappingSettings& settings)
+    : watch_(enumerator), opener_(std::move(opener)), clock_(std::move(clock)), settings_(settings) {}
+
+LiveTablets::~LiveTablets() = default;
+
+void LiveTablets::poll(std::vector<input::InputEvent>& out) {
+  const std::uint64_t now_us = clock_();
+  const HidDeviceChanges changes = watch_.poll(now_us);
+  for (const HidDeviceInfo& gone : changes.removed) remove(gone.path, "unplugged", now_us, out);
+  for (const HidDeviceInfo& added : changes.added) add(added);
+  for (std::size_t i = 0; i < tablets_.size();) {
+    Tablet& tablet = *tablets_[i];
+    read(tablet, now_us, out);
+    if (tablet.stopped) remove(tablet.device.path, "stopped", now_us, out);
+    else ++i;
+  }
+}
+
+void LiveTablets::add(const HidDeviceInfo& device) {
+  std::string name = device.product_name.empty() ? device.path : device.product_name;
+  try {
+    // Only a device whose descriptor has a pen is opened: keyboards and pads are left alone.
+    OpenedDevice opened = opener_(device, clock_);
+    if (!opened.name.empty()) name = opened.name;
+    hid::PenDecoder decoder(hid::parse_descriptor(opened.descriptor), {device.vendor, device.product, {}});
+    if (!decoder.has_pen()) return;
+    hid::PenEventMapper mapper(settings_, hid::tablet_shape(decoder.pens()));
+    tablets_.push_back(std::make_unique<Tablet>(Tablet{device, name, std::move(opened.reports), std::move(decoder), std::move(mapper)}));
+    messages_.push_back("pen tablet " + name + " (" + device.path + ") is the pen now");
+  } catch (const std::exception& e) {
+    // Not every HID device is ours to read (most hidraw nodes belong to root): said once, skipped.
+    messages_.push_back("HID device " + name + " not read: " + e.what());
+  }
+}
+
+void LiveTablets::remove(const std::string& path, const std::string& why, std::uint64_t now_us, std::vector<input::InputEvent>& out) {
+  const auto gone = std::find_if(tablets_.begin(), tablets_.end(), [&](const auto& t) { return t->device.path == path; });
+  if (gone == tablets_.end()) return;
+  if ((*gone)->mapper.in_range()) {
+    // A leave for the pen that was in range, so that no stroke is left hanging.
+    hid::PenSample leave;
+    leave.time_us = now_us;
+    leave.synthetic = true;
+    (*gone)->mapper.map(leave, out);
+  }
+  const std::string& error = (*gone)->reports->error();
+  messages_.push_back("pen tablet " + (*gone)->name + " (" + path + ") " + why + (error.empty() ? "" : ": " + error));
+  tablets_.erase(gone);
+  if (tablets_.empty()) messages_.push_back("the mouse is the pen now");
+}
+
+void LiveTablets::read(Tablet& tablet, std::uint64_t now_us, std::vector<input::InputEvent>& out) {
+  reports_.clear();
+  const bool open = tablet.reports->drain(reports_, 4096);
+  hid::PenSample sample;
+  for (const TimedReport& report : reports_)
+    if (tablet.decoder.decode(report.bytes, report.time_us, sample) == hid::ReportStatus::pen) tablet.mapper.map(sample, out);
+  if (const std::optional<hid::PenSample> leave = tablet.decoder.expire(now_us)) tablet.mapper.map(*leave, out);
+  if (!open) tablet.stopped = true;
+}
+
+bool LiveTablets::pen_in_range() const {
+  return std::any_of(tablets_.begin(), tablets_.end(), [](const auto& t) { return t->mapper.in_range(); });
+}
+
+std::string LiveTablets::input_description() const {
+  if (tablets_.empty()) return "mouse (no pen tablet found)";
+  return "pen tablet " + tablets_.front()->name + " (" + tablets_.front()->device.path + ")" +
+         (tablets_.size() > 1 ? " and " + std::to_string(tablets_.size() - 1) + " more" : "");
+}
+
+std::vector<std::string> LiveTablets::take_messages() { return std::exchange(messages_, {}); }
+
+}  // namespace sks::platform
