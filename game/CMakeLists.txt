@@ -13,7 +13,7 @@ add_library(sketchstage_session STATIC
   recording.cpp
   studio_session.cpp
   studio_start.cpp
-  studio_recovery.cpp
+  session_recovery.cpp
   gesture_drawing.cpp
   presentation_session.cpp
 )

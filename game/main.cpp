@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -84,11 +85,14 @@ int main(int argc, char** argv) {
 
   PresentOptions present;
   auto* present_cmd = app.add_subcommand("present", "Present a site of buildings (glTF) from its viewpoints, deformed by sketched gestures");
-  present_cmd->add_option("scene", present.scene_path, "Scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+  present_cmd->add_option("scene", present.scene_path, "Scene (.gltf or .glb); with --recover, the journal's")->check(CLI::ExistingFile);
   std::string present_size = "1280x720";
   auto* present_script = present_cmd->add_option("--script", present.script_path, "Play a scripted presentation (in a window; off-screen with --headless)")
       ->check(CLI::ExistingFile);
-  present_cmd->add_flag("--headless", present.headless, "With --script: off-screen, no window")->needs(present_script);
+  present_cmd->add_option("--recover", present.recover_path,
+                          "Go on from a presentation's journal (after a crash, say), in the window")
+      ->check(CLI::ExistingFile)->excludes(present_script);
+  present_cmd->add_flag("--headless", present.headless, "With --script: off-screen; with --recover: restore and --save, no window");
   present_cmd->add_option("--viewpoint", present.viewpoint, "Live: the viewpoint to start at, 0 for the file's first camera")
       ->capture_default_str()->excludes(present_script);
   present_cmd->add_option("--record", present.record_path, "Journal to write (live default: a new file in the user data folder)");
@@ -196,7 +200,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "sketchstage: --size '%s' is not WxH (for example 1280x720)\n", present_size.c_str());
         return 2;
       }
-      return present.script_path ? run_present_script(present) : run_present_window(present);
+      if (present.headless && !present.script_path && !present.recover_path)
+        throw std::runtime_error("--headless needs --script S or --recover JOURNAL: a live presentation needs a window");
+      if (present.recover_path && !present.scene_path.empty())
+        throw std::runtime_error("--recover takes the scene from the journal: give no SCENE");
+      if (!present.recover_path && present.scene_path.empty()) throw std::runtime_error("present needs a SCENE (.gltf or .glb)");
+      if (present.script_path) return run_present_script(present);
+      return present.recover_path && present.headless ? run_present_recovered_headless(present) : run_present_window(present);
     }
     if (*train_cmd) return run_gestures_train(gestures_train);
     if (*gdraw_cmd) return run_gestures_draw(gestures_draw);

@@ -62,7 +62,8 @@ struct GesturesTrainOptions {
 struct PresentOptions {
   std::string scene_path;
   std::optional<std::string> script_path;  // a scripted presentation; without it, the live window
-  bool headless = false;                   // with script_path: off-screen
+  std::optional<std::string> recover_path; // a presentation's journal to go on from (its scene from the journal)
+  bool headless = false;                   // with script_path: off-screen; with recover_path: restore and save
   std::uint32_t viewpoint = 0;             // live: the viewpoint to start at
   std::optional<std::string> record_path;  // the journal to write (live default: a new file)
   std::optional<std::string> save_path;    // the presented deformations, as glTF (live: where Ctrl+S writes)
@@ -127,6 +128,7 @@ int run_hash(const HashOptions& options);
 int run_gestures_train(const GesturesTrainOptions& options);
 int run_present_script(const PresentOptions& options);
 int run_present_window(const PresentOptions& options);
+int run_present_recovered_headless(const PresentOptions& options);
 int run_gestures_draw(const GesturesDrawOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);

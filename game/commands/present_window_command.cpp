@@ -3,18 +3,24 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
 
 #include "engine/input/input_gate.hpp"
 #include "engine/input/keys.hpp"
+#include "engine/core/hex.hpp"
+#include "engine/journal/journal_reader.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/platform/glfw_window.hpp"
 #include "game/commands/commands.hpp"
 #include "game/live_loop.hpp"
+#include "game/progress_bar.hpp"
+#include "game/session_recovery.hpp"
 #include "game/presentation_session.hpp"
 #include "game/user_data.hpp"
+#include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/render/presentation_view.hpp"
 
 namespace sks::game {
@@ -57,35 +63,85 @@ void start_at_viewpoint(input::InputGate& gate, std::uint32_t viewpoint) {
     }
 }
 
+// The session's journal and its state: a new presentation of the scene, or one recovered from
+// the journal of one that ended without closing, going on in a copy of that journal.
+struct PresentationStart {
+  std::filesystem::path scene_path;
+  PresentationScene scene;
+  std::filesystem::path journal_path;
+  std::optional<journal::JournalWriter> writer;
+  std::optional<Simulation> simulation;
+  std::uint32_t recovered_ticks = 0;
+};
+
+void start_new(PresentationStart& p, const PresentOptions& options) {
+  p.scene_path = options.scene_path;
+  p.scene = load_presentation_scene(p.scene_path);
+  if (options.viewpoint >= std::max<std::size_t>(p.scene.viewpoints.size(), 1))
+    throw std::runtime_error(options.scene_path + ": --viewpoint " + std::to_string(options.viewpoint) + ": the scene has " +
+                             std::to_string(p.scene.viewpoints.size()) + " viewpoints");
+  p.journal_path = options.record_path ? std::filesystem::path(*options.record_path) : new_session_path("present");
+  p.writer.emplace(p.journal_path, presentation_journal_header(p.scene_path, 0));
+  p.simulation.emplace(make_presentation_simulation(0, p.scene, presentation_gesture_set_text()));
+}
+
+void start_recovered(PresentationStart& p, const PresentOptions& options) {
+  ProgressBar progress("recover");
+  RecoveredSession recovered =
+      recover_presentation(*options.recover_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
+  if (!recovered.lost.empty()) std::fprintf(stderr, "warning: %s\n", recovered.lost.c_str());
+  p.scene_path = journal::load_journal(*options.recover_path).header.scene;
+  p.scene = load_presentation_scene(p.scene_path);
+  p.journal_path = copy_for_continuing(*options.recover_path, recovered.intact_bytes);
+  p.writer.emplace(p.journal_path, journal::ContinuedJournal{recovered.ticks});
+  p.recovered_ticks = recovered.ticks;
+  p.simulation.emplace(std::move(recovered.simulation));
+}
+
 }  // namespace
 
 int run_present_window(const PresentOptions& options) {
-  const PresentationScene scene = load_presentation_scene(options.scene_path);
-  if (options.viewpoint >= std::max<std::size_t>(scene.viewpoints.size(), 1))
-    throw std::runtime_error(options.scene_path + ": --viewpoint " + std::to_string(options.viewpoint) + ": the scene has " +
-                             std::to_string(scene.viewpoints.size()) + " viewpoints");
-  const std::filesystem::path journal_path = options.record_path ? std::filesystem::path(*options.record_path) : new_session_path("present");
-  journal::JournalWriter writer(journal_path, presentation_journal_header(options.scene_path, 0));
+  PresentationStart p;
+  if (options.recover_path) start_recovered(p, options);
+  else start_new(p, options);
   platform::WindowOptions window_options;
-  window_options.title = "sketchstage present: " + std::filesystem::path(options.scene_path).filename().string() +
+  window_options.title = "sketchstage present: " + p.scene_path.filename().string() +
                          " (Left/Right viewpoints, I inflate, L layout, Ctrl+Z undo, Ctrl+S save)";
   window_options.width = options.width;
   window_options.height = options.height;
-  platform::GlfwWindow window = open_session_window(window_options, writer, journal_path);
+  platform::GlfwWindow window = open_session_window(window_options, *p.writer, p.journal_path);
   window.make_current();
   render::PresentationView view(window.gl());
   input::InputGate gate;
-  gate.attach_recorder(&writer);
-  std::fprintf(stderr, "recording to %s\n", journal_path.c_str());
-  Simulation simulation = make_presentation_simulation(0, scene, presentation_gesture_set_text());
-  start_at_viewpoint(gate, options.viewpoint);
-  run_live_loop({window, gate, writer, simulation, view}, [&](std::uint32_t, std::span<const input::InputEvent> events) {
+  gate.attach_recorder(&*p.writer);
+  std::fprintf(stderr, "recording to %s%s\n", p.journal_path.c_str(),
+               p.recovered_ticks > 0 ? (" (going on after " + std::to_string(p.recovered_ticks) + " recovered ticks)").c_str() : "");
+  if (!options.recover_path) start_at_viewpoint(gate, options.viewpoint);
+  Simulation& simulation = *p.simulation;
+  PresentOptions saving = options;
+  saving.scene_path = p.scene_path.string();
+  run_live_loop({window, gate, *p.writer, simulation, view}, [&](std::uint32_t, std::span<const input::InputEvent> events) {
     for (const input::InputEvent& e : events)
-      if (is_save_key(e)) save_quietly(scene, simulation.world(), options);
+      if (is_save_key(e)) save_quietly(p.scene, simulation.world(), saving);
   });
-  writer.close();
-  std::printf("present: recorded %u ticks to %s (replay: sketchstage replay %s)\n", writer.ticks_written(), journal_path.c_str(),
-              journal_path.c_str());
+  p.writer->close();
+  std::printf("present: recorded %u ticks to %s (replay: sketchstage replay %s; after a crash: sketchstage present --recover %s)\n",
+              p.writer->ticks_written(), p.journal_path.c_str(), p.journal_path.c_str(), p.journal_path.c_str());
+  return 0;
+}
+
+int run_present_recovered_headless(const PresentOptions& options) {
+  if (!options.save_path) throw std::runtime_error("--recover --headless needs --save OUT.gltf: where the recovered presentation goes");
+  ProgressBar progress("recover");
+  RecoveredSession recovered =
+      recover_presentation(*options.recover_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
+  if (!recovered.lost.empty()) std::fprintf(stderr, "warning: %s\n", recovered.lost.c_str());
+  const std::filesystem::path scene_path = journal::load_journal(*options.recover_path).header.scene;
+  save_presentation_scene(presented_scene(load_presentation_scene(scene_path), recovered.simulation.world()), scene_path,
+                          *options.save_path);
+  std::printf("present: recovered %u ticks, %s, final hash %s; saved %s\n", recovered.ticks,
+              systems::presentation_hud_line(recovered.simulation.world()).c_str(),
+              hex64(recovered.simulation.world().state_hash().combined).c_str(), options.save_path->c_str());
   return 0;
 }
 

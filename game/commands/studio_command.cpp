@@ -12,7 +12,7 @@
 #include "game/frame_writer.hpp"
 #include "game/progress_bar.hpp"
 #include "game/session.hpp"
-#include "game/studio_recovery.hpp"
+#include "game/session_recovery.hpp"
 #include "game/studio_session.hpp"
 #include "game/studio_start.hpp"
 #include "game/unfinished_sessions.hpp"
@@ -80,7 +80,7 @@ int recover_headless(const StudioOptions& options) {
   if (!options.save_path && !options.svg_path)
     throw std::runtime_error("--recover --headless needs --save DOC.json or --svg OUT.svg: where the recovered shape goes");
   ProgressBar progress("recover");
-  RecoveredStudio recovered = recover_studio(*options.recover_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
+  RecoveredSession recovered = recover_studio(*options.recover_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
   if (!recovered.lost.empty()) std::fprintf(stderr, "warning: %s\n", recovered.lost.c_str());
   write_results(options, recovered.simulation.world());
   dismiss_unfinished_session(*options.recover_path);

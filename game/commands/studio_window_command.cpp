@@ -12,7 +12,7 @@
 #include "game/commands/commands.hpp"
 #include "game/live_loop.hpp"
 #include "game/progress_bar.hpp"
-#include "game/studio_recovery.hpp"
+#include "game/session_recovery.hpp"
 #include "game/studio_session.hpp"
 #include "game/studio_start.hpp"
 #include "game/unfinished_sessions.hpp"
@@ -72,7 +72,7 @@ void save_quietly(const ecs::World& world, const std::filesystem::path& target) 
 struct StudioJournal {
   std::filesystem::path path;
   std::optional<journal::JournalWriter> writer;
-  std::optional<RecoveredStudio> recovered;
+  std::optional<RecoveredSession> recovered;
   std::optional<Simulation> fresh;
 
   Simulation& simulation() { return recovered ? recovered->simulation : *fresh; }

@@ -177,7 +177,7 @@ add_test(NAME cli_present_frames_are_pngs_of_the_size
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_png_size.cmake)
 set_tests_properties(cli_present_frames_are_pngs_of_the_size PROPERTIES FIXTURES_REQUIRED presentation)
 add_test(NAME cli_present_headless_needs_a_script COMMAND ${cli} present ${present_dir}/demo_site.gltf --headless)
-set_tests_properties(cli_present_headless_needs_a_script PROPERTIES PASS_REGULAR_EXPRESSION "--headless requires --script")
+set_tests_properties(cli_present_headless_needs_a_script PROPERTIES PASS_REGULAR_EXPRESSION "--headless needs --script S or --recover JOURNAL")
 add_test(NAME cli_present_verifies COMMAND ${cli} verify ${present_dir}/talk.ssrec)
 set_tests_properties(cli_present_verifies PROPERTIES FIXTURES_REQUIRED presentation PASS_REGULAR_EXPRESSION "verified 1081 ticks")
 add_test(NAME cli_present_saved_scene_opens COMMAND ${cli} scene check ${present_dir}/presented.gltf)

@@ -1,7 +1,7 @@
 #pragma once
-// Recovering a studio session from its journal after a crash: the document it started from, then
-// every intact tick replayed with its recorded state hash checked, so the recovered shape is the
-// one the user had, or recovery says why not.
+// Recovering a session from its journal after a crash: the session it started as (a studio's
+// document, a presentation's scene), then every intact tick replayed with its recorded state hash
+// checked, so the recovered state is the one the user had, or recovery says why not.
 
 #include <cstdint>
 #include <filesystem>
@@ -12,7 +12,7 @@
 
 namespace sks::game {
 
-struct RecoveredStudio {
+struct RecoveredSession {
   Simulation simulation;
   std::uint32_t ticks = 0;
   std::uint64_t intact_bytes = 0;  // the journal up to its last complete chunk
@@ -21,7 +21,10 @@ struct RecoveredStudio {
 
 // Throws std::runtime_error naming the journal when it is not a studio journal, its starting
 // document is missing or changed, or its replay differs from the recorded hashes.
-RecoveredStudio recover_studio(const std::filesystem::path& journal_path, const ProgressCallback& progress = {});
+RecoveredSession recover_studio(const std::filesystem::path& journal_path, const ProgressCallback& progress = {});
+
+// The same for a presentation: its scene must be there and unchanged.
+RecoveredSession recover_presentation(const std::filesystem::path& journal_path, const ProgressCallback& progress = {});
 
 // A copy of the journal's intact part beside it (NAME-recovered.ssrec, numbered if taken), for the
 // recovered session to go on writing; the original is left as it was.

@@ -1,4 +1,4 @@
-#include "game/studio_recovery.hpp"
+#include "game/session_recovery.hpp"
 
 #include <span>
 #include <stdexcept>
@@ -6,18 +6,23 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/journal/journal_reader.hpp"
+#include "game/presentation_session.hpp"
 #include "game/studio_session.hpp"
 #include "game/studio_start.hpp"
 
 namespace sks::game {
 
-RecoveredStudio recover_studio(const std::filesystem::path& journal_path, const ProgressCallback& progress) {
+namespace {
+
+// `kind` names the session in messages ("studio"); `start` makes the simulation it started as.
+template <class Start>
+RecoveredSession recover(const std::filesystem::path& journal_path, const char* mode, const char* kind, const Start& start,
+                         const ProgressCallback& progress) {
   const journal::JournalContents contents = journal::load_journal(journal_path);
-  if (contents.header.mode != studio_mode)
-    throw std::runtime_error(journal_path.string() + ": a '" + contents.header.mode +
-                             "' session, not a studio one: replay it with sketchstage replay");
-  RecoveredStudio recovered{make_studio_simulation(contents.header.seed, studio_start_skeleton(contents.header, journal_path)),
-                            0, contents.file_size, ""};
+  if (contents.header.mode != mode)
+    throw std::runtime_error(journal_path.string() + ": a '" + contents.header.mode + "' session, not a " + kind +
+                             " one: replay it with sketchstage replay");
+  RecoveredSession recovered{start(contents.header), 0, contents.file_size, ""};
   const VerifyReport report = verify_journal(contents, recovered.simulation, progress);
   if (report.divergence)
     throw std::runtime_error(journal_path.string() + ": cannot be recovered on this build: " + describe(*report.divergence));
@@ -27,6 +32,20 @@ RecoveredStudio recover_studio(const std::filesystem::path& journal_path, const 
     recovered.lost = journal::describe_damage(contents, journal_path.string());
   }
   return recovered;
+}
+
+}  // namespace
+
+RecoveredSession recover_studio(const std::filesystem::path& journal_path, const ProgressCallback& progress) {
+  return recover(journal_path, studio_mode, "studio", [&](const journal::JournalHeader& header) {
+    return make_studio_simulation(header.seed, studio_start_skeleton(header, journal_path));
+  }, progress);
+}
+
+RecoveredSession recover_presentation(const std::filesystem::path& journal_path, const ProgressCallback& progress) {
+  return recover(journal_path, presentation_mode, "presentation", [&](const journal::JournalHeader& header) {
+    return presentation_simulation_for(header, journal_path.string());
+  }, progress);
 }
 
 std::filesystem::path copy_for_continuing(const std::filesystem::path& journal_path, std::uint64_t intact_bytes) {
