@@ -1,14 +1,12 @@
 #include "engine/gfx/image_io.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "engine/core/atomic_file.hpp"
@@ -35,61 +33,33 @@ void check_pixels(const std::filesystem::path& path, int width, int height, std:
                                std::to_string(pixel_count(width, height) * 4) + "; the old file is kept");
 }
 
-// Removes the temporary file unless the write got as far as renaming it over the target.
-class TemporaryFile {
- public:
-  explicit TemporaryFile(std::filesystem::path path) : path_(std::move(path)) {}
-  TemporaryFile(const TemporaryFile&) = delete;
-  TemporaryFile& operator=(const TemporaryFile&) = delete;
-  ~TemporaryFile() {
-    std::error_code ignored;
-    if (!committed_) std::filesystem::remove(path_, ignored);
-  }
-  const std::filesystem::path& path() const { return path_; }
-  void commit_as(const std::filesystem::path& target) {
-    flush_to_disk(target);
-    std::error_code error;
-    std::filesystem::rename(path_, target, error);
-    if (error) throw file_error(target, "cannot rename the finished temporary file over it: " + error.message());
-    committed_ = true;
-  }
-
- private:
-  // OIIO closes the file without fsync; without one, a crash soon after the rename could leave
-  // an empty file where the good one was.
-  void flush_to_disk(const std::filesystem::path& target) const {
-    const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
-    const bool flushed = fd >= 0 && ::fsync(fd) == 0;
-    if (fd >= 0) ::close(fd);
-    if (!flushed) throw file_error(target, "cannot flush the temporary file to disk, the old file is kept");
-  }
-
-  std::filesystem::path path_;
-  bool committed_ = false;
-};
-
 std::string oiio_message(const std::string& message) {
   return message.empty() ? std::string("no reason given by OpenImageIO") : message;
 }
 
-// `format`: an OIIO format name, so the file format never depends on the (temporary) file's name.
+// Encodes into memory, and the bytes go to the file through write_file_atomically: OIIO's PNG
+// writer does not report a failed write (a full disk gave a truncated file and success), so no
+// file is ever written by OIIO itself. `format`: an OIIO format name.
 void write_image(const std::filesystem::path& path, const char* format, int width, int height, OIIO::TypeDesc type,
                  const void* data) {
   std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(format);
   if (!output)
     throw file_error(path, std::string("OpenImageIO cannot write ") + format + ": " + oiio_message(OIIO::geterror()));
-  TemporaryFile temp(temporary_sibling(path));
+  if (!output->supports("ioproxy"))
+    throw file_error(path, std::string("this OpenImageIO cannot write ") + format + " to memory; the old file is kept");
+  OIIO::Filesystem::IOVecOutput memory;
   OIIO::ImageSpec spec(width, height, 4, type);
   // Our alpha is straight; without this OIIO takes it as premultiplied and divides it out on
   // the way to PNG, which changes the colour of every translucent pixel.
   spec.attribute("oiio:UnassociatedAlpha", 1);
-  if (!output->open(temp.path().string(), spec))
-    throw file_error(path, "cannot create a temporary file beside it: " + oiio_message(output->geterror()));
+  output->set_ioproxy(&memory);
+  if (!output->open(path.string(), spec))
+    throw file_error(path, std::string("cannot start writing ") + format + ": " + oiio_message(output->geterror()));
   const bool written = output->write_image(type, data);
   const bool closed = output->close();
   if (!written || !closed)
-    throw file_error(path, "writing failed, the old file is kept: " + oiio_message(output->geterror()));
-  temp.commit_as(path);
+    throw file_error(path, "encoding failed, the old file is kept: " + oiio_message(output->geterror()));
+  write_file_atomically(path, std::span(memory.buffer().data(), memory.buffer().size()));
 }
 
 struct OpenedImage {

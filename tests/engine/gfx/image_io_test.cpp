@@ -13,6 +13,8 @@
 
 #include <unistd.h>
 
+#include "tests/support/full_disk.hpp"
+
 namespace sks::gfx {
 namespace {
 
@@ -141,6 +143,24 @@ TEST_F(ImageIo, FailedRenameLeavesNoTemporaryBehind) {
   expect_error_naming([&] { write_png(target, 4, 4, gradient_rgba8(4, 4)); }, target.string());
   EXPECT_TRUE(fs::is_directory(target / "child"));
   EXPECT_EQ(folder_contents(), std::vector<fs::path>{"taken.png"});
+}
+
+TEST_F(ImageIo, AWriteThatFillsTheDiskKeepsTheGoodFile) {
+  const fs::path path = folder_ / "frame.png";
+  write_png(path, 4, 4, gradient_rgba8(4, 4));
+  const std::vector<char> good = file_bytes(path);
+  // Noise: no compression brings it under the limit.
+  std::vector<std::uint8_t> noise(512 * 512 * 4);
+  std::uint32_t state = 12345;
+  for (std::uint8_t& b : noise) b = static_cast<std::uint8_t>((state = state * 1664525u + 1013904223u) >> 24);
+  std::vector<float> linear(noise.begin(), noise.end());
+  {
+    const test::FullDisk full(4096);
+    expect_error_naming([&] { write_png(path, 512, 512, noise); }, path.string());
+    expect_error_naming([&] { write_exr(folder_ / "frame.exr", 512, 512, linear); }, "frame.exr");
+  }
+  EXPECT_EQ(file_bytes(path), good);
+  EXPECT_EQ(folder_contents(), std::vector<fs::path>{"frame.png"}) << "no temporary, no half EXR";
 }
 
 TEST_F(ImageIo, ReadingAMissingFileNamesIt) {

@@ -1,10 +1,15 @@
 #include "game/scene/presentation_scene.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "engine/gltf/gltf_error.hpp"
+#include "tests/support/full_disk.hpp"
 #include "tests/support/gltf_samples.hpp"
 
 namespace sks::game {
@@ -81,6 +86,29 @@ TEST_F(PresentationSceneTest, SavingKeepsEditsAndEverythingElse) {
   EXPECT_EQ(saved["nodes"][0]["extras"]["blender_id"], "abc");
   saved["nodes"][0]["extras"].erase("sketchstage");
   EXPECT_EQ(saved, doc);
+}
+
+TEST_F(PresentationSceneTest, ASaveThatFillsTheDiskLeavesTheSceneAsItWas) {
+  json doc = test::quad_gltf();
+  doc["asset"]["extras"] = {{"padding", std::string(20000, 'x')}};  // a file bigger than the disk's room
+  test::write_text(dir_ / "s.gltf", doc.dump(2));
+  const std::string before = doc.dump(2);
+  const auto files = [&] {
+    std::vector<fs::path> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<fs::path> files_before = files();
+  PresentationScene scene = load_presentation_scene(dir_ / "s.gltf");
+  scene.buildings[0].building.deformation.stretch = 1.5;
+  {
+    const test::FullDisk full(8192);
+    EXPECT_THROW(save_presentation_scene(scene, dir_ / "s.gltf", dir_ / "s.gltf"), std::runtime_error);
+  }
+  std::ifstream in(dir_ / "s.gltf", std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), before);
+  EXPECT_EQ(files(), files_before) << "no temporary is left behind";
 }
 
 TEST(PresentationSceneShared, KhronosDuckHasItsCamera) {

@@ -6,6 +6,7 @@
 #include "systems/contour/contour_extraction.hpp"
 #include "systems/contour/initial_shape.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
+#include "tests/support/full_disk.hpp"
 #include "tests/support/random_skeleton.hpp"
 
 namespace sks::contour {
@@ -42,6 +43,23 @@ TEST(ContourDocument, SaveThenOpenGivesTheSameDocument) {
   const ContourDocument original = document_of(s);
   save_document(original, (dir / "shape.json").string());
   expect_same(open_document((dir / "shape.json").string()), original);
+}
+
+TEST(ContourDocument, ASaveThatFillsTheDiskLeavesTheOldDocumentWhole) {
+  test::TempDir dir;
+  const std::string path = (dir / "shape.json").string();
+  const ContourDocument small = document_of(test::random_tree_skeleton(3, 1));
+  save_document(small, path);
+  const std::vector<std::uint8_t> before = read_whole_file(path);
+  const ContourDocument big = document_of(test::random_tree_skeleton(200, 9));
+  {
+    const test::FullDisk full(before.size() + 1024);
+    EXPECT_THROW(save_document(big, path), std::runtime_error);
+  }
+  EXPECT_EQ(read_whole_file(path), before);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path())) ++files;
+  EXPECT_EQ(files, 1u) << "no temporary is left behind";
 }
 
 TEST(ContourDocument, TheFileHasTheDocumentedFields) {
