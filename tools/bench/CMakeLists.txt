@@ -11,5 +11,6 @@ add_executable(sketchstage_bench
   presentation_bench.cpp
   scene_render_bench.cpp
   layout_bench.cpp
+  hid_bench.cpp
 )
 target_link_libraries(sketchstage_bench PRIVATE sketchstage_game benchmark::benchmark benchmark::benchmark_main)
