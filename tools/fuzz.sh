@@ -12,7 +12,7 @@ cmake --build --preset gcc-release --target sketchstage > /dev/null
 work=build/fuzz-corpus
 artifacts=build/fuzz-artifacts
 mkdir -p "$work/script" "$work/journal" "$work/contour_document" "$work/gesture_set" "$work/labelled_strokes" "$work/scene" \
-  "$work/hid_descriptor" "$work/hid_recording" "$artifacts"
+  "$work/hid_descriptor" "$work/hid_recording" "$work/capture_track" "$artifacts"
 cp tools/fuzz/corpus/contour_document/* "$work/contour_document/"
 # Stroke seeds: three made-up gestures, two strokes each; the gesture-set seed is trained from
 # them, so it always matches the current format.
@@ -46,6 +46,8 @@ if [ -d ../shared/data/hid/devices ]; then
     head -n 300 "$f" > "$work/hid_recording/$(basename "$f")"
   done
 fi
+# Capture tracks start from the same captures.
+cp "$work/hid_recording/"* "$work/capture_track/"
 
 # Scene seeds: a one-quad scene with its buffer in a data: URI (the fuzzer reads no files), with a
 # camera, a sun and sketchstage extras; and the shipped demo site's JSON (its buffer is refused).
@@ -63,7 +65,7 @@ cat > "$work/scene/quad.gltf" <<SCENE
 SCENE
 cp assets/scenes/demo_site.gltf "$work/scene/"
 
-for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_scene; do
+for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_scene; do
   corpus="$work/${target#fuzz_}"
   log="$artifacts/$target.log"
   echo "fuzz: $target for ${seconds}s"
