@@ -1,13 +1,20 @@
 #include <algorithm>
+#include <filesystem>
+#include <optional>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "components/contour.hpp"
+#include "components/pointer.hpp"
 #include "components/skeleton.hpp"
+#include "engine/input/quantize.hpp"
 #include "engine/input/script.hpp"
 #include "engine/sim/track_player.hpp"
+#include "game/session_input.hpp"
 #include "game/studio_session.hpp"
 #include "systems/contour/curvature_word.hpp"
+#include "tests/support/hid_corpus.hpp"
 #include "tests/support/track_hashes.hpp"
 
 namespace sks::game {
@@ -159,6 +166,71 @@ TEST(StudioSession, TheShippedCarvingSplitsOffTheOvalsEnd) {
 TEST(StudioSession, TheShippedPicturesGrowEveryPartTheirStrokesDraw) {
   EXPECT_GE(protrusion_tips("studio_animal.txt"), 7) << "four legs, a tail and two ears";
   EXPECT_GE(protrusion_tips("studio_hand.txt"), 6) << "four fingers, a thumb and the wrist";
+}
+
+// One stroke of a capture as the studio's World saw it, tick by tick.
+struct StudioStroke {
+  std::vector<float> pressures;   // the PointerState's at the end of each tick the tip was down
+  std::size_t pen_ticks = 0;      // ticks that took pen events
+  std::size_t stale_ticks = 0;    // of those, ticks after which the World did not hold the last one
+  bool shape_changed = false;     // the contour at the stroke's end differs from the one before it
+};
+
+bool same_shape(const Contour& a, const Contour& b) {
+  if (a.loops.size() != b.loops.size()) return false;
+  for (std::size_t i = 0; i < a.loops.size(); ++i)
+    if (a.loops[i].points != b.loops[i].points || a.loops[i].hole != b.loops[i].hole) return false;
+  return true;
+}
+
+// Plays `track` until its first stroke is lifted. A sample must reach the World in the tick that
+// takes it (the one its capture time falls in), not later: a live pen would lag otherwise.
+StudioStroke play_first_stroke(Simulation& sim, const input::InputTrack& track) {
+  StudioStroke out;
+  TrackPlayer player(sim, track);
+  std::size_t next = 0;
+  std::optional<Contour> before;
+  bool down = false, lifted = false;
+  while (!player.finished() && !lifted) {
+    if (const Contour* c = sim.world().read_singleton<Contour>(); c != nullptr && !down) before = *c;
+    const std::uint32_t tick = player.step();
+    const input::InputEvent* last_pen = nullptr;
+    for (; next < track.events.size() && track.events[next].tick == tick; ++next) {
+      const input::InputEvent& e = track.events[next];
+      if (!input::is_pen(e.kind)) continue;
+      last_pen = &e;
+      down = down || e.kind == input::EventKind::pen_down;
+      lifted = lifted || (down && e.kind == input::EventKind::pen_up);
+    }
+    const PointerState* pointer = sim.world().read_singleton<PointerState>();
+    if (last_pen != nullptr) {
+      ++out.pen_ticks;
+      if (pointer == nullptr || pointer->time_us != last_pen->time_us || pointer->pressure != input::pressure_unit(last_pen->pressure))
+        ++out.stale_ticks;
+    }
+    if (down && pointer != nullptr && pointer->tip_down) out.pressures.push_back(pointer->pressure);
+  }
+  const Contour* after = sim.world().read_singleton<Contour>();
+  out.shape_changed = before && after != nullptr && !same_shape(*before, *after);
+  return out;
+}
+
+// The studio acceptance test: a real recorded stroke, decoded and mapped as `record --hid`
+// maps it, drives the contour studio, not only the drawing session. The studio keeps no Stroke
+// component (its strokes become skeleton branches), so the samples are read from the pointer.
+TEST(StudioSession, ARealPenCaptureStrokeActsOnTheShapeWithItsPressure) {
+  const std::filesystem::path path = test::hid_corpus_dir() / "uclogic_v2_Huion_HS610_if0.hid";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no HID capture at " << path.string();
+  Simulation sim = make_studio_simulation();
+  const StudioStroke stroke = play_first_stroke(sim, load_capture_input(path.string()).track);
+  EXPECT_GT(stroke.pen_ticks, 10u);
+  EXPECT_EQ(stroke.stale_ticks, 0u) << "each tick's last pen sample is in the World after that tick";
+  ASSERT_GT(stroke.pressures.size(), 10u);
+  const auto [lightest, heaviest] = std::minmax_element(stroke.pressures.begin(), stroke.pressures.end());
+  EXPECT_GT(*heaviest - *lightest, 0.1f) << "pressure varies along the stroke";
+  // The HS610's first stroke starts inside the oval: it grows a part.
+  EXPECT_TRUE(stroke.shape_changed);
+  EXPECT_GT(sim.world().read_singleton<Skeleton>()->edges.size(), 1u);
 }
 
 }  // namespace
