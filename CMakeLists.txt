@@ -52,6 +52,7 @@ add_subdirectory(engine)
 add_subdirectory(systems)
 add_subdirectory(game)
 add_subdirectory(tools/demo_site)
+add_subdirectory(tools/soak)
 
 if(SKETCHSTAGE_BUILD_TESTS)
   enable_testing()

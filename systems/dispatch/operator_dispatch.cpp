@@ -190,7 +190,7 @@ struct Dispatch {
     const bool loop = g.name == "circle_clockwise" || g.name == "circle_anticlockwise";
     if (mode.state == PresentationState::viewing) {
       if (!loop) {
-        mode.feedback = "select a building first (tap it or draw a loop around it)";
+        mode.feedback = g.name + ": select a building first (tap it or draw a loop around it)";
         return;
       }
       const std::optional<ecs::Entity> enclosed = enclosed_building(id_buffer(), m, 4);
@@ -273,7 +273,9 @@ void dispatch_gestures(ecs::World& world) {
   Dispatch d{world, mode, static_cast<std::uint32_t>(world.tick()), std::nullopt, presentation::ScreenProjection(*camera)};
   for (const auto& [sequence, e] : waiting) {
     d.stroke(world.read<Stroke>(e), world.read<Gesture>(e));
-    world.find<Stroke>(e)->hidden = true;
+    // Undo takes operators back, not strokes: a taken stroke has nothing left to do, and keeping
+    // it would grow the World (and this scan) with every gesture of an hour-long talk.
+    world.destroy(e);
     mode.strokes_done = sequence + 1;
     if (world.read_singleton<PresentationCamera>()->moving()) {
       mode.after_move = mode.state;

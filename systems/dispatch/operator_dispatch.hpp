@@ -11,7 +11,7 @@
 // A deformation becomes an OperatorCommand entity; apply_operator_commands applies it. Keys:
 // Escape deselects, I toggles inflation mode, L starts or stops the automatic layout,
 // Ctrl+Z / Ctrl+Shift+Z undo and redo operators.
-// Strokes are hidden once taken: a gesture disappears when it has done its work.
+// A stroke is destroyed once taken: a gesture disappears when it has done its work.
 
 #include "engine/ecs/world.hpp"
 

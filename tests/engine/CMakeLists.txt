@@ -16,6 +16,7 @@ sketchstage_test(engine_tests
     input/script_test.cpp
     journal/journal_round_trip_test.cpp
     journal/journal_damage_test.cpp
+    journal/journal_versions_test.cpp
   LIBS sketchstage_engine)
 
 add_subdirectory(hid)

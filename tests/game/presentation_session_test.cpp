@@ -8,6 +8,7 @@
 #include "components/deformed_mesh.hpp"
 #include "components/gesture.hpp"
 #include "components/presentation_camera.hpp"
+#include "components/presentation_mode.hpp"
 #include "components/stroke.hpp"
 #include "components/viewpoint.hpp"
 #include "engine/core/atomic_file.hpp"
@@ -68,10 +69,11 @@ TEST(PresentationSession, AFinishedStrokeIsRecognisedWithTheShippedSet) {
   std::string up;
   for (int i = 0; i <= 12; ++i) up += "at " + std::to_string(10 + i) + " pen " + (i ? "move" : "down") + " 640 " + std::to_string(500 - 20 * i) + "\n";
   play(s, up + "at 23 pen up 640 260\nat 30 end\n");
-  std::vector<std::string> names;
-  s.world().view<const Gesture>().each([&](const Gesture& g) { names.push_back(g.name); });
-  ASSERT_EQ(names.size(), 1u);
-  EXPECT_EQ(names[0], "up");
+  const PresentationMode& mode = *s.world().read_singleton<PresentationMode>();
+  EXPECT_EQ(mode.last_gesture, "up");
+  EXPECT_TRUE(mode.last_accepted);
+  EXPECT_EQ(mode.feedback, "up: select a building first (tap it or draw a loop around it)");
+  EXPECT_EQ(s.world().find_pool<Stroke>()->size(), 0u) << "a taken stroke is gone";
 }
 
 TEST(PresentationSession, ARecordedPresentationVerifiesAndNamesAChangedScene) {

@@ -2,6 +2,8 @@
 
 #include "engine/ecs/snapshot.hpp"
 #include "engine/sim/track_player.hpp"
+#include "engine/sim/verify.hpp"
+#include "game/session_input.hpp"
 #include "game/session.hpp"
 #include "tests/game/game_test_support.hpp"
 #include "tests/support/track_hashes.hpp"
@@ -50,6 +52,18 @@ TEST(ReplayDeterminism, ResumingFromAMidwaySnapshotGivesTheSameHashes) {
       ASSERT_EQ(sim.world().state_hash().combined, reference[t]) << "split " << split << " tick " << t;
     }
   }
+}
+
+// The journal in tests/ was recorded by an earlier build: this build must compute the same hash at
+// every tick. When the drawing simulation changes on purpose, record it again:
+//   sketchstage record --script assets/scripts/demo.txt --out tests/engine/journal/fixtures/demo_v1.ssrec
+TEST(ReplayDeterminism, AJournalRecordedByAnEarlierBuildVerifies) {
+  const SessionInput input = load_session_input(std::string(SKETCHSTAGE_SOURCE_DIR) + "/tests/engine/journal/fixtures/demo_v1.ssrec");
+  ASSERT_TRUE(input.journal.has_value());
+  Simulation replay = make_session_simulation(input);
+  const VerifyReport report = verify_journal(*input.journal, replay);
+  EXPECT_FALSE(report.divergence.has_value()) << describe(*report.divergence);
+  EXPECT_EQ(report.ticks_verified, 525u);
 }
 
 TEST(ReplayDeterminism, ADifferentInputGivesADifferentHash) {

@@ -1,3 +1,25 @@
 sketchstage_test(demo_site_tests
   SOURCES demo_site/demo_site_test.cpp
   LIBS sketchstage_demo_site)
+
+# The long-session check, short: memory flat after the warm-up and no slowdown per tick, in both
+# sessions. The hour (`--minutes 60`) is run by hand; its figures are in docs/reliability.md.
+foreach(session draw present)
+  add_test(NAME soak_${session}_minutes COMMAND sketchstage_soak --minutes 4 --warmup 1 --session ${session})
+  set_tests_properties(soak_${session}_minutes PROPERTIES LABELS soak)
+endforeach()
+
+# Every fuzz target replays its kept inputs (tools/fuzz/corpus: inputs that once failed, and seeds)
+# and the shipped assets it reads, in every build, sanitized or not.
+set(fuzz_dir ${CMAKE_SOURCE_DIR}/tools/fuzz)
+set(fuzz_inputs_script ${fuzz_dir}/corpus/script ${CMAKE_SOURCE_DIR}/assets/scripts)
+set(fuzz_inputs_journal ${fuzz_dir}/corpus/journal ${CMAKE_SOURCE_DIR}/tests/engine/journal/fixtures)
+set(fuzz_inputs_contour_document ${fuzz_dir}/corpus/contour_document)
+set(fuzz_inputs_gesture_set ${CMAKE_SOURCE_DIR}/assets/gestures)
+set(fuzz_inputs_scene ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf)
+foreach(kind script journal contour_document gesture_set scene)
+  add_executable(fuzz_${kind}_regression ${fuzz_dir}/fuzz_${kind}.cpp fuzz_replay_main.cpp)
+  target_link_libraries(fuzz_${kind}_regression PRIVATE sketchstage_session sketchstage_scene)
+  add_test(NAME fuzz_regression_${kind} COMMAND fuzz_${kind}_regression ${fuzz_inputs_${kind}})
+  set_tests_properties(fuzz_regression_${kind} PROPERTIES LABELS fuzz)
+endforeach()
