@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -23,6 +24,19 @@ constexpr int margin_texels = 2;
 // Depth slack beyond the bounds, metres, so caps of the box are not clipped by rounding.
 constexpr float depth_margin = 1.0f;
 
+// The box in the light's view space around a world box's eight corners.
+std::pair<glm::vec3, glm::vec3> light_space_box(const glm::mat4& view, glm::vec3 lo, glm::vec3 hi) {
+  glm::vec3 light_min(std::numeric_limits<float>::max());
+  glm::vec3 light_max(std::numeric_limits<float>::lowest());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p{(corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z};
+    const glm::vec3 q = glm::vec3(view * glm::vec4(p, 1.0f));
+    light_min = glm::min(light_min, q);
+    light_max = glm::max(light_max, q);
+  }
+  return {light_min, light_max};
+}
+
 }  // namespace
 
 LightFrustum fit_light_frustum(glm::vec3 sun_direction, const SiteBounds& bounds, int map_size) {
@@ -32,22 +46,19 @@ LightFrustum fit_light_frustum(glm::vec3 sun_direction, const SiteBounds& bounds
   LightFrustum f;
   f.view = glm::lookAt(glm::vec3(0.0f), d, up);
 
+  // The window across the light covers what casts: a shadow falls where its caster is, seen from
+  // the sun. The depth range covers everything, receivers too, so none falls beyond the far plane.
   const glm::vec3 lo = bounds.empty ? glm::vec3(-0.5f) : bounds.min;
   const glm::vec3 hi = bounds.empty ? glm::vec3(0.5f) : bounds.max;
-  glm::vec3 light_min(std::numeric_limits<float>::max());
-  glm::vec3 light_max(std::numeric_limits<float>::lowest());
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 p{(corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z};
-    const glm::vec3 q = glm::vec3(f.view * glm::vec4(p, 1.0f));
-    light_min = glm::min(light_min, q);
-    light_max = glm::max(light_max, q);
-  }
+  const auto [light_min, light_max] = light_space_box(f.view, lo, hi);
+  const auto [caster_min, caster_max] =
+      bounds.empty || bounds.no_casters ? std::pair(light_min, light_max) : light_space_box(f.view, bounds.caster_min, bounds.caster_max);
 
-  const float side = quantized_side(std::max(light_max.x - light_min.x, light_max.y - light_min.y));
+  const float side = quantized_side(std::max(caster_max.x - caster_min.x, caster_max.y - caster_min.y));
   f.texel_size = side / static_cast<float>(map_size - 2 * margin_texels);
   const float half = 0.5f * f.texel_size * static_cast<float>(map_size);
-  const float cx = std::round(0.5f * (light_min.x + light_max.x) / f.texel_size) * f.texel_size;
-  const float cy = std::round(0.5f * (light_min.y + light_max.y) / f.texel_size) * f.texel_size;
+  const float cx = std::round(0.5f * (caster_min.x + caster_max.x) / f.texel_size) * f.texel_size;
+  const float cy = std::round(0.5f * (caster_min.y + caster_max.y) / f.texel_size) * f.texel_size;
   // View space looks down -z: the nearest point has the largest z.
   f.projection = glm::ortho(cx - half, cx + half, cy - half, cy + half, -light_max.z - depth_margin,
                             -light_min.z + depth_margin);

@@ -1,5 +1,6 @@
 #pragma once
-// The sun's orthographic frustum for the shadow map, fitted to the site's bounds. Its window is
+// The sun's orthographic frustum for the shadow map: its window across the light fitted to what
+// casts shadows, its depth to the whole site. Its window is
 // a square whose side is rounded up to coarse steps and whose centre moves in whole texels, so a
 // world point always lands on the same place within a texel: shadow edges do not crawl while a
 // building deforms and the bounds change a little (and the camera never enters into it at all).

@@ -27,11 +27,20 @@ SiteBounds site_bounds(const ecs::World& world) {
   if (pool == nullptr) return bounds;
   const std::vector<ecs::Entity>& owners = pool->entities();
   for (std::uint32_t pos = 0; pos < owners.size(); ++pos) {
-    for (const glm::vec3& p : shown_geometry(world, owners[pos], pool->read_at(pos)).positions) {
-      bounds.min = bounds.empty ? p : glm::min(bounds.min, p);
-      bounds.max = bounds.empty ? p : glm::max(bounds.max, p);
-      bounds.empty = false;
+    const std::span<const glm::vec3> positions = shown_geometry(world, owners[pos], pool->read_at(pos)).positions;
+    if (positions.empty()) continue;
+    glm::vec3 lo = positions.front(), hi = positions.front();
+    for (const glm::vec3& p : positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
     }
+    bounds.min = bounds.empty ? lo : glm::min(bounds.min, lo);
+    bounds.max = bounds.empty ? hi : glm::max(bounds.max, hi);
+    bounds.empty = false;
+    if (hi.y - lo.y < flat_mesh_height) continue;
+    bounds.caster_min = bounds.no_casters ? lo : glm::min(bounds.caster_min, lo);
+    bounds.caster_max = bounds.no_casters ? hi : glm::max(bounds.caster_max, hi);
+    bounds.no_casters = false;
   }
   return bounds;
 }

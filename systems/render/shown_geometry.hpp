@@ -23,13 +23,21 @@ struct ShownGeometry {
 // mesh's normals do not match its positions (the systems that fill them must keep them so).
 ShownGeometry shown_geometry(const ecs::World& world, ecs::Entity entity, const SceneMesh& mesh);
 
+// A mesh less tall than this is flat (ground, water, courts): single-sided and facing the sky, it
+// casts no shadow (the shadow pass draws back faces only), so the shadow map need not cover it.
+inline constexpr float flat_mesh_height = 0.5f;
+
 struct SiteBounds {
-  glm::vec3 min{0.0f};
+  glm::vec3 min{0.0f};  // everything drawn, flat meshes included
   glm::vec3 max{0.0f};
   bool empty = true;  // no vertex at all
+  glm::vec3 caster_min{0.0f};  // the meshes that can cast a shadow
+  glm::vec3 caster_max{0.0f};
+  bool no_casters = true;
 };
 
-// The axis-aligned box around the shown geometry of every SceneMesh entity.
+// The axis-aligned boxes around the shown geometry of every SceneMesh entity, and of those that
+// are not flat.
 SiteBounds site_bounds(const ecs::World& world);
 
 }  // namespace sks::render

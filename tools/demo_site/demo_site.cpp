@@ -143,7 +143,8 @@ DemoSiteFiles make_demo_site(const std::string& bin_name) {
   }
 
   // Scenery: named by the scenery rule (docs/scene-format.md), without sketchstage extras.
-  w.node("ground", {0, 0, 0})["mesh"] = w.mesh("ground", quad(260, 200, 0), w.material("lawn", 0.36f, 0.52f, 0.30f));
+  // Wide enough that no viewpoint sees past its edge (the entrance looks down to 40 m ahead).
+  w.node("ground", {0, 0, 20})["mesh"] = w.mesh("ground", quad(420, 440, 0), w.material("lawn", 0.36f, 0.52f, 0.30f));
   w.node("garden", {0, 0, 10})["mesh"] = w.mesh("garden", quad(60, 30, 0.02f), w.material("flower beds", 0.45f, 0.62f, 0.32f));
   w.node("pond", {-25, 0, -20})["mesh"] = w.mesh("pond", disc(18, 12, 0.05f, 32), w.material("water", 0.18f, 0.36f, 0.62f));
   keep.push_back({-25, -20, 18, 12});

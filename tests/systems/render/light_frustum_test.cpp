@@ -60,6 +60,28 @@ TEST(LightFrustum, MovesInWholeTexelsWhenTheBoundsChangeALittle) {
   }
 }
 
+// Flat ground far beyond the buildings casts nothing: the window shrinks to the buildings, and the
+// ground still lies within the depth range, so the shadows on it are read.
+TEST(LightFrustum, TheWindowCoversTheCastersAndTheDepthEverything) {
+  SiteBounds site = box({-300, 0, -300}, {300, 60, 300});
+  const LightFrustum whole = fit_light_frustum(afternoon_sun, site, 2048);
+  site.caster_min = {-50, 0, -50};
+  site.caster_max = {50, 60, 50};
+  site.no_casters = false;
+  const LightFrustum fitted = fit_light_frustum(afternoon_sun, site, 2048);
+  EXPECT_LT(fitted.texel_size, 0.4f * whole.texel_size);
+  for (const glm::vec3 ground : {glm::vec3(-300, 0, -300), glm::vec3(300, 0, 300), glm::vec3(300, 0, -300)}) {
+    const float depth = ndc(fitted, ground).z;
+    EXPECT_GT(depth, -1.0f);
+    EXPECT_LT(depth, 1.0f);
+  }
+  // The shadow of the top of a caster falls on the ground where the sun's ray through it lands.
+  const glm::vec3 top{50, 60, 50};
+  const glm::vec3 shadow = top + afternoon_sun * (60.0f / -afternoon_sun.y);
+  EXPECT_NEAR(ndc(fitted, shadow).x, ndc(fitted, top).x, 1e-4f);
+  EXPECT_LT(std::abs(ndc(fitted, shadow).x), 1.0f);
+}
+
 TEST(LightFrustum, TheSameInputsGiveTheSameFrustum) {
   const SiteBounds site = box({-10, 0, -10}, {10, 30, 10});
   EXPECT_EQ(fit_light_frustum(afternoon_sun, site, 1024), fit_light_frustum(afternoon_sun, site, 1024));

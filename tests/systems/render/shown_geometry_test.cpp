@@ -48,5 +48,22 @@ TEST(SiteBounds, SpanTheShownGeometryOfEveryMesh) {
   EXPECT_EQ(site_bounds(world).max, glm::vec3(1, 9, 0)) << "a stretched building raises the box";
 }
 
+TEST(SiteBounds, FlatMeshesAreInTheBoxButNotAmongTheCasters) {
+  ecs::World world;
+  SceneMesh ground;
+  ground.positions = {{-100, 0, -100}, {100, 0, -100}, {100, 0.1f, 100}};
+  ground.normals.assign(3, {0, 1, 0});
+  world.emplace<SceneMesh>(world.create(), ground);
+  SiteBounds bounds = site_bounds(world);
+  EXPECT_FALSE(bounds.empty);
+  EXPECT_TRUE(bounds.no_casters);
+  world.emplace<SceneMesh>(world.create(), triangle(-5));
+  bounds = site_bounds(world);
+  EXPECT_FALSE(bounds.no_casters);
+  EXPECT_EQ(bounds.caster_min, glm::vec3(-5, 0, 0));
+  EXPECT_EQ(bounds.caster_max, glm::vec3(-4, 1, 0));
+  EXPECT_EQ(bounds.min, glm::vec3(-100, 0, -100));
+}
+
 }  // namespace
 }  // namespace sks::render
