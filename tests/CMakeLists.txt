@@ -25,7 +25,11 @@ function(sketchstage_window_test target)
     message(STATUS "xvfb-run not found: ${target} will skip unless a display is available")
     add_test(NAME ${target} COMMAND ${target})
   endif()
-  set_tests_properties(${target} PROPERTIES TIMEOUT 120 RESOURCE_LOCK x_display LABELS "${ARGN}")
+  # In the sanitizer build, LeakSanitizer is off here only: Mesa's GLX driver is unloaded when the
+  # window closes, so what it keeps for the process cannot be traced to a library to suppress.
+  # AddressSanitizer and UBSan stay on, in the programs these tests start too.
+  set_tests_properties(${target} PROPERTIES TIMEOUT 120 RESOURCE_LOCK x_display LABELS "${ARGN}"
+                       ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 endfunction()
 
 add_subdirectory(engine)

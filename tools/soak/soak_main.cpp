@@ -26,6 +26,20 @@ namespace {
 
 using namespace sks;
 
+// AddressSanitizer keeps freed memory in quarantine for a while, so resident memory grows under it
+// whatever the program does: there the bound is reported, not enforced (LeakSanitizer still checks).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool memory_bound_applies = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool memory_bound_applies = false;
+#else
+constexpr bool memory_bound_applies = true;
+#endif
+#else
+constexpr bool memory_bound_applies = true;
+#endif
+
 // Kilobytes of /proc/self/status's `field` (VmRSS: now, VmHWM: the peak).
 long status_kb(const char* field) {
   std::ifstream in("/proc/self/status");
@@ -130,7 +144,8 @@ int main(int argc, char** argv) {
               o.session.c_str(), o.minutes, player.tick_count(), megabytes(status_kb("VmHWM:")), o.warmup, megabytes(growth_kb),
               early, late, late / early, journal_mb);
   // Bounds with room for the allocator's own rounding and a loaded machine's noise.
-  const bool grows = growth_kb > 4096;
+  const bool grows = memory_bound_applies && growth_kb > 4096;
+  if (!memory_bound_applies) std::printf("(AddressSanitizer build: its quarantine holds freed memory; the memory bound is not checked)\n");
   const bool slows = late > 1.5 * early + 0.005;
   if (grows) std::fprintf(stderr, "soak: resident memory grew %.1f MB after the warm-up\n", megabytes(growth_kb));
   if (slows) std::fprintf(stderr, "soak: ticks got slower, %.3f ms -> %.3f ms\n", early, late);
