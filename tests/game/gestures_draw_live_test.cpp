@@ -22,17 +22,7 @@ namespace {
 using test::run;
 using test::wait_for;
 
-pid_t start(const std::vector<std::string>& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv{const_cast<char*>("sketchstage")};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(SKETCHSTAGE_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
+pid_t start(const std::vector<std::string>& args) { return test::start_sketchstage(SKETCHSTAGE_BINARY, args); }
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

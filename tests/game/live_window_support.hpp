@@ -22,6 +22,18 @@ inline bool wait_for(const std::string& command, int seconds) {
   return false;
 }
 
+// A left-button drag straight up or down at screen x from from_y to to_y, in `steps` moves with
+// `pause` seconds between them, as a hand would make it.
+inline bool drag_vertically(int x, int from_y, int to_y, int steps, double pause) {
+  const std::string wait = "sleep " + std::to_string(pause) + " && ";
+  if (!run(wait + "xdotool mousemove --sync " + std::to_string(x) + " " + std::to_string(from_y) + " && " + wait + "xdotool mousedown 1"))
+    return false;
+  for (int i = 1; i <= steps; ++i)
+    if (!run(wait + "xdotool mousemove --sync " + std::to_string(x) + " " + std::to_string(from_y + (to_y - from_y) * i / steps)))
+      return false;
+  return run(wait + "xdotool mouseup 1");
+}
+
 // Window tests need a display (ctest starts Xvfb) and xdotool to send it real X events.
 inline bool skip_without_display() { return std::getenv("DISPLAY") == nullptr || !run("command -v xdotool > /dev/null"); }
 

@@ -71,9 +71,8 @@ std::size_t count_events(const journal::JournalContents& journal, std::optional<
 // drags up over it.
 void stretch_condominium_5() {
   ASSERT_TRUE(run("sleep 0.3 && xdotool mousemove --sync 738 320 && xdotool mousedown 1 && sleep 0.05 && xdotool mouseup 1"));
-  ASSERT_TRUE(run("sleep 0.3 && xdotool mousemove --sync 738 430 && sleep 0.05 && xdotool mousedown 1"));
-  for (int i = 1; i <= 12; ++i) ASSERT_TRUE(run("sleep 0.02 && xdotool mousemove --sync 738 " + std::to_string(430 - 15 * i)));
-  ASSERT_TRUE(run("sleep 0.05 && xdotool mouseup 1"));
+  ASSERT_TRUE(run("sleep 0.3"));
+  ASSERT_TRUE(test::drag_vertically(738, 430, 250, 12, 0.03));
 }
 
 TEST(PresentWindow, ATapAndAnUpwardDragStretchRightWalksOnAndCtrlSSaves) {

@@ -35,9 +35,8 @@ pid_t start_studio(const std::string& data_home, std::vector<std::string> args) 
 
 // Drags from inside the oval (640, 330) straight up out of it, to (640, 150).
 void drag_up_out_of_the_oval() {
-  ASSERT_TRUE(run("xdotool mousemove --sync 640 330 && sleep 0.1 && xdotool mousedown 1"));
-  for (int i = 1; i <= 12; ++i) ASSERT_TRUE(run("sleep 0.03 && xdotool mousemove --sync 640 " + std::to_string(330 - 15 * i)));
-  ASSERT_TRUE(run("sleep 0.1 && xdotool mouseup 1 && sleep 0.3"));
+  ASSERT_TRUE(test::drag_vertically(640, 330, 150, 12, 0.03));
+  ASSERT_TRUE(run("sleep 0.3"));
 }
 
 TEST(StudioWindow, AStrokeGrowsTheShapeCtrlSSavesAndTheJournalVerifies) {
