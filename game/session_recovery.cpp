@@ -22,7 +22,7 @@ RecoveredSession recover(const std::filesystem::path& journal_path, const char* 
   if (contents.header.mode != mode)
     throw std::runtime_error(journal_path.string() + ": a '" + contents.header.mode + "' session, not a " + kind +
                              " one: replay it with sketchstage replay");
-  RecoveredSession recovered{start(contents.header), 0, contents.file_size, ""};
+  RecoveredSession recovered{start(contents.header), contents.header, 0, contents.file_size, ""};
   const VerifyReport report = verify_journal(contents, recovered.simulation, progress);
   if (report.divergence)
     throw std::runtime_error(journal_path.string() + ": cannot be recovered on this build: " + describe(*report.divergence));

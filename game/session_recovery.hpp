@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "engine/journal/journal_format.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/sim/verify.hpp"
 
@@ -14,6 +15,7 @@ namespace sks::game {
 
 struct RecoveredSession {
   Simulation simulation;
+  journal::JournalHeader header;
   std::uint32_t ticks = 0;
   std::uint64_t intact_bytes = 0;  // the journal up to its last complete chunk
   std::string lost;                // what the damage at the end cost, "" when the journal was whole

@@ -1,5 +1,6 @@
 // `sketchstage present SCENE`: the live presentation window. The pen (or the mouse) sketches the
-// gestures, keys walk the viewpoints; every input is journaled, so the presentation replays.
+// gestures, keys walk the viewpoints; every input is journaled, so the presentation replays, and
+// `present --recover JOURNAL` goes on from one that ended without closing.
 
 #include <cstdio>
 #include <filesystem>
@@ -8,17 +9,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/hex.hpp"
 #include "engine/input/input_gate.hpp"
 #include "engine/input/keys.hpp"
-#include "engine/core/hex.hpp"
-#include "engine/journal/journal_reader.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/platform/glfw_window.hpp"
 #include "game/commands/commands.hpp"
 #include "game/live_loop.hpp"
 #include "game/progress_bar.hpp"
-#include "game/session_recovery.hpp"
 #include "game/presentation_session.hpp"
+#include "game/session_recovery.hpp"
 #include "game/user_data.hpp"
 #include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/render/presentation_view.hpp"
@@ -85,12 +85,17 @@ void start_new(PresentationStart& p, const PresentOptions& options) {
   p.simulation.emplace(make_presentation_simulation(0, p.scene, presentation_gesture_set_text()));
 }
 
-void start_recovered(PresentationStart& p, const PresentOptions& options) {
+RecoveredSession recover_with_progress(const std::string& journal_path) {
   ProgressBar progress("recover");
   RecoveredSession recovered =
-      recover_presentation(*options.recover_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
+      recover_presentation(journal_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
   if (!recovered.lost.empty()) std::fprintf(stderr, "warning: %s\n", recovered.lost.c_str());
-  p.scene_path = journal::load_journal(*options.recover_path).header.scene;
+  return recovered;
+}
+
+void start_recovered(PresentationStart& p, const PresentOptions& options) {
+  RecoveredSession recovered = recover_with_progress(*options.recover_path);
+  p.scene_path = recovered.header.scene;
   p.scene = load_presentation_scene(p.scene_path);
   p.journal_path = copy_for_continuing(*options.recover_path, recovered.intact_bytes);
   p.writer.emplace(p.journal_path, journal::ContinuedJournal{recovered.ticks});
@@ -132,11 +137,8 @@ int run_present_window(const PresentOptions& options) {
 
 int run_present_recovered_headless(const PresentOptions& options) {
   if (!options.save_path) throw std::runtime_error("--recover --headless needs --save OUT.gltf: where the recovered presentation goes");
-  ProgressBar progress("recover");
-  RecoveredSession recovered =
-      recover_presentation(*options.recover_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
-  if (!recovered.lost.empty()) std::fprintf(stderr, "warning: %s\n", recovered.lost.c_str());
-  const std::filesystem::path scene_path = journal::load_journal(*options.recover_path).header.scene;
+  RecoveredSession recovered = recover_with_progress(*options.recover_path);
+  const std::filesystem::path scene_path = recovered.header.scene;
   save_presentation_scene(presented_scene(load_presentation_scene(scene_path), recovered.simulation.world()), scene_path,
                           *options.save_path);
   std::printf("present: recovered %u ticks, %s, final hash %s; saved %s\n", recovered.ticks,
