@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -26,6 +27,27 @@ bool parse_size(const std::string& text, int& width, int& height) {
   }
 }
 
+// CLI::ExistingFile's check, worded as the readers word theirs ("FILE: what is wrong").
+const CLI::Validator existing_file(
+    [](std::string& path) -> std::string {
+      std::error_code error;
+      const std::filesystem::file_status status = std::filesystem::status(path, error);
+      if (!std::filesystem::exists(status)) return path + ": no such file";
+      if (std::filesystem::is_directory(status)) return path + ": is a folder, not a file";
+      return "";
+    },
+    "FILE");
+
+const CLI::Validator existing_folder(
+    [](std::string& path) -> std::string {
+      std::error_code error;
+      const std::filesystem::file_status status = std::filesystem::status(path, error);
+      if (!std::filesystem::exists(status)) return path + ": no such folder";
+      if (!std::filesystem::is_directory(status)) return path + ": is a file, not a folder";
+      return "";
+    },
+    "DIR");
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -41,7 +63,7 @@ int main(int argc, char** argv) {
   ReplayOptions replay;
   std::string size_text = "1280x720";
   auto* replay_cmd = app.add_subcommand("replay", "Play a journal or input script, in a window or headless");
-  replay_cmd->add_option("file", replay.input_path, "Journal (.ssrec) or input script")->required()->check(CLI::ExistingFile);
+  replay_cmd->add_option("file", replay.input_path, "Journal (.ssrec) or input script")->required()->check(existing_file);
   replay_cmd->add_flag("--headless", replay.headless, "Render off-screen (OSMesa) as fast as possible");
   replay_cmd->add_option("--frames", replay.frames_dir, "Folder to write PNG frames into");
   replay_cmd->add_option("--size", size_text, "Frame size WxH")->capture_default_str();
@@ -50,13 +72,13 @@ int main(int argc, char** argv) {
 
   std::string verify_path;
   auto* verify_cmd = app.add_subcommand("verify", "Replay a journal headless and check every recorded state hash");
-  verify_cmd->add_option("file", verify_path, "Journal (.ssrec)")->required()->check(CLI::ExistingFile);
+  verify_cmd->add_option("file", verify_path, "Journal (.ssrec)")->required()->check(existing_file);
 
   RecordOptions record;
   auto* record_cmd = app.add_subcommand("record", "Turn an input script or a pen capture into a journal with state hashes");
-  auto* record_script = record_cmd->add_option("--script", record.script_path, "Input script")->check(CLI::ExistingFile);
+  auto* record_script = record_cmd->add_option("--script", record.script_path, "Input script")->check(existing_file);
   auto* record_hid = record_cmd->add_option("--hid", record.hid_path, "Pen capture (.hid, hid-recorder text), drawn through the pen mapping")
-                         ->check(CLI::ExistingFile)->excludes(record_script);
+                         ->check(existing_file)->excludes(record_script);
   record_cmd->add_option("--out", record.out_path, "Journal to write (.ssrec); replaced only when complete")->required();
   record_cmd->add_option("--area", record.area, "With --hid: the tablet area mapped onto the canvas, LEFT,TOP,RIGHT,BOTTOM in fractions")
       ->needs(record_hid);
@@ -65,15 +87,15 @@ int main(int argc, char** argv) {
 
   HashOptions hash;
   auto* hash_cmd = app.add_subcommand("hash", "Print 'tick hash' lines for a journal or script");
-  hash_cmd->add_option("file", hash.input_path, "Journal or input script")->required()->check(CLI::ExistingFile);
+  hash_cmd->add_option("file", hash.input_path, "Journal or input script")->required()->check(existing_file);
   hash_cmd->add_option("--every", hash.every, "Print every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
 
   StudioOptions studio;
   std::string studio_size = "1280x720";
   auto* studio_cmd = app.add_subcommand("studio", "Grow a 2D shape with pen strokes in the contour studio window");
   studio_cmd->add_option("document", studio.document_path, "Contour document (JSON) to open; Ctrl+S saves it back");
-  studio_cmd->add_option("--script", studio.script_path, "Run a scripted session of pen strokes off-screen")->check(CLI::ExistingFile);
-  studio_cmd->add_option("--recover", studio.recover_path, "Go on from a studio journal (after a crash, say)")->check(CLI::ExistingFile);
+  studio_cmd->add_option("--script", studio.script_path, "Run a scripted session of pen strokes off-screen")->check(existing_file);
+  studio_cmd->add_option("--recover", studio.recover_path, "Go on from a studio journal (after a crash, say)")->check(existing_file);
   studio_cmd->add_flag("--headless", studio.headless, "With --recover: restore the session and save it, without a window");
   studio_cmd->add_option("--record", studio.record_path, "Journal to write (a live session's default: a new file in the user data folder)");
   studio_cmd->add_option("--frames", studio.frames_dir, "With --script: folder to write PNG frames into");
@@ -84,10 +106,10 @@ int main(int argc, char** argv) {
 
   PresentOptions present;
   auto* present_cmd = app.add_subcommand("present", "Present a site of buildings (glTF) from its viewpoints, deformed by sketched gestures");
-  present_cmd->add_option("scene", present.scene_path, "Scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+  present_cmd->add_option("scene", present.scene_path, "Scene (.gltf or .glb)")->required()->check(existing_file);
   std::string present_size = "1280x720";
   auto* present_script = present_cmd->add_option("--script", present.script_path, "Play a scripted presentation (in a window; off-screen with --headless)")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file);
   present_cmd->add_flag("--headless", present.headless, "With --script: off-screen, no window")->needs(present_script);
   present_cmd->add_option("--viewpoint", present.viewpoint, "Live: the viewpoint to start at, 0 for the file's first camera")
       ->capture_default_str()->excludes(present_script);
@@ -116,11 +138,11 @@ int main(int argc, char** argv) {
   gdraw_cmd->add_option("--record", gestures_draw.record_path, "Journal to write (default: a new file in the user data folder)");
   GesturesClassifyOptions gestures_classify;
   auto* classify_cmd = gestures_cmd->add_subcommand("classify", "Classify strokes: one line per stroke in, one result per line out");
-  classify_cmd->add_option("--set", gestures_classify.set_path, "Gesture set (JSON)")->required()->check(CLI::ExistingFile);
-  classify_cmd->add_option("--stroke", gestures_classify.stroke_path, "Strokes, JSON lines with \"points\"")->required()->check(CLI::ExistingFile);
+  classify_cmd->add_option("--set", gestures_classify.set_path, "Gesture set (JSON)")->required()->check(existing_file);
+  classify_cmd->add_option("--stroke", gestures_classify.stroke_path, "Strokes, JSON lines with \"points\"")->required()->check(existing_file);
   GesturesEvalOptions gestures_eval;
   auto* eval_cmd = gestures_cmd->add_subcommand("eval", "User-dependent evaluation: per subject and speed, train on k strokes per class, test on the rest");
-  eval_cmd->add_option("--data", gestures_eval.data_dir, "Folder of .jsonl files")->required()->check(CLI::ExistingDirectory);
+  eval_cmd->add_option("--data", gestures_eval.data_dir, "Folder of .jsonl files")->required()->check(existing_folder);
   eval_cmd->add_option("--k", gestures_eval.k, "Training strokes per class")->required()->check(CLI::PositiveNumber);
   eval_cmd->add_option("--splits", gestures_eval.splits, "Random splits per subject and speed")->capture_default_str()->check(CLI::PositiveNumber);
   eval_cmd->add_option("--seed", gestures_eval.seed, "Seed of the splits")->capture_default_str();
@@ -143,17 +165,17 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(0.001, 86400.0));
   HidDecodeOptions hid_decode;
   auto* hid_decode_cmd = hid_cmd->add_subcommand("decode", "One line per input report of a hid-recorder capture; pen reports decoded");
-  hid_decode_cmd->add_option("file", hid_decode.input_path, "Capture (.hid, hid-recorder text)")->required()->check(CLI::ExistingFile);
+  hid_decode_cmd->add_option("file", hid_decode.input_path, "Capture (.hid, hid-recorder text)")->required()->check(existing_file);
   hid_decode_cmd->add_flag("--json", hid_decode.json, "One JSON object per line; the summary goes to stderr");
   auto* scene_cmd = app.add_subcommand("scene", "Presentation scenes (glTF)");
   scene_cmd->require_subcommand(1);
   std::string scene_path;
   auto* scene_check_cmd = scene_cmd->add_subcommand("check", "Load a glTF scene and print what it holds, or the first fault");
-  scene_check_cmd->add_option("file", scene_path, "glTF scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+  scene_check_cmd->add_option("file", scene_path, "glTF scene (.gltf or .glb)")->required()->check(existing_file);
   SceneImageOptions scene_render;
   std::string scene_render_size = "1280x720";
   const auto add_render_options = [&](CLI::App* cmd) {
-    cmd->add_option("file", scene_render.scene_path, "glTF scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("file", scene_render.scene_path, "glTF scene (.gltf or .glb)")->required()->check(existing_file);
     cmd->add_option("--out", scene_render.out_path, "Image to write: PNG, or linear-light OpenEXR for a .exr name")->required();
     cmd->add_option("--size", scene_render_size, "Frame size WxH")->capture_default_str();
     cmd->add_option("--viewpoint", scene_render.viewpoint, "Viewpoint, 0 for the file's first camera")->capture_default_str();
@@ -165,7 +187,14 @@ int main(int argc, char** argv) {
   auto* render_cmd = app.add_subcommand("render", "Render one frame of a scene from a viewpoint to an image, off-screen (as `scene render`)");
   add_render_options(render_cmd);
 
-  CLI11_PARSE(app, argc, argv);
+  // A usage fault is one line on stderr, like every other fault; --help and --version print as CLI11 prints them.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "sketchstage: %s\n", e.what());
+    return 2;
+  }
   try {
     if (*draw_cmd) return run_draw(draw);
     if (*replay_cmd) {

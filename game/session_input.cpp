@@ -1,5 +1,6 @@
 #include "game/session_input.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 #include <string_view>
 
@@ -28,6 +29,10 @@ std::string_view as_text(const std::vector<std::uint8_t>& bytes) {
   return std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
+// A file named .ssrec is read as a journal whatever its first bytes, so that a journal with a
+// damaged magic is refused as a journal (at byte 0), not parsed as a script of binary words.
+bool named_as_journal(const std::string& path) { return std::filesystem::path(path).extension() == ".ssrec"; }
+
 }  // namespace
 
 SessionInput load_capture_input(const std::string& path, const hid::PenMappingSettings& settings) {
@@ -41,7 +46,7 @@ SessionInput load_session_input(const std::string& path) {
   SessionInput input;
   input.path = path;
   const std::vector<std::uint8_t> bytes = read_whole_file(path);
-  if (journal::looks_like_journal(bytes)) {
+  if (journal::looks_like_journal(bytes) || named_as_journal(path)) {
     input.journal = journal::read_journal(bytes, path);
     input.track = input.journal->to_track();
     input.seed = input.journal->header.seed;

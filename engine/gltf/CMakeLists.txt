@@ -5,6 +5,7 @@ add_library(sketchstage_gltf STATIC
   confined_files.cpp
   accessor_reader.cpp
   node_graph.cpp
+  json_shape.cpp
   file_checks.cpp
   scene_reader.cpp
   gltf_loader.cpp

@@ -11,6 +11,7 @@
 #include "engine/gltf/confined_files.hpp"
 #include "engine/gltf/glb_container.hpp"
 #include "engine/gltf/gltf_error.hpp"
+#include "engine/gltf/json_shape.hpp"
 #include "engine/gltf/scene_reader.hpp"
 
 namespace sks::gltf {
@@ -108,6 +109,7 @@ Scene load(std::span<const std::uint8_t> bytes, const std::string& file, const C
   const std::string_view text = binary ? split_glb(bytes, file).json
                                        : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   const json root = parse_json(text, file);
+  check_json_shape(root, file);
   check_buffers(root, binary, folder, file);
 
   tinygltf::Model model;

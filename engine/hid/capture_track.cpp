@@ -9,16 +9,27 @@
 
 namespace sks::hid {
 
+namespace {
+
+std::string descriptor_place(const Recording& recording, const std::string& source) {
+  return recording.descriptor_line == 0 ? source : source + ":" + std::to_string(recording.descriptor_line);
+}
+
+}  // namespace
+
+ReportLayout parse_recorded_descriptor(const Recording& recording, const std::string& source) {
+  try {
+    return parse_descriptor(recording.descriptor);
+  } catch (const HidError& e) {
+    throw HidError(descriptor_place(recording, source) + ": report " + e.what());  // e: "descriptor byte N: ..."
+  }
+}
+
 input::InputTrack capture_track(const Recording& recording, const PenMappingSettings& settings, std::uint32_t tick_rate,
                                 const std::string& source, CaptureTrackSummary* summary) {
-  ReportLayout layout;
-  try {
-    layout = parse_descriptor(recording.descriptor);
-  } catch (const HidError& e) {
-    throw HidError(source + ": report descriptor: " + e.what());
-  }
+  const ReportLayout layout = parse_recorded_descriptor(recording, source);
   PenDecoder decoder(layout, {recording.vendor, recording.product, {}});
-  if (!decoder.has_pen()) throw HidError(source + ": no pen in the report descriptor");
+  if (!decoder.has_pen()) throw HidError(descriptor_place(recording, source) + ": no pen in the report descriptor");
   PenEventMapper mapper(settings, tablet_shape(decoder.pens()));
 
   input::InputTrack track;

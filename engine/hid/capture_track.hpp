@@ -10,6 +10,7 @@
 
 #include "engine/hid/pen_events.hpp"
 #include "engine/hid/recording.hpp"
+#include "engine/hid/report_layout.hpp"
 #include "engine/input/input_track.hpp"
 
 namespace sks::hid {
@@ -19,9 +20,13 @@ struct CaptureTrackSummary {
   std::size_t pen_reports = 0;  // decoded as pen samples
 };
 
-// Throws HidError "SOURCE: report descriptor: ..." for a descriptor that does not parse and
-// "SOURCE: no pen in the report descriptor" when there is nothing to draw with. A report time
-// that goes back (clocks do) is kept at the tick before it.
+// The recording's report descriptor parsed; throws HidError "SOURCE:LINE: report descriptor
+// byte N: ..." (LINE: the R: line, left out for a recording not read from a file).
+ReportLayout parse_recorded_descriptor(const Recording& recording, const std::string& source);
+
+// Throws HidError as parse_recorded_descriptor does for a descriptor that does not parse, and
+// "SOURCE:LINE: no pen in the report descriptor" when there is nothing to draw with. A report
+// time that goes back (clocks do) is kept at the tick before it.
 input::InputTrack capture_track(const Recording& recording, const PenMappingSettings& settings, std::uint32_t tick_rate,
                                 const std::string& source, CaptureTrackSummary* summary = nullptr);
 

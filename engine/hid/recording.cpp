@@ -129,6 +129,7 @@ Recording parse_recording(std::string_view text, std::string_view source_name) {
         if (have_descriptor) body.fail("a second report descriptor (one device per file)");
         const std::uint64_t length = body.number("a descriptor length", 10, max_descriptor_bytes);
         recording.descriptor = body.bytes(length);
+        recording.descriptor_line = number;
         have_descriptor = true;
         break;
       }

@@ -24,6 +24,7 @@ struct Recording {
   std::uint16_t vendor = 0;
   std::uint16_t product = 0;
   std::vector<std::uint8_t> descriptor;
+  std::size_t descriptor_line = 0;  // the R: line, for messages; 0 when not read from a file
   std::vector<RecordedReport> reports;
 };
 

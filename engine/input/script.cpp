@@ -1,7 +1,9 @@
 #include "engine/input/script.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +18,34 @@ namespace {
 
 constexpr double max_coordinate = 1.0e6;
 constexpr std::uint32_t max_tick = 1u << 31;
+
+// A word of the script as a message shows it: in quotes, bytes other than printable ASCII as \xNN
+// (script words are ASCII), a long one cut, so that a binary file given as a script still gets a
+// short, one-line message.
+std::string quoted(std::string_view token) {
+  constexpr std::size_t longest = 40;
+  std::string out = "'";
+  for (std::size_t i = 0; i < token.size() && i < longest; ++i) {
+    const auto byte = static_cast<unsigned char>(token[i]);
+    if (byte < 0x20 || byte >= 0x7f) {
+      constexpr char digits[] = "0123456789abcdef";
+      out += "\\x";
+      out += digits[byte >> 4];
+      out += digits[byte & 15];
+    } else {
+      out += token[i];
+    }
+  }
+  if (token.size() > longest) out += "...";
+  return out + "'";
+}
+
+// 1 for 1.0, 1e+06 for 1000000: a range as a person writes it.
+std::string shortest(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
 
 std::vector<std::string_view> split_tokens(std::string_view line) {
   std::vector<std::string_view> tokens;
@@ -52,7 +82,7 @@ class LineParser {
     } else {
       parse_device(device, tick, track);
     }
-    if (next_ < tokens_.size()) fail("unexpected '" + std::string(tokens_[next_]) + "'");
+    if (next_ < tokens_.size()) fail("unexpected " + quoted(tokens_[next_]));
     if (!ended_) track.tick_count = std::max(track.tick_count, tick + 1);
   }
 
@@ -78,7 +108,7 @@ class LineParser {
       parse_window(e);
       track.events.push_back(e);
     } else {
-      fail("unknown device '" + std::string(device) + "' (pen, mouse, scroll, key, window or end)");
+      fail("unknown device " + quoted(device) + " (pen, mouse, scroll, key, window or end)");
     }
   }
 
@@ -89,7 +119,7 @@ class LineParser {
     else if (action == "up") e.kind = EventKind::pen_up;
     else if (action == "hover") e.kind = EventKind::pen_hover;
     else if (action == "leave") e.kind = EventKind::pen_leave;
-    else fail("unknown pen action '" + std::string(action) + "' (down, move, up, hover or leave)");
+    else fail("unknown pen action " + quoted(action) + " (down, move, up, hover or leave)");
     if (e.kind == EventKind::pen_leave) {
       stroke_eraser_ = false;
       return;
@@ -108,7 +138,7 @@ class LineParser {
       } else if (option == "time") e.time_us = static_cast<std::uint64_t>(std::llround(read_number("time in ms", 0.0, 1e12) * 1000.0));
       else if (option == "barrel") barrel = true;
       else if (option == "eraser") eraser = true;
-      else fail("unknown pen option '" + std::string(option) + "' (pressure, tilt, time, barrel, eraser)");
+      else fail("unknown pen option " + quoted(option) + " (pressure, tilt, time, barrel, eraser)");
     }
     if (eraser && e.kind == EventKind::pen_down) stroke_eraser_ = true;
     const bool touching = e.kind == EventKind::pen_down || e.kind == EventKind::pen_move;
@@ -127,7 +157,7 @@ class LineParser {
     if (action == "down") e.kind = EventKind::mouse_down;
     else if (action == "up") e.kind = EventKind::mouse_up;
     else if (action == "move") e.kind = EventKind::mouse_move;
-    else fail("unknown mouse action '" + std::string(action) + "' (down, up or move)");
+    else fail("unknown mouse action " + quoted(action) + " (down, up or move)");
     e.x = quantize_position(read_number("x in pixels", -max_coordinate, max_coordinate));
     e.y = quantize_position(read_number("y in pixels", -max_coordinate, max_coordinate));
     while (next_ < tokens_.size()) {
@@ -136,7 +166,7 @@ class LineParser {
       else if (option == "right") e.button = static_cast<std::uint8_t>(MouseButton::right);
       else if (option == "middle") e.button = static_cast<std::uint8_t>(MouseButton::middle);
       else if (const auto mod = modifier(option)) e.mods |= *mod;
-      else fail("unknown mouse option '" + std::string(option) + "' (left, right, middle, ctrl, shift, alt, super)");
+      else fail("unknown mouse option " + quoted(option) + " (left, right, middle, ctrl, shift, alt, super)");
     }
   }
 
@@ -149,12 +179,12 @@ class LineParser {
       first = tokens_[next_++];
     }
     const auto code = key_from_name(first);
-    if (!code) fail("unknown key '" + std::string(first) + "'");
+    if (!code) fail("unknown key " + quoted(first));
     e.key = *code;
     while (next_ < tokens_.size()) {
       const std::string_view option = tokens_[next_++];
       const auto mod = modifier(option);
-      if (!mod) fail("unknown key modifier '" + std::string(option) + "' (ctrl, shift, alt, super)");
+      if (!mod) fail("unknown key modifier " + quoted(option) + " (ctrl, shift, alt, super)");
       e.mods |= *mod;
     }
     if (!press) {
@@ -176,7 +206,7 @@ class LineParser {
     } else if (action == "focus") e.kind = EventKind::window_focus;
     else if (action == "blur") e.kind = EventKind::window_blur;
     else if (action == "close") e.kind = EventKind::window_close;
-    else fail("unknown window action '" + std::string(action) + "' (resize, focus, blur or close)");
+    else fail("unknown window action " + quoted(action) + " (resize, focus, blur or close)");
   }
 
   static std::optional<std::uint8_t> modifier(std::string_view word) {
@@ -197,8 +227,8 @@ class LineParser {
   }
 
   void expect_word(std::string_view word) {
-    const std::string_view got = read_word("'" + std::string(word) + "'");
-    if (got != word) fail("expected '" + std::string(word) + "', found '" + std::string(got) + "'");
+    const std::string_view got = read_word(quoted(word));
+    if (got != word) fail("expected " + quoted(word) + ", found " + quoted(got));
   }
 
   std::uint32_t read_tick() {
@@ -206,7 +236,7 @@ class LineParser {
     std::uint64_t value = 0;
     const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (error != std::errc() || end != token.data() + token.size() || value > max_tick)
-      fail("'" + std::string(token) + "' is not a tick number (0 to " + std::to_string(max_tick) + ")");
+      fail(quoted(token) + " is not a tick number (0 to " + std::to_string(max_tick) + ")");
     return static_cast<std::uint32_t>(value);
   }
 
@@ -215,9 +245,9 @@ class LineParser {
     double value = 0.0;
     const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(value))
-      fail("'" + std::string(token) + "' is not a number (" + what + ")");
+      fail(quoted(token) + " is not a number (" + what + ")");
     if (value < lo || value > hi)
-      fail(what + " " + std::string(token) + " is outside " + std::to_string(lo) + " to " + std::to_string(hi));
+      fail(quoted(token) + " is outside " + shortest(lo) + " to " + shortest(hi) + " (" + what + ")");
     return value;
   }
 
@@ -246,12 +276,15 @@ InputTrack parse_script(std::string_view text, std::string_view source_name, std
   LineParser parser(source_name, tick_rate);
   std::size_t line_number = 1;
   std::size_t start = 0;
+  // A binary file is refused as one before any of its lines is read as words.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+    throw ScriptError(std::string(source_name) + ":" + std::to_string(line) + ": a NUL byte: this is not a text script");
+  }
   while (start <= text.size()) {
     std::size_t end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
     const std::string_view line = text.substr(start, end - start);
-    if (line.find('\0') != std::string_view::npos)
-      throw ScriptError(std::string(source_name) + ":" + std::to_string(line_number) + ": a NUL byte: this is not a text script");
     parser.parse_line(line, line_number, track);
     start = end + 1;
     ++line_number;

@@ -135,20 +135,25 @@ std::vector<std::uint8_t> encode_header(const JournalHeader& h) {
 }
 
 JournalHeader decode_header(std::span<const std::uint8_t> bytes, std::size_t& size) {
-  ByteReader frame(bytes, 0);
-  for (const std::uint8_t expected : file_magic)
-    if (frame.u8() != expected) throw DecodeError(0, "not a sketchstage journal (bad magic)");
+  for (std::size_t i = 0; i < file_magic.size(); ++i) {
+    if (i == bytes.size()) throw DecodeError(i, i == 0 ? "the file is empty" : "file ends inside the header");
+    if (bytes[i] != file_magic[i]) throw DecodeError(0, "not a sketchstage journal (bad magic)");
+  }
+  if (bytes.size() < 12) throw DecodeError(bytes.size(), "file ends inside the header");
+  ByteReader frame(bytes.subspan(8), 8);
   const std::uint32_t payload_size = frame.u32();
   if (payload_size > 8 * max_text_length + 64) throw DecodeError(8, "header size " + std::to_string(payload_size) + " is implausible");
   const std::size_t body_end = 12 + std::size_t{payload_size};
   if (bytes.size() < body_end + 8) throw DecodeError(bytes.size(), "file ends inside the header");
-  verify_checksum(bytes, body_end, 0, "header");
   ByteReader r(bytes.subspan(12, payload_size), 12);
   JournalHeader h;
+  // The version before the checksum: a later format may checksum its header another way, and a
+  // person needs to hear that the file is newer, not that it is damaged.
   h.version = r.u16();
   if (h.version != format_version)
     throw DecodeError(12, "format version " + std::to_string(h.version) + " is not supported (this build reads " +
                               std::to_string(format_version) + ")");
+  verify_checksum(bytes, body_end, 0, "header");
   h.tick_rate = r.u16();
   if (h.tick_rate == 0 || h.tick_rate > 1000) throw DecodeError(14, "tick rate " + std::to_string(h.tick_rate) + " is implausible");
   h.mode = r.text(max_text_length);

@@ -2,8 +2,7 @@
 #include <cstdio>
 #include <string>
 
-#include "engine/hid/descriptor.hpp"
-#include "engine/hid/hid_error.hpp"
+#include "engine/hid/capture_track.hpp"
 #include "engine/hid/pen_decoder.hpp"
 #include "engine/hid/recording.hpp"
 #include "game/commands/commands.hpp"
@@ -42,12 +41,7 @@ void print_text(const hid::PenSample& s) {
 
 int run_hid_decode(const HidDecodeOptions& options) {
   const hid::Recording recording = hid::load_recording(options.input_path);
-  hid::ReportLayout layout;
-  try {
-    layout = hid::parse_descriptor(recording.descriptor);
-  } catch (const hid::HidError& e) {
-    throw hid::HidError(options.input_path + ": report descriptor: " + e.what());
-  }
+  const hid::ReportLayout layout = hid::parse_recorded_descriptor(recording, options.input_path);
   hid::PenDecoder decoder(layout, {recording.vendor, recording.product, {}});
   std::size_t pen = 0;
   for (const hid::RecordedReport& report : recording.reports) {

@@ -25,8 +25,10 @@ int run_verify(const std::string& input_path) {
     return 1;
   }
   if (input.journal->damage) {
-    std::printf("verified %u ticks, final hash %s, but %s\n", report.ticks_verified, hex64(report.final_hash).c_str(),
-                journal::describe_damage(*input.journal, input_path).c_str());
+    // The summary of what was checked on stdout, the fault on stderr as one line, like every fault.
+    std::printf("verified %u intact ticks, final hash %s\n", report.ticks_verified, hex64(report.final_hash).c_str());
+    std::fflush(stdout);
+    std::fprintf(stderr, "sketchstage: %s\n", journal::describe_damage(*input.journal, input_path).c_str());
     return 1;
   }
   std::printf("verified %u ticks, final hash %s\n", report.ticks_verified, hex64(report.final_hash).c_str());

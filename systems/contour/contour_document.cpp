@@ -154,7 +154,12 @@ ContourDocument parse_document(std::string_view json_text, const std::string& na
   try {
     root = json::parse(json_text.begin(), json_text.end());
   } catch (const json::parse_error& e) {
-    throw DocumentError(name + ": not valid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 48: DETAIL": keep the detail.
+    const std::string what = e.what();
+    const std::size_t column = what.find(", column ");
+    const std::size_t detail = column == std::string::npos ? std::string::npos : what.find(": ", column);
+    throw DocumentError(name + ": byte " + std::to_string(e.byte) + ": not valid JSON (" +
+                        (detail == std::string::npos ? what : what.substr(detail + 2)) + ")");
   } catch (const json::exception& e) {
     // A number too large for a double, for one (found by fuzz_contour_document).
     throw DocumentError(name + ": not readable JSON: " + e.what());

@@ -165,8 +165,14 @@ std::string gesture_set_to_json(const GestureSet& set) {
 
 GestureSet parse_gesture_set(std::string_view json_text, const std::string& name) {
   const Reader reader(name);
-  const json doc = json::parse(json_text.begin(), json_text.end(), nullptr, false);
-  if (doc.is_discarded()) reader.fail("", "not valid JSON");
+  json doc;
+  try {
+    doc = json::parse(json_text.begin(), json_text.end());
+  } catch (const json::parse_error& e) {
+    throw GestureFileError(name + ": byte " + std::to_string(e.byte) + ": not valid JSON");
+  } catch (const json::exception&) {
+    reader.fail("", "not valid JSON");  // a number beyond double range, say
+  }
   const json& format = reader.member(doc, "", "format");
   if (!format.is_string() || format.get<std::string>() != format_name) reader.fail("/format", std::string("expected \"") + format_name + "\"");
   const json& version = reader.member(doc, "", "version");

@@ -54,6 +54,14 @@ set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "verify")
 add_test(NAME cli_draw_without_display COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DOUT=${cli_dir}/nodisplay.ssrec
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_draw_without_display.cmake)
 
+# Errors a person can act on: each kind of input the command line reads, walked over a table of
+# bad inputs the test writes; every message names the file, the place and the fault.
+foreach(kind scripts journals contour_documents gesture_sets scenes hid_captures)
+  add_test(NAME cli_error_messages_${kind}
+           COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DKIND=${kind} -DDIR=${cli_dir}/errors/${kind} -DASSETS=${CMAKE_SOURCE_DIR}/assets
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error_messages.cmake)
+endforeach()
+
 # Scenes: the summary of the shipped demo site, a refused file's one-line message, a rendered frame.
 set(demo_site ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf)
 file(WRITE ${cli_dir}/cyclic.gltf "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"children\":[1]},{\"children\":[0]}]}")

@@ -71,6 +71,19 @@ TEST(SessionInput, ACaptureIsToldFromAScriptAndAJournal) {
   EXPECT_THROW(load_capture_input(test::demo_script_path()), std::runtime_error);
 }
 
+// A file named .ssrec is a journal: a damaged magic is named as one, not read as a script's words.
+TEST(SessionInput, ASsrecFileWithABadMagicIsRefusedAsAJournal) {
+  test::TempDir dir;
+  const auto path = dir / "s.ssrec";
+  std::ofstream(path) << "at 1 pen down 10 10\n";
+  try {
+    load_session_input(path.string());
+    FAIL() << "read as a script";
+  } catch (const journal::JournalError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() + ": unreadable journal header at byte 0: not a sketchstage journal (bad magic)");
+  }
+}
+
 // The acceptance test: a real recorded stroke, replayed into a session, gives strokes with
 // varying pressure, and its journal verifies bit for bit.
 TEST(SessionInput, RealCapturesDrawStrokesWithPressureAndTheirJournalsVerify) {

@@ -76,6 +76,21 @@ TEST(HidCaptureTrack, ADeviceWithoutAPenIsRefused) {
   EXPECT_THROW(capture_track(r, {}, 60, "bad.hid"), HidError);
 }
 
+std::string track_error(const std::string& capture) {
+  try {
+    capture_track(parse_recording(capture, "t.hid"), {}, 60, "t.hid");
+  } catch (const HidError& e) {
+    return e.what();
+  }
+  return "a track";
+}
+
+TEST(HidCaptureTrack, AFaultOfTheDescriptorNamesItsLineAndByte) {
+  EXPECT_EQ(track_error("N: x\n# made up\nR: 3 05 01 c0\n"), "t.hid:3: report descriptor byte 2: End Collection without a Collection");
+  EXPECT_EQ(track_error("N: x\nR: 4 05 01 27 ff\n"), "t.hid:2: report descriptor byte 2: item 0x27 is cut off by the end of the descriptor");
+  EXPECT_EQ(track_error("R: 2 05 01\n"), "t.hid:1: no pen in the report descriptor");
+}
+
 TEST(HidCaptureTrack, EveryCorpusCaptureGivesAnOrderedTrackOnTheCanvas) {
   const auto files = test::hid_corpus_files();
   if (files.empty()) GTEST_SKIP() << "no HID corpus at " << test::hid_corpus_dir().string();

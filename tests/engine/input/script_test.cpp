@@ -110,6 +110,14 @@ TEST(Script, ErrorsNameTheFileLineAndFault) {
   expect_error(std::string("at 1 key A\0", 11), "NUL");
 }
 
+TEST(Script, ABinaryFileGetsAShortPrintableMessage) {
+  expect_error("at 1 pen down 1 1 pressure 1.5\n", "bad.txt:1: '1.5' is outside 0 to 1 (pressure 0..1)");
+  expect_error(std::string("pen\x1b[2J\xff ") + std::string(100, 'z') + "\n", "bad.txt:1: expected 'at', found 'pen\\x1b[2J\\xff'");
+  expect_error(std::string(100, 'z') + "\n", "found '" + std::string(40, 'z') + "...'");
+  // The NUL is refused first, wherever it is, before a line of binary words.
+  expect_error(std::string("\x89PNG\r\n\x1a\n\0\0", 10), "bad.txt:3: a NUL byte: this is not a text script");
+}
+
 TEST(Script, EmptyAndCommentOnlyScriptsHaveNoTicks) {
   EXPECT_EQ(parse_script("", "s").tick_count, 0u);
   EXPECT_EQ(parse_script("# only\n\n   \n", "s").events.size(), 0u);

@@ -92,6 +92,29 @@ TEST(JournalDamage, AFlippedHeaderByteMakesTheFileUnreadableWithAMessage) {
   }
 }
 
+std::string header_error(const std::vector<std::uint8_t>& bytes) {
+  try {
+    read_journal(bytes, "h.ssrec");
+  } catch (const JournalError& e) {
+    return e.what();
+  }
+  return "read";
+}
+
+TEST(JournalDamage, AHeaderSaysWhereAndWhatIsWrong) {
+  const SmallJournal j = make_small_journal();
+  EXPECT_EQ(header_error({}), "h.ssrec: unreadable journal header at byte 0: the file is empty");
+  EXPECT_EQ(header_error({'S', 'S', 'R'}), "h.ssrec: unreadable journal header at byte 3: file ends inside the header");
+  EXPECT_EQ(header_error(std::vector<std::uint8_t>(j.bytes.begin(), j.bytes.begin() + 10)),
+            "h.ssrec: unreadable journal header at byte 10: file ends inside the header");
+  EXPECT_EQ(header_error({'S', 'S', 'R', 'E', 'X', 0x1A, '\n', 0}),
+            "h.ssrec: unreadable journal header at byte 0: not a sketchstage journal (bad magic)");
+  // A later version is named as such, whatever its header's checksum.
+  std::vector<std::uint8_t> later = j.bytes;
+  later[12] = 2;
+  EXPECT_EQ(header_error(later), "h.ssrec: unreadable journal header at byte 12: format version 2 is not supported (this build reads 1)");
+}
+
 TEST(JournalDamage, GarbageAfterTheLastChunkIsReportedNotFatal) {
   SmallJournal j = make_small_journal();
   const std::size_t good = j.bytes.size();

@@ -64,7 +64,7 @@ void expect_refused(const std::string& text, const std::string& fragment) {
 constexpr const char* header = R"({"format": "sketchstage-contour", "version": 1, )";
 
 TEST(ContourDocument, MalformedDocumentsNameTheFaultsPlace) {
-  expect_refused("{\"format\": ", "not valid JSON at byte");
+  expect_refused("{\"format\": ", "doc.json: byte 12: not valid JSON (syntax error");
   expect_refused("{\"x\": 8888888888888888888888888888888888E8888888888888888888888}", "not readable JSON");
   expect_refused("[1, 2]", "/: expected an object");
   expect_refused(R"({"version": 1})", "/format: missing");

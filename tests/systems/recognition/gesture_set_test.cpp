@@ -67,7 +67,7 @@ void expect_error(const std::string& text, const std::string& message) {
 }
 
 TEST(GestureSet, ErrorsNameTheFileAndThePlace) {
-  expect_error("{", "g.json: /: not valid JSON");
+  expect_error("{", "g.json: byte 2: not valid JSON");
   expect_error(R"({"format":"x","version":1,"classes":[]})", "g.json: /format: expected \"sketchstage-gestures\"");
   expect_error(R"({"format":"sketchstage-gestures","version":3,"classes":[]})",
                "g.json: /version: unsupported version (this program reads 1 to 2)");
