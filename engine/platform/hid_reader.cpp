@@ -59,4 +59,14 @@ bool HidReader::drain(std::vector<TimedReport>& out, std::size_t max_reports) {
   return true;
 }
 
+bool HidReader::send(OutgoingReport kind, std::span<const std::uint8_t> report) {
+  if (device_ == nullptr) return false;
+  const int sent = kind == OutgoingReport::feature ? hid_send_feature_report(device_, report.data(), report.size())
+                                                   : hid_write(device_, report.data(), report.size());
+  if (sent >= 0) return true;
+  error_ = path_ + ": the device refused the " + (kind == OutgoingReport::feature ? "feature" : "output") +
+           " report: " + utf8_from_wide(hid_error(device_));
+  return false;
+}
+
 }  // namespace sks::platform

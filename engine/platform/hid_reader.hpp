@@ -35,6 +35,7 @@ class HidReader final : public ReportSource {
 
   const std::string& path() const { return path_; }
   const std::string& error() const override { return error_; }
+  bool send(OutgoingReport kind, std::span<const std::uint8_t> report) override;
 
  private:
   std::string path_;

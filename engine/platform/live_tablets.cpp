@@ -6,6 +6,7 @@
 
 #include "engine/hid/descriptor.hpp"
 #include "engine/hid/pen_decoder.hpp"
+#include "engine/hid/quirks.hpp"
 #include "engine/platform/hid_reader.hpp"
 #include "engine/platform/hidraw_sysfs.hpp"
 
@@ -57,6 +58,7 @@ void LiveTablets::add(const HidDeviceInfo& device) {
     if (!opened.name.empty()) name = opened.name;
     hid::PenDecoder decoder(hid::parse_descriptor(opened.descriptor), {device.vendor, device.product, {}});
     if (!decoder.has_pen()) return;
+    switch_mode(*opened.reports, decoder.quirk(), name);
     hid::PenEventMapper mapper(settings_, hid::tablet_shape(decoder.pens()));
     tablets_.push_back(std::make_unique<Tablet>(Tablet{device, name, std::move(opened.reports), std::move(decoder), std::move(mapper)}));
     messages_.push_back("pen tablet " + name + " (" + device.path + ") is the pen now");
@@ -64,6 +66,28 @@ void LiveTablets::add(const HidDeviceInfo& device) {
     // Not every HID device is ours to read (most hidraw nodes belong to root): said once, skipped.
     messages_.push_back("HID device " + name + " not read: " + e.what());
   }
+}
+
+// The quirk table's mode switch, sent as the tablet opens: the report that unlocks its full mode.
+void LiveTablets::switch_mode(ReportSource& reports, const hid::Quirk* quirk, const std::string& name) {
+  if (quirk == nullptr || quirk->mode_switch == hid::ModeSwitch::none) return;
+  const auto hex = [](std::span<const std::uint8_t> bytes) {
+    std::string text;
+    for (const std::uint8_t b : bytes) text += (text.empty() ? "" : " ") + std::string{"0123456789abcdef"[b >> 4], "0123456789abcdef"[b & 15]};
+    return text;
+  };
+  if (quirk->mode_switch == hid::ModeSwitch::string_descriptor) {
+    // hidapi's hidraw back end cannot read string descriptors: the tablet stays in its default mode.
+    messages_.push_back("pen tablet " + name + ": its full mode needs string descriptor " + std::to_string(quirk->mode_bytes[0]) +
+                        ", which hidraw cannot read; it is read in its default mode");
+    return;
+  }
+  const bool feature = quirk->mode_switch == hid::ModeSwitch::feature_report;
+  const std::string what = std::string(feature ? "feature" : "output") + " report " + hex(quirk->mode_bytes);
+  if (reports.send(feature ? ReportSource::OutgoingReport::feature : ReportSource::OutgoingReport::output, quirk->mode_bytes))
+    messages_.push_back("pen tablet " + name + ": sent " + what + " (" + std::string(quirk->why) + ")");
+  else
+    messages_.push_back("pen tablet " + name + ": " + what + " not taken: " + reports.error());
 }
 
 void LiveTablets::remove(const std::string& path, const std::string& why, std::uint64_t now_us, std::vector<input::InputEvent>& out) {

@@ -1,7 +1,7 @@
 #pragma once
 // Pen tablets read live in a session window: every HID device with a pen (rescanned about once a
-// second, so a tablet can come and go), read without blocking, its reports decoded (quirks
-// included) and mapped onto the canvas as the same pen events a capture or a script gives. The
+// second, so a tablet can come and go), sent its quirk row's mode switch when it opens, read
+// without blocking, its reports decoded (quirks included) and mapped onto the canvas as the same pen events a capture or a script gives. The
 // mouse stays the pen whenever no tablet pen is in range.
 //
 // The kernel's own driver still moves the system pointer from the tablet, so while a tablet pen
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/hid/pen_events.hpp"
+#include "engine/hid/quirks.hpp"
 #include "engine/input/event.hpp"
 #include "engine/platform/hid_device_watch.hpp"
 #include "engine/platform/hid_enumerator.hpp"
@@ -59,6 +60,7 @@ class LiveTablets {
  private:
   struct Tablet;
   void add(const HidDeviceInfo& device);
+  void switch_mode(ReportSource& reports, const hid::Quirk* quirk, const std::string& name);
   void remove(const std::string& path, const std::string& why, std::uint64_t now_us, std::vector<input::InputEvent>& out);
   void read(Tablet& tablet, std::uint64_t now_us, std::vector<input::InputEvent>& out);
 

@@ -3,6 +3,7 @@
 // (hid_reader.hpp) or, in tests, a recorded capture played against the clock.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,11 @@ class ReportSource {
   // error() saying why.
   virtual bool drain(std::vector<TimedReport>& out, std::size_t max_reports) = 0;
   virtual const std::string& error() const = 0;
+
+  // Sends a report to the device (the report ID first): a feature report, or an output report.
+  // False, with error() saying why, when the device refuses it.
+  enum class OutgoingReport : std::uint8_t { feature, output };
+  virtual bool send(OutgoingReport kind, std::span<const std::uint8_t> report) = 0;
 };
 
 }  // namespace sks::platform

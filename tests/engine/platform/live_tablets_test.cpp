@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <span>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,7 +39,14 @@ class TimedReports : public ReportSource {
     return true;
   }
   const std::string& error() const override { return error_; }
+  bool send(OutgoingReport kind, std::span<const std::uint8_t> report) override {
+    sent.push_back({kind, std::vector<std::uint8_t>(report.begin(), report.end())});
+    if (refuse_sends) error_ = "/dev/hidraw4: the device refused the feature report: Broken pipe";
+    return !refuse_sends;
+  }
   bool gone = false;
+  bool refuse_sends = false;
+  std::vector<std::pair<OutgoingReport, std::vector<std::uint8_t>>> sent;
 
  private:
   const std::uint64_t& now_;
@@ -146,6 +155,37 @@ TEST_F(LiveTabletsTest, UnpluggedInRangeThePenLeavesAndTheMouseIsThePenAgain) {
                                           "pen tablet Huion Kamvas 13 (/dev/hidraw4) stopped: read error: device disconnected",
                                           "the mouse is the pen now"}));
   EXPECT_EQ(tablets->input_description(), "mouse (no pen tablet found)");
+}
+
+TEST_F(LiveTabletsTest, ATabletWithAModeSwitchInTheQuirkTableIsSentItAsItOpens) {
+  HidDeviceInfo wacom = tablet_device();
+  wacom.vendor = 0x056a;
+  wacom.product = 0x037a;  // CTL-472: feature report 02 02 selects the tablet mode
+  enumerator.present = {wacom};
+  const std::unique_ptr<LiveTablets> tablets = make();
+  std::vector<input::InputEvent> events;
+  tablets->poll(events);
+  ASSERT_NE(reports, nullptr);
+  ASSERT_EQ(reports->sent.size(), 1u);
+  EXPECT_EQ(reports->sent[0].first, ReportSource::OutgoingReport::feature);
+  EXPECT_EQ(reports->sent[0].second, (std::vector<std::uint8_t>{0x02, 0x02}));
+  const std::vector<std::string> messages = tablets->take_messages();
+  ASSERT_EQ(messages.size(), 2u);
+  EXPECT_EQ(messages[0].rfind("pen tablet Huion Kamvas 13: sent feature report 02 02 (", 0), 0u) << messages[0];
+}
+
+// Huion's row matches on the firmware string, which hidraw cannot read (nor the string descriptor
+// its switch needs): a live Huion is read in its default mode, and nothing is sent to it.
+TEST_F(LiveTabletsTest, AHuionIsReadInItsDefaultMode) {
+  HidDeviceInfo huion = tablet_device();
+  huion.vendor = 0x256c;
+  enumerator.present = {huion};
+  const std::unique_ptr<LiveTablets> tablets = make();
+  std::vector<input::InputEvent> events;
+  tablets->poll(events);
+  EXPECT_EQ(tablets->tablet_count(), 1u);
+  EXPECT_TRUE(reports->sent.empty());
+  EXPECT_EQ(tablets->take_messages(), std::vector<std::string>{"pen tablet Huion Kamvas 13 (/dev/hidraw4) is the pen now"});
 }
 
 TEST_F(LiveTabletsTest, ADeviceWithoutAPenIsLeftAloneAndARefusalIsSaidOnce) {
