@@ -2,6 +2,8 @@
 
 #include <csignal>
 #include <cstdio>
+#include <exception>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -26,6 +28,22 @@ void run_tick(const LiveSession& s, const TickObserver& after_tick) {
   if (after_tick) after_tick(tick, events);
 }
 
+// Where tablets are looked for when hidapi cannot start: nowhere, and the mouse is the pen.
+class NoHidDevices final : public platform::HidEnumerator {
+ public:
+  std::vector<platform::HidDeviceInfo> enumerate() override { return {}; }
+};
+
+// Tablets are optional: a machine where hidapi cannot start still draws with the mouse.
+std::unique_ptr<platform::HidEnumerator> tablet_enumerator() {
+  try {
+    return std::make_unique<platform::HidapiEnumerator>();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pen tablets cannot be read: %s\n", e.what());
+    return std::make_unique<NoHidDevices>();
+  }
+}
+
 void say_what_changed(platform::LiveTablets& tablets) {
   for (const std::string& message : tablets.take_messages()) std::fprintf(stderr, "%s\n", message.c_str());
 }
@@ -44,9 +62,12 @@ platform::GlfwWindow open_session_window(const platform::WindowOptions& options,
 }
 
 void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
-  platform::HidapiEnumerator enumerator;
+  std::unique_ptr<platform::HidEnumerator> enumerator;
   std::optional<platform::LiveTablets> own_tablets;
-  if (s.tablets == nullptr) own_tablets.emplace(enumerator, platform::open_hidraw_device, [&window = s.window] { return window.time_us(); });
+  if (s.tablets == nullptr) {
+    enumerator = tablet_enumerator();
+    own_tablets.emplace(*enumerator, platform::open_hidraw_device, [&window = s.window] { return window.time_us(); });
+  }
   platform::LiveTablets& tablets = s.tablets != nullptr ? *s.tablets : *own_tablets;
   // While a tablet pen is in range, the system pointer it moves is the same pen again.
   s.window.set_event_sink([&gate = s.gate, &tablets](const input::InputEvent& e) {
