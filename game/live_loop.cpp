@@ -61,6 +61,10 @@ platform::GlfwWindow open_session_window(const platform::WindowOptions& options,
   }
 }
 
+bool is_save_key(const input::InputEvent& e) {
+  return e.kind == input::EventKind::key_down && e.key == 'S' && (e.mods & input::key_mod::ctrl) != 0;
+}
+
 void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
   std::unique_ptr<platform::HidEnumerator> enumerator;
   std::optional<platform::LiveTablets> own_tablets;

@@ -37,6 +37,9 @@ using TickObserver = std::function<void(std::uint32_t tick, std::span<const inpu
 
 void run_live_loop(const LiveSession& session, const TickObserver& after_tick = {});
 
+// Ctrl+S: the live windows save their document or scene from the tick observer.
+bool is_save_key(const input::InputEvent& e);
+
 // The window of a live session whose journal `writer` at `journal_path` is already open (so that a
 // bad path fails before a window appears). When the window cannot open, there is no session: the
 // empty journal is closed and removed, and the error goes on.

@@ -28,6 +28,22 @@ bool parse_size(const std::string& text, int& width, int& height) {
   }
 }
 
+// `--size WxH` for a window or frames, checked while parsing: one message for every command.
+const CLI::Validator frame_size(
+    [](std::string& text) -> std::string {
+      int width = 0, height = 0;
+      if (!parse_size(text, width, height)) return "'" + text + "' is not WxH (for example 1280x720)";
+      if (width < 16 || height < 16 || width > 8192 || height > 8192) return "'" + text + "': must be between 16x16 and 8192x8192";
+      return "";
+    },
+    "WxH");
+
+void add_size_option(CLI::App* cmd, int& width, int& height, const char* what) {
+  cmd->add_option_function<std::string>("--size", [&width, &height](const std::string& text) { parse_size(text, width, height); }, what)
+      ->check(frame_size)
+      ->default_str("1280x720");
+}
+
 // CLI::ExistingFile's check, worded as the readers word theirs ("FILE: what is wrong").
 const CLI::Validator existing_file(
     [](std::string& path) -> std::string {
@@ -62,12 +78,11 @@ int main(int argc, char** argv) {
   draw_cmd->add_option("--record", draw.record_path, "Journal to write (default: a new file in the user data folder)");
 
   ReplayOptions replay;
-  std::string size_text = "1280x720";
   auto* replay_cmd = app.add_subcommand("replay", "Play a journal or input script, in a window or headless");
   replay_cmd->add_option("file", replay.input_path, "Journal (.ssrec) or input script")->required()->check(existing_file);
   replay_cmd->add_flag("--headless", replay.headless, "Render off-screen (OSMesa) as fast as possible");
   replay_cmd->add_option("--frames", replay.frames_dir, "Folder to write PNG frames into");
-  replay_cmd->add_option("--size", size_text, "Frame size WxH")->capture_default_str();
+  add_size_option(replay_cmd, replay.width, replay.height, "Frame size WxH");
   replay_cmd->add_option("--every", replay.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   replay_cmd->add_option("--speed", replay.speed, "Playback speed in a window")->capture_default_str()->check(CLI::PositiveNumber);
 
@@ -92,7 +107,6 @@ int main(int argc, char** argv) {
   hash_cmd->add_option("--every", hash.every, "Print every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
 
   StudioOptions studio;
-  std::string studio_size = "1280x720";
   auto* studio_cmd = app.add_subcommand("studio", "Grow a 2D shape with pen strokes in the contour studio window");
   studio_cmd->add_option("document", studio.document_path, "Contour document (JSON) to open; Ctrl+S saves it back");
   studio_cmd->add_option("--script", studio.script_path, "Run a scripted session of pen strokes off-screen")->check(existing_file);
@@ -101,14 +115,13 @@ int main(int argc, char** argv) {
   studio_cmd->add_option("--record", studio.record_path, "Journal to write (a live session's default: a new file in the user data folder)");
   studio_cmd->add_option("--frames", studio.frames_dir, "With --script: folder to write PNG frames into");
   studio_cmd->add_option("--every", studio.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
-  studio_cmd->add_option("--size", studio_size, "Frame size WxH")->capture_default_str();
+  add_size_option(studio_cmd, studio.width, studio.height, "Frame size WxH");
   studio_cmd->add_option("--save", studio.save_path, "Contour document to write at the end (JSON); in the window, where Ctrl+S saves");
   studio_cmd->add_option("--svg", studio.svg_path, "SVG of the final contour");
 
   PresentOptions present;
   auto* present_cmd = app.add_subcommand("present", "Present a site of buildings (glTF) from its viewpoints, deformed by sketched gestures");
   present_cmd->add_option("scene", present.scene_path, "Scene (.gltf or .glb); with --recover, the journal's")->check(existing_file);
-  std::string present_size = "1280x720";
   auto* present_script = present_cmd->add_option("--script", present.script_path, "Play a scripted presentation (in a window; off-screen with --headless)")
       ->check(existing_file);
   present_cmd->add_option("--recover", present.recover_path,
@@ -122,7 +135,7 @@ int main(int argc, char** argv) {
                           "Scene to write with the presented deformations (glTF); live, where Ctrl+S writes (default SCENE-presented.gltf)");
   present_cmd->add_option("--frames", present.frames_dir, "With --script: folder to write PNG frames into")->needs(present_script);
   present_cmd->add_option("--every", present.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
-  present_cmd->add_option("--size", present_size, "Window or frame size WxH")->capture_default_str();
+  add_size_option(present_cmd, present.width, present.height, "Window or frame size WxH");
 
   auto* gestures_cmd = app.add_subcommand("gestures", "Train, apply and evaluate gesture recognizers");
   gestures_cmd->require_subcommand(1);
@@ -177,11 +190,10 @@ int main(int argc, char** argv) {
   auto* scene_check_cmd = scene_cmd->add_subcommand("check", "Load a glTF scene and print what it holds, or the first fault");
   scene_check_cmd->add_option("file", scene_path, "glTF scene (.gltf or .glb)")->required()->check(existing_file);
   SceneImageOptions scene_render;
-  std::string scene_render_size = "1280x720";
   const auto add_render_options = [&](CLI::App* cmd) {
     cmd->add_option("file", scene_render.scene_path, "glTF scene (.gltf or .glb)")->required()->check(existing_file);
     cmd->add_option("--out", scene_render.out_path, "Image to write: PNG, or linear-light OpenEXR for a .exr name")->required();
-    cmd->add_option("--size", scene_render_size, "Frame size WxH")->capture_default_str();
+    add_size_option(cmd, scene_render.width, scene_render.height, "Frame size WxH");
     cmd->add_option("--viewpoint", scene_render.viewpoint, "Viewpoint, 0 for the file's first camera")->capture_default_str();
     cmd->add_flag("--no-shadows", scene_render.no_shadows, "Skip the shadow pass");
     cmd->add_option("--hud", scene_render.hud, "A HUD line to draw at the top-left");
@@ -201,21 +213,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (*draw_cmd) return run_draw(draw);
-    if (*replay_cmd) {
-      if (!parse_size(size_text, replay.width, replay.height)) {
-        std::fprintf(stderr, "sketchstage: --size '%s' is not WxH (for example 1280x720)\n", size_text.c_str());
-        return 2;
-      }
-      return run_replay(replay);
-    }
+    if (*replay_cmd) return run_replay(replay);
     if (*verify_cmd) return run_verify(verify_path);
-    if (*studio_cmd) {
-      if (!parse_size(studio_size, studio.width, studio.height)) {
-        std::fprintf(stderr, "sketchstage: --size '%s' is not WxH (for example 1280x720)\n", studio_size.c_str());
-        return 2;
-      }
-      return run_studio(studio);
-    }
+    if (*studio_cmd) return run_studio(studio);
     if (*record_cmd) {
       if (!record.script_path && !record.hid_path) {
         std::fprintf(stderr, "sketchstage: record needs --script or --hid\n");
@@ -225,10 +225,6 @@ int main(int argc, char** argv) {
     }
     if (*hash_cmd) return run_hash(hash);
     if (*present_cmd) {
-      if (!parse_size(present_size, present.width, present.height)) {
-        std::fprintf(stderr, "sketchstage: --size '%s' is not WxH (for example 1280x720)\n", present_size.c_str());
-        return 2;
-      }
       if (present.headless && !present.script_path && !present.recover_path)
         throw std::runtime_error("--headless needs --script S or --recover JOURNAL: a live presentation needs a window");
       if (present.recover_path && !present.scene_path.empty())
@@ -245,13 +241,7 @@ int main(int argc, char** argv) {
     if (*hid_list_cmd) return run_hid_list();
     if (*hid_capture_cmd) return run_hid_capture(hid_capture);
     if (*scene_check_cmd) return run_scene_check(scene_path);
-    if (*scene_render_cmd || *render_cmd) {
-      if (!parse_size(scene_render_size, scene_render.width, scene_render.height)) {
-        std::fprintf(stderr, "sketchstage: --size '%s' is not WxH (for example 1280x720)\n", scene_render_size.c_str());
-        return 2;
-      }
-      return run_scene_render(scene_render);
-    }
+    if (*scene_render_cmd || *render_cmd) return run_scene_render(scene_render);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sketchstage: %s\n", e.what());
     return 1;

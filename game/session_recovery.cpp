@@ -1,5 +1,6 @@
 #include "game/session_recovery.hpp"
 
+#include <cstdio>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/journal/journal_reader.hpp"
 #include "game/presentation_session.hpp"
+#include "game/progress_bar.hpp"
 #include "game/studio_session.hpp"
 #include "game/studio_start.hpp"
 
@@ -46,6 +48,13 @@ RecoveredSession recover_presentation(const std::filesystem::path& journal_path,
   return recover(journal_path, presentation_mode, "presentation", [&](const journal::JournalHeader& header) {
     return presentation_simulation_for(header, journal_path.string());
   }, progress);
+}
+
+RecoveredSession recover_on_terminal(Recovery recover, const std::filesystem::path& journal_path) {
+  ProgressBar progress("recover");
+  RecoveredSession recovered = recover(journal_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
+  if (!recovered.lost.empty()) std::fprintf(stderr, "warning: %s\n", recovered.lost.c_str());
+  return recovered;
 }
 
 std::filesystem::path copy_for_continuing(const std::filesystem::path& journal_path, std::uint64_t intact_bytes) {

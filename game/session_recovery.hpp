@@ -28,6 +28,12 @@ RecoveredSession recover_studio(const std::filesystem::path& journal_path, const
 // The same for a presentation: its scene must be there and unchanged.
 RecoveredSession recover_presentation(const std::filesystem::path& journal_path, const ProgressCallback& progress = {});
 
+using Recovery = RecoveredSession (*)(const std::filesystem::path&, const ProgressCallback&);
+
+// `recover` (recover_studio, recover_presentation) with a progress bar on stderr, and a warning
+// there for what the damage at the journal's end cost.
+RecoveredSession recover_on_terminal(Recovery recover, const std::filesystem::path& journal_path);
+
 // A copy of the journal's intact part beside it (NAME-recovered.ssrec, numbered if taken), for the
 // recovered session to go on writing; the original is left as it was.
 std::filesystem::path copy_for_continuing(const std::filesystem::path& journal_path, std::uint64_t intact_bytes);

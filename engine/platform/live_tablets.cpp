@@ -4,6 +4,7 @@
 #include <exception>
 #include <utility>
 
+#include "engine/core/hex.hpp"
 #include "engine/hid/descriptor.hpp"
 #include "engine/hid/pen_decoder.hpp"
 #include "engine/hid/quirks.hpp"
@@ -71,11 +72,6 @@ void LiveTablets::add(const HidDeviceInfo& device) {
 // The quirk table's mode switch, sent as the tablet opens: the report that unlocks its full mode.
 void LiveTablets::switch_mode(ReportSource& reports, const hid::Quirk* quirk, const std::string& name) {
   if (quirk == nullptr || quirk->mode_switch == hid::ModeSwitch::none) return;
-  const auto hex = [](std::span<const std::uint8_t> bytes) {
-    std::string text;
-    for (const std::uint8_t b : bytes) text += (text.empty() ? "" : " ") + std::string{"0123456789abcdef"[b >> 4], "0123456789abcdef"[b & 15]};
-    return text;
-  };
   if (quirk->mode_switch == hid::ModeSwitch::string_descriptor) {
     // hidapi's hidraw back end cannot read string descriptors: the tablet stays in its default mode.
     messages_.push_back("pen tablet " + name + ": its full mode needs string descriptor " + std::to_string(quirk->mode_bytes[0]) +
@@ -83,7 +79,7 @@ void LiveTablets::switch_mode(ReportSource& reports, const hid::Quirk* quirk, co
     return;
   }
   const bool feature = quirk->mode_switch == hid::ModeSwitch::feature_report;
-  const std::string what = std::string(feature ? "feature" : "output") + " report " + hex(quirk->mode_bytes);
+  const std::string what = std::string(feature ? "feature" : "output") + " report " + hex_bytes(quirk->mode_bytes);
   if (reports.send(feature ? ReportSource::OutgoingReport::feature : ReportSource::OutgoingReport::output, quirk->mode_bytes))
     messages_.push_back("pen tablet " + name + ": sent " + what + " (" + std::string(quirk->why) + ")");
   else

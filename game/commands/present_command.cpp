@@ -96,8 +96,6 @@ void play_windowed(ScriptedPresentation& p, const PresentOptions& options) {
 }  // namespace
 
 int run_present_script(const PresentOptions& options) {
-  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
-    throw std::runtime_error("--size must be between 16x16 and 8192x8192");
   ScriptedPresentation p(options);
   if (options.headless) play_headless(p, options);
   else play_windowed(p, options);

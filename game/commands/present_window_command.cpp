@@ -16,7 +16,6 @@
 #include "engine/platform/glfw_window.hpp"
 #include "game/commands/commands.hpp"
 #include "game/live_loop.hpp"
-#include "game/progress_bar.hpp"
 #include "game/presentation_session.hpp"
 #include "game/session_recovery.hpp"
 #include "game/user_data.hpp"
@@ -34,10 +33,6 @@ std::filesystem::path save_target(const PresentOptions& options) {
   std::filesystem::path target = options.scene_path;
   target.replace_filename(target.stem().string() + "-presented" + target.extension().string());
   return target;
-}
-
-bool is_save_key(const input::InputEvent& e) {
-  return e.kind == input::EventKind::key_down && e.key == 'S' && (e.mods & input::key_mod::ctrl) != 0;
 }
 
 // A failed save is reported and the presentation goes on: its journal still holds everything.
@@ -85,16 +80,8 @@ void start_new(PresentationStart& p, const PresentOptions& options) {
   p.simulation.emplace(make_presentation_simulation(0, p.scene, presentation_gesture_set_text()));
 }
 
-RecoveredSession recover_with_progress(const std::string& journal_path) {
-  ProgressBar progress("recover");
-  RecoveredSession recovered =
-      recover_presentation(journal_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
-  if (!recovered.lost.empty()) std::fprintf(stderr, "warning: %s\n", recovered.lost.c_str());
-  return recovered;
-}
-
 void start_recovered(PresentationStart& p, const PresentOptions& options) {
-  RecoveredSession recovered = recover_with_progress(*options.recover_path);
+  RecoveredSession recovered = recover_on_terminal(recover_presentation, *options.recover_path);
   p.scene_path = recovered.header.scene;
   p.scene = load_presentation_scene(p.scene_path);
   p.journal_path = copy_for_continuing(*options.recover_path, recovered.intact_bytes);
@@ -137,7 +124,7 @@ int run_present_window(const PresentOptions& options) {
 
 int run_present_recovered_headless(const PresentOptions& options) {
   if (!options.save_path) throw std::runtime_error("--recover --headless needs --save OUT.gltf: where the recovered presentation goes");
-  RecoveredSession recovered = recover_with_progress(*options.recover_path);
+  RecoveredSession recovered = recover_on_terminal(recover_presentation, *options.recover_path);
   const std::filesystem::path scene_path = recovered.header.scene;
   save_presentation_scene(presented_scene(load_presentation_scene(scene_path), recovered.simulation.world()), scene_path,
                           *options.save_path);

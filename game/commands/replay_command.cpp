@@ -75,8 +75,6 @@ int replay_in_window(const ReplayOptions& options, const SessionInput& input) {
 }  // namespace
 
 int run_replay(const ReplayOptions& options) {
-  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
-    throw std::runtime_error("--size must be between 16x16 and 8192x8192");
   if (!(options.speed > 0.0)) throw std::runtime_error("--speed must be positive");
   const SessionInput input = load_session_input(options.input_path);
   warn_about_damage(input);

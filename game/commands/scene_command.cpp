@@ -35,8 +35,6 @@ int run_scene_check(const std::string& path) {
 // Always off-screen (OSMesa), like `replay --headless`: one picture needs no window, and llvmpipe
 // gives the same pixels on every machine, display or not.
 int run_scene_render(const SceneImageOptions& options) {
-  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
-    throw std::runtime_error("--size must be between 16x16 and 8192x8192");
   const PresentationScene scene = load_presentation_scene(options.scene_path);
   if (options.viewpoint >= scene.viewpoints.size())
     throw std::runtime_error(options.scene_path + ": --viewpoint " + std::to_string(options.viewpoint) +

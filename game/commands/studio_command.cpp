@@ -79,9 +79,7 @@ int run_studio_script(const StudioOptions& options) {
 int recover_headless(const StudioOptions& options) {
   if (!options.save_path && !options.svg_path)
     throw std::runtime_error("--recover --headless needs --save DOC.json or --svg OUT.svg: where the recovered shape goes");
-  ProgressBar progress("recover");
-  RecoveredSession recovered = recover_studio(*options.recover_path, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
-  if (!recovered.lost.empty()) std::fprintf(stderr, "warning: %s\n", recovered.lost.c_str());
+  RecoveredSession recovered = recover_on_terminal(recover_studio, *options.recover_path);
   write_results(options, recovered.simulation.world());
   dismiss_unfinished_session(*options.recover_path);
   print_summary("recovered", recovered.ticks, recovered.simulation.world());

@@ -11,7 +11,6 @@
 #include "engine/platform/glfw_window.hpp"
 #include "game/commands/commands.hpp"
 #include "game/live_loop.hpp"
-#include "game/progress_bar.hpp"
 #include "game/session_recovery.hpp"
 #include "game/studio_session.hpp"
 #include "game/studio_start.hpp"
@@ -53,10 +52,6 @@ std::filesystem::path save_target(const StudioOptions& options) {
   return target;
 }
 
-bool is_save_key(const input::InputEvent& e) {
-  return e.kind == input::EventKind::key_down && e.key == 'S' && (e.mods & input::key_mod::ctrl) != 0;
-}
-
 // A failed save (a full disk, a folder gone) is reported and the session goes on: its journal
 // still holds everything.
 void save_quietly(const ecs::World& world, const std::filesystem::path& target) {
@@ -80,9 +75,7 @@ struct StudioJournal {
 
 void open_journal(StudioJournal& j, const StudioOptions& options, const std::optional<std::filesystem::path>& recover_from) {
   if (recover_from) {
-    ProgressBar progress("recover");
-    j.recovered.emplace(recover_studio(*recover_from, [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); }));
-    if (!j.recovered->lost.empty()) std::fprintf(stderr, "warning: %s\n", j.recovered->lost.c_str());
+    j.recovered.emplace(recover_on_terminal(recover_studio, *recover_from));
     j.path = copy_for_continuing(*recover_from, j.recovered->intact_bytes);
     j.writer.emplace(j.path, journal::ContinuedJournal{j.recovered->ticks});
     return;
