@@ -3,12 +3,16 @@
 // it is, and the deformation the presenter gave it, as stored in the node's `extras.sketchstage`
 // (docs/scene-format.md). Its rest geometry is the SceneMesh on the same entity.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <tuple>
 #include <vector>
 
 namespace sks {
+
+// The most bumps a building keeps (and a scene file may hold): later inflations merge into them.
+inline constexpr std::size_t max_deformation_bumps = 16;
 
 // A radius bump along the height: positive amounts inflate, negative deflate.
 struct DeformationBump {

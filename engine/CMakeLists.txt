@@ -4,6 +4,7 @@ add_library(sketchstage_engine STATIC
   input/event.cpp
   input/keys.cpp
   input/script.cpp
+  input/script_writer.cpp
   hid/recording.cpp
   hid/descriptor.cpp
   hid/pen_layout.cpp

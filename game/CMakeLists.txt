@@ -28,6 +28,7 @@ add_library(sketchstage_game STATIC
   commands/verify_command.cpp
   commands/record_command.cpp
   commands/hash_command.cpp
+  commands/script_command.cpp
   commands/replay_command.cpp
   commands/draw_command.cpp
   commands/studio_command.cpp

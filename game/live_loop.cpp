@@ -1,10 +1,12 @@
 #include "game/live_loop.hpp"
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <memory>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "engine/platform/hidapi_enumerator.hpp"
@@ -19,10 +21,12 @@ namespace {
 volatile std::sig_atomic_t stop_requested = 0;
 void request_stop(int) { stop_requested = 1; }
 
-void run_tick(const LiveSession& s, const TickObserver& after_tick) {
+constexpr std::uint64_t flush_every_us = 1'000'000;
+
+void run_tick(const LiveSession& s, const TickObserver& after_tick, std::uint64_t until_us) {
   s.view.before_tick(s.simulation.world());
   const std::uint32_t tick = s.simulation.next_tick();
-  const std::span<const input::InputEvent> events = s.gate.take(tick);
+  const std::span<const input::InputEvent> events = s.gate.take(tick, until_us);
   s.simulation.step(events);
   s.writer.end_tick(tick, s.simulation.world().state_hash());
   if (after_tick) after_tick(tick, events);
@@ -47,6 +51,47 @@ std::unique_ptr<platform::HidEnumerator> tablet_enumerator() {
 void say_what_changed(platform::LiveTablets& tablets) {
   for (const std::string& message : tablets.take_messages()) std::fprintf(stderr, "%s\n", message.c_str());
 }
+
+void submit_pen_events(const LiveSession& s, platform::LiveTablets& tablets, std::vector<input::InputEvent>& pen_events) {
+  pen_events.clear();
+  tablets.poll(pen_events);
+  for (const input::InputEvent& e : pen_events) s.gate.submit(e);
+  say_what_changed(tablets);
+}
+
+// The ticks due this frame, each taking the events that happened before its end on the window's
+// clock; the last one due takes everything that has come. Catch-up stops once the ticks have used
+// the timestep's budget of wall time, leaving the rest due for the next frame.
+std::uint32_t run_due_ticks(const LiveSession& s, const TickObserver& after_tick, FixedTimestep& timestep, std::uint64_t now_us) {
+  const auto budget_us = static_cast<std::uint64_t>(timestep.limits().max_catch_up_seconds * 1e6);
+  const std::uint64_t started_us = s.window.time_us();
+  std::uint32_t ran = 0;
+  while (timestep.take_tick()) {
+    const auto behind_us = static_cast<std::uint64_t>(timestep.behind_seconds() * 1e6);
+    const std::uint64_t until_us =
+        timestep.ticks_due() == 0 ? input::InputGate::everything : now_us - std::min(now_us, behind_us);
+    run_tick(s, after_tick, until_us);
+    ++ran;
+    if (s.window.time_us() - started_us > budget_us) break;
+  }
+  return ran;
+}
+
+// Said once when the loop starts dropping time, so the presenter knows why a move jumped.
+class DroppedTime {
+ public:
+  void check(const FixedTimestep& timestep, WindowNotices& notices) {
+    if (timestep.dropped_seconds() <= said_seconds_ + 0.05) return;
+    char text[160];
+    std::snprintf(text, sizeof text, "behind: %.1f s of real time skipped (this machine could not keep 60 ticks a second)",
+                  timestep.dropped_seconds());
+    notices.say(text);
+    said_seconds_ = timestep.dropped_seconds();
+  }
+
+ private:
+  double said_seconds_ = 0.0;
+};
 
 }  // namespace
 
@@ -73,38 +118,51 @@ void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
     own_tablets.emplace(*enumerator, platform::open_hidraw_device, [&window = s.window] { return window.time_us(); });
   }
   platform::LiveTablets& tablets = s.tablets != nullptr ? *s.tablets : *own_tablets;
+  WindowNotices own_notices;
+  WindowNotices& notices = s.notices != nullptr ? *s.notices : own_notices;
   // While a tablet pen is in range, the system pointer it moves is the same pen again.
   s.window.set_event_sink([&gate = s.gate, &tablets](const input::InputEvent& e) {
     if (!(input::is_mouse(e.kind) && tablets.pen_in_range())) gate.submit(e);
   });
   std::vector<input::InputEvent> pen_events;
-  tablets.poll(pen_events);
-  for (const input::InputEvent& e : pen_events) s.gate.submit(e);
-  say_what_changed(tablets);
+  submit_pen_events(s, tablets, pen_events);
   std::fprintf(stderr, "input: %s\n", tablets.input_description().c_str());
   FixedTimestep timestep(tick_rate);
-  std::uint64_t last_us = s.window.time_us();
+  DroppedTime dropped;
+  const std::uint64_t first_us = s.window.time_us();
+  std::uint64_t last_us = first_us, flushed_us = first_us;
+  std::uint32_t ticks = 0, frames = 0;
   stop_requested = 0;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   while (!s.window.should_close() && stop_requested == 0) {
     s.window.poll_events();
-    pen_events.clear();
-    tablets.poll(pen_events);
-    for (const input::InputEvent& e : pen_events) s.gate.submit(e);
-    say_what_changed(tablets);
+    submit_pen_events(s, tablets, pen_events);
     const std::uint64_t now_us = s.window.time_us();
-    const std::uint32_t due = timestep.advance(static_cast<double>(now_us - last_us) * 1e-6);
+    timestep.add(static_cast<double>(now_us - last_us) * 1e-6);
     last_us = now_us;
-    for (std::uint32_t i = 0; i < due; ++i) run_tick(s, after_tick);
+    ticks += run_due_ticks(s, after_tick, timestep, now_us);
+    if (now_us - flushed_us >= flush_every_us) {
+      s.writer.flush();
+      flushed_us = now_us;
+    }
+    dropped.check(timestep, notices);
+    s.view.set_notice(notices.line(now_us));
     const platform::PixelSize size = s.window.framebuffer_size();
     s.view.draw(s.simulation.world(), size.width, size.height, timestep.interpolation());
+    if (s.frame_delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(s.frame_delay_ms));
     s.window.swap_buffers();
+    ++frames;
   }
   s.window.poll_events();
-  run_tick(s, after_tick);
+  run_tick(s, after_tick, input::InputGate::everything);
+  ++ticks;
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  const double seconds = static_cast<double>(s.window.time_us() - first_us) * 1e-6;
+  std::fprintf(stderr, "window: %u ticks and %u frames in %.1f s (%.1f ticks and %.1f frames a second), %.1f s dropped\n", ticks,
+               frames, seconds, seconds > 0.0 ? ticks / seconds : 0.0, seconds > 0.0 ? frames / seconds : 0.0,
+               timestep.dropped_seconds());
 }
 
 }  // namespace sks::game

@@ -4,6 +4,10 @@
 // each tick with its state hash, draw between the last two ticks, swap. It ends when the window closes or on Ctrl+C /
 // SIGTERM, with one last tick that takes what arrived since the previous one (the last key, the
 // close itself), so the journal ends with everything the user did.
+//
+// Slow frames do not slow the session: every tick that is due runs (engine/time/fixed_timestep.hpp),
+// each with the events that happened in its own sixtieth of a second, and the journal is
+// written out at least once a wall-clock second however few ticks that second had.
 
 #include <cstdint>
 #include <filesystem>
@@ -16,6 +20,7 @@
 #include "engine/platform/glfw_window.hpp"
 #include "engine/platform/live_tablets.hpp"
 #include "engine/sim/simulation.hpp"
+#include "game/window_notices.hpp"
 #include "systems/render/view.hpp"
 
 namespace sks::game {
@@ -29,6 +34,11 @@ struct LiveSession {
   // Pen tablets read live; none given: every tablet plugged in, through hidapi. The mouse is the
   // pen whenever no tablet pen is in range, and the loop says on stderr which input it uses.
   platform::LiveTablets* tablets = nullptr;
+  // Said on the window's HUD and on stderr; none given: the loop keeps its own.
+  WindowNotices* notices = nullptr;
+  // A test's stand-in for a slow machine: every frame takes this much longer, blocking the loop
+  // as a slow draw would.
+  std::uint32_t frame_delay_ms = 0;
 };
 
 // Called after each tick with the events it took: for what lies outside the simulation (saving a

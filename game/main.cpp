@@ -38,6 +38,13 @@ const CLI::Validator frame_size(
     },
     "WxH");
 
+// A slow machine, for tests of the live windows: every frame takes this much longer.
+void add_frame_delay_option(CLI::App* cmd, std::uint32_t& delay_ms) {
+  cmd->add_option("--frame-delay-ms", delay_ms, "Make every window frame this many milliseconds slower (for tests)")
+      ->group("Testing")
+      ->check(CLI::Range(0, 2000));
+}
+
 void add_size_option(CLI::App* cmd, int& width, int& height, const char* what) {
   cmd->add_option_function<std::string>("--size", [&width, &height](const std::string& text) { parse_size(text, width, height); }, what)
       ->check(frame_size)
@@ -70,12 +77,13 @@ const CLI::Validator existing_folder(
 int main(int argc, char** argv) {
   using namespace sks::game;
   CLI::App app{"sketchstage: pen-driven drawing and presentation on a deterministic, replayable engine"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
   app.set_version_flag("--version", SKETCHSTAGE_VERSION);
 
   DrawOptions draw;
   auto* draw_cmd = app.add_subcommand("draw", "Open the drawing window; every input is recorded to a journal");
   draw_cmd->add_option("--record", draw.record_path, "Journal to write (default: a new file in the user data folder)");
+  add_frame_delay_option(draw_cmd, draw.frame_delay_ms);
 
   ReplayOptions replay;
   auto* replay_cmd = app.add_subcommand("replay", "Play a journal or input script, in a window or headless");
@@ -106,6 +114,11 @@ int main(int argc, char** argv) {
   hash_cmd->add_option("file", hash.input_path, "Journal or input script")->required()->check(existing_file);
   hash_cmd->add_option("--every", hash.every, "Print every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
 
+  ScriptOptions script;
+  auto* script_cmd = app.add_subcommand("script", "Write a journal's events as an input script that replays to the same hashes");
+  script_cmd->add_option("journal", script.journal_path, "Journal (.ssrec)")->required()->check(existing_file);
+  script_cmd->add_option("--out", script.out_path, "Script to write; replaced only when complete (default: standard output)");
+
   StudioOptions studio;
   auto* studio_cmd = app.add_subcommand("studio", "Grow a 2D shape with pen strokes in the contour studio window");
   studio_cmd->add_option("document", studio.document_path, "Contour document (JSON) to open; Ctrl+S saves it back");
@@ -118,6 +131,7 @@ int main(int argc, char** argv) {
   add_size_option(studio_cmd, studio.width, studio.height, "Frame size WxH");
   studio_cmd->add_option("--save", studio.save_path, "Contour document to write at the end (JSON); in the window, where Ctrl+S saves");
   studio_cmd->add_option("--svg", studio.svg_path, "SVG of the final contour");
+  add_frame_delay_option(studio_cmd, studio.frame_delay_ms);
 
   PresentOptions present;
   auto* present_cmd = app.add_subcommand("present", "Present a site of buildings (glTF) from its viewpoints, deformed by sketched gestures");
@@ -136,6 +150,7 @@ int main(int argc, char** argv) {
   present_cmd->add_option("--frames", present.frames_dir, "With --script: folder to write PNG frames into")->needs(present_script);
   present_cmd->add_option("--every", present.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   add_size_option(present_cmd, present.width, present.height, "Window or frame size WxH");
+  add_frame_delay_option(present_cmd, present.frame_delay_ms);
 
   auto* gestures_cmd = app.add_subcommand("gestures", "Train, apply and evaluate gesture recognizers");
   gestures_cmd->require_subcommand(1);
@@ -211,6 +226,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sketchstage: %s\n", e.what());
     return 2;
   }
+  // A bare `sketchstage` lists what it can do, as --help does.
+  if (app.get_subcommands().empty()) {
+    std::printf("%s", app.help().c_str());
+    return 0;
+  }
   try {
     if (*draw_cmd) return run_draw(draw);
     if (*replay_cmd) return run_replay(replay);
@@ -224,6 +244,7 @@ int main(int argc, char** argv) {
       return run_record(record);
     }
     if (*hash_cmd) return run_hash(hash);
+    if (*script_cmd) return run_script(script);
     if (*present_cmd) {
       if (present.headless && !present.script_path && !present.recover_path)
         throw std::runtime_error("--headless needs --script S or --recover JOURNAL: a live presentation needs a window");

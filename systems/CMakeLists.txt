@@ -35,6 +35,7 @@ add_library(sketchstage_systems STATIC
   recognition/symmetric_matrix.cpp
   recognition/rubine_classifier.cpp
   recognition/stroke_template.cpp
+  recognition/stroke_timing.cpp
   recognition/direction_warping.cpp
   recognition/template_recognizer.cpp
   recognition/protractor.cpp

@@ -8,7 +8,9 @@ Nobody drew these: each example is an ideal shape varied the way hands vary it, 
 generator so the file is the same on every run. Per example: a size of 60 to 160 px, a tilt of up
 to 12 degrees, a bow of the path (up to 12% of its size), an uneven pen speed, a start and end
 that overshoot or stop short a little, and hand tremor of about 1 px, sampled every 8 ms (a pen at
-125 Hz). Train a set from them with:
+125 Hz). The times are made up, so every line says "timing": "generated" and the trained set uses
+no time feature (a real hand's speed and duration are nothing like a generator's). Train a set
+from them with:
 
     sketchstage gestures train --data build/presentation_examples.jsonl \\
         --out assets/gestures/presentation.json
@@ -80,5 +82,6 @@ out = sys.argv[1] if len(sys.argv) > 1 else "build/presentation_examples.jsonl"
 with open(out, "w") as f:
     for name, shape in CLASSES.items():
         for k in range(EXAMPLES_PER_CLASS):
-            f.write(json.dumps({"gesture": name, "points": example(shape)}) + "\n")
+            # Made-up times: the trained set must not learn them (docs/gesture-recognition.md).
+            f.write(json.dumps({"gesture": name, "timing": "generated", "points": example(shape)}) + "\n")
 print(f"{out}: {len(CLASSES)} classes x {EXAMPLES_PER_CLASS} examples")

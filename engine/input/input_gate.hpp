@@ -3,6 +3,10 @@
 // platform submits quantized events as they happen and take() stamps them with the consuming
 // tick; replaying, take() hands over a track's events for that tick. Either way the recorder, if
 // one is attached, writes them before the simulation sees them (Quake III's journal).
+//
+// Live, a tick takes the events that happened before its end (`until_us`, on the events' clock):
+// when a slow frame makes the loop run 15 ticks at once, each of them gets the events of its own
+// sixtieth of a second, not the first one all of them. Events keep their submitted order.
 
 #include <cstdint>
 #include <span>
@@ -21,6 +25,8 @@ class InputRecorder {
 
 class InputGate {
  public:
+  static constexpr std::uint64_t everything = ~std::uint64_t{0};
+
   void submit(const InputEvent& live_event) { pending_.push_back(live_event); }
   void play(const InputTrack& track) {
     track_ = &track;
@@ -31,15 +37,19 @@ class InputGate {
   void attach_recorder(InputRecorder* recorder) { recorder_ = recorder; }
   bool replaying() const { return track_ != nullptr; }
 
-  std::span<const InputEvent> take(std::uint32_t tick) {
+  std::span<const InputEvent> take(std::uint32_t tick, std::uint64_t until_us = everything) {
     current_.clear();
     if (track_ != nullptr) {
       const auto recorded = track_->events_at(tick, cursor_);
       current_.assign(recorded.begin(), recorded.end());
-    } else {
+    } else if (until_us == everything) {
       current_.swap(pending_);
-      for (InputEvent& e : current_) e.tick = tick;
+    } else {
+      held_.clear();
+      for (const InputEvent& e : pending_) (e.time_us <= until_us ? current_ : held_).push_back(e);
+      pending_.swap(held_);
     }
+    for (InputEvent& e : current_) e.tick = tick;
     if (recorder_ != nullptr) recorder_->record_events(tick, current_);
     return current_;
   }
@@ -47,6 +57,7 @@ class InputGate {
  private:
   std::vector<InputEvent> pending_;
   std::vector<InputEvent> current_;
+  std::vector<InputEvent> held_;
   const InputTrack* track_ = nullptr;
   std::size_t cursor_ = 0;
   InputRecorder* recorder_ = nullptr;

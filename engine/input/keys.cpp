@@ -31,6 +31,16 @@ std::optional<std::int32_t> key_from_name(std::string_view name) {
   const std::string wanted = lower(name);
   for (const auto& [key_name_text, code] : named_keys)
     if (wanted == key_name_text) return code;
+  // "key65": any GLFW key code by number, as key_name() writes the keys without a name.
+  if (wanted.size() > 3 && wanted.compare(0, 3, "key") == 0) {
+    int n = 0;
+    for (std::size_t i = 3; i < wanted.size(); ++i) {
+      if (!std::isdigit(static_cast<unsigned char>(wanted[i]))) return std::nullopt;
+      n = n * 10 + (wanted[i] - '0');
+      if (n > key::last) return std::nullopt;
+    }
+    return n;
+  }
   if (wanted.size() >= 2 && wanted[0] == 'f') {
     int n = 0;
     for (std::size_t i = 1; i < wanted.size(); ++i) {

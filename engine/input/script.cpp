@@ -101,6 +101,7 @@ class LineParser {
       e.kind = EventKind::scroll;
       e.x = quantize_scroll(read_number("horizontal scroll steps", -1e4, 1e4));
       e.y = quantize_scroll(read_number("vertical scroll steps", -1e4, 1e4));
+      read_time_option(e, "scroll");
       track.events.push_back(e);
     } else if (device == "key") {
       parse_key(e, track);
@@ -122,6 +123,7 @@ class LineParser {
     else fail("unknown pen action " + quoted(action) + " (down, move, up, hover or leave)");
     if (e.kind == EventKind::pen_leave) {
       stroke_eraser_ = false;
+      read_time_option(e, "pen leave");
       return;
     }
     e.x = quantize_position(read_number("x in pixels", -max_coordinate, max_coordinate));
@@ -135,7 +137,7 @@ class LineParser {
       else if (option == "tilt") {
         pen_tilt_x_ = read_number("tilt x in degrees", -90.0, 90.0);
         pen_tilt_y_ = read_number("tilt y in degrees", -90.0, 90.0);
-      } else if (option == "time") e.time_us = static_cast<std::uint64_t>(std::llround(read_number("time in ms", 0.0, 1e12) * 1000.0));
+      } else if (option == "time") e.time_us = read_time();
       else if (option == "barrel") barrel = true;
       else if (option == "eraser") eraser = true;
       else fail("unknown pen option " + quoted(option) + " (pressure, tilt, time, barrel, eraser)");
@@ -166,7 +168,8 @@ class LineParser {
       else if (option == "right") e.button = static_cast<std::uint8_t>(MouseButton::right);
       else if (option == "middle") e.button = static_cast<std::uint8_t>(MouseButton::middle);
       else if (const auto mod = modifier(option)) e.mods |= *mod;
-      else fail("unknown mouse option " + quoted(option) + " (left, right, middle, ctrl, shift, alt, super)");
+      else if (option == "time") e.time_us = read_time();
+      else fail("unknown mouse option " + quoted(option) + " (left, right, middle, ctrl, shift, alt, super, time)");
     }
   }
 
@@ -183,8 +186,12 @@ class LineParser {
     e.key = *code;
     while (next_ < tokens_.size()) {
       const std::string_view option = tokens_[next_++];
+      if (option == "time") {
+        e.time_us = read_time();
+        continue;
+      }
       const auto mod = modifier(option);
-      if (!mod) fail("unknown key modifier " + quoted(option) + " (ctrl, shift, alt, super)");
+      if (!mod) fail("unknown key option " + quoted(option) + " (ctrl, shift, alt, super, time)");
       e.mods |= *mod;
     }
     if (!press) {
@@ -207,6 +214,18 @@ class LineParser {
     else if (action == "blur") e.kind = EventKind::window_blur;
     else if (action == "close") e.kind = EventKind::window_close;
     else fail("unknown window action " + quoted(action) + " (resize, focus, blur or close)");
+    read_time_option(e, "window");
+  }
+
+  // `time MS`: the device timestamp, to the microsecond.
+  std::uint64_t read_time() { return static_cast<std::uint64_t>(std::llround(read_number("time in ms", 0.0, 1e12) * 1000.0)); }
+
+  // Lines whose only option is `time MS`.
+  void read_time_option(InputEvent& e, const char* device) {
+    if (next_ >= tokens_.size()) return;
+    const std::string_view option = tokens_[next_++];
+    if (option != "time") fail("unknown " + std::string(device) + " option " + quoted(option) + " (time)");
+    e.time_us = read_time();
   }
 
   static std::optional<std::uint8_t> modifier(std::string_view word) {

@@ -6,10 +6,12 @@ add_library(sketchstage_platform STATIC
   headless_context.cpp
   glfw_input.cpp
   glfw_window.cpp
+  x11_event_times.cpp
 )
+# Xlib for the server's event times (x11_event_times.cpp), which GLFW does not pass on.
 target_link_libraries(sketchstage_platform
   PUBLIC sketchstage_gfx sketchstage_engine
-  PRIVATE glfw PkgConfig::OSMESA)
+  PRIVATE glfw PkgConfig::OSMESA X11::X11 ${CMAKE_DL_LIBS})
 
 # HID devices through hidapi's hidraw back end: enumeration, hot-plug rescans, non-blocking
 # reads, and what sysfs adds (report descriptors). Parsing stays in engine/hid, which knows no hidapi.

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -12,6 +13,7 @@
 #include "engine/gfx/readback.hpp"
 #include "engine/platform/current_context.hpp"
 #include "engine/platform/glfw_input.hpp"
+#include "engine/platform/x11_event_times.hpp"
 
 namespace sks::platform {
 
@@ -54,6 +56,23 @@ void release_glfw() {
   if (--glfw_users() == 0) glfwTerminate();
 }
 
+// GLFW's mouse buttons as X numbers them.
+int x11_button(int glfw_button) {
+  switch (glfw_button) {
+    case GLFW_MOUSE_BUTTON_LEFT: return 1;
+    case GLFW_MOUSE_BUTTON_MIDDLE: return 2;
+    case GLFW_MOUSE_BUTTON_RIGHT: return 3;
+    default: return glfw_button + 5;  // GLFW_MOUSE_BUTTON_4 is X's button 8
+  }
+}
+
+// X scrolls with presses of buttons 4 and 5 (up, down) and 6 and 7 (left, right).
+int x11_scroll_button(double x_offset, double y_offset) {
+  if (y_offset > 0.0) return 4;
+  if (y_offset < 0.0) return 5;
+  return x_offset > 0.0 ? 6 : 7;
+}
+
 void* glfw_proc_address(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
 void set_context_hints(const WindowOptions& options) {
@@ -82,6 +101,10 @@ struct GlfwWindow::State final : ContextHandle {
   // here and poll_events() rethrows it once GLFW has returned.
   std::exception_ptr sink_failure;
   double opened_at = 0.0;
+  // The server's time of each event, where there is an X server; else events are stamped when
+  // GLFW hands them over.
+  std::optional<X11EventTimes> x11_times;
+  std::optional<CursorPosition> last_cursor;  // as the last cursor event had it
 
   static State& of(GLFWwindow* handle) { return *static_cast<State*>(glfwGetWindowUserPointer(handle)); }
 
@@ -91,10 +114,18 @@ struct GlfwWindow::State final : ContextHandle {
     glfwGetWindowSize(window, &e.width, &e.height);
     return e;
   }
+  // Where the pointer was at the last event: a query would give where it is now, which in a
+  // burst of queued events is where a later event put it.
   CursorPosition cursor() const {
+    if (last_cursor) return *last_cursor;
     CursorPosition c;
     glfwGetCursorPos(window, &c.x, &c.y);
     return c;
+  }
+  std::uint64_t time_of(X11EventKind kind, int detail) {
+    if (x11_times)
+      if (const std::optional<X11EventStamp> stamp = x11_times->take(kind, detail)) return stamp->time_us;
+    return now_us();
   }
   void emit(const input::InputEvent& event) {
     if (!sink || sink_failure) return;
@@ -115,19 +146,33 @@ void GlfwWindow::State::install_callbacks() {
   glfwSetWindowUserPointer(window, this);
   glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
     State& s = of(w);
-    s.emit(cursor_event({x, y}, s.extent(), s.now_us()));
+    std::uint64_t time = s.now_us();
+    if (s.x11_times)
+      if (const auto stamp = s.x11_times->take(X11EventKind::motion, static_cast<int>(x), static_cast<int>(y))) time = stamp->time_us;
+    s.last_cursor = CursorPosition{x, y};
+    s.emit(cursor_event({x, y}, s.extent(), time));
   });
   glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
     State& s = of(w);
-    s.emit(mouse_button_event(button, action, mods, s.cursor(), s.extent(), s.now_us()));
+    std::uint64_t time = s.now_us();
+    CursorPosition at = s.cursor();
+    const X11EventKind kind = action == GLFW_PRESS ? X11EventKind::button_press : X11EventKind::button_release;
+    if (s.x11_times)
+      if (const auto stamp = s.x11_times->take(kind, x11_button(button))) {
+        time = stamp->time_us;
+        at = CursorPosition{static_cast<double>(stamp->x), static_cast<double>(stamp->y)};
+      }
+    s.emit(mouse_button_event(button, action, mods, at, s.extent(), time));
   });
   glfwSetScrollCallback(window, [](GLFWwindow* w, double x_offset, double y_offset) {
     State& s = of(w);
-    s.emit(scroll_event(x_offset, y_offset, s.now_us()));
+    s.emit(scroll_event(x_offset, y_offset, s.time_of(X11EventKind::button_press, x11_scroll_button(x_offset, y_offset))));
   });
-  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
     State& s = of(w);
-    s.emit(key_event(key, action, mods, s.now_us()));
+    const X11EventKind kind = action == GLFW_RELEASE ? X11EventKind::key_release : X11EventKind::key_press;
+    // On X11, GLFW's scancode is the X keycode.
+    s.emit(key_event(key, action, mods, s.time_of(kind, scancode)));
   });
   glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int width, int height) {
     State& s = of(w);
@@ -167,6 +212,8 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) : state_(std::make_unique<S
     throw;
   }
   state_->opened_at = glfwGetTime();
+  state_->x11_times.emplace(state_->window, [state = state_.get()] { return state->now_us(); });
+  if (!state_->x11_times->available()) state_->x11_times.reset();
   state_->install_callbacks();
 }
 
@@ -178,7 +225,9 @@ GlfwWindow::~GlfwWindow() {
 
 void GlfwWindow::set_event_sink(EventSink sink) { state_->sink = std::move(sink); }
 void GlfwWindow::poll_events() {
+  if (state_->x11_times) state_->x11_times->scan();
   glfwPollEvents();
+  if (state_->x11_times) state_->x11_times->forget();
   if (state_->sink_failure) std::rethrow_exception(std::exchange(state_->sink_failure, nullptr));
 }
 

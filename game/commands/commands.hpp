@@ -12,6 +12,7 @@ namespace sks::game {
 
 struct DrawOptions {
   std::optional<std::string> record_path;  // default: a new file in the user data folder
+  std::uint32_t frame_delay_ms = 0;        // tests: every frame this much slower
 };
 
 struct ReplayOptions {
@@ -32,6 +33,11 @@ struct RecordOptions {
   double softness = 0.0;                   // with hid_path: the pressure curve's parameter, -1..1
 };
 
+struct ScriptOptions {
+  std::string journal_path;
+  std::optional<std::string> out_path;  // none: the script goes to stdout
+};
+
 struct HashOptions {
   std::string input_path;
   std::uint32_t every = 1;
@@ -49,6 +55,7 @@ struct StudioOptions {
   int height = 720;
   std::optional<std::string> save_path;      // the document at the end (JSON)
   std::optional<std::string> svg_path;
+  std::uint32_t frame_delay_ms = 0;          // tests: every window frame this much slower
 };
 
 struct GesturesTrainOptions {
@@ -71,6 +78,7 @@ struct PresentOptions {
   std::uint32_t every = 1;
   int width = 1280;
   int height = 720;
+  std::uint32_t frame_delay_ms = 0;        // tests: every window frame this much slower
 };
 
 struct GesturesDrawOptions {
@@ -125,6 +133,7 @@ int run_replay(const ReplayOptions& options);
 int run_verify(const std::string& input_path);
 int run_record(const RecordOptions& options);
 int run_hash(const HashOptions& options);
+int run_script(const ScriptOptions& options);
 int run_gestures_train(const GesturesTrainOptions& options);
 int run_present_script(const PresentOptions& options);
 int run_present_window(const PresentOptions& options);

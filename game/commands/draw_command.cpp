@@ -25,7 +25,9 @@ int run_draw(const DrawOptions& options) {
   gate.attach_recorder(&writer);
   std::fprintf(stderr, "recording to %s\n", journal_path.c_str());
   Simulation simulation = make_drawing_simulation(0);
-  run_live_loop({window, gate, writer, simulation, renderer});
+  LiveSession session{window, gate, writer, simulation, renderer};
+  session.frame_delay_ms = options.frame_delay_ms;
+  run_live_loop(session);
   writer.close();
   std::printf("recorded %u ticks to %s (replay: sketchstage replay %s)\n", writer.ticks_written(), journal_path.c_str(),
               journal_path.c_str());

@@ -36,13 +36,13 @@ std::filesystem::path save_target(const PresentOptions& options) {
 }
 
 // A failed save is reported and the presentation goes on: its journal still holds everything.
-void save_quietly(const PresentationScene& loaded, const ecs::World& world, const PresentOptions& options) {
+void save_quietly(const PresentationScene& loaded, const ecs::World& world, const PresentOptions& options, WindowNotices& notices) {
   const std::filesystem::path target = save_target(options);
   try {
     save_presentation_scene(presented_scene(loaded, world), options.scene_path, target);
-    std::fprintf(stderr, "saved %s\n", target.c_str());
+    notices.say("saved " + target.string());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "not saved: %s\n", e.what());
+    notices.say(std::string("not saved: ") + e.what());
   }
 }
 
@@ -112,9 +112,13 @@ int run_present_window(const PresentOptions& options) {
   Simulation& simulation = *p.simulation;
   PresentOptions saving = options;
   saving.scene_path = p.scene_path.string();
-  run_live_loop({window, gate, *p.writer, simulation, view}, [&](std::uint32_t, std::span<const input::InputEvent> events) {
+  WindowNotices notices;
+  LiveSession session{window, gate, *p.writer, simulation, view};
+  session.notices = &notices;
+  session.frame_delay_ms = options.frame_delay_ms;
+  run_live_loop(session, [&](std::uint32_t, std::span<const input::InputEvent> events) {
     for (const input::InputEvent& e : events)
-      if (is_save_key(e)) save_quietly(p.scene, simulation.world(), saving);
+      if (is_save_key(e)) save_quietly(p.scene, simulation.world(), saving, notices);
   });
   p.writer->close();
   std::printf("present: recorded %u ticks to %s (replay: sketchstage replay %s; after a crash: sketchstage present --recover %s)\n",

@@ -54,12 +54,12 @@ std::filesystem::path save_target(const StudioOptions& options) {
 
 // A failed save (a full disk, a folder gone) is reported and the session goes on: its journal
 // still holds everything.
-void save_quietly(const ecs::World& world, const std::filesystem::path& target) {
+void save_quietly(const ecs::World& world, const std::filesystem::path& target, WindowNotices& notices) {
   try {
     contour::save_document(current_document(world), target.string());
-    std::fprintf(stderr, "saved %s\n", target.c_str());
+    notices.say("saved " + target.string());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "not saved: %s\n", e.what());
+    notices.say(std::string("not saved: ") + e.what());
   }
 }
 
@@ -122,11 +122,14 @@ int run_studio_window(const StudioOptions& options) {
   std::fprintf(stderr, "recording to %s\n", journal.path.c_str());
   const std::filesystem::path target = save_target(options);
   Simulation& simulation = journal.simulation();
-  run_live_loop({*window, gate, *journal.writer, simulation, renderer},
-                [&](std::uint32_t, std::span<const input::InputEvent> events) {
-                  for (const input::InputEvent& e : events)
-                    if (is_save_key(e)) save_quietly(simulation.world(), target);
-                });
+  WindowNotices notices;
+  LiveSession session{*window, gate, *journal.writer, simulation, renderer};
+  session.notices = &notices;
+  session.frame_delay_ms = options.frame_delay_ms;
+  run_live_loop(session, [&](std::uint32_t, std::span<const input::InputEvent> events) {
+    for (const input::InputEvent& e : events)
+      if (is_save_key(e)) save_quietly(simulation.world(), target, notices);
+  });
   journal.writer->close();
   std::printf("studio: recorded %u ticks to %s (replay: sketchstage replay %s)\n", journal.writer->ticks_written(),
               journal.path.c_str(), journal.path.c_str());

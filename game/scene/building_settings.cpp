@@ -13,7 +13,7 @@ namespace {
 
 using nlohmann::ordered_json;
 constexpr const char* key = "sketchstage";
-constexpr std::size_t max_bumps = 16;
+constexpr std::size_t max_bumps = max_deformation_bumps;
 
 std::string text(double v) {
   char out[32];

@@ -50,7 +50,19 @@ BuildingDeformation twist(const BuildingDeformation& d, double circle_size, doub
 BuildingDeformation bump(const BuildingDeformation& d, double level, double reach, bool inflate) {
   BuildingDeformation out = d;
   const double amount = std::clamp((inflate ? 1.0 : -1.0) * (0.1 + 0.4 * reach), max_deflation, max_inflation);
-  out.bumps.push_back({std::clamp(level, 0.0, 1.0), bump_extent, amount});
+  const double height = std::clamp(level, 0.0, 1.0);
+  std::size_t nearest = out.bumps.size();
+  for (std::size_t i = 0; i < out.bumps.size(); ++i)
+    if (nearest == out.bumps.size() || std::fabs(out.bumps[i].height - height) < std::fabs(out.bumps[nearest].height - height))
+      nearest = i;
+  const bool close = nearest < out.bumps.size() && std::fabs(out.bumps[nearest].height - height) <= 0.5 * out.bumps[nearest].extent;
+  if (!close && out.bumps.size() < max_deformation_bumps) {
+    out.bumps.push_back({height, bump_extent, amount});
+    return out;
+  }
+  DeformationBump& into = out.bumps[nearest];
+  into.amount = std::clamp(into.amount + amount, max_deflation, max_inflation);
+  if (std::fabs(into.amount) < 1e-3) out.bumps.erase(out.bumps.begin() + static_cast<std::ptrdiff_t>(nearest));
   return out;
 }
 

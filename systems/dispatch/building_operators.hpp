@@ -32,6 +32,9 @@ BuildingDeformation twist(const BuildingDeformation& d, double circle_size, doub
 
 // A bump at `level` (0 base to 1 top); inflating when the stroke left the building, deflating when
 // it entered it; `reach` is how far beyond the outline the stroke went, over the building's width.
+// A bump within half an extent of one already there adds to it, and so does any bump once the
+// building has max_deformation_bumps (into the nearest): however many strokes a talk has, the
+// building keeps what a scene file can hold. A bump that comes to nothing is removed.
 BuildingDeformation bump(const BuildingDeformation& d, double level, double reach, bool inflate);
 
 }  // namespace sks::dispatch

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "systems/recognition/stroke_timing.hpp"
+
 namespace sks::recognition {
 
 namespace {
@@ -134,7 +136,7 @@ ShapeScores shape_scores(const TemplateModel& m, const StrokeShape& candidate) {
 // so a recognizer that errs more on this user's own strokes has less say, times the share of
 // measured degrees of freedom in Rubine's regularised covariance (how much of it is data).
 double choose_fusion_weight(const std::vector<std::vector<FeatureVector>>& features, const RubineStatistics& statistics,
-                            const std::vector<double>& pairwise) {
+                            const std::vector<double>& pairwise, bool examples_timed) {
   for (const auto& list : features)
     if (list.size() < 2) return 0.0;
   const std::size_t classes = features.size();
@@ -148,7 +150,8 @@ double choose_fusion_weight(const std::vector<std::vector<FeatureVector>>& featu
       for (std::size_t cj = 0; cj < classes; ++cj)
         for (std::size_t e = 0; e < features[cj].size(); ++e, ++column)
           if (column != row) template_d[cj] = std::min(template_d[cj], pairwise[row * n + column]);
-      const std::vector<double> rubine_d = rubine_distances(rubine_model(without_example(statistics, c, f)), f);
+      const RubineModel left_out = rubine_model(without_example(statistics, c, f));
+      const std::vector<double> rubine_d = rubine_distances(examples_timed ? left_out : without_time_features(left_out), f);
       for (std::size_t cj = 0; cj < classes; ++cj) {
         if (cj == c) continue;
         if (template_d[cj] <= template_d[c]) {
@@ -173,7 +176,7 @@ double choose_fusion_weight(const std::vector<std::vector<FeatureVector>>& featu
 }  // namespace
 
 GestureRecognizer train_recognizer(const std::vector<std::string>& class_names,
-                                   const std::vector<std::vector<StrokePoints>>& examples) {
+                                   const std::vector<std::vector<StrokePoints>>& examples, bool examples_timed) {
   if (class_names.size() != examples.size()) throw std::logic_error("train_recognizer: names and examples differ in number");
   GestureRecognizer r;
   r.class_names = class_names;
@@ -189,17 +192,23 @@ GestureRecognizer train_recognizer(const std::vector<std::string>& class_names,
   }
   const RubineStatistics statistics = rubine_statistics(features);
   r.rubine = rubine_model(statistics);
+  r.rubine_without_time = without_time_features(r.rubine);
+  r.examples_timed = examples_timed;
   std::vector<double> pairwise;
   r.templates = train_template_shapes(shapes, &pairwise);
-  r.fusion_weight = choose_fusion_weight(features, statistics, pairwise);
+  r.fusion_weight = choose_fusion_weight(features, statistics, pairwise, examples_timed);
   r.protractor = train_protractor(examples);
   return r;
+}
+
+const RubineModel& rubine_for(const GestureRecognizer& recognizer, const StrokePoints& points) {
+  return recognizer.examples_timed && timing_is_trustworthy(points) ? recognizer.rubine : recognizer.rubine_without_time;
 }
 
 Recognition recognize(const GestureRecognizer& recognizer, const StrokePoints& points, RecognizerKind kind) {
   Recognition out;
   if (kind == RecognizerKind::rubine) {
-    const RubineResult r = classify_rubine(recognizer.rubine, stroke_features(points));
+    const RubineResult r = classify_rubine(rubine_for(recognizer, points), stroke_features(points));
     out.best = r.best;
     out.score = r.probability;
     out.accepted = r.accepted;
@@ -230,7 +239,7 @@ Recognition recognize(const GestureRecognizer& recognizer, const StrokePoints& p
     if (c != best && shape[c] < shape[second]) second = c;
   // Rubine only arbitrates between the two nearest shapes: where they are clearly apart, its
   // features (which err more) are not allowed to overrule them.
-  const std::vector<double> rubine_d = rubine_distances(recognizer.rubine, stroke_features(points));
+  const std::vector<double> rubine_d = rubine_distances(rubine_for(recognizer, points), stroke_features(points));
   const double weight = recognizer.fusion_weight / static_cast<double>(rubine_feature_count);
   out.best = best;
   out.score = shape[best] + weight * rubine_d[best];

@@ -10,7 +10,11 @@
 // from leave-one-out errors on the training examples (gesture_recognizer.cpp); with one example
 // per class there is nothing to leave out, and Rubine's covariance is a guess: 0.
 // A stroke is accepted when it lies within the template matcher's rejection limit of a template
-// of the chosen class. (Requiring Rubine's P~ and outlier test as well, or agreement of the two,
+// of the chosen class.
+// Rubine's time features count only where both sides' times are a pen's: the training examples'
+// (a generated set's are not) and the candidate's (stroke_timing.hpp); otherwise Rubine's model
+// over the geometric features alone is used, so that the class and the acceptance of a stroke do
+// not depend on the rate or the bursts its samples came in. (Requiring Rubine's P~ and outlier test as well, or agreement of the two,
 // rejected more valid strokes than it added unseen ones on the development data.)
 
 #include <cstddef>
@@ -32,6 +36,8 @@ enum class RecognizerKind { rubine, templates, combined, protractor };
 struct GestureRecognizer {
   std::vector<std::string> class_names;
   RubineModel rubine;
+  RubineModel rubine_without_time;  // derived from `rubine` (without_time_features)
+  bool examples_timed = true;       // the examples' times are a pen's, not a generator's
   TemplateModel templates;
   ProtractorModel protractor;
   double fusion_weight = 0.0;
@@ -43,9 +49,14 @@ struct Recognition {
   bool accepted = false;
 };
 
-// examples[c] are the strokes of class_names[c] (raw points; the recognizers preprocess them).
+// examples[c] are the strokes of class_names[c] (raw points; the recognizers preprocess them);
+// `examples_timed` false: their times were made up, and Rubine's time features are never used.
 GestureRecognizer train_recognizer(const std::vector<std::string>& class_names,
-                                   const std::vector<std::vector<StrokePoints>>& examples);
+                                   const std::vector<std::vector<StrokePoints>>& examples, bool examples_timed = true);
+
+// The Rubine model that applies to a stroke with these points: with its time features where the
+// examples' and the stroke's times can both be believed, else without them.
+const RubineModel& rubine_for(const GestureRecognizer& recognizer, const StrokePoints& points);
 
 Recognition recognize(const GestureRecognizer& recognizer, const StrokePoints& points, RecognizerKind kind);
 

@@ -1,5 +1,6 @@
 #include "systems/recognition/gesture_set.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -120,12 +121,13 @@ GestureSet train_gesture_set(const std::vector<LabelledStroke>& strokes) {
   std::map<std::string, std::vector<StrokePoints>> by_class;
   for (const LabelledStroke& s : strokes) by_class[s.gesture].push_back(s.points);
   if (by_class.empty()) throw GestureFileError("no strokes to train on");
+  const bool timed = std::none_of(strokes.begin(), strokes.end(), [](const LabelledStroke& s) { return s.generated_timing; });
   GestureSet set;
   for (auto& [name, list] : by_class) {
     set.class_names.push_back(name);
     set.examples.push_back(std::move(list));
   }
-  set.recognizer = train_recognizer(set.class_names, set.examples);
+  set.recognizer = train_recognizer(set.class_names, set.examples, timed);
   set.hints = train_prefixes(set.examples, set.recognizer.templates);
   return set;
 }
@@ -160,6 +162,7 @@ std::string gesture_set_to_json(const GestureSet& set) {
   json trained = {{"rubine", rubine}, {"templates", templates}, {"fusion_weight", set.recognizer.fusion_weight}};
   json doc = {{"format", format_name}, {"version", format_version}, {"classes", classes},
               {"trained", trained}};
+  if (!set.recognizer.examples_timed) doc["example_timing"] = "generated";
   return doc.dump() + "\n";
 }
 
@@ -201,14 +204,26 @@ GestureSet parse_gesture_set(std::string_view json_text, const std::string& name
       list.push_back(std::move(stroke));
     }
   }
+  bool timed = true;
+  if (const auto timing = doc.find("example_timing"); timing != doc.end()) {
+    if (!timing->is_string() || (*timing != "recorded" && *timing != "generated"))
+      reader.fail("/example_timing", "expected \"recorded\" or \"generated\"");
+    timed = *timing == "recorded";
+  }
   const auto trained = doc.find("trained");
   if (trained == doc.end() || version.get<int>() < format_version) {
-    set.recognizer = train_recognizer(set.class_names, set.examples);
+    set.recognizer = train_recognizer(set.class_names, set.examples, timed);
     set.hints = train_prefixes(set.examples, set.recognizer.templates);
     return set;
   }
   set.recognizer.class_names = set.class_names;
   set.recognizer.rubine = read_rubine(reader, reader.member(*trained, "/trained", "rubine"), "/trained/rubine", classes.size());
+  set.recognizer.examples_timed = timed;
+  try {
+    set.recognizer.rubine_without_time = without_time_features(set.recognizer.rubine);
+  } catch (const std::logic_error&) {
+    reader.fail("/trained/rubine/precision", "not positive definite");
+  }
   set.recognizer.templates = read_templates(reader, reader.member(*trained, "/trained", "templates"), "/trained/templates", classes.size());
   set.recognizer.protractor = train_protractor(set.examples);
   set.hints = train_prefixes(set.examples, set.recognizer.templates);

@@ -7,7 +7,8 @@
 //                "templates": {"within_class_distance", "within_class_spread", "between_class_distance",
 //                              "within_class_warping", "between_class_warping",
 //                              "classes": [{"rotation_invariant", "positions", "directions", "steps"}]},
-//                "fusion_weight"}}
+//                "fusion_weight"},
+//    "example_timing": "generated"}   (only for examples whose times a program made up)
 // The trained part is stored so that a set classifies the same on every machine without
 // retraining; a set without it, or of version 1 (before the warping steps), is trained from its
 // examples when opened.

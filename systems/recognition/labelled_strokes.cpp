@@ -68,6 +68,10 @@ std::vector<LabelledStroke> parse_labelled_strokes(std::string_view text, const 
     if (require_label && s.gesture.empty()) throw GestureFileError(where + "no \"gesture\" name");
     s.subject = optional_string(object, "subject", where);
     s.speed = optional_string(object, "speed", where);
+    const std::string timing = optional_string(object, "timing", where);
+    if (!timing.empty() && timing != "recorded" && timing != "generated")
+      throw GestureFileError(where + "\"timing\" is \"" + timing + "\": expected \"recorded\" or \"generated\"");
+    s.generated_timing = timing == "generated";
     const auto points = object.find("points");
     if (points == object.end()) throw GestureFileError(where + "no \"points\"");
     s.points = parse_points(*points, where);

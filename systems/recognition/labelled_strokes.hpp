@@ -1,7 +1,8 @@
 #pragma once
 // Labelled gesture strokes in JSON lines, the format of ../shared/data/gestures: one object per
 // line, {"gesture": NAME, "subject": S, "speed": V, "points": [[x, y, t_ms], ...]}; "subject" and
-// "speed" are optional. Blank lines are skipped.
+// "speed" are optional. Blank lines are skipped. `"timing": "generated"` marks a stroke whose times
+// a program made up (the default, "recorded", is a pen's), so that no recognizer learns them.
 
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,7 @@ struct LabelledStroke {
   std::string subject;
   std::string speed;
   StrokePoints points;
+  bool generated_timing = false;
 };
 
 // Throws GestureFileError "NAME:LINE: what" for the first bad line. `require_label`: "gesture" must

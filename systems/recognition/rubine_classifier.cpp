@@ -107,6 +107,26 @@ void compute_evaluators(RubineModel& model) {
   }
 }
 
+RubineModel without_time_features(const RubineModel& model) {
+  constexpr std::size_t t0 = first_time_feature, t1 = first_time_feature + 1;
+  const SquareMatrix& p = model.precision;
+  // P_tt is 2 x 2 and positive definite (a block of a positive definite matrix): its inverse in closed form.
+  const double a = p.at(t0, t0), b = p.at(t0, t1), d = p.at(t1, t1);
+  const double det = a * d - b * b;
+  if (!(det > 0.0)) throw std::logic_error("without_time_features: the time block of the precision is not positive definite");
+  const double inv00 = d / det, inv01 = -b / det, inv11 = a / det;
+  RubineModel out = model;
+  SquareMatrix marginal(feature_count);
+  for (std::size_t i = 0; i < t0; ++i)
+    for (std::size_t j = 0; j < t0; ++j) {
+      const double pi0 = p.at(i, t0), pi1 = p.at(i, t1), pj0 = p.at(j, t0), pj1 = p.at(j, t1);
+      marginal.at(i, j) = p.at(i, j) - (pi0 * (inv00 * pj0 + inv01 * pj1) + pi1 * (inv01 * pj0 + inv11 * pj1));
+    }
+  out.precision = marginal;
+  compute_evaluators(out);
+  return out;
+}
+
 double rubine_outlier_limit(std::size_t count) {
   const double f = static_cast<double>(feature_count);
   return 0.5 * f * f * (1.0 + 1.0 / static_cast<double>(std::max<std::size_t>(count, 1)));

@@ -64,6 +64,15 @@ void compute_evaluators(RubineModel& model);
 
 RubineResult classify_rubine(const RubineModel& model, const FeatureVector& features);
 
+// Rubine's two time features, f12 (maximum speed) and f13 (duration), are the last two.
+inline constexpr std::size_t first_time_feature = rubine_feature_count - 2;
+
+// The same classes over the geometric features f1..f11 alone: the marginal of each class's
+// Gaussian, whose precision is the Schur complement of the time block, P_gg - P_gt P_tt^-1 P_tg.
+// The time features get no weight in it, so a stroke whose timing cannot be believed is
+// classified by its shape as the full model would classify it with its time features unknown.
+RubineModel without_time_features(const RubineModel& model);
+
 // The outlier limit on d^2 for a class trained on `count` examples: Rubine's F^2 / 2, widened by
 // the uncertainty of a mean estimated from `count` examples (factor 1 + 1 / count).
 double rubine_outlier_limit(std::size_t count);

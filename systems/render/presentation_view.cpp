@@ -35,7 +35,9 @@ void PresentationView::draw(const ecs::World& world, int framebuffer_width, int 
   if (camera != nullptr && previous_camera_) options.camera = blend_cameras(*previous_camera_, *camera, between_ticks);
   scene_.render(world, framebuffer_width, framebuffer_height, options);
   strokes_.render_over(world, framebuffer_width, framebuffer_height);
-  scene_.render_hud_line(presentation_hud_text(world), framebuffer_width, framebuffer_height);
+  std::string hud = presentation_hud_text(world);
+  if (!notice().empty()) hud += " | " + notice();
+  scene_.render_hud_line(hud, framebuffer_width, framebuffer_height);
 }
 
 }  // namespace sks::render

@@ -41,6 +41,13 @@ void StrokeRenderer::render(const ecs::World& world, int framebuffer_width, int 
   draw_ink(world, fit, framebuffer_height);
 }
 
+void StrokeRenderer::draw(const ecs::World& world, int framebuffer_width, int framebuffer_height, double) {
+  render(world, framebuffer_width, framebuffer_height);
+  if (notice().empty()) return;
+  if (!notice_line_) notice_line_ = std::make_unique<HudLine>(api_);
+  notice_line_->render(notice(), framebuffer_width, framebuffer_height);
+}
+
 void StrokeRenderer::render_over(const ecs::World& world, int framebuffer_width, int framebuffer_height) {
   const gfx::CanvasFit fit = gfx::fit_canvas(framebuffer_width, framebuffer_height);
   if (fit.width <= 0 || fit.height <= 0) return;

@@ -3,6 +3,7 @@
 // framebuffer of any size. Reads the World, never writes it; the same World and size give the
 // same pixels every time.
 
+#include <memory>
 #include <vector>
 
 #include "engine/ecs/world.hpp"
@@ -11,6 +12,7 @@
 #include "engine/gfx/gl_objects.hpp"
 #include "engine/gfx/shader_program.hpp"
 #include "systems/render/finished_stroke_cache.hpp"
+#include "systems/render/hud_line.hpp"
 #include "systems/render/render_style.hpp"
 #include "systems/render/stroke_geometry.hpp"
 #include "systems/render/view.hpp"
@@ -32,10 +34,9 @@ class StrokeRenderer final : public View {
   // The strokes and the pointer over what the framebuffer holds (the presentation's 3D view),
   // without the paper. Ink composes by GL_MIN, so it shows over anything lighter than itself.
   void render_over(const ecs::World& world, int framebuffer_width, int framebuffer_height);
-  // The canvas has nothing that moves between ticks: every frame is the last tick's.
-  void draw(const ecs::World& world, int framebuffer_width, int framebuffer_height, double) override {
-    render(world, framebuffer_width, framebuffer_height);
-  }
+  // The canvas has nothing that moves between ticks: every frame is the last tick's. The window's
+  // notice, if any, goes on a HUD line at the top-left.
+  void draw(const ecs::World& world, int framebuffer_width, int framebuffer_height, double) override;
 
  private:
   struct DrawRange {
@@ -71,6 +72,7 @@ class StrokeRenderer final : public View {
   gfx::VertexArray vertex_array_;
   gfx::Buffer vertex_buffer_;
   std::vector<ShapeVertex> vertices_;  // rebuilt every frame; kept to reuse its memory
+  std::unique_ptr<HudLine> notice_line_;  // made for the first notice: most frames have none
   FinishedStrokeCache finished_cache_;
   gfx::VertexArray finished_array_;
   gfx::Buffer finished_buffer_;

@@ -3,6 +3,9 @@
 // canvas (StrokeRenderer) or the presentation's site (PresentationView). The loop tells the view
 // when a tick is about to run, so a view can keep what it needs to draw between two ticks.
 
+#include <string>
+#include <utility>
+
 #include "engine/ecs/world.hpp"
 
 namespace sks::render {
@@ -16,6 +19,14 @@ class View {
   // One frame into the current framebuffer. `between_ticks` in [0, 1]: how far real time is from
   // the last tick towards the next (1 draws the last tick exactly).
   virtual void draw(const ecs::World& world, int framebuffer_width, int framebuffer_height, double between_ticks) = 0;
+
+  // A line from outside the World that the window shows with the next frames (a save's result,
+  // time the loop dropped); empty shows none. The session loop sets it, never the simulation.
+  void set_notice(std::string text) { notice_ = std::move(text); }
+  const std::string& notice() const { return notice_; }
+
+ private:
+  std::string notice_;
 };
 
 }  // namespace sks::render

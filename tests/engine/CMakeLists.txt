@@ -14,6 +14,7 @@ sketchstage_test(engine_tests
     input/keys_test.cpp
     input/input_gate_test.cpp
     input/script_test.cpp
+    input/script_writer_test.cpp
     journal/journal_round_trip_test.cpp
     journal/journal_damage_test.cpp
     journal/journal_versions_test.cpp

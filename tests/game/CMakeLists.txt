@@ -12,6 +12,7 @@ sketchstage_test(game_tests
     presentation_operators_test.cpp
     session_input_test.cpp
     commands/scene_command_test.cpp
+    commands/script_command_test.cpp
   LIBS sketchstage_game)
 add_subdirectory(scene)
 
@@ -99,6 +100,12 @@ target_link_libraries(present_window_tests PRIVATE sketchstage_game)
 target_compile_definitions(present_window_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
 add_dependencies(present_window_tests sketchstage)
 sketchstage_window_test(present_window_tests game window)
+
+add_executable(live_loop_window_tests live_loop_window_test.cpp)
+target_link_libraries(live_loop_window_tests PRIVATE sketchstage_game)
+target_compile_definitions(live_loop_window_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
+add_dependencies(live_loop_window_tests sketchstage)
+sketchstage_window_test(live_loop_window_tests game window)
 
 # Gesture sets from the command line: train, classify, a bad line named, eval on the development data.
 set(down "{\"gesture\":\"down\",\"points\":[[0,0,0],[1,30,30],[0,60,60],[1,90,90]]}")

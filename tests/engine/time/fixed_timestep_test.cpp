@@ -25,12 +25,37 @@ TEST(FixedTimestep, OneSecondIsSixtyTicksHoweverItIsSliced) {
   EXPECT_NEAR(fine_ticks, 60u, 1u);
 }
 
-TEST(FixedTimestep, CatchUpIsCappedAndTheExcessDropped) {
-  FixedTimestep step(60, 8);
-  EXPECT_EQ(step.advance(5.0), 8u) << "a 5 s stall runs 8 ticks, not 300";
-  EXPECT_LT(step.interpolation(), 1.0);
-  EXPECT_GT(step.dropped_seconds(), 4.5);
-  EXPECT_EQ(step.advance(1.0 / 60.0 + 1e-9), 1u) << "then it is back to normal";
+TEST(FixedTimestep, FramesOfAQuarterSecondStillRunSixtyTicksASecond) {
+  FixedTimestep step(60);
+  std::uint32_t ticks = 0;
+  for (int frame = 0; frame < 40; ++frame) {
+    const std::uint32_t due = step.advance(0.25);
+    EXPECT_GE(due, 14u) << "frame " << frame;
+    ticks += due;
+  }
+  EXPECT_NEAR(ticks, 600u, 1u) << "10 s at 4 frames a second";
+  EXPECT_EQ(step.dropped_seconds(), 0.0);
+}
+
+TEST(FixedTimestep, OnlyTimeBeyondTheLagBoundIsDropped) {
+  FixedTimestep step(60, CatchUpLimits{1.0, 0.25});
+  step.add(5.0);
+  EXPECT_NEAR(step.ticks_due(), 60u, 1u) << "a 5 s stall keeps one second due, not 300 ticks";
+  EXPECT_NEAR(step.dropped_seconds(), 4.0, 1.0 / 60.0 + 1e-9);
+  std::uint32_t ran = 0;
+  while (step.take_tick()) ++ran;
+  EXPECT_NEAR(ran, 60u, 1u);
+  EXPECT_EQ(step.advance(1.0 / 60.0), 1u) << "then it is back to normal";
+}
+
+TEST(FixedTimestep, TicksLeftDueCarryToTheNextFrame) {
+  FixedTimestep step(60);
+  step.add(0.5);
+  for (int i = 0; i < 10; ++i) EXPECT_TRUE(step.take_tick());
+  EXPECT_EQ(step.ticks_due(), 20u) << "a frame that stopped its catch-up early leaves the rest due";
+  EXPECT_DOUBLE_EQ(step.interpolation(), 1.0) << "the display draws the last tick while ticks are due";
+  EXPECT_EQ(step.advance(0.0), 20u);
+  EXPECT_EQ(step.dropped_seconds(), 0.0);
 }
 
 TEST(FixedTimestep, SpeedScalesTimeAndBadInputRunsNothing) {
@@ -38,6 +63,14 @@ TEST(FixedTimestep, SpeedScalesTimeAndBadInputRunsNothing) {
   EXPECT_EQ(step.advance(1.0 / 60.0 + 1e-9, 4.0), 4u);
   EXPECT_EQ(step.advance(-1.0), 0u);
   EXPECT_EQ(step.advance(0.5, 0.0), 0u);
+}
+
+TEST(FixedTimestep, SixteenTimesFasterRunsSixteenTicksAFrame) {
+  FixedTimestep step(60);
+  std::uint32_t ticks = 0;
+  for (int frame = 0; frame < 60; ++frame) ticks += step.advance(1.0 / 60.0, 16.0);
+  EXPECT_NEAR(ticks, 960u, 1u);
+  EXPECT_EQ(step.dropped_seconds(), 0.0);
 }
 
 }  // namespace

@@ -40,5 +40,28 @@ TEST(BuildingOperators, BumpsInflateOrDeflateWhereTheStrokeCrossed) {
   EXPECT_DOUBLE_EQ(out.bumps[1].amount, max_deflation);
 }
 
+TEST(BuildingOperators, ABumpWhereThereIsOneAddsToIt) {
+  const BuildingDeformation once = bump({}, 0.5, 0.25, true);
+  const BuildingDeformation twice = bump(once, 0.5 + 0.4 * bump_extent, 0.25, true);
+  ASSERT_EQ(twice.bumps.size(), 1u) << "within half an extent: the same bump, stronger";
+  EXPECT_DOUBLE_EQ(twice.bumps[0].amount, 2.0 * once.bumps[0].amount);
+  EXPECT_TRUE(bump(once, 0.5, 0.25, false).bumps.empty()) << "a deflation as strong as the inflation leaves nothing";
+  EXPECT_DOUBLE_EQ(bump(bump(once, 0.5, 9.0, true), 0.5, 9.0, true).bumps[0].amount, max_inflation) << "still within bounds";
+}
+
+TEST(BuildingOperators, ABuildingNeverHoldsMoreBumpsThanAFileMay) {
+  BuildingDeformation d;
+  for (int stroke = 0; stroke < 500; ++stroke) {
+    const double level = static_cast<double>((stroke * 37) % 101) / 100.0;
+    d = bump(d, level, 0.1 * (stroke % 7), stroke % 3 != 0);
+    ASSERT_LE(d.bumps.size(), max_deformation_bumps) << "after stroke " << stroke;
+    for (const DeformationBump& b : d.bumps) {
+      ASSERT_GE(b.amount, max_deflation);
+      ASSERT_LE(b.amount, max_inflation);
+    }
+  }
+  EXPECT_GE(d.bumps.size(), 8u) << "strokes all over the height keep bumps all over it";
+}
+
 }  // namespace
 }  // namespace sks::dispatch

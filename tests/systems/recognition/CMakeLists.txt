@@ -2,6 +2,7 @@ sketchstage_test(recognition_tests
   SOURCES
     point_filter_test.cpp
     rubine_features_test.cpp
+    stroke_timing_test.cpp
     symmetric_matrix_test.cpp
     rubine_classifier_test.cpp
     stroke_template_test.cpp

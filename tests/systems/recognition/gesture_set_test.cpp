@@ -84,6 +84,24 @@ TEST(GestureSet, ErrorsNameTheFileAndThePlace) {
   expect_error(no_steps, "g.json: /trained/templates/classes/0/steps: missing");
 }
 
+TEST(GestureSet, ExamplesWithGeneratedTimesMakeASetThatLearnsNoTimeAndSaysSo) {
+  std::vector<LabelledStroke> strokes = labelled();
+  EXPECT_TRUE(train_gesture_set(strokes).recognizer.examples_timed);
+  strokes[4].generated_timing = true;
+  const GestureSet set = train_gesture_set(strokes);
+  EXPECT_FALSE(set.recognizer.examples_timed) << "one made-up time is enough to trust none";
+  const std::string text = gesture_set_to_json(set);
+  EXPECT_NE(text.find("\"example_timing\":\"generated\""), std::string::npos);
+  const GestureSet back = parse_gesture_set(text, "set.json");
+  EXPECT_FALSE(back.recognizer.examples_timed);
+  EXPECT_EQ(back.recognizer.rubine_without_time.precision.values, set.recognizer.rubine_without_time.precision.values);
+  EXPECT_EQ(gesture_set_to_json(train_gesture_set(labelled())).find("example_timing"), std::string::npos)
+      << "a recorded set's file is as before";
+  std::string bad = text;
+  bad.replace(bad.find("\"generated\""), 11, "\"guessed\"");
+  expect_error(bad, "g.json: /example_timing: expected \"recorded\" or \"generated\"");
+}
+
 // A version 1 set has no warping steps in its trained part: it is trained again from its examples
 // and then classifies as a set trained now.
 TEST(GestureSet, AVersionOneSetIsTrainedAgainFromItsExamples) {

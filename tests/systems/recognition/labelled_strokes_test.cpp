@@ -19,6 +19,16 @@ TEST(LabelledStrokes, ParsesTheDataFormat) {
   EXPECT_EQ(s[0].points[1].t_ms, 10.0);
   EXPECT_EQ(s[1].gesture, "v");
   EXPECT_TRUE(s[1].subject.empty());
+  EXPECT_FALSE(s[0].generated_timing) << "times are a pen's unless a line says otherwise";
+}
+
+TEST(LabelledStrokes, ALineSaysWhenItsTimesWereMadeUp) {
+  const auto s = parse_labelled_strokes("{\"gesture\":\"up\",\"timing\":\"generated\",\"points\":[[1,2,0]]}\n"
+                                        "{\"gesture\":\"up\",\"timing\":\"recorded\",\"points\":[[1,2,0]]}\n",
+                                        "a.jsonl", true);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_TRUE(s[0].generated_timing);
+  EXPECT_FALSE(s[1].generated_timing);
 }
 
 void expect_error(const std::string& text, const std::string& start, bool require_label = true) {
@@ -41,6 +51,10 @@ TEST(LabelledStrokes, ErrorsNameTheFileAndLine) {
   expect_error("{\"gesture\":\"v\",\"points\":[[0,\"a\",0]]}\n", "f.jsonl:1: point 0: expected numbers");
   expect_error("{\"gesture\":\"v\",\"points\":[[0,0,5],[1,1,4]]}\n", "f.jsonl:1: point 1: time goes backwards");
   expect_error("{\"gesture\":3,\"points\":[[0,0,0]]}\n", "f.jsonl:1: \"gesture\" is not a string");
+}
+
+TEST(LabelledStrokes, AnUnknownTimingIsNamed) {
+  expect_error("{\"gesture\":\"up\",\"timing\":\"roughly\",\"points\":[[1,2,0]]}", "f.jsonl:1: \"timing\" is \"roughly\"");
 }
 
 TEST(LabelledStrokes, StrokesToClassifyNeedNoLabel) {

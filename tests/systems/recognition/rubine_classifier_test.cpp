@@ -108,5 +108,41 @@ TEST(RubineClassifier, RefusesAnEmptyClass) {
   EXPECT_THROW(train_rubine({{FeatureVector{}}, {}}), std::logic_error);
 }
 
+// The marginal over the geometric features is what inverting the covariance, keeping its
+// geometric block and inverting that again gives, and it puts no weight on the time features.
+TEST(RubineClassifier, WithoutTimeFeaturesIsTheMarginalOfTheSameClasses) {
+  const RubineModel full = train_rubine(four_classes(6));
+  const RubineModel shape = without_time_features(full);
+  const auto covariance = invert_positive_definite(full.precision);
+  ASSERT_TRUE(covariance.has_value());
+  SquareMatrix geometric(rubine_feature_count);
+  for (std::size_t i = 0; i < rubine_feature_count; ++i) geometric.at(i, i) = 1.0;
+  for (std::size_t i = 0; i < first_time_feature; ++i)
+    for (std::size_t j = 0; j < first_time_feature; ++j) geometric.at(i, j) = covariance->at(i, j);
+  const auto expected = invert_positive_definite(geometric);
+  ASSERT_TRUE(expected.has_value());
+  for (std::size_t i = 0; i < first_time_feature; ++i)
+    for (std::size_t j = 0; j < first_time_feature; ++j)
+      EXPECT_NEAR(shape.precision.at(i, j), expected->at(i, j), 1e-6 * (1.0 + std::fabs(expected->at(i, j)))) << i << "," << j;
+  for (std::size_t c = 0; c < shape.weights.size(); ++c)
+    for (std::size_t t = first_time_feature; t < rubine_feature_count; ++t) EXPECT_EQ(shape.weights[c][t], 0.0);
+}
+
+TEST(RubineClassifier, WithoutTimeFeaturesAStrokesSpeedAndDurationChangeNothing) {
+  const auto classes = four_classes(6);
+  const RubineModel shape = without_time_features(train_rubine(classes));
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    FeatureVector slow = classes[c][0], burst = classes[c][0];
+    slow[first_time_feature + 1] *= 20.0;   // drawn 20 times as slowly
+    burst[first_time_feature] *= 1.0e6;     // samples 0.1 ms apart
+    const RubineResult a = classify_rubine(shape, classes[c][0]), b = classify_rubine(shape, slow), d = classify_rubine(shape, burst);
+    EXPECT_EQ(a.best, c);
+    EXPECT_EQ(b.best, a.best);
+    EXPECT_EQ(d.best, a.best);
+    EXPECT_DOUBLE_EQ(b.mahalanobis, a.mahalanobis);
+    EXPECT_DOUBLE_EQ(d.mahalanobis, a.mahalanobis);
+  }
+}
+
 }  // namespace
 }  // namespace sks::recognition
