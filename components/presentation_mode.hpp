@@ -40,13 +40,14 @@ struct PresentationMode {
   std::uint32_t strokes_done = 0;  // strokes of a lower sequence have been dispatched
   std::string last_gesture;        // name, or "tap"
   bool last_accepted = false;
-  std::string feedback;            // what the HUD says about the last stroke
+  std::string feedback;            // what the HUD says about the last stroke or key
+  std::uint32_t feedback_tick = 0; // when it said it: the HUD shows it for a few seconds
   std::vector<AppliedOperator> history;
   std::uint32_t undone = 0;        // operators at the end of history that are undone
 
   static constexpr auto fields() {
     return std::make_tuple(&PresentationMode::state, &PresentationMode::after_move, &PresentationMode::strokes_done,
-                           &PresentationMode::last_gesture, &PresentationMode::last_accepted, &PresentationMode::feedback,
+                           &PresentationMode::last_gesture, &PresentationMode::last_accepted, &PresentationMode::feedback, &PresentationMode::feedback_tick,
                            &PresentationMode::history, &PresentationMode::undone);
   }
 };

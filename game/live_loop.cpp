@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/input/keys.hpp"
 #include "engine/platform/hidapi_enumerator.hpp"
 #include "engine/time/fixed_timestep.hpp"
 #include "game/session.hpp"
@@ -29,6 +30,8 @@ void run_tick(const LiveSession& s, const TickObserver& after_tick, std::uint64_
   const std::span<const input::InputEvent> events = s.gate.take(tick, until_us);
   s.simulation.step(events);
   s.writer.end_tick(tick, s.simulation.world().state_hash());
+  for (const input::InputEvent& e : events)
+    if (is_help_key(e)) s.view.toggle_help();
   if (after_tick) after_tick(tick, events);
 }
 
@@ -110,6 +113,10 @@ bool is_save_key(const input::InputEvent& e) {
   return e.kind == input::EventKind::key_down && e.key == 'S' && (e.mods & input::key_mod::ctrl) != 0;
 }
 
+bool is_help_key(const input::InputEvent& e) {
+  return e.kind == input::EventKind::key_down && (e.key == 'H' || e.key == input::key::f1) && (e.mods & input::key_mod::ctrl) == 0;
+}
+
 void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
   std::unique_ptr<platform::HidEnumerator> enumerator;
   std::optional<platform::LiveTablets> own_tablets;
@@ -127,6 +134,8 @@ void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
   std::vector<input::InputEvent> pen_events;
   submit_pen_events(s, tablets, pen_events);
   std::fprintf(stderr, "input: %s\n", tablets.input_description().c_str());
+  s.view.set_help(s.help);
+  if (!s.help.empty()) notices.say("H or F1: keys and gestures");
   FixedTimestep timestep(tick_rate);
   DroppedTime dropped;
   const std::uint64_t first_us = s.window.time_us();

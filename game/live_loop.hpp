@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <functional>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "engine/input/event.hpp"
 #include "engine/input/input_gate.hpp"
@@ -39,6 +41,8 @@ struct LiveSession {
   // A test's stand-in for a slow machine: every frame takes this much longer, blocking the loop
   // as a slow draw would.
   std::uint32_t frame_delay_ms = 0;
+  // The window's keys and gestures, for the help that H or F1 shows.
+  std::vector<std::string> help = {};
 };
 
 // Called after each tick with the events it took: for what lies outside the simulation (saving a
@@ -49,6 +53,8 @@ void run_live_loop(const LiveSession& session, const TickObserver& after_tick = 
 
 // Ctrl+S: the live windows save their document or scene from the tick observer.
 bool is_save_key(const input::InputEvent& e);
+// H or F1 (without Ctrl): the help in every window.
+bool is_help_key(const input::InputEvent& e);
 
 // The window of a live session whose journal `writer` at `journal_path` is already open (so that a
 // bad path fails before a window appears). When the window cannot open, there is no session: the

@@ -24,6 +24,28 @@ std::filesystem::path temporary_sibling(const std::filesystem::path& target) {
   return temp;
 }
 
+void check_folder_writable(const std::filesystem::path& folder) {
+  const std::filesystem::path probe = temporary_sibling(folder / ".sketchstage-write-check");
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw file_error(folder, "cannot write files in this folder", errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+void check_can_save(const std::filesystem::path& target) {
+  const std::string name = target.string();
+  std::error_code error;
+  if (std::filesystem::is_directory(target, error)) throw std::runtime_error(name + ": is a folder");
+  const std::filesystem::path folder = std::filesystem::absolute(target).parent_path();
+  if (!std::filesystem::exists(folder, error)) throw std::runtime_error(name + ": no such folder " + folder.string());
+  if (!std::filesystem::is_directory(folder, error)) throw std::runtime_error(name + ": " + folder.string() + " is not a folder");
+  try {
+    check_folder_writable(folder);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(name + ": cannot save there: " + e.what());
+  }
+}
+
 void write_file_atomically(const std::filesystem::path& target, std::span<const std::uint8_t> bytes) {
   const std::filesystem::path temp = temporary_sibling(target);
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);

@@ -16,6 +16,14 @@ void write_file_atomically(const std::filesystem::path& target, std::span<const 
 // Throws std::runtime_error naming the file when it cannot be opened or read.
 std::vector<std::uint8_t> read_whole_file(const std::filesystem::path& path);
 
+// Throws std::runtime_error naming `folder` and the system's reason unless a file can be created
+// in it now (a temporary one, removed at once): what a save there needs, asked before the work.
+void check_folder_writable(const std::filesystem::path& folder);
+
+// Throws std::runtime_error "TARGET: why" when a file could not be saved as `target`: its folder
+// missing, not a folder or not writable, or the name taken by a folder.
+void check_can_save(const std::filesystem::path& target);
+
 // A temporary path in the target's folder, unique to this process and call.
 std::filesystem::path temporary_sibling(const std::filesystem::path& target);
 

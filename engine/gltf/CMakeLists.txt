@@ -10,9 +10,10 @@ add_library(sketchstage_gltf STATIC
   scene_reader.cpp
   gltf_loader.cpp
   extras_writer.cpp
+  scene_files.cpp
 )
 target_include_directories(sketchstage_gltf SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # Identical in every file that includes tiny_gltf.h (tests too), so its classes agree between them.
 target_compile_definitions(sketchstage_gltf PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE TINYGLTF_NO_FS)
-target_link_libraries(sketchstage_gltf PUBLIC sketchstage_engine PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sketchstage_gltf PUBLIC sketchstage_engine nlohmann_json::nlohmann_json)

@@ -42,6 +42,12 @@ bool inside(const fs::path& folder, const std::string& path) {
   return p != resolved.end();
 }
 
+}  // namespace
+
+bool lies_inside(const fs::path& folder, const std::string& path) { return inside(folder, path); }
+
+namespace {
+
 bool file_exists(const std::string& path, void* user) {
   const auto& confined = *static_cast<const ConfinedFolder*>(user);
   std::error_code error;

@@ -20,6 +20,10 @@ void check_uri_syntax(const std::string& uri, const std::string& file, const std
 // `uri` with its %XX escapes decoded (check_uri first: it refuses malformed escapes).
 std::string percent_decoded(const std::string& uri);
 
+// True when `path`, with its symbolic links resolved as far as it exists, lies in `folder`
+// (canonical).
+bool lies_inside(const std::filesystem::path& folder, const std::string& path);
+
 // The folder external files may come from; an empty folder allows none (bytes loaded from memory).
 struct ConfinedFolder {
   std::filesystem::path folder;  // canonical

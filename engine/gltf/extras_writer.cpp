@@ -1,9 +1,16 @@
 #include "engine/gltf/extras_writer.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <optional>
+#include <span>
+
 #include <nlohmann/json.hpp>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/gltf/confined_files.hpp"
 #include "engine/gltf/glb_container.hpp"
+#include "engine/gltf/scene_files.hpp"
 #include "engine/gltf/gltf_error.hpp"
 
 namespace sks::gltf {
@@ -13,22 +20,65 @@ namespace {
 namespace fs = std::filesystem;
 using ordered = nlohmann::ordered_json;
 
-bool refers_to_files(const ordered& root) {
-  for (const char* list : {"buffers", "images"}) {
-    const auto it = root.find(list);
-    if (it == root.end() || !it->is_array()) continue;
-    for (const ordered& item : *it) {
-      if (!item.is_object()) continue;
-      const auto uri = item.find("uri");
-      if (uri != item.end() && uri->is_string() && uri->get_ref<const std::string&>().rfind("data:", 0) != 0) return true;
-    }
-  }
-  return false;
+// The container the target's name asks for: .glb is binary, .gltf text, anything else as the source.
+bool writes_glb(const fs::path& target, bool source_is_glb) {
+  std::string ext = target.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".glb") return true;
+  if (ext == ".gltf") return false;
+  return source_is_glb;
 }
 
-bool same_folder(const fs::path& a, const fs::path& b) {
+// Buffer 0's external file, to become a GLB's BIN chunk; its URI is taken off the buffer.
+std::vector<std::uint8_t> take_first_buffer_file(ordered& root, const fs::path& source) {
+  const auto buffers = root.find("buffers");
+  if (buffers == root.end() || !buffers->is_array() || buffers->empty() || !(*buffers)[0].is_object()) return {};
+  ordered& first = (*buffers)[0];
+  const auto uri = first.find("uri");
+  if (uri == first.end() || !uri->is_string() || uri->get_ref<const std::string&>().rfind("data:", 0) == 0) return {};
+  const std::string file = source.string();
+  check_uri(uri->get<std::string>(), file, "/buffers/0/uri");
+  const fs::path folder = fs::weakly_canonical(fs::absolute(source).parent_path());
+  const fs::path path = folder / percent_decoded(uri->get<std::string>());
+  if (!lies_inside(folder, path.string())) fail(file, "/buffers/0/uri", "leaves the scene's folder");
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = read_whole_file(path);
+  } catch (const std::runtime_error& e) {
+    throw GltfError(e.what());
+  }
+  first.erase("uri");
+  return bytes;
+}
+
+// A BIN chunk: length, type, and the data padded with zeros to 4 bytes.
+std::vector<std::uint8_t> bin_chunk(const std::vector<std::uint8_t>& data) {
+  const std::size_t padded = (data.size() + 3) / 4 * 4;
+  std::vector<std::uint8_t> chunk(8 + padded, 0);
+  for (int i = 0; i < 4; ++i) chunk[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(padded >> (8 * i));
+  const char type[4] = {'B', 'I', 'N', '\0'};
+  for (std::size_t i = 0; i < 4; ++i) chunk[4 + i] = static_cast<std::uint8_t>(type[i]);
+  std::copy(data.begin(), data.end(), chunk.begin() + 8);
+  return chunk;
+}
+
+// A GLB's BIN chunk written as a .gltf's buffer file beside the target, named after it.
+FileCopy plan_bin_file(ordered& root, const fs::path& target, std::span<const std::uint8_t> bin) {
+  std::string name = target.stem().string();
+  for (char& c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+  name += ".bin";
+  const fs::path path = fs::absolute(target).parent_path() / name;
   std::error_code error;
-  return fs::weakly_canonical(fs::absolute(a).parent_path(), error) == fs::weakly_canonical(fs::absolute(b).parent_path(), error);
+  bool same = false;
+  if (fs::exists(path, error)) {
+    const std::vector<std::uint8_t> there = fs::is_regular_file(path, error) ? read_whole_file(path) : std::vector<std::uint8_t>{};
+    same = there.size() == bin.size() && std::equal(there.begin(), there.end(), bin.begin());
+    if (!same) throw GltfError(path.string() + ": a different file is already there; the scene's buffer would replace it");
+  }
+  auto& buffers = root["buffers"];
+  if (buffers.is_array() && !buffers.empty() && buffers[0].is_object()) buffers[0]["uri"] = name;
+  return FileCopy{{}, path, same};
 }
 
 }  // namespace
@@ -55,8 +105,14 @@ void write_extras(const fs::path& source, const fs::path& target, const std::vec
     fail(file, "", std::string("unreadable JSON: ") + e.what());
   }
   if (!root.is_object() || !root.contains("nodes") || !root["nodes"].is_array()) fail(file, "/nodes", "missing or not an array");
-  if (refers_to_files(root) && !same_folder(source, target))
-    fail(file, "/buffers", "refers to files beside it; save into the same folder (" + source.parent_path().string() + ")");
+  const bool glb_out = writes_glb(target, binary);
+  std::vector<std::uint8_t> embedded;
+  if (glb_out && !binary) embedded = take_first_buffer_file(root, source);
+  const std::vector<std::string> uris = external_files(root, file);
+  std::optional<FileCopy> bin_file;
+  if (binary && !glb_out && !parts.bin.empty()) bin_file = plan_bin_file(root, target, parts.bin);
+  // Everything that could refuse is checked before anything is written.
+  const std::vector<FileCopy> copies = plan_copies(source, target, uris);
 
   ordered& nodes = root["nodes"];
   for (const ExtrasEdit& edit : edits) {
@@ -71,15 +127,23 @@ void write_extras(const fs::path& source, const fs::path& target, const std::vec
   }
 
   std::vector<std::uint8_t> out;
-  if (binary) {
+  if (glb_out && binary) {
     out = join_glb(root.dump(), parts.after_json);
+  } else if (glb_out) {
+    const std::vector<std::uint8_t> chunk = embedded.empty() ? std::vector<std::uint8_t>{} : bin_chunk(embedded);
+    out = join_glb(root.dump(), chunk);
+  } else if (binary) {
+    const std::string json_text = root.dump(2) + "\n";
+    out.assign(json_text.begin(), json_text.end());
   } else {
     // Keep the file's look: indented if it was written on several lines.
     const bool pretty = text.find('\n') != std::string_view::npos;
     const std::string json_text = root.dump(pretty ? 2 : -1) + (pretty ? "\n" : "");
     out.assign(json_text.begin(), json_text.end());
   }
+  copy_files(copies);
   try {
+    if (bin_file && !bin_file->already_there) write_file_atomically(bin_file->to, parts.bin);
     write_file_atomically(target, out);
   } catch (const std::runtime_error& e) {
     throw GltfError(e.what());

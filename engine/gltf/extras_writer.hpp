@@ -18,8 +18,11 @@ struct ExtrasEdit {
 };
 
 // Reads `source`, applies the edits and writes `target` (which may be `source`). A target in
-// another folder is refused when the file refers to external files, which would no longer be
-// found. Throws GltfError naming the file and the JSON pointer of the fault.
+// another folder gets copies of the files the scene refers to beside it (scene_files.hpp). The
+// target's extension picks the container: a .glb name writes GLB (a .gltf's first buffer file
+// becomes its BIN chunk), a .gltf name writes JSON (a GLB's BIN chunk becomes NAME.bin beside
+// it). Throws GltfError naming the file and the JSON pointer of the fault, before anything is
+// written.
 void write_extras(const std::filesystem::path& source, const std::filesystem::path& target,
                   const std::vector<ExtrasEdit>& edits);
 

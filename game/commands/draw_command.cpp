@@ -8,6 +8,7 @@
 #include "game/recording.hpp"
 #include "game/session.hpp"
 #include "game/user_data.hpp"
+#include "game/window_help.hpp"
 #include "systems/render/stroke_renderer.hpp"
 
 namespace sks::game {
@@ -27,6 +28,7 @@ int run_draw(const DrawOptions& options) {
   Simulation simulation = make_drawing_simulation(0);
   LiveSession session{window, gate, writer, simulation, renderer};
   session.frame_delay_ms = options.frame_delay_ms;
+  session.help = drawing_help();
   run_live_loop(session);
   writer.close();
   std::printf("recorded %u ticks to %s (replay: sketchstage replay %s)\n", writer.ticks_written(), journal_path.c_str(),

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "engine/core/hex.hpp"
+#include "engine/gltf/scene_files.hpp"
 #include "engine/input/script.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/platform/glfw_window.hpp"
@@ -96,6 +97,7 @@ void play_windowed(ScriptedPresentation& p, const PresentOptions& options) {
 }  // namespace
 
 int run_present_script(const PresentOptions& options) {
+  if (options.save_path) gltf::check_save_target(*options.save_path);
   ScriptedPresentation p(options);
   if (options.headless) play_headless(p, options);
   else play_windowed(p, options);

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "components/contour.hpp"
+#include "engine/core/atomic_file.hpp"
 #include "engine/core/hex.hpp"
 #include "engine/input/script.hpp"
 #include "engine/journal/journal_writer.hpp"
@@ -91,6 +92,9 @@ int recover_headless(const StudioOptions& options) {
 
 int run_studio(const StudioOptions& options) {
   if (options.script_path && options.recover_path) throw std::runtime_error("--script and --recover cannot go together");
+  // A save that cannot succeed is refused before the work that it would save.
+  if (options.save_path) check_can_save(*options.save_path);
+  if (options.svg_path) check_can_save(*options.svg_path);
   if (options.script_path) return run_studio_script(options);
   if (options.recover_path && options.headless) return recover_headless(options);
   if (options.headless) throw std::runtime_error("--headless needs --script S or --recover JOURNAL: a live studio needs a window");

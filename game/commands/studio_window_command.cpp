@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include "engine/core/atomic_file.hpp"
 #include "engine/input/input_gate.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/platform/glfw_window.hpp"
@@ -16,6 +17,7 @@
 #include "game/studio_start.hpp"
 #include "game/unfinished_sessions.hpp"
 #include "game/user_data.hpp"
+#include "game/window_help.hpp"
 #include "systems/contour/contour_document.hpp"
 #include "systems/render/stroke_renderer.hpp"
 
@@ -54,12 +56,31 @@ std::filesystem::path save_target(const StudioOptions& options) {
 
 // A failed save (a full disk, a folder gone) is reported and the session goes on: its journal
 // still holds everything.
-void save_quietly(const ecs::World& world, const std::filesystem::path& target, WindowNotices& notices) {
+// `saved` is the document as last saved (or opened), to tell whether closing would lose anything.
+void save_quietly(const ecs::World& world, const std::filesystem::path& target, WindowNotices& notices, std::string& saved) {
   try {
-    contour::save_document(current_document(world), target.string());
+    const contour::ContourDocument document = current_document(world);
+    contour::save_document(document, target.string());
+    saved = contour::document_to_json(document);
     notices.say("saved " + target.string());
   } catch (const std::exception& e) {
     notices.say(std::string("not saved: ") + e.what());
+  }
+}
+
+// Closing with changes since the last save keeps them beside the journal, and says where.
+void keep_unsaved_changes(const ecs::World& world, const std::filesystem::path& journal_path, const std::string& saved) {
+  const contour::ContourDocument document = current_document(world);
+  if (contour::document_to_json(document) == saved) return;
+  std::filesystem::path kept = journal_path;
+  kept.replace_filename(journal_path.stem().string() + "-unsaved.json");
+  try {
+    contour::save_document(document, kept.string());
+    std::fprintf(stderr, "studio: the changes since the last save are kept in %s (open it with sketchstage studio %s)\n", kept.c_str(),
+                 kept.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "studio: the changes since the last save could not be kept (%s); the journal %s holds them\n", e.what(),
+                 journal_path.c_str());
   }
 }
 
@@ -126,11 +147,19 @@ int run_studio_window(const StudioOptions& options) {
   LiveSession session{*window, gate, *journal.writer, simulation, renderer};
   session.notices = &notices;
   session.frame_delay_ms = options.frame_delay_ms;
+  session.help = studio_help();
+  try {
+    check_can_save(target);
+  } catch (const std::exception& e) {
+    notices.say(std::string("Ctrl+S will not save: ") + e.what() + " (start with --save FILE)");
+  }
+  std::string saved = contour::document_to_json(current_document(simulation.world()));
   run_live_loop(session, [&](std::uint32_t, std::span<const input::InputEvent> events) {
     for (const input::InputEvent& e : events)
-      if (is_save_key(e)) save_quietly(simulation.world(), target, notices);
+      if (is_save_key(e)) save_quietly(simulation.world(), target, notices, saved);
   });
   journal.writer->close();
+  keep_unsaved_changes(simulation.world(), journal.path, saved);
   std::printf("studio: recorded %u ticks to %s (replay: sketchstage replay %s)\n", journal.writer->ticks_written(),
               journal.path.c_str(), journal.path.c_str());
   return 0;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "components/automatic_layout.hpp"
@@ -16,6 +18,7 @@
 #include "components/scene_mesh.hpp"
 #include "components/selected.hpp"
 #include "components/stroke.hpp"
+#include "components/viewpoint.hpp"
 #include "engine/input/input_frame.hpp"
 #include "engine/input/keys.hpp"
 #include "systems/camera/camera_system.hpp"
@@ -73,6 +76,12 @@ std::optional<ecs::Entity> selected_building(const ecs::World& world) {
   return pool->entities().front();
 }
 
+// What the HUD says about the last stroke or key, and when it said it.
+void give_feedback(const ecs::World& world, PresentationMode& mode, std::string text) {
+  mode.feedback = std::move(text);
+  mode.feedback_tick = static_cast<std::uint32_t>(world.tick());
+}
+
 void select(ecs::World& world, std::optional<ecs::Entity> building, std::uint32_t tick) {
   if (const std::optional<ecs::Entity> old = selected_building(world)) {
     if (building && *old == *building) return;
@@ -115,7 +124,7 @@ struct Dispatch {
 
   void command(ecs::Entity building, Operator op, const BuildingDeformation& d, std::uint32_t sequence, const char* what) {
     world.emplace<OperatorCommand>(world.create(), OperatorCommand{building, op, d, sequence});
-    mode.feedback = std::string(what) + " " + building_name(world, building);
+    give_feedback(world, mode, std::string(what) + " " + building_name(world, building));
   }
 
   void tap(const StrokeOnScreen& s) {
@@ -125,13 +134,13 @@ struct Dispatch {
     select(world, hit, tick);
     mode.state = hit ? (mode.state == PresentationState::inflation ? PresentationState::inflation : PresentationState::sketch)
                      : PresentationState::viewing;
-    mode.feedback = hit ? "selected " + building_name(world, *hit) : "nothing selected";
+    give_feedback(world, mode, hit ? "selected " + building_name(world, *hit) : "nothing selected");
   }
 
   void deform(const Gesture& g, const StrokeOnScreen& s, std::uint32_t sequence) {
     const std::optional<ecs::Entity> b = selected_building(world);
     if (!b) {
-      mode.feedback = "select a building first (tap it or draw a loop around it)";
+      give_feedback(world, mode, "select a building first (tap it or draw a loop around it)");
       return;
     }
     const BuildingDeformation& d = world.read<Building>(*b).deformation;
@@ -140,13 +149,13 @@ struct Dispatch {
     const double size = std::max(s.high.x - s.low.x, s.high.y - s.low.y);
     if (mode.state == PresentationState::inflation) {
       if (g.name != "left" && g.name != "right") {
-        mode.feedback = "in inflation mode, stroke across the outline (I leaves it)";
+        give_feedback(world, mode, "in inflation mode, stroke across the outline (I leaves it)");
         return;
       }
       const presentation::IdBuffer& buffer = id_buffer();
       const bool starts_inside = buffer.building_at(s.start) == b, ends_inside = buffer.building_at(s.end) == b;
       if (starts_inside == ends_inside) {
-        mode.feedback = "stroke across the outline: from inside inflates, from outside deflates";
+        give_feedback(world, mode, "stroke across the outline: from inside inflates, from outside deflates");
         return;
       }
       const double level = box.height() > 0.0 ? (box.high.y - 0.5 * (s.start.y + s.end.y)) / box.height() : 0.5;
@@ -166,7 +175,7 @@ struct Dispatch {
       command(*b, g.name == "circle_clockwise" ? Operator::twist_clockwise : Operator::twist_anticlockwise,
               dispatch::twist(d, size, box.width(), g.name == "circle_clockwise"), sequence, "twisted");
     else
-      mode.feedback = g.name + ": nothing to do here";
+      give_feedback(world, mode, g.name + ": nothing to do here");
   }
 
   void walk(bool next) {
@@ -174,7 +183,7 @@ struct Dispatch {
     const std::uint32_t count = viewpoint_count(world);
     if (camera == nullptr || count == 0) return;
     start_camera_move(world, next ? camera->viewpoint + 1 : camera->viewpoint + count - 1);
-    mode.feedback = next ? "next viewpoint" : "previous viewpoint";
+    give_feedback(world, mode, next ? "next viewpoint" : "previous viewpoint");
   }
 
   void stroke(const Stroke& s, const Gesture& g) {
@@ -183,20 +192,20 @@ struct Dispatch {
     mode.last_gesture = g.name;
     mode.last_accepted = g.accepted;
     if (!g.accepted) {
-      mode.feedback = "not a gesture (nearest: " + g.name + ")";
+      give_feedback(world, mode, "not a gesture (nearest: " + g.name + ")");
       return;
     }
     if (g.name == "next_viewpoint" || g.name == "previous_viewpoint") return walk(g.name == "next_viewpoint");
     const bool loop = g.name == "circle_clockwise" || g.name == "circle_anticlockwise";
     if (mode.state == PresentationState::viewing) {
       if (!loop) {
-        mode.feedback = g.name + ": select a building first (tap it or draw a loop around it)";
+        give_feedback(world, mode, g.name + ": select a building first (tap it or draw a loop around it)");
         return;
       }
       const std::optional<ecs::Entity> enclosed = enclosed_building(id_buffer(), m, 4);
       select(world, enclosed, tick);
       if (enclosed) mode.state = PresentationState::sketch;
-      mode.feedback = enclosed ? "selected " + building_name(world, *enclosed) : "the loop holds no building";
+      give_feedback(world, mode, enclosed ? "selected " + building_name(world, *enclosed) : "the loop holds no building");
       return;
     }
     deform(g, m, s.sequence);
@@ -213,32 +222,53 @@ void apply_keys(ecs::World& world, PresentationMode& mode) {
       const AppliedOperator& op = mode.history[mode.history.size() - 1 - mode.undone];
       if (Building* b = world.find<Building>(op.building)) b->deformation = op.before;
       ++mode.undone;
-      mode.feedback = "undone";
+      give_feedback(world, mode, "undone");
     } else if (ctrl && ((e.key == 'Z' && shift) || e.key == 'Y') && mode.undone > 0) {
       --mode.undone;
       const AppliedOperator& op = mode.history[mode.history.size() - 1 - mode.undone];
       if (Building* b = world.find<Building>(op.building)) b->deformation = op.after;
-      mode.feedback = "redone";
+      give_feedback(world, mode, "redone");
     } else if (!ctrl && e.key == input::key::escape) {
       select(world, std::nullopt, 0);
       mode.state = PresentationState::viewing;
-      mode.feedback = "nothing selected";
+      give_feedback(world, mode, "nothing selected");
     } else if (!ctrl && e.key == 'L') {
       const AutomaticLayout* layout = world.read_singleton<AutomaticLayout>();
       if (layout != nullptr && layout->running()) {
         stop_automatic_layout(world);
         mode.state = selected_building(world) ? PresentationState::sketch : PresentationState::viewing;
-        mode.feedback = "automatic layout stopped";
+        give_feedback(world, mode, "automatic layout stopped");
       } else {
         start_automatic_layout(world);
         mode.state = PresentationState::automatic_layout;
-        mode.feedback = "automatic layout: moving occluders out of the way";
+        give_feedback(world, mode, "automatic layout: moving occluders out of the way");
       }
     } else if (!ctrl && e.key == 'I' && selected_building(world)) {
       mode.state = mode.state == PresentationState::inflation ? PresentationState::sketch : PresentationState::inflation;
-      mode.feedback = mode.state == PresentationState::inflation ? "inflation mode: stroke across the outline" : "sketch mode";
+      give_feedback(world, mode, mode.state == PresentationState::inflation ? "inflation mode: stroke across the outline" : "sketch mode");
     }
   }
+}
+
+// The viewpoint the camera is at or moving to, by its name in the scene (or its number).
+std::string viewpoint_name(const ecs::World& world) {
+  const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
+  if (camera == nullptr) return {};
+  const ecs::Pool<Viewpoint>* viewpoints = world.find_pool<Viewpoint>();
+  for (std::uint32_t pos = 0; viewpoints != nullptr && pos < viewpoints->size(); ++pos) {
+    const Viewpoint& v = viewpoints->read_at(pos);
+    if (v.order == camera->viewpoint) return v.name.empty() ? "viewpoint " + std::to_string(v.order + 1) : v.name;
+  }
+  return {};
+}
+
+// A result stays on the HUD until the next stroke starts or for feedback_shown_ticks.
+bool feedback_is_current(const ecs::World& world, const PresentationMode& mode) {
+  if (mode.feedback.empty() || world.tick() >= std::uint64_t{mode.feedback_tick} + feedback_shown_ticks) return false;
+  const ecs::Pool<Stroke>* strokes = world.find_pool<Stroke>();
+  for (std::uint32_t pos = 0; strokes != nullptr && pos < strokes->size(); ++pos)
+    if (!strokes->read_at(pos).finished) return false;
+  return true;
 }
 
 }  // namespace
@@ -261,7 +291,7 @@ void dispatch_gestures(ecs::World& world) {
     const AutomaticLayout* layout = world.read_singleton<AutomaticLayout>();
     if (layout == nullptr || !layout->running()) {
       mode.state = selected_building(world) ? PresentationState::sketch : PresentationState::viewing;
-      mode.feedback = "automatic layout settled";
+      give_feedback(world, mode, "automatic layout settled");
     }
   }
   std::vector<std::pair<std::uint32_t, ecs::Entity>> waiting;
@@ -307,7 +337,8 @@ std::string presentation_hud_line(const ecs::World& world) {
   const PresentationMode* mode = world.read_singleton<PresentationMode>();
   std::string line = mode == nullptr ? "viewing" : state_name(mode->state);
   if (const std::optional<ecs::Entity> b = selected_building(world)) line += ": " + building_name(world, *b);
-  if (mode != nullptr && !mode->feedback.empty()) line += " | " + mode->feedback;
+  if (const std::string viewpoint = viewpoint_name(world); !viewpoint.empty()) line += " | at " + viewpoint;
+  if (mode != nullptr && feedback_is_current(world, *mode)) line += " | " + mode->feedback;
   return line;
 }
 

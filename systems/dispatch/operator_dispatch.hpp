@@ -13,6 +13,9 @@
 // Ctrl+Z / Ctrl+Shift+Z undo and redo operators.
 // A stroke is destroyed once taken: a gesture disappears when it has done its work.
 
+#include <cstdint>
+#include <string>
+
 #include "engine/ecs/world.hpp"
 
 namespace sks::systems {
@@ -24,7 +27,9 @@ void dispatch_gestures(ecs::World& world);
 
 void apply_operator_commands(ecs::World& world);
 
-// The HUD line: the state, the selected building and what the last stroke did.
+// The HUD's line: the state, the selected building, the viewpoint, and the last result until the
+// next stroke starts or feedback_shown_ticks have passed.
+inline constexpr std::uint32_t feedback_shown_ticks = 4 * 60;
 std::string presentation_hud_line(const ecs::World& world);
 
 }  // namespace sks::systems

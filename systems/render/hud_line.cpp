@@ -19,20 +19,22 @@ HudLine::HudLine(const gl::Api& api)
   gl::check_error(api_, "HudLine set-up");
 }
 
-void HudLine::render(std::string_view text, int framebuffer_width, int framebuffer_height) {
+void HudLine::render(std::string_view text, int framebuffer_width, int framebuffer_height, int row) {
   if (text.empty() || framebuffer_width <= 0 || framebuffer_height <= 0) return;
   const float scale = static_cast<float>(framebuffer_height) / 720.0f;
   const float height = style::hud_text_height * scale;
   const float margin = style::hud_margin * scale;
   const float padding = style::hud_padding * scale;
-  const glm::vec2 origin{margin + padding, margin + padding};
+  // Rows never overlap: each is a whole panel and a margin below the one above.
+  const float top = margin + static_cast<float>(row) * (1.2f * height + 2.0f * padding + 0.5f * margin);
+  const glm::vec2 origin{margin + padding, top + padding};
   vertices_.clear();
   // At least a framebuffer pixel thick, so small frames keep readable text.
   append_text(text, origin, height, std::max(style::hud_half_width * scale, 0.6f), 1.0f, vertices_);
 
   // The panel is opaque, so the capsules' GL_MIN composition over it is exact (see stroke_renderer.cpp).
   const int panel_x = static_cast<int>(std::floor(margin));
-  const int panel_top = static_cast<int>(std::floor(margin));
+  const int panel_top = static_cast<int>(std::floor(top));
   const int panel_width = static_cast<int>(std::ceil(text_width(text, height) + 2.0f * padding));
   const int panel_height = static_cast<int>(std::ceil(1.2f * height + 2.0f * padding));
   api_.Disable(GL_DEPTH_TEST);

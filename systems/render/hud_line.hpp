@@ -1,6 +1,7 @@
 #pragma once
 // One line of text at the top-left of the frame (the presentation's mode and last recognised
-// gesture), in the stroke font, dark on a pale panel, scaled with the frame's height.
+// gesture), in the stroke font, dark on a pale panel, scaled with the frame's height; `row` 1, 2,
+// ... puts it that many lines further down (a notice, the help).
 
 #include <string_view>
 #include <vector>
@@ -20,7 +21,7 @@ class HudLine {
   HudLine& operator=(const HudLine&) = delete;
 
   // Draws over whatever the current framebuffer of that size holds; empty text draws nothing.
-  void render(std::string_view text, int framebuffer_width, int framebuffer_height);
+  void render(std::string_view text, int framebuffer_width, int framebuffer_height, int row = 0);
 
  private:
   const gl::Api& api_;

@@ -70,8 +70,8 @@ void SceneRenderer::render(const ecs::World& world, int framebuffer_width, int f
   gl::check_error(api_, "SceneRenderer::render");
 }
 
-void SceneRenderer::render_hud_line(std::string_view text, int framebuffer_width, int framebuffer_height) {
-  hud_.render(text, framebuffer_width, framebuffer_height);
+void SceneRenderer::render_hud_line(std::string_view text, int framebuffer_width, int framebuffer_height, int row) {
+  hud_.render(text, framebuffer_width, framebuffer_height, row);
 }
 
 void SceneRenderer::render_shadow_pass(const ecs::World& world) {

@@ -53,7 +53,7 @@ class SceneRenderer {
   void render(const ecs::World& world, int framebuffer_width, int framebuffer_height,
               const SceneRenderOptions& options = {});
   // `text` over the top-left corner of what render() drew.
-  void render_hud_line(std::string_view text, int framebuffer_width, int framebuffer_height);
+  void render_hud_line(std::string_view text, int framebuffer_width, int framebuffer_height, int row = 0);
 
   // Renders the shadow map now, cached or not (benchmarks measure it alone).
   void render_shadow_pass(const ecs::World& world);

@@ -5,6 +5,7 @@
 
 #include "components/contour.hpp"
 #include "components/pointer.hpp"
+#include "components/tool.hpp"
 #include "engine/input/event.hpp"
 #include "systems/render/render_style.hpp"
 #include "systems/render/shape_vertex_layout.hpp"
@@ -12,6 +13,17 @@
 #include "systems/render/studio_overlay.hpp"
 
 namespace sks::render {
+
+std::string studio_tool_legend(const ecs::World& world) {
+  const Tool* tool = world.read_singleton<Tool>();
+  if (tool == nullptr) return {};
+  switch (tool->op()) {
+    case StrokeOperator::structuring: return "blue: a stroke from here grows a branch   (H: keys and gestures)";
+    case StrokeOperator::posturing: return "orange: a stroke from here bends this part   (H: keys and gestures)";
+    case StrokeOperator::removal: return "red: a stroke from here carves the shape   (H: keys and gestures)";
+    default: return {};
+  }
+}
 
 namespace {
 
@@ -43,9 +55,14 @@ void StrokeRenderer::render(const ecs::World& world, int framebuffer_width, int 
 
 void StrokeRenderer::draw(const ecs::World& world, int framebuffer_width, int framebuffer_height, double) {
   render(world, framebuffer_width, framebuffer_height);
-  if (notice().empty()) return;
+  std::vector<std::string> lines;
+  if (const std::string legend = studio_tool_legend(world); !legend.empty()) lines.push_back(legend);
+  if (!notice().empty()) lines.push_back(notice());
+  for (std::string& line : shown_help()) lines.push_back(std::move(line));
+  if (lines.empty()) return;
   if (!notice_line_) notice_line_ = std::make_unique<HudLine>(api_);
-  notice_line_->render(notice(), framebuffer_width, framebuffer_height);
+  for (std::size_t row = 0; row < lines.size(); ++row)
+    notice_line_->render(lines[row], framebuffer_width, framebuffer_height, static_cast<int>(row));
 }
 
 void StrokeRenderer::render_over(const ecs::World& world, int framebuffer_width, int framebuffer_height) {

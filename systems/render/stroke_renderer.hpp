@@ -4,6 +4,7 @@
 // same pixels every time.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/ecs/world.hpp"
@@ -18,6 +19,10 @@
 #include "systems/render/view.hpp"
 
 namespace sks::render {
+
+// The studio's one-line legend for the tool under the pen (what blue, orange and red do); empty
+// where there is no studio tool.
+std::string studio_tool_legend(const ecs::World& world);
 
 class StrokeRenderer final : public View {
  public:

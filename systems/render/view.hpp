@@ -5,6 +5,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "engine/ecs/world.hpp"
 
@@ -25,8 +26,16 @@ class View {
   void set_notice(std::string text) { notice_ = std::move(text); }
   const std::string& notice() const { return notice_; }
 
+  // The window's keys and gestures, one line each, shown under the HUD while help is on (H or F1).
+  void set_help(std::vector<std::string> lines) { help_ = std::move(lines); }
+  void toggle_help() { help_shown_ = !help_shown_; }
+  // What is shown now: the lines while help is on, else none.
+  std::vector<std::string> shown_help() const { return help_shown_ ? help_ : std::vector<std::string>{}; }
+
  private:
   std::string notice_;
+  std::vector<std::string> help_;
+  bool help_shown_ = false;
 };
 
 }  // namespace sks::render

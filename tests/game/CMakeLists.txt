@@ -13,6 +13,8 @@ sketchstage_test(game_tests
     session_input_test.cpp
     commands/scene_command_test.cpp
     commands/script_command_test.cpp
+    commands/present_command_test.cpp
+    save_reload_property_test.cpp
   LIBS sketchstage_game)
 add_subdirectory(scene)
 

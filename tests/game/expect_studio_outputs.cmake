@@ -1,5 +1,12 @@
 # `sketchstage studio` runs a scripted session headless and writes the document, the SVG and frames.
 file(REMOVE_RECURSE ${DIR})
+# A save into a missing folder is refused before the session: the folder is the user's to make.
+execute_process(COMMAND ${CLI} studio --script ${SCRIPT} --headless --save ${DIR}/animal.json
+                ERROR_VARIABLE refused RESULT_VARIABLE rc)
+if(rc EQUAL 0 OR NOT refused MATCHES "animal.json: no such folder")
+  message(FATAL_ERROR "a save into a missing folder was not refused first: ${rc} ${refused}")
+endif()
+file(MAKE_DIRECTORY ${DIR})
 execute_process(COMMAND ${CLI} studio --script ${SCRIPT} --headless --frames ${DIR}/frames --every 1000
                         --save ${DIR}/animal.json --svg ${DIR}/animal.svg
                 OUTPUT_VARIABLE out RESULT_VARIABLE rc)

@@ -125,7 +125,30 @@ TEST(PresentationOperators, LStartsTheAutomaticLayoutWhichSettlesAndHandsBack) {
   later.wait(900);
   play(s, later.done());
   EXPECT_EQ(s.world().read_singleton<PresentationMode>()->state, PresentationState::viewing) << systems::presentation_hud_line(s.world());
-  EXPECT_NE(systems::presentation_hud_line(s.world()).find("settled"), std::string::npos);
+  EXPECT_NE(s.world().read_singleton<PresentationMode>()->feedback.find("settled"), std::string::npos)
+      << "the state machine says so (the HUD showed it for a few seconds)";
+}
+
+TEST(PresentationOperators, TheHudNamesTheViewpointAndAResultGoesAtTheNextStrokeOrAfterAFewSeconds) {
+  Simulation s = demo();
+  Script script(s);
+  script.key("escape");
+  play(s, script.text + "at " + std::to_string(script.tick + 1) + " end\n");
+  const std::string shown = systems::presentation_hud_line(s.world());
+  EXPECT_NE(shown.find("| at entrance"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("nothing selected"), std::string::npos) << shown;
+
+  Script later(s);
+  later.wait(static_cast<int>(systems::feedback_shown_ticks));
+  play(s, later.done());
+  EXPECT_EQ(systems::presentation_hud_line(s.world()).find("nothing selected"), std::string::npos) << "gone after a few seconds";
+
+  Script again(s);
+  again.key("escape");
+  std::string text = again.text + "at " + std::to_string(again.tick + 2) + " pen down 300 300\nat " + std::to_string(again.tick + 3) +
+                     " pen move 320 300\nat " + std::to_string(again.tick + 4) + " end\n";
+  play(s, text);
+  EXPECT_EQ(systems::presentation_hud_line(s.world()).find("nothing selected"), std::string::npos) << "gone when a stroke starts";
 }
 
 TEST(PresentationOperators, AWholePresentationVerifiesBitForBit) {

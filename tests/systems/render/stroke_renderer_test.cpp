@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <vector>
 
 #include "components/pointer.hpp"
 #include "components/stroke.hpp"
@@ -244,6 +245,30 @@ TEST_F(StrokeRendering, AKeptRendererDrawsWhatAFreshOneDraws) {
   EXPECT_EQ(kept_frame(), fresh_frame()) << "finished: it joins the cache";
   world_.get<Stroke>(drawing).hidden = true;
   EXPECT_EQ(kept_frame(), fresh_frame()) << "undone: the cache is rebuilt without it";
+}
+
+// A save's result (a notice from the window, not the World) is drawn on a HUD line at the top-left.
+TEST_F(StrokeRendering, TheWindowsNoticeShowsOnAHudLineAndOnlyWhileThereIsOne) {
+  platform::HeadlessContext context({640, 360});
+  StrokeRenderer renderer;
+  renderer.draw(world_, 640, 360, 1.0);
+  const gfx::Rgba8Image plain = context.read_pixels();
+  renderer.set_notice("not saved: /gone/shape.json: no such folder");
+  renderer.draw(world_, 640, 360, 1.0);
+  const gfx::Rgba8Image noticed = context.read_pixels();
+  int changed_top = 0, changed_below = 0;
+  for (int y = 0; y < 360; ++y)
+    for (int x = 0; x < 640; ++x) {
+      const bool differs = plain.pixel(x, y)[0] != noticed.pixel(x, y)[0] || plain.pixel(x, y)[2] != noticed.pixel(x, y)[2];
+      (y < 40 ? changed_top : changed_below) += differs ? 1 : 0;
+    }
+  EXPECT_GT(changed_top, 500) << "the notice's text and panel";
+  EXPECT_EQ(changed_below, 0) << "nothing else moves";
+  renderer.set_notice("");
+  renderer.draw(world_, 640, 360, 1.0);
+  const gfx::Rgba8Image cleared = context.read_pixels();
+  EXPECT_EQ(std::vector<std::uint8_t>(cleared.pixels.begin(), cleared.pixels.end()),
+            std::vector<std::uint8_t>(plain.pixels.begin(), plain.pixels.end()));
 }
 
 }  // namespace
