@@ -19,6 +19,7 @@ endif()
 find_package(glm REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(X11 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(OpenImageIO REQUIRED)
 # Debian's OpenImageIO config lists /usr/include/opencv4 even when OpenCV's headers are not
 # installed; CMake refuses a missing include folder, and nothing here includes OpenCV.

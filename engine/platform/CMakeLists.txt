@@ -21,5 +21,6 @@ add_library(sketchstage_hid_transport STATIC
   hidapi_enumerator.cpp
   hid_reader.cpp
   live_tablets.cpp
+  threaded_report_source.cpp
 )
-target_link_libraries(sketchstage_hid_transport PUBLIC sketchstage_engine PRIVATE PkgConfig::HIDAPI)
+target_link_libraries(sketchstage_hid_transport PUBLIC sketchstage_engine Threads::Threads PRIVATE PkgConfig::HIDAPI)

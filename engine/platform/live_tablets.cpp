@@ -1,5 +1,7 @@
 #include "engine/platform/live_tablets.hpp"
 
+#include "engine/platform/threaded_report_source.hpp"
+
 #include <algorithm>
 #include <exception>
 #include <utility>
@@ -29,7 +31,8 @@ OpenedDevice open_hidraw_device(const HidDeviceInfo& device, const HostClock& cl
   opened.descriptor = read_report_descriptor(default_sysfs_root, *number);
   const std::optional<HidUevent> uevent = read_hid_uevent(default_sysfs_root, *number);
   opened.name = uevent && !uevent->name.empty() ? uevent->name : device.manufacturer + " " + device.product_name;
-  opened.reports = std::make_unique<HidReader>(device.path, clock);
+  // Read and stamped by a thread of its own, so that slow frames do not bunch the reports' times.
+  opened.reports = std::make_unique<ThreadedReportSource>(std::make_unique<HidReader>(device.path, clock));
   return opened;
 }
 

@@ -19,4 +19,5 @@ sketchstage_test(hid_transport_tests
     hid_device_watch_test.cpp
     hid_reader_test.cpp
     live_tablets_test.cpp
+    threaded_report_source_test.cpp
   LIBS sketchstage_hid_transport)
