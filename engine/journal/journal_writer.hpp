@@ -1,7 +1,8 @@
 #pragma once
 // Appends a session to a journal as it happens. Events reach it through InputGate (it is the
 // gate's recorder); the state hash of each tick closes that tick. A chunk is written and flushed
-// at least once a second of ticks and at every pen or mouse release, so a crash loses at most the
+// at least once a second of ticks and at every pen or mouse release (and the live loop flushes it
+// at least once a wall-clock second, however few ticks that had), so a crash loses at most the
 // last second of input. The file is created new: an existing file is never overwritten.
 
 #include <cstdint>

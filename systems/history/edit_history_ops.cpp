@@ -24,6 +24,12 @@ void push_edit(ecs::World& world, EditAction action) {
       for (const ecs::Entity e : history.actions[i].strokes) world.destroy(e);
   history.actions.resize(history.applied);
   history.actions.push_back(std::move(action));
+  if (history.actions.size() > max_undo_edits) {
+    const EditAction& oldest = history.actions.front();
+    if (oldest.kind == EditKind::erase_strokes)
+      for (const ecs::Entity e : oldest.strokes) world.destroy(e);
+    history.actions.erase(history.actions.begin());
+  }
   history.applied = static_cast<std::uint32_t>(history.actions.size());
 }
 

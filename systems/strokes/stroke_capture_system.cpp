@@ -1,5 +1,7 @@
 #include "systems/strokes/stroke_capture_system.hpp"
 
+#include <vector>
+
 #include <glm/geometric.hpp>
 
 #include "components/edit_history.hpp"
@@ -49,13 +51,19 @@ Sample to_sample(const InputEvent& e) {
 
 bool drawing(const StrokeCapture& capture) { return !capture.active.is_null(); }
 
+// Looks read-only and changes only the strokes it hits: mutable access marks a value for the
+// state hash to read again, and marking every stroke of the drawing at every eraser sample made
+// a tick's cost grow with everything ever drawn.
 void erase_at(ecs::World& world, StrokeCapture& capture, glm::vec2 at) {
-  world.view<Stroke>().each([&](ecs::Entity e, Stroke& stroke) {
+  std::vector<ecs::Entity> hit;
+  world.view<const Stroke>().each([&](ecs::Entity e, const Stroke& stroke) {
     if (stroke.hidden || stroke.kind != StrokeKind::ink) return;
-    if (!disc_touches_stroke(stroke, at, eraser_radius)) return;
-    stroke.hidden = true;
-    capture.erased.push_back(e);
+    if (disc_touches_stroke(stroke, at, eraser_radius)) hit.push_back(e);
   });
+  for (const ecs::Entity e : hit) {
+    world.get<Stroke>(e).hidden = true;
+    capture.erased.push_back(e);
+  }
 }
 
 void begin(ecs::World& world, StrokeCapture& capture, const Sample& s) {

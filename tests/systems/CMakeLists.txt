@@ -3,6 +3,7 @@ sketchstage_test(systems_tests
     pointer/pointer_system_test.cpp
     strokes/stroke_capture_system_test.cpp
     history/history_system_test.cpp
+    history/edit_history_ops_test.cpp
   LIBS sketchstage_systems)
 
 add_subdirectory(render)

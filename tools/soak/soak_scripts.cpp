@@ -52,8 +52,15 @@ std::string drawing_script(int minutes) {
       const double x = 100.0 + 90.0 * s, y = 150.0 + 40.0 * (round % 8);
       w.stroke(x, y, x + 60.0, y + 300.0, 25.0 * ((s % 3) - 1));
     }
-    w.stroke(80.0, 400.0, 1200.0, 420.0, 0.0, true);  // the eraser across them
-    for (int s = 0; s < 13; ++s) w.key("Z ctrl");    // the erase and the strokes taken back
+    w.stroke(80.0, 440.0, 1200.0, 445.0, 0.0, true);  // the eraser across every one of them
+    w.key("Z ctrl");        // the erase taken back...
+    w.key("Z ctrl shift");  // ...and done again: the erased strokes stay, hidden, for undo
+    if (round % 4 == 3) {
+      w.key("Z ctrl");      // and now and then further back and forward again
+      w.key("Z ctrl");
+      w.key("Z ctrl shift");
+      w.key("Z ctrl shift");
+    }
     w.wait(30);
   }
   return w.done();
