@@ -10,6 +10,7 @@ target_link_libraries(sketchstage_scene PUBLIC sketchstage_engine sketchstage_gl
 add_library(sketchstage_session STATIC
   session.cpp
   session_input.cpp
+  file_kind.cpp
   recording.cpp
   studio_session.cpp
   studio_start.cpp

@@ -7,6 +7,7 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/hid/recording.hpp"
 #include "engine/input/script.hpp"
+#include "game/file_kind.hpp"
 #include "game/presentation_session.hpp"
 #include "game/session.hpp"
 #include "game/studio_session.hpp"
@@ -54,6 +55,8 @@ SessionInput load_session_input(const std::string& path) {
   }
   const std::string_view text = as_text(bytes);
   if (hid::looks_like_recording(text)) return capture_input(text, path, {});
+  if (const std::string kind = other_file_kind(bytes); !kind.empty())
+    throw std::runtime_error(path + ": " + kind + ", not a journal, a pen capture or an input script");
   input.track = input::parse_script(text, path, tick_rate);
   return input;
 }

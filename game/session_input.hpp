@@ -20,8 +20,9 @@ struct SessionInput {
   std::optional<hid::CaptureTrackSummary> capture;  // set when the file is a pen capture
 };
 
-// Throws std::runtime_error with a message naming the file and the fault. A damaged journal is
-// not an error here: its complete chunks are used and `journal->damage` says what was lost.
+// Throws std::runtime_error with a message naming the file and the fault (a file of another kind,
+// a scene or an image, is named for what it is). A damaged journal is not an error here: its
+// complete chunks are used and `journal->damage` says what was lost.
 SessionInput load_session_input(const std::string& path);
 
 // A pen capture as a drawing session's input: its reports decoded and mapped with `settings`

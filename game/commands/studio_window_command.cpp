@@ -56,12 +56,20 @@ std::filesystem::path save_target(const StudioOptions& options) {
 
 // A failed save (a full disk, a folder gone) is reported and the session goes on: its journal
 // still holds everything.
+// What a save keeps that the user made: the skeleton (the contour follows from it, and is not
+// there yet before the first tick).
+std::string skeleton_state(const contour::ContourDocument& document) {
+  contour::ContourDocument skeleton_only = document;
+  skeleton_only.contour = Contour{};
+  return contour::document_to_json(skeleton_only);
+}
+
 // `saved` is the document as last saved (or opened), to tell whether closing would lose anything.
 void save_quietly(const ecs::World& world, const std::filesystem::path& target, WindowNotices& notices, std::string& saved) {
   try {
     const contour::ContourDocument document = current_document(world);
     contour::save_document(document, target.string());
-    saved = contour::document_to_json(document);
+    saved = skeleton_state(document);
     notices.say("saved " + target.string());
   } catch (const std::exception& e) {
     notices.say(std::string("not saved: ") + e.what());
@@ -71,7 +79,7 @@ void save_quietly(const ecs::World& world, const std::filesystem::path& target, 
 // Closing with changes since the last save keeps them beside the journal, and says where.
 void keep_unsaved_changes(const ecs::World& world, const std::filesystem::path& journal_path, const std::string& saved) {
   const contour::ContourDocument document = current_document(world);
-  if (contour::document_to_json(document) == saved) return;
+  if (skeleton_state(document) == saved) return;
   std::filesystem::path kept = journal_path;
   kept.replace_filename(journal_path.stem().string() + "-unsaved.json");
   try {
@@ -153,7 +161,7 @@ int run_studio_window(const StudioOptions& options) {
   } catch (const std::exception& e) {
     notices.say(std::string("Ctrl+S will not save: ") + e.what() + " (start with --save FILE)");
   }
-  std::string saved = contour::document_to_json(current_document(simulation.world()));
+  std::string saved = skeleton_state(current_document(simulation.world()));
   run_live_loop(session, [&](std::uint32_t, std::span<const input::InputEvent> events) {
     for (const input::InputEvent& e : events)
       if (is_save_key(e)) save_quietly(simulation.world(), target, notices, saved);

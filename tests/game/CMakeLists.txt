@@ -11,6 +11,7 @@ sketchstage_test(game_tests
     presentation_session_test.cpp
     presentation_operators_test.cpp
     session_input_test.cpp
+    file_kind_test.cpp
     commands/scene_command_test.cpp
     commands/script_command_test.cpp
     commands/present_command_test.cpp

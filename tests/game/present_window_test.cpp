@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -108,6 +109,24 @@ TEST(PresentWindow, TheStartingViewpointIsRecordedSoTheReplayStartsThereToo) {
   ASSERT_EQ(wait_exit(pid), 0);
   Simulation replay = verified(journal);
   EXPECT_EQ(replay.world().read_singleton<PresentationCamera>()->viewpoint, 2u);
+  EXPECT_FALSE(std::filesystem::exists(dir / "talk-unsaved.gltf")) << "nothing was changed, so nothing is kept";
+}
+
+TEST(PresentWindow, ClosingWithChangesSinceTheLastSaveKeepsThemBesideTheJournal) {
+  if (skip_without_display()) GTEST_SKIP() << "needs DISPLAY and xdotool: run through ctest, which starts Xvfb";
+  test::TempDir dir;
+  const std::string journal = (dir / "talk.ssrec").string();
+  const pid_t pid = start_present(dir.path().string(), {site, "--record", journal, "--save", (dir / "presented.gltf").string()});
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(window_shows());
+  stretch_condominium_5();
+  ASSERT_TRUE(run("sleep 1"));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  ASSERT_EQ(wait_exit(pid), 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "presented.gltf")) << "never saved";
+  const std::string kept = (dir / "talk-unsaved.gltf").string();
+  ASSERT_TRUE(std::filesystem::exists(kept)) << "the stretch is not lost";
+  EXPECT_GT(stretch_of(kept, "condominium_5"), 1.1);
 }
 
 TEST(PresentWindow, AKilledPresentationIsRecoveredFromItsJournalAndGoesOn) {
