@@ -25,6 +25,7 @@ PlaybackTiming play_in_window(const WindowPlayback& p, const PlayedTickObserver&
       p.view.before_tick(p.simulation.world());
       const std::uint32_t tick = p.player.step();
       if (after_tick) after_tick(tick);
+      if (p.player.finished()) timing.played_seconds = static_cast<double>(p.window.time_us() - start_us) * 1e-6;
     }
     const platform::PixelSize size = p.window.framebuffer_size();
     p.view.draw(p.simulation.world(), size.width, size.height, p.player.finished() ? 1.0 : timestep.interpolation());

@@ -27,6 +27,7 @@ using PlayedTickObserver = std::function<void(std::uint32_t tick)>;
 struct PlaybackTiming {
   std::uint32_t frames = 0;  // drawn and swapped
   double seconds = 0.0;      // of real time, the hold included
+  double played_seconds = 0.0;  // of real time until the track's last tick
   double frames_per_second() const { return seconds > 0.0 ? frames / seconds : 0.0; }
 };
 

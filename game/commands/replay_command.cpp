@@ -62,13 +62,16 @@ int replay_in_window(const ReplayOptions& options, const SessionInput& input) {
   Simulation simulation = make_session_simulation(input);
   TrackPlayer player(simulation, input.track);
   const std::uint32_t ticks = player.tick_count();
-  play_in_window({window, player, simulation, *view, options.speed}, [&](std::uint32_t tick) {
+  const PlaybackTiming timing = play_in_window({window, player, simulation, *view, options.speed}, [&](std::uint32_t tick) {
     if (!frames.wants(tick, ticks)) return;
     const platform::PixelSize size = window.framebuffer_size();
     view->draw(simulation.world(), size.width, size.height, 1.0);
     frames.write(tick, window.read_back_buffer());
   });
   print_summary("in a window", simulation.next_tick(), frames, simulation);
+  if (timing.played_seconds > 0.0)
+    std::printf("replay: played %u ticks in %.2f s, %.1f times real time, %.1f frames a second\n", ticks, timing.played_seconds,
+                static_cast<double>(ticks) / tick_rate / timing.played_seconds, timing.frames_per_second());
   return 0;
 }
 

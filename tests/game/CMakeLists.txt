@@ -19,7 +19,7 @@ sketchstage_test(game_tests
   LIBS sketchstage_game)
 add_subdirectory(scene)
 
-add_executable(game_window_tests window_replay_test.cpp)
+add_executable(game_window_tests window_replay_test.cpp window_playback_test.cpp)
 target_link_libraries(game_window_tests PRIVATE sketchstage_game)
 sketchstage_window_test(game_window_tests game window)
 
@@ -109,6 +109,7 @@ target_link_libraries(live_loop_window_tests PRIVATE sketchstage_game)
 target_compile_definitions(live_loop_window_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
 add_dependencies(live_loop_window_tests sketchstage)
 sketchstage_window_test(live_loop_window_tests game window)
+set_tests_properties(live_loop_window_tests PROPERTIES TIMEOUT 300)
 
 # Gesture sets from the command line: train, classify, a bad line named, eval on the development data.
 set(down "{\"gesture\":\"down\",\"points\":[[0,0,0],[1,30,30],[0,60,60],[1,90,90]]}")

@@ -6,6 +6,7 @@
 // written as a script by `sketchstage script`, replays to its hash at every tick.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -187,6 +188,36 @@ TEST(LiveLoopWindow, StrokesInAWindowOfFourFramesASecondGetTheirGesturesAndTimeK
   EXPECT_GE(slow.ticks_per_second, 57.0) << "catch-up runs every tick that is due";
   EXPECT_EQ(slow.strokes_with_true_times, strokes().size()) << "each sample has the X server's time, not the time it was polled";
   EXPECT_LE(slow.most_samples_in_a_tick, 3u) << "a frame's burst of events is spread over the ticks they happened in";
+}
+
+// kill -9 at 4 frames a second loses at most about a second: the journal is written out at least
+// once a wall-clock second, and catch-up keeps the ticks at the wall clock's pace.
+TEST(LiveLoopWindow, AKillAtFourFramesASecondLosesAtMostASecond) {
+  if (skip_without_display()) GTEST_SKIP() << "needs DISPLAY and xdotool: run through ctest, which starts Xvfb";
+  test::TempDir dir;
+  const std::string journal = (dir / "killed.ssrec").string();
+  const pid_t pid =
+      test::start_sketchstage(SKETCHSTAGE_BINARY, {"present", site, "--record", journal, "--frame-delay-ms", "250"}, dir.path().string());
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for("xdotool search --onlyvisible --name 'sketchstage present' > /dev/null 2>&1", 15));
+  run("sleep 1");
+  ASSERT_TRUE(draw(line(760, 300, 540, 310), 0.025));
+  const auto released = std::chrono::steady_clock::now();
+  run("sleep 2.5");
+  const double after_release = std::chrono::duration<double>(std::chrono::steady_clock::now() - released).count();
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  ASSERT_EQ(wait_exit(pid), 128 + SIGKILL);
+
+  const journal::JournalContents contents = journal::load_journal(journal);
+  std::uint32_t release_tick = 0;
+  for (const journal::Chunk& chunk : contents.chunks)
+    for (const input::InputEvent& e : chunk.events)
+      if (e.kind == input::EventKind::mouse_up) release_tick = e.tick;
+  ASSERT_GT(release_tick, 0u) << "the stroke is in the journal";
+  const double kept_after_release = static_cast<double>(contents.tick_count() - release_tick) / 60.0;
+  std::printf("killed %.2f s after the release; the journal keeps %.2f s of it\n", after_release, kept_after_release);
+  // A second for the flush, a quarter for the frame the release waited in, and the X round trip.
+  EXPECT_GE(kept_after_release, after_release - 1.0 - 0.25 - 0.15);
 }
 
 }  // namespace
