@@ -8,6 +8,7 @@ add_library(sketchstage_render STATIC
   studio_overlay.cpp
   shape_vertex_layout.cpp
   hud_line.cpp
+  label_placement.cpp
   shown_geometry.cpp
   light_frustum.cpp
   scene_camera.cpp

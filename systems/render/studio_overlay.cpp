@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -12,6 +13,7 @@
 #include "components/studio_view.hpp"
 #include "components/tool.hpp"
 #include "systems/contour/curvature_word.hpp"
+#include "systems/render/label_placement.hpp"
 #include "systems/render/stroke_font.hpp"
 
 namespace sks::render {
@@ -33,7 +35,15 @@ style::Rgba opaque(style::Rgb c) { return {c.r, c.g, c.b, 1.0f}; }
 
 std::string rounded(float value) { return std::to_string(static_cast<long>(std::lround(value))); }
 
-void append_skeleton(const Skeleton& skeleton, float feather, std::vector<OverlayBatch>& batches) {
+// A label where `labels` finds room for it (none overlaps another), or nowhere.
+void append_label(LabelPlacer& labels, const std::string& text, glm::vec2 preferred, glm::vec2 anchor, float height, float half_width,
+                  float feather, std::vector<ShapeVertex>& out) {
+  const glm::vec2 size{text_width(text, height), 1.2f * height};
+  if (const std::optional<glm::vec2> corner = labels.place(preferred, size, anchor))
+    append_text(text, *corner, height, half_width, feather, out);
+}
+
+void append_skeleton(const Skeleton& skeleton, float feather, LabelPlacer& labels, std::vector<OverlayBatch>& batches) {
   std::int32_t top_rank = 0;
   for (std::size_t i = 0; i < skeleton.edges.size(); ++i)
     top_rank = i == 0 ? skeleton.edges[i].rank : std::max(top_rank, skeleton.edges[i].rank);
@@ -45,14 +55,15 @@ void append_skeleton(const Skeleton& skeleton, float feather, std::vector<Overla
     const glm::vec2 b = skeleton.nodes[e.b].position;
     const CentrePoint line[] = {{a, style::skeleton_half_width}, {b, style::skeleton_half_width}};
     append_capsule_quads(line, feather, out);
-    append_text("r" + std::to_string(e.rank), 0.5f * (a + b) + glm::vec2(4.0f, 4.0f), style::label_height, 0.6f, feather, out);
+    append_label(labels, "r" + std::to_string(e.rank), 0.5f * (a + b) + glm::vec2(4.0f, 4.0f), 0.5f * (a + b), style::label_height,
+                 0.6f, feather, out);
   }
   for (const SkeletonNode& n : skeleton.nodes) append_ring_quad(n.position, n.weight, 0.6f, feather, batch_for(batches, true, style::node_disc));
   std::vector<ShapeVertex>& nodes = batch_for(batches, false, opaque(style::rank_colours[0]));
   for (const SkeletonNode& n : skeleton.nodes) {
     const CentrePoint dot[] = {{n.position, 2.5f}};
     append_capsule_quads(dot, feather, nodes);
-    append_text(rounded(n.weight), n.position + glm::vec2(5.0f, -16.0f), style::label_height, 0.6f, feather, nodes);
+    append_label(labels, rounded(n.weight), n.position + glm::vec2(5.0f, -16.0f), n.position, style::label_height, 0.6f, feather, nodes);
   }
 }
 
@@ -69,8 +80,9 @@ glm::vec2 outward_normal(const std::vector<glm::vec2>& points, std::size_t i) {
   return length > 0.0f ? glm::vec2(t.y, -t.x) / length : glm::vec2(0.0f, -1.0f);
 }
 
-// A loop's word from `origin`, wrapped at the canvas's right margin; returns where the next one starts.
-glm::vec2 append_wrapped_word(const std::string& word, glm::vec2 origin, float feather, std::vector<ShapeVertex>& out) {
+// A loop's word from `origin`, wrapped at the canvas's right margin; returns where the next one
+// starts. Its codons are placed first, so the labels keep off them.
+glm::vec2 append_wrapped_word(const std::string& word, glm::vec2 origin, float feather, LabelPlacer& labels, std::vector<ShapeVertex>& out) {
   constexpr float right_margin = 1260.0f;
   const float line_step = 1.6f * style::word_height;
   const float space = style::word_height * glyph_advance;
@@ -80,6 +92,7 @@ glm::vec2 append_wrapped_word(const std::string& word, glm::vec2 origin, float f
     const std::string codon = word.substr(start, end - start);
     const float width = text_width(codon, style::word_height);
     if (at.x > origin.x && at.x + width > right_margin) at = {origin.x, at.y + line_step};
+    labels.place(at, {width, 1.2f * style::word_height}, at);
     append_text(codon, at, style::word_height, 1.0f, feather, out);
     at.x += width + space;
     start = end + 1;
@@ -87,8 +100,18 @@ glm::vec2 append_wrapped_word(const std::string& word, glm::vec2 origin, float f
   return {origin.x, at.y + line_step};
 }
 
-void append_codons(const Contour& contour, double threshold, float feather, std::vector<OverlayBatch>& batches) {
-  glm::vec2 word_origin{20.0f, 20.0f};
+// Each loop's word (Leyton's codons in order), from the top-left below the window's first HUD row
+// (the studio's tool legend).
+void append_words(const Contour& contour, double threshold, float feather, LabelPlacer& labels, std::vector<OverlayBatch>& batches) {
+  glm::vec2 word_origin{20.0f, style::hud_margin + 1.2f * style::hud_text_height + 2.0f * style::hud_padding + 20.0f};
+  for (const ContourLoop& loop : contour.loops)
+    if (loop.points.size() >= 3)
+      word_origin = append_wrapped_word(contour::curvature_word(loop, threshold), word_origin, feather, labels,
+                                        batch_for(batches, false, opaque(style::ink)));
+}
+
+// The curvature extrema on the contour, each with its codon.
+void append_codons(const Contour& contour, double threshold, float feather, LabelPlacer& labels, std::vector<OverlayBatch>& batches) {
   for (const ContourLoop& loop : contour.loops) {
     if (loop.points.size() < 3) continue;
     for (const contour::CurvatureExtremum& e : contour::curvature_extrema(contour::smoothed_curvature(loop), threshold)) {
@@ -99,10 +122,8 @@ void append_codons(const Contour& contour, double threshold, float feather, std:
       const std::string codon = std::string(1, e.maximum ? 'M' : 'm') + (e.curvature > 0.0 ? '+' : '-');
       const glm::vec2 centre = p + 16.0f * outward_normal(loop.points, e.index);
       const glm::vec2 corner = centre - 0.5f * glm::vec2(text_width(codon, style::label_height), style::label_height);
-      append_text(codon, corner, style::label_height, 0.7f, feather, out);
+      append_label(labels, codon, corner, p, style::label_height, 0.7f, feather, out);
     }
-    word_origin = append_wrapped_word(contour::curvature_word(loop, threshold), word_origin, feather,
-                                      batch_for(batches, false, opaque(style::ink)));
   }
 }
 
@@ -140,13 +161,15 @@ std::vector<OverlayBatch> build_studio_overlay(const ecs::World& world, float fe
   const StudioView* view = world.read_singleton<StudioView>();
   const Skeleton* skeleton = world.read_singleton<Skeleton>();
   if (view == nullptr || skeleton == nullptr) return batches;
-  if (view->show_skeleton) append_skeleton(*skeleton, feather, batches);
+  LabelPlacer labels;
   const Contour* contour = world.read_singleton<Contour>();
-  if (view->show_codons && contour != nullptr && !skeleton->nodes.empty()) {
-    float largest_weight = 0.0f;
-    for (const SkeletonNode& n : skeleton->nodes) largest_weight = std::max(largest_weight, n.weight);
-    append_codons(*contour, contour::codon_threshold(largest_weight), feather, batches);
-  }
+  const bool codons = view->show_codons && contour != nullptr && !skeleton->nodes.empty();
+  float largest_weight = 0.0f;
+  for (const SkeletonNode& n : skeleton->nodes) largest_weight = std::max(largest_weight, n.weight);
+  const double threshold = contour::codon_threshold(largest_weight);
+  if (codons) append_words(*contour, threshold, feather, labels, batches);
+  if (view->show_skeleton) append_skeleton(*skeleton, feather, labels, batches);
+  if (codons) append_codons(*contour, threshold, feather, labels, batches);
   return batches;
 }
 

@@ -9,6 +9,7 @@ sketchstage_test(render_tests
     light_frustum_test.cpp
     scene_camera_test.cpp
     hud_line_test.cpp
+    label_placement_test.cpp
     scene_mesh_buffers_test.cpp
     camera_blend_test.cpp
   LIBS sketchstage_render sketchstage_platform
