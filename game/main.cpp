@@ -122,9 +122,10 @@ int main(int argc, char** argv) {
   StudioOptions studio;
   auto* studio_cmd = app.add_subcommand("studio", "Grow a 2D shape with pen strokes in the contour studio window");
   studio_cmd->add_option("document", studio.document_path, "Contour document (JSON) to open; Ctrl+S saves it back");
-  studio_cmd->add_option("--script", studio.script_path, "Run a scripted session of pen strokes off-screen")->check(existing_file);
+  studio_cmd->add_option("--script", studio.script_path, "Play a scripted session of pen strokes (in a window; off-screen with --headless)")
+      ->check(existing_file);
   studio_cmd->add_option("--recover", studio.recover_path, "Go on from a studio journal (after a crash, say)")->check(existing_file);
-  studio_cmd->add_flag("--headless", studio.headless, "With --recover: restore the session and save it, without a window");
+  studio_cmd->add_flag("--headless", studio.headless, "With --script: off-screen; with --recover: restore the session and save it, no window");
   studio_cmd->add_option("--record", studio.record_path, "Journal to write (a live session's default: a new file in the user data folder)");
   studio_cmd->add_option("--frames", studio.frames_dir, "With --script: folder to write PNG frames into");
   studio_cmd->add_option("--every", studio.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);

@@ -26,7 +26,7 @@ record() {
   rm -f "$4" "$4.start.json"
   case "$2" in
     draw) "$bin" record --script "$3" --out "$4" > /dev/null ;;
-    studio) "$bin" studio --script "$3" --record "$4" > /dev/null 2>&1 ;;
+    studio) "$bin" studio --script "$3" --headless --record "$4" > /dev/null 2>&1 ;;
     present) "$bin" present "$site" --script "$3" --headless --record "$4" > /dev/null 2>&1 ;;
   esac
 }

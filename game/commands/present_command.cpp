@@ -74,12 +74,15 @@ void play_headless(ScriptedPresentation& p, const PresentOptions& options) {
   }
 }
 
-void play_windowed(ScriptedPresentation& p, const PresentOptions& options) {
+// False when no window can open: nothing has been played then.
+bool play_windowed(ScriptedPresentation& p, const PresentOptions& options) {
   platform::WindowOptions window_options;
   window_options.title = "sketchstage present: " + options.scene_path + " (scripted: " + *options.script_path + ")";
   window_options.width = options.width;
   window_options.height = options.height;
-  platform::GlfwWindow window(window_options);
+  std::optional<platform::GlfwWindow> opened = open_script_window(window_options, "present");
+  if (!opened) return false;
+  platform::GlfwWindow& window = *opened;
   window.make_current();
   render::PresentationView view(window.gl());
   const std::uint32_t ticks = p.player.tick_count();
@@ -92,6 +95,7 @@ void play_windowed(ScriptedPresentation& p, const PresentOptions& options) {
   });
   std::printf("present: drew %u frames in %.1f s (%.1f frames per second)\n", timing.frames, timing.seconds,
               timing.frames_per_second());
+  return true;
 }
 
 }  // namespace
@@ -99,13 +103,13 @@ void play_windowed(ScriptedPresentation& p, const PresentOptions& options) {
 int run_present_script(const PresentOptions& options) {
   if (options.save_path) gltf::check_save_target(*options.save_path);
   ScriptedPresentation p(options);
-  if (options.headless) play_headless(p, options);
-  else play_windowed(p, options);
+  const bool windowed = !options.headless && play_windowed(p, options);
+  if (!windowed) play_headless(p, options);
   if (p.journal) p.journal->close();
   const std::uint32_t played = p.simulation.next_tick();
   if (options.save_path) save_presentation_scene(presented_scene(p.scene, p.simulation.world()), options.scene_path, *options.save_path);
   std::printf("present: %u of %u ticks%s, %s, final hash %s\n", played, p.player.tick_count(),
-              options.headless ? " headless" : " in a window", systems::presentation_hud_line(p.simulation.world()).c_str(),
+              windowed ? " in a window" : " headless", systems::presentation_hud_line(p.simulation.world()).c_str(),
               hex64(p.simulation.world().state_hash().combined).c_str());
   if (p.frames.written() > 0) std::printf("present: wrote %u frames to %s\n", p.frames.written(), p.frames.folder().c_str());
   return 0;

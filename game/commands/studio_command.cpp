@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 
@@ -17,6 +18,7 @@
 #include "game/studio_session.hpp"
 #include "game/studio_start.hpp"
 #include "game/unfinished_sessions.hpp"
+#include "game/window_playback.hpp"
 #include "systems/contour/contour_document.hpp"
 #include "systems/render/stroke_renderer.hpp"
 
@@ -41,6 +43,51 @@ std::optional<Skeleton> opened_skeleton(const StudioOptions& options) {
   return contour::open_document(*options.document_path).skeleton;
 }
 
+using TickDone = std::function<void(std::uint32_t tick)>;
+
+// Frames only when asked for, so a run that only records or saves needs no GL.
+void play_off_screen(const StudioOptions& options, TrackPlayer& player, Simulation& simulation, FrameWriter& frames, const TickDone& done) {
+  std::optional<platform::HeadlessContext> context;
+  std::optional<render::StrokeRenderer> renderer;
+  if (options.frames_dir) {
+    context.emplace(platform::HeadlessOptions{options.width, options.height});
+    renderer.emplace(context->gl());
+  }
+  ProgressBar progress("studio");
+  while (!player.finished()) {
+    const std::uint32_t tick = player.step();
+    done(tick);
+    if (frames.wants(tick, player.tick_count())) {
+      renderer->render(simulation.world(), options.width, options.height);
+      frames.write(tick, context->read_pixels());
+    }
+    progress.update(tick + 1, player.tick_count());
+  }
+}
+
+// As a scripted presentation plays: at 60 ticks a second, the frames read back from the window.
+// False when no window can open: nothing has been played then.
+bool play_in_studio_window(const StudioOptions& options, TrackPlayer& player, Simulation& simulation, FrameWriter& frames,
+                           const TickDone& done) {
+  platform::WindowOptions window_options;
+  window_options.title = "sketchstage studio (scripted: " + *options.script_path + ")";
+  window_options.width = options.width;
+  window_options.height = options.height;
+  std::optional<platform::GlfwWindow> window = open_script_window(window_options, "studio");
+  if (!window) return false;
+  window->make_current();
+  render::StrokeRenderer renderer(window->gl());
+  const PlaybackTiming timing = play_in_window({*window, player, simulation, renderer}, [&](std::uint32_t tick) {
+    done(tick);
+    if (!frames.wants(tick, player.tick_count())) return;
+    const platform::PixelSize size = window->framebuffer_size();
+    renderer.render(simulation.world(), size.width, size.height);
+    frames.write(tick, window->read_back_buffer());
+  });
+  std::printf("studio: drew %u frames in %.1f s (%.1f frames per second)\n", timing.frames, timing.seconds, timing.frames_per_second());
+  return true;
+}
+
 int run_studio_script(const StudioOptions& options) {
   const input::InputTrack track = input::load_script(*options.script_path, tick_rate);
   const std::optional<Skeleton> opened = opened_skeleton(options);
@@ -52,22 +99,11 @@ int run_studio_script(const StudioOptions& options) {
     player.attach_recorder(&*journal);
   }
   FrameWriter frames(options.frames_dir, options.every);
-  std::optional<platform::HeadlessContext> context;
-  std::optional<render::StrokeRenderer> renderer;
-  if (options.frames_dir) {
-    context.emplace(platform::HeadlessOptions{options.width, options.height});
-    renderer.emplace(context->gl());
-  }
-  ProgressBar progress("studio");
-  while (!player.finished()) {
-    const std::uint32_t tick = player.step();
+  const auto end_tick = [&](std::uint32_t tick) {
     if (journal) journal->end_tick(tick, simulation.world().state_hash());
-    if (frames.wants(tick, player.tick_count())) {
-      renderer->render(simulation.world(), options.width, options.height);
-      frames.write(tick, context->read_pixels());
-    }
-    progress.update(tick + 1, player.tick_count());
-  }
+  };
+  const bool windowed = !options.headless && play_in_studio_window(options, player, simulation, frames, end_tick);
+  if (!windowed) play_off_screen(options, player, simulation, frames, end_tick);
   if (journal) journal->close();
   write_results(options, simulation.world());
   print_summary("studio", player.tick_count(), simulation.world());

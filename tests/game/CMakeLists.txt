@@ -86,6 +86,13 @@ add_test(NAME cli_studio_saves_and_exports
          COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DSCRIPT=${studio_script} -DDIR=${cli_dir}/studio
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_studio_outputs.cmake)
 
+# Scripted studio sessions play in a window as scripted presentations do; with no display they
+# play off-screen, and say so.
+add_test(NAME cli_studio_script_without_a_display
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${cli} studio --script ${studio_script} --save ${cli_dir}/no_display.json)
+set_tests_properties(cli_studio_script_without_a_display PROPERTIES
+                     PASS_REGULAR_EXPRESSION "studio: no window \\(.*\\), playing off-screen as with --headless")
+
 add_executable(gestures_draw_live_tests gestures_draw_live_test.cpp)
 target_link_libraries(gestures_draw_live_tests PRIVATE sketchstage_systems)
 target_compile_definitions(gestures_draw_live_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
