@@ -27,6 +27,7 @@
 #include "systems/recognition/stroke_timing.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
 #include "tests/game/live_window_support.hpp"
+#include "tests/game/script_replay_support.hpp"
 
 namespace sks::game {
 namespace {
@@ -128,17 +129,7 @@ Drawn replayed(const std::string& journal_path) {
 // `sketchstage script` of the journal replays to the journal's hash at every tick.
 void expect_script_replays(const std::string& journal_path, const std::string& script_path) {
   ASSERT_TRUE(run(std::string(SKETCHSTAGE_BINARY) + " script " + journal_path + " --out " + script_path + " > /dev/null"));
-  const SessionInput input = load_session_input(journal_path);
-  std::vector<std::uint64_t> hashes;
-  for (const journal::Chunk& chunk : input.journal->chunks) hashes.insert(hashes.end(), chunk.tick_hashes.begin(), chunk.tick_hashes.end());
-  const input::InputTrack track = input::load_script(script_path);
-  ASSERT_EQ(track.tick_count, hashes.size());
-  Simulation replay = make_session_simulation(input);
-  TrackPlayer player(replay, track);
-  while (!player.finished()) {
-    const std::uint32_t tick = player.step();
-    ASSERT_EQ(replay.world().state_hash().combined, hashes[tick]) << "the script's replay differs first at tick " << tick;
-  }
+  test::expect_track_replays_journal(load_session_input(journal_path), input::load_script(script_path));
 }
 
 const std::vector<std::pair<std::string, ScreenPath>>& strokes() {

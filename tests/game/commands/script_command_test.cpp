@@ -17,6 +17,7 @@
 #include "game/session_input.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
 #include "tests/game/presentation_test_support.hpp"
+#include "tests/game/script_replay_support.hpp"
 
 namespace sks::game {
 namespace {
@@ -56,17 +57,7 @@ TEST(ScriptCommand, AJournalBecomesAScriptThatReplaysToTheSameHashAtEveryTick) {
   const std::string text = file_text(script);
   EXPECT_NE(text.find("# play it: sketchstage present "), std::string::npos) << text.substr(0, 400);
 
-  const SessionInput input = load_session_input(journal.string());
-  std::vector<std::uint64_t> journal_hashes;
-  for (const journal::Chunk& chunk : input.journal->chunks) journal_hashes.insert(journal_hashes.end(), chunk.tick_hashes.begin(), chunk.tick_hashes.end());
-  const input::InputTrack track = input::parse_script(text, script.string(), tick_rate);
-  ASSERT_EQ(track.tick_count, journal_hashes.size());
-  Simulation replay = make_session_simulation(input);
-  TrackPlayer player(replay, track);
-  while (!player.finished()) {
-    const std::uint32_t tick = player.step();
-    ASSERT_EQ(replay.world().state_hash().combined, journal_hashes[tick]) << "first tick that differs: " << tick;
-  }
+  test::expect_track_replays_journal(load_session_input(journal.string()), input::parse_script(text, script.string(), tick_rate));
 }
 
 TEST(ScriptCommand, AScriptIsNotTakenForAJournal) {
