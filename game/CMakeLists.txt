@@ -24,6 +24,7 @@ target_link_libraries(sketchstage_session PUBLIC sketchstage_systems sketchstage
 add_library(sketchstage_game STATIC
   user_data.cpp
   live_loop.cpp
+  window_saves.cpp
   session_view.cpp
   unfinished_sessions.cpp
   commands/verify_command.cpp

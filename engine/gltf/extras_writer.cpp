@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <optional>
 #include <span>
 
 #include <nlohmann/json.hpp>
@@ -22,8 +21,7 @@ using ordered = nlohmann::ordered_json;
 
 // The container the target's name asks for: .glb is binary, .gltf text, anything else as the source.
 bool writes_glb(const fs::path& target, bool source_is_glb) {
-  std::string ext = target.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowercase_extension(target);
   if (ext == ".glb") return true;
   if (ext == ".gltf") return false;
   return source_is_glb;
@@ -63,22 +61,15 @@ std::vector<std::uint8_t> bin_chunk(const std::vector<std::uint8_t>& data) {
 }
 
 // A GLB's BIN chunk written as a .gltf's buffer file beside the target, named after it.
-FileCopy plan_bin_file(ordered& root, const fs::path& target, std::span<const std::uint8_t> bin) {
+PlannedFile plan_bin_file(ordered& root, const fs::path& target, std::span<const std::uint8_t> bin) {
   std::string name = target.stem().string();
   for (char& c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
   name += ".bin";
-  const fs::path path = fs::absolute(target).parent_path() / name;
-  std::error_code error;
-  bool same = false;
-  if (fs::exists(path, error)) {
-    const std::vector<std::uint8_t> there = fs::is_regular_file(path, error) ? read_whole_file(path) : std::vector<std::uint8_t>{};
-    same = there.size() == bin.size() && std::equal(there.begin(), there.end(), bin.begin());
-    if (!same) throw GltfError(path.string() + ": a different file is already there; the scene's buffer would replace it");
-  }
+  PlannedFile file = plan_file(fs::absolute(target).parent_path() / name, {bin.begin(), bin.end()}, "the scene's buffer");
   auto& buffers = root["buffers"];
   if (buffers.is_array() && !buffers.empty() && buffers[0].is_object()) buffers[0]["uri"] = name;
-  return FileCopy{{}, path, same};
+  return file;
 }
 
 }  // namespace
@@ -108,11 +99,9 @@ void write_extras(const fs::path& source, const fs::path& target, const std::vec
   const bool glb_out = writes_glb(target, binary);
   std::vector<std::uint8_t> embedded;
   if (glb_out && !binary) embedded = take_first_buffer_file(root, source);
-  const std::vector<std::string> uris = external_files(root, file);
-  std::optional<FileCopy> bin_file;
-  if (binary && !glb_out && !parts.bin.empty()) bin_file = plan_bin_file(root, target, parts.bin);
   // Everything that could refuse is checked before anything is written.
-  const std::vector<FileCopy> copies = plan_copies(source, target, uris);
+  std::vector<PlannedFile> beside = plan_copies(source, target, external_files(root, file));
+  if (binary && !glb_out && !parts.bin.empty()) beside.push_back(plan_bin_file(root, target, parts.bin));
 
   ordered& nodes = root["nodes"];
   for (const ExtrasEdit& edit : edits) {
@@ -141,9 +130,8 @@ void write_extras(const fs::path& source, const fs::path& target, const std::vec
     const std::string json_text = root.dump(pretty ? 2 : -1) + (pretty ? "\n" : "");
     out.assign(json_text.begin(), json_text.end());
   }
-  copy_files(copies);
+  write_planned(beside);
   try {
-    if (bin_file && !bin_file->already_there) write_file_atomically(bin_file->to, parts.bin);
     write_file_atomically(target, out);
   } catch (const std::runtime_error& e) {
     throw GltfError(e.what());

@@ -22,13 +22,23 @@ fs::path folder_of(const fs::path& file) {
   return error ? folder : canonical;
 }
 
-std::string lower_extension(const fs::path& path) {
+}  // namespace
+
+std::string lowercase_extension(const fs::path& path) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext;
 }
 
-}  // namespace
+PlannedFile plan_file(fs::path to, std::vector<std::uint8_t> bytes, const std::string& what) {
+  PlannedFile file{std::move(to), std::move(bytes), false};
+  std::error_code error;
+  if (!fs::exists(file.to, error)) return file;
+  if (!fs::is_regular_file(file.to, error) || read_whole_file(file.to) != file.bytes)
+    throw GltfError(file.to.string() + ": a different file is already there; " + what + " would replace it");
+  file.already_there = true;
+  return file;
+}
 
 std::vector<std::string> external_files(const ordered& root, const std::string& file) {
   std::vector<std::string> uris;
@@ -51,33 +61,34 @@ std::vector<std::string> external_files(const ordered& root, const std::string& 
   return uris;
 }
 
-std::vector<FileCopy> plan_copies(const fs::path& source, const fs::path& target, const std::vector<std::string>& uris) {
+std::vector<PlannedFile> plan_copies(const fs::path& source, const fs::path& target, const std::vector<std::string>& uris) {
   const fs::path from_folder = folder_of(source), to_folder = folder_of(target);
-  std::vector<FileCopy> copies;
+  std::vector<PlannedFile> copies;
   if (from_folder == to_folder) return copies;
   for (const std::string& uri : uris) {
-    FileCopy copy{from_folder / uri, to_folder / uri, false};
+    const fs::path from = from_folder / uri;
     std::error_code error;
-    if (!lies_inside(from_folder, copy.from.string()) || !fs::is_regular_file(copy.from, error))
-      throw GltfError(copy.from.string() + ": cannot be copied beside " + target.string() + ": no such file in the scene's folder");
-    if (fs::exists(copy.to, error)) {
-      if (!fs::is_regular_file(copy.to, error) || read_whole_file(copy.to) != read_whole_file(copy.from))
-        throw GltfError(copy.to.string() + ": a different file is already there; the scene's " + uri +
-                        " would replace it (save into another folder, or beside " + source.string() + ")");
-      copy.already_there = true;
+    if (!lies_inside(from_folder, from.string()) || !fs::is_regular_file(from, error))
+      throw GltfError(from.string() + ": cannot be copied beside " + target.string() + ": no such file in the scene's folder");
+    std::vector<std::uint8_t> bytes;
+    try {
+      bytes = read_whole_file(from);
+    } catch (const std::runtime_error& e) {
+      throw GltfError(e.what());
     }
-    copies.push_back(copy);
+    copies.push_back(plan_file(to_folder / uri, std::move(bytes),
+                               "the scene's " + uri + " (save into another folder, or beside " + source.string() + ")"));
   }
   return copies;
 }
 
-void copy_files(const std::vector<FileCopy>& copies) {
-  for (const FileCopy& copy : copies) {
-    if (copy.already_there) continue;
+void write_planned(const std::vector<PlannedFile>& files) {
+  for (const PlannedFile& file : files) {
+    if (file.already_there) continue;
     std::error_code error;
-    fs::create_directories(copy.to.parent_path(), error);
+    fs::create_directories(file.to.parent_path(), error);
     try {
-      write_file_atomically(copy.to, read_whole_file(copy.from));
+      write_file_atomically(file.to, file.bytes);
     } catch (const std::runtime_error& e) {
       throw GltfError(e.what());
     }
@@ -85,7 +96,7 @@ void copy_files(const std::vector<FileCopy>& copies) {
 }
 
 void check_save_target(const fs::path& target) {
-  const std::string ext = lower_extension(target);
+  const std::string ext = lowercase_extension(target);
   if (ext != ".gltf" && ext != ".glb") throw GltfError(target.string() + ": a scene is saved as .gltf or .glb");
   try {
     check_can_save(target);

@@ -13,11 +13,19 @@
 
 namespace sks::gltf {
 
-struct FileCopy {
-  std::filesystem::path from;
+// A file a save writes beside its target, its bytes read once while the save is planned.
+struct PlannedFile {
   std::filesystem::path to;
+  std::vector<std::uint8_t> bytes;
   bool already_there = false;  // the same bytes are at `to`: nothing to write
 };
+
+// `bytes` to go at `to`. Throws GltfError naming `to` and `what` would replace it when a different
+// file already has that name.
+PlannedFile plan_file(std::filesystem::path to, std::vector<std::uint8_t> bytes, const std::string& what);
+
+// ".glb", ".gltf", ...: the extension in lower case.
+std::string lowercase_extension(const std::filesystem::path& path);
 
 // The relative URIs (percent-decoded) of the scene's buffers and images, each once, in file order.
 // Throws GltfError naming `file` for a malformed URI.
@@ -26,11 +34,11 @@ std::vector<std::string> external_files(const nlohmann::ordered_json& root, cons
 // The copies that saving `source` as `target` needs for `uris`: none when both are in one folder.
 // Throws GltfError naming the file when a source file is missing or leaves the scene's folder, or
 // when a different file already has a copy's name.
-std::vector<FileCopy> plan_copies(const std::filesystem::path& source, const std::filesystem::path& target,
-                                  const std::vector<std::string>& uris);
+std::vector<PlannedFile> plan_copies(const std::filesystem::path& source, const std::filesystem::path& target,
+                                     const std::vector<std::string>& uris);
 
-// Writes each copy that is not already there (whole files, by temporary and rename).
-void copy_files(const std::vector<FileCopy>& copies);
+// Writes each planned file that is not already there (whole files, by temporary and rename).
+void write_planned(const std::vector<PlannedFile>& files);
 
 // Throws GltfError naming `target` when a scene could not be saved there: its folder missing, not
 // a folder or not writable, the name a folder, or the extension neither .gltf nor .glb. For

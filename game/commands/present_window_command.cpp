@@ -8,8 +8,6 @@
 #include <span>
 #include <stdexcept>
 #include <string>
-#include <utility>
-#include <vector>
 
 #include "engine/core/hex.hpp"
 #include "engine/gltf/scene_files.hpp"
@@ -22,7 +20,9 @@
 #include "game/presentation_session.hpp"
 #include "game/session_recovery.hpp"
 #include "game/user_data.hpp"
+#include "game/scene/building_settings.hpp"
 #include "game/window_help.hpp"
+#include "game/window_saves.hpp"
 #include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/render/presentation_view.hpp"
 
@@ -39,47 +39,11 @@ std::filesystem::path save_target(const PresentOptions& options) {
   return target;
 }
 
-// What a save keeps of the presentation: each building's deformation and importance.
-std::vector<std::pair<BuildingDeformation, double>> presented_state(const PresentationScene& scene) {
-  std::vector<std::pair<BuildingDeformation, double>> state;
-  for (const SceneBuilding& b : scene.buildings) state.emplace_back(b.building.deformation, b.building.importance);
+// What a save keeps of the presentation: each building's settings as they would be written.
+std::string presented_state(const PresentationScene& scene) {
+  std::string state;
+  for (const SceneBuilding& b : scene.buildings) state += building_settings_json(b.extras_json, b.building.importance, b.building.deformation);
   return state;
-}
-
-// The presentation as last saved (or opened), to tell whether closing would lose anything.
-struct SavedState {
-  std::vector<std::pair<BuildingDeformation, double>> state;
-};
-
-// A failed save is reported and the presentation goes on: its journal still holds everything.
-void save_quietly(const PresentationScene& loaded, const ecs::World& world, const PresentOptions& options, WindowNotices& notices,
-                  SavedState& saved) {
-  const std::filesystem::path target = save_target(options);
-  try {
-    const PresentationScene presented = presented_scene(loaded, world);
-    save_presentation_scene(presented, options.scene_path, target);
-    saved.state = presented_state(presented);
-    notices.say("saved " + target.string());
-  } catch (const std::exception& e) {
-    notices.say(std::string("not saved: ") + e.what());
-  }
-}
-
-// Closing with changes since the last save keeps them beside the journal, and says where.
-void keep_unsaved_changes(const PresentationScene& loaded, const ecs::World& world, const std::filesystem::path& scene_path,
-                          const std::filesystem::path& journal_path, const SavedState& saved) {
-  const PresentationScene presented = presented_scene(loaded, world);
-  if (presented_state(presented) == saved.state) return;
-  std::filesystem::path kept = journal_path;
-  kept.replace_filename(journal_path.stem().string() + "-unsaved" + scene_path.extension().string());
-  try {
-    save_presentation_scene(presented, scene_path, kept);
-    std::fprintf(stderr, "present: the changes since the last save are kept in %s (open it with sketchstage present %s)\n", kept.c_str(),
-                 kept.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "present: the changes since the last save could not be kept (%s); the journal %s holds them\n", e.what(),
-                 journal_path.c_str());
-  }
 }
 
 // The starting viewpoint is input like any other: that many presses of Right on the first tick,
@@ -150,22 +114,21 @@ int run_present_window(const PresentOptions& options) {
   PresentOptions saving = options;
   saving.scene_path = p.scene_path.string();
   WindowNotices notices;
-  try {
-    gltf::check_save_target(save_target(saving));
-  } catch (const std::exception& e) {
-    notices.say(std::string("Ctrl+S will not save: ") + e.what() + " (start with --save FILE)");
-  }
+  WindowSaves saves(save_target(saving),
+                    {[&](const std::filesystem::path& to) { save_presentation_scene(presented_scene(p.scene, simulation.world()), p.scene_path, to); },
+                     [&] { return presented_state(presented_scene(p.scene, simulation.world())); },
+                     [](const std::filesystem::path& to) { gltf::check_save_target(to); }},
+                    notices);
   LiveSession session{window, gate, *p.writer, simulation, view};
   session.notices = &notices;
   session.frame_delay_ms = options.frame_delay_ms;
   session.help = presentation_help();
-  SavedState saved{presented_state(p.scene)};
   run_live_loop(session, [&](std::uint32_t, std::span<const input::InputEvent> events) {
     for (const input::InputEvent& e : events)
-      if (is_save_key(e)) save_quietly(p.scene, simulation.world(), saving, notices, saved);
+      if (is_save_key(e)) saves.save();
   });
   p.writer->close();
-  keep_unsaved_changes(p.scene, simulation.world(), p.scene_path, p.journal_path, saved);
+  saves.keep_unsaved(unsaved_path(p.journal_path, p.scene_path.extension().string()), "present");
   std::printf("present: recorded %u ticks to %s (replay: sketchstage replay %s; after a crash: sketchstage present --recover %s)\n",
               p.writer->ticks_written(), p.journal_path.c_str(), p.journal_path.c_str(), p.journal_path.c_str());
   return 0;

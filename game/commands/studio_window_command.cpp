@@ -18,6 +18,7 @@
 #include "game/unfinished_sessions.hpp"
 #include "game/user_data.hpp"
 #include "game/window_help.hpp"
+#include "game/window_saves.hpp"
 #include "systems/contour/contour_document.hpp"
 #include "systems/render/stroke_renderer.hpp"
 
@@ -58,38 +59,10 @@ std::filesystem::path save_target(const StudioOptions& options) {
 // still holds everything.
 // What a save keeps that the user made: the skeleton (the contour follows from it, and is not
 // there yet before the first tick).
-std::string skeleton_state(const contour::ContourDocument& document) {
-  contour::ContourDocument skeleton_only = document;
+std::string skeleton_state(const ecs::World& world) {
+  contour::ContourDocument skeleton_only = current_document(world);
   skeleton_only.contour = Contour{};
   return contour::document_to_json(skeleton_only);
-}
-
-// `saved` is the document as last saved (or opened), to tell whether closing would lose anything.
-void save_quietly(const ecs::World& world, const std::filesystem::path& target, WindowNotices& notices, std::string& saved) {
-  try {
-    const contour::ContourDocument document = current_document(world);
-    contour::save_document(document, target.string());
-    saved = skeleton_state(document);
-    notices.say("saved " + target.string());
-  } catch (const std::exception& e) {
-    notices.say(std::string("not saved: ") + e.what());
-  }
-}
-
-// Closing with changes since the last save keeps them beside the journal, and says where.
-void keep_unsaved_changes(const ecs::World& world, const std::filesystem::path& journal_path, const std::string& saved) {
-  const contour::ContourDocument document = current_document(world);
-  if (skeleton_state(document) == saved) return;
-  std::filesystem::path kept = journal_path;
-  kept.replace_filename(journal_path.stem().string() + "-unsaved.json");
-  try {
-    contour::save_document(document, kept.string());
-    std::fprintf(stderr, "studio: the changes since the last save are kept in %s (open it with sketchstage studio %s)\n", kept.c_str(),
-                 kept.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "studio: the changes since the last save could not be kept (%s); the journal %s holds them\n", e.what(),
-                 journal_path.c_str());
-  }
 }
 
 // A session's journal, new or continued from a recovered one.
@@ -156,18 +129,16 @@ int run_studio_window(const StudioOptions& options) {
   session.notices = &notices;
   session.frame_delay_ms = options.frame_delay_ms;
   session.help = studio_help();
-  try {
-    check_can_save(target);
-  } catch (const std::exception& e) {
-    notices.say(std::string("Ctrl+S will not save: ") + e.what() + " (start with --save FILE)");
-  }
-  std::string saved = skeleton_state(current_document(simulation.world()));
+  WindowSaves saves(target,
+                    {[&](const std::filesystem::path& to) { contour::save_document(current_document(simulation.world()), to.string()); },
+                     [&] { return skeleton_state(simulation.world()); }, [](const std::filesystem::path& to) { check_can_save(to); }},
+                    notices);
   run_live_loop(session, [&](std::uint32_t, std::span<const input::InputEvent> events) {
     for (const input::InputEvent& e : events)
-      if (is_save_key(e)) save_quietly(simulation.world(), target, notices, saved);
+      if (is_save_key(e)) saves.save();
   });
   journal.writer->close();
-  keep_unsaved_changes(simulation.world(), journal.path, saved);
+  saves.keep_unsaved(unsaved_path(journal.path, ".json"), "studio");
   std::printf("studio: recorded %u ticks to %s (replay: sketchstage replay %s)\n", journal.writer->ticks_written(),
               journal.path.c_str(), journal.path.c_str());
   return 0;

@@ -38,7 +38,7 @@ void PresentationView::draw(const ecs::World& world, int framebuffer_width, int 
   std::string hud = presentation_hud_text(world);
   if (!notice().empty()) hud += " | " + notice();
   scene_.render_hud_line(hud, framebuffer_width, framebuffer_height);
-  const std::vector<std::string> help = shown_help();
+  const std::vector<std::string>& help = shown_help();
   for (std::size_t row = 0; row < help.size(); ++row)
     scene_.render_hud_line(help[row], framebuffer_width, framebuffer_height, static_cast<int>(row + 1));
 }

@@ -58,7 +58,7 @@ void StrokeRenderer::draw(const ecs::World& world, int framebuffer_width, int fr
   std::vector<std::string> lines;
   if (const std::string legend = studio_tool_legend(world); !legend.empty()) lines.push_back(legend);
   if (!notice().empty()) lines.push_back(notice());
-  for (std::string& line : shown_help()) lines.push_back(std::move(line));
+  lines.insert(lines.end(), shown_help().begin(), shown_help().end());
   if (lines.empty()) return;
   if (!notice_line_) notice_line_ = std::make_unique<HudLine>(api_);
   for (std::size_t row = 0; row < lines.size(); ++row)

@@ -30,7 +30,10 @@ class View {
   void set_help(std::vector<std::string> lines) { help_ = std::move(lines); }
   void toggle_help() { help_shown_ = !help_shown_; }
   // What is shown now: the lines while help is on, else none.
-  std::vector<std::string> shown_help() const { return help_shown_ ? help_ : std::vector<std::string>{}; }
+  const std::vector<std::string>& shown_help() const {
+    static const std::vector<std::string> none;
+    return help_shown_ ? help_ : none;
+  }
 
  private:
   std::string notice_;

@@ -4,7 +4,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <string>
 #include <string_view>
 
 #include "engine/input/script.hpp"
@@ -17,9 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t i = 1; i < track.events.size(); ++i)
       if (track.events[i].tick < track.events[i - 1].tick) __builtin_trap();  // tracks are in tick order
     try {
-      const std::string written = sks::input::write_script(track, "fuzz");
-      const sks::input::InputTrack back = sks::input::parse_script(written, "written.txt");
-      if (back.events != track.events || back.tick_count != track.tick_count) __builtin_trap();
+      sks::input::write_script(track, "fuzz");  // parses what it wrote and compares it, event by event
     } catch (const sks::input::ScriptError&) {
       __builtin_trap();  // a parsed event with no line that gives it back
     }
