@@ -40,6 +40,7 @@ add_library(sketchstage_game STATIC
   commands/present_command.cpp
   commands/present_window_command.cpp
   window_playback.cpp
+  track_playback.cpp
   commands/hid_command.cpp
   commands/hid_device_command.cpp
   commands/scene_command.cpp

@@ -20,6 +20,7 @@ class FrameWriter {
     dir_ = *dir;
     std::filesystem::create_directories(*dir_);
   }
+  bool enabled() const { return dir_.has_value(); }
   bool wants(std::uint32_t tick, std::uint32_t tick_count) const {
     return dir_ && (tick % every_ == 0 || tick + 1 == tick_count);
   }

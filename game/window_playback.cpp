@@ -1,8 +1,5 @@
 #include "game/window_playback.hpp"
 
-#include <cstdio>
-#include <exception>
-
 #include "engine/time/fixed_timestep.hpp"
 #include "game/session.hpp"
 
@@ -37,15 +34,6 @@ PlaybackTiming play_in_window(const WindowPlayback& p, const PlayedTickObserver&
   }
   timing.seconds = static_cast<double>(p.window.time_us() - start_us) * 1e-6;
   return timing;
-}
-
-std::optional<platform::GlfwWindow> open_script_window(const platform::WindowOptions& options, const char* what) {
-  try {
-    return std::optional<platform::GlfwWindow>(std::in_place, options);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: no window (%s), playing off-screen as with --headless\n", what, e.what());
-    return std::nullopt;
-  }
 }
 
 }  // namespace sks::game

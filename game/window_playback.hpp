@@ -6,7 +6,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <optional>
 
 #include "engine/platform/glfw_window.hpp"
 #include "engine/sim/track_player.hpp"
@@ -33,10 +32,5 @@ struct PlaybackTiming {
 };
 
 PlaybackTiming play_in_window(const WindowPlayback& playback, const PlayedTickObserver& after_tick = {});
-
-// A scripted session's window; none where there is no display, with one line on stderr saying
-// that `what` plays off-screen instead (as with --headless). Scripted studio and presentation
-// sessions behave alike: in a window unless --headless, off-screen where no window can open.
-std::optional<platform::GlfwWindow> open_script_window(const platform::WindowOptions& options, const char* what);
 
 }  // namespace sks::game

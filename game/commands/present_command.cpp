@@ -11,15 +11,12 @@
 #include "engine/gltf/scene_files.hpp"
 #include "engine/input/script.hpp"
 #include "engine/journal/journal_writer.hpp"
-#include "engine/platform/glfw_window.hpp"
-#include "engine/platform/headless_context.hpp"
 #include "engine/sim/track_player.hpp"
 #include "game/commands/commands.hpp"
 #include "game/frame_writer.hpp"
 #include "game/presentation_session.hpp"
-#include "game/progress_bar.hpp"
 #include "game/session.hpp"
-#include "game/window_playback.hpp"
+#include "game/track_playback.hpp"
 #include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/render/presentation_view.hpp"
 
@@ -52,59 +49,19 @@ struct ScriptedPresentation {
   }
 };
 
-// Off-screen: frames only when asked for, so a run that only records or saves needs no GL.
-void play_headless(ScriptedPresentation& p, const PresentOptions& options) {
-  std::optional<platform::HeadlessContext> context;
-  std::unique_ptr<render::PresentationView> view;
-  if (options.frames_dir) {
-    context.emplace(platform::HeadlessOptions{options.width, options.height});
-    context->make_current();
-    view = std::make_unique<render::PresentationView>(context->gl());
-  }
-  ProgressBar progress("present");
-  const std::uint32_t ticks = p.player.tick_count();
-  while (!p.player.finished()) {
-    const std::uint32_t tick = p.player.step();
-    p.end_tick(tick);
-    if (view && p.frames.wants(tick, ticks)) {
-      view->draw(p.simulation.world(), options.width, options.height, 1.0);
-      p.frames.write(tick, context->read_pixels());
-    }
-    progress.update(tick + 1, ticks);
-  }
-}
-
-// False when no window can open: nothing has been played then.
-bool play_windowed(ScriptedPresentation& p, const PresentOptions& options) {
-  platform::WindowOptions window_options;
-  window_options.title = "sketchstage present: " + options.scene_path + " (scripted: " + *options.script_path + ")";
-  window_options.width = options.width;
-  window_options.height = options.height;
-  std::optional<platform::GlfwWindow> opened = open_script_window(window_options, "present");
-  if (!opened) return false;
-  platform::GlfwWindow& window = *opened;
-  window.make_current();
-  render::PresentationView view(window.gl());
-  const std::uint32_t ticks = p.player.tick_count();
-  const PlaybackTiming timing = play_in_window({window, p.player, p.simulation, view}, [&](std::uint32_t tick) {
-    p.end_tick(tick);
-    if (!p.frames.wants(tick, ticks)) return;
-    const platform::PixelSize size = window.framebuffer_size();
-    view.draw(p.simulation.world(), size.width, size.height, 1.0);
-    p.frames.write(tick, window.read_back_buffer());
-  });
-  std::printf("present: drew %u frames in %.1f s (%.1f frames per second)\n", timing.frames, timing.seconds,
-              timing.frames_per_second());
-  return true;
-}
-
 }  // namespace
 
 int run_present_script(const PresentOptions& options) {
   if (options.save_path) gltf::check_save_target(*options.save_path);
   ScriptedPresentation p(options);
-  const bool windowed = !options.headless && play_windowed(p, options);
-  if (!windowed) play_headless(p, options);
+  TrackPlayback playback{p.player, p.simulation, p.frames,
+                         [](const gl::Api& api) { return std::make_unique<render::PresentationView>(api); }};
+  playback.after_tick = [&](std::uint32_t tick) { p.end_tick(tick); };
+  playback.what = "present";
+  playback.width = options.width;
+  playback.height = options.height;
+  const bool windowed =
+      play_track(playback, options.headless, "sketchstage present: " + options.scene_path + " (scripted: " + *options.script_path + ")");
   if (p.journal) p.journal->close();
   const std::uint32_t played = p.simulation.next_tick();
   if (options.save_path) save_presentation_scene(presented_scene(p.scene, p.simulation.world()), options.scene_path, *options.save_path);

@@ -1,5 +1,5 @@
 #include <cstdio>
-#include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -8,17 +8,15 @@
 #include "engine/core/hex.hpp"
 #include "engine/input/script.hpp"
 #include "engine/journal/journal_writer.hpp"
-#include "engine/platform/headless_context.hpp"
 #include "engine/sim/track_player.hpp"
 #include "game/commands/commands.hpp"
 #include "game/frame_writer.hpp"
-#include "game/progress_bar.hpp"
 #include "game/session.hpp"
 #include "game/session_recovery.hpp"
 #include "game/studio_session.hpp"
 #include "game/studio_start.hpp"
 #include "game/unfinished_sessions.hpp"
-#include "game/window_playback.hpp"
+#include "game/track_playback.hpp"
 #include "systems/contour/contour_document.hpp"
 #include "systems/render/stroke_renderer.hpp"
 
@@ -43,51 +41,6 @@ std::optional<Skeleton> opened_skeleton(const StudioOptions& options) {
   return contour::open_document(*options.document_path).skeleton;
 }
 
-using TickDone = std::function<void(std::uint32_t tick)>;
-
-// Frames only when asked for, so a run that only records or saves needs no GL.
-void play_off_screen(const StudioOptions& options, TrackPlayer& player, Simulation& simulation, FrameWriter& frames, const TickDone& done) {
-  std::optional<platform::HeadlessContext> context;
-  std::optional<render::StrokeRenderer> renderer;
-  if (options.frames_dir) {
-    context.emplace(platform::HeadlessOptions{options.width, options.height});
-    renderer.emplace(context->gl());
-  }
-  ProgressBar progress("studio");
-  while (!player.finished()) {
-    const std::uint32_t tick = player.step();
-    done(tick);
-    if (frames.wants(tick, player.tick_count())) {
-      renderer->render(simulation.world(), options.width, options.height);
-      frames.write(tick, context->read_pixels());
-    }
-    progress.update(tick + 1, player.tick_count());
-  }
-}
-
-// As a scripted presentation plays: at 60 ticks a second, the frames read back from the window.
-// False when no window can open: nothing has been played then.
-bool play_in_studio_window(const StudioOptions& options, TrackPlayer& player, Simulation& simulation, FrameWriter& frames,
-                           const TickDone& done) {
-  platform::WindowOptions window_options;
-  window_options.title = "sketchstage studio (scripted: " + *options.script_path + ")";
-  window_options.width = options.width;
-  window_options.height = options.height;
-  std::optional<platform::GlfwWindow> window = open_script_window(window_options, "studio");
-  if (!window) return false;
-  window->make_current();
-  render::StrokeRenderer renderer(window->gl());
-  const PlaybackTiming timing = play_in_window({*window, player, simulation, renderer}, [&](std::uint32_t tick) {
-    done(tick);
-    if (!frames.wants(tick, player.tick_count())) return;
-    const platform::PixelSize size = window->framebuffer_size();
-    renderer.render(simulation.world(), size.width, size.height);
-    frames.write(tick, window->read_back_buffer());
-  });
-  std::printf("studio: drew %u frames in %.1f s (%.1f frames per second)\n", timing.frames, timing.seconds, timing.frames_per_second());
-  return true;
-}
-
 int run_studio_script(const StudioOptions& options) {
   const input::InputTrack track = input::load_script(*options.script_path, tick_rate);
   const std::optional<Skeleton> opened = opened_skeleton(options);
@@ -99,11 +52,14 @@ int run_studio_script(const StudioOptions& options) {
     player.attach_recorder(&*journal);
   }
   FrameWriter frames(options.frames_dir, options.every);
-  const auto end_tick = [&](std::uint32_t tick) {
+  TrackPlayback playback{player, simulation, frames, [](const gl::Api& api) { return std::make_unique<render::StrokeRenderer>(api); }};
+  playback.after_tick = [&](std::uint32_t tick) {
     if (journal) journal->end_tick(tick, simulation.world().state_hash());
   };
-  const bool windowed = !options.headless && play_in_studio_window(options, player, simulation, frames, end_tick);
-  if (!windowed) play_off_screen(options, player, simulation, frames, end_tick);
+  playback.what = "studio";
+  playback.width = options.width;
+  playback.height = options.height;
+  play_track(playback, options.headless, "sketchstage studio (scripted: " + *options.script_path + ")");
   if (journal) journal->close();
   write_results(options, simulation.world());
   print_summary("studio", player.tick_count(), simulation.world());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 
 #include "components/contour.hpp"
 #include "components/pointer.hpp"
@@ -56,7 +57,8 @@ void StrokeRenderer::render(const ecs::World& world, int framebuffer_width, int 
 void StrokeRenderer::draw(const ecs::World& world, int framebuffer_width, int framebuffer_height, double) {
   render(world, framebuffer_width, framebuffer_height);
   std::vector<std::string> lines;
-  if (const std::string legend = studio_tool_legend(world); !legend.empty()) lines.push_back(legend);
+  if (in_live_window())
+    if (std::string legend = studio_tool_legend(world); !legend.empty()) lines.push_back(std::move(legend));
   if (!notice().empty()) lines.push_back(notice());
   lines.insert(lines.end(), shown_help().begin(), shown_help().end());
   if (lines.empty()) return;

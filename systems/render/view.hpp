@@ -29,6 +29,8 @@ class View {
   // The window's keys and gestures, one line each, shown under the HUD while help is on (H or F1).
   void set_help(std::vector<std::string> lines) { help_ = std::move(lines); }
   void toggle_help() { help_shown_ = !help_shown_; }
+  // A live window's view has help; frames written off-screen or replayed show none of its words.
+  bool in_live_window() const { return !help_.empty(); }
   // What is shown now: the lines while help is on, else none.
   const std::vector<std::string>& shown_help() const {
     static const std::vector<std::string> none;
