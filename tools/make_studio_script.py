@@ -9,8 +9,8 @@ import sys
 animal = [
     # (points along the stroke, pressure); strokes that start near the contour make thin parts
     ([(735, 315), (780, 250), (820, 200), (860, 170), (900, 160)], 0.8),  # neck and head
-    ([(882, 152), (876, 118), (870, 85)], 0.6),                            # ear
-    ([(900, 153), (913, 120), (924, 90)], 0.6),                            # ear
+    ([(888, 160), (876, 118), (870, 85)], 0.6),                            # ear
+    ([(897, 169), (913, 120), (924, 90)], 0.6),                            # ear
     ([(560, 428), (557, 490), (555, 540), (553, 585)], 0.8),              # back leg
     ([(610, 436), (612, 490), (614, 540), (616, 585)], 0.8),              # back leg
     ([(700, 436), (701, 490), (703, 540), (705, 585)], 0.8),              # front leg
@@ -39,7 +39,7 @@ animal_posed = animal + [
 carved = [
     ([(560, 250), (580, 300), (600, 330)], 0.8),                          # notch from above
     ([(720, 480), (700, 420), (690, 380)], 0.8),                          # notch from below
-    ([(512, 284), (514, 340), (516, 400), (518, 450)], 0.8),              # a thin cut right across
+    ([(509, 278), (514, 340), (516, 400), (518, 450)], 0.8),              # a thin cut right across
 ]
 
 shapes = {"animal": animal, "hand": hand, "animal_posed": animal_posed, "carved": carved}

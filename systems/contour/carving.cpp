@@ -19,19 +19,18 @@ ContourNearest nearest_on_contour(const Contour& contour, glm::vec2 p) {
   return best;
 }
 
-float carving_width(const Skeleton& skeleton, const Contour& contour, glm::vec2 p) {
-  float heaviest = 0.0f;
-  for (const SkeletonNode& n : skeleton.nodes) heaviest = std::max(heaviest, n.weight);
+float carving_width(const SkeletonField& shape, const Contour& contour, glm::vec2 p) {
+  const auto heaviest = static_cast<float>(shape.max_weight());
   const ContourNearest nearest = nearest_on_contour(contour, p);
-  const auto least = static_cast<float>(contour_snapping_distance);
-  return std::clamp(nearest.distance, least, std::max(least, 0.5f * heaviest));
+  const auto past_band = nearest.distance - static_cast<float>(posturing_band(shape, glm::dvec2(nearest.point)));
+  return std::clamp(past_band, least_carving_width, std::max(least_carving_width, 0.5f * heaviest));
 }
 
-BranchGesture begin_carving(const Skeleton& skeleton, const Contour& contour, glm::vec2 p) {
+BranchGesture begin_carving(const SkeletonField& shape, const Contour& contour, glm::vec2 p) {
   BranchGesture g;
   const ContourNearest nearest = nearest_on_contour(contour, p);
   if (!nearest.found) return g;
-  const float w0 = carving_width(skeleton, contour, p);
+  const float w0 = carving_width(shape, contour, p);
   g.anchored.push_back({p, w0});
   g.tip = {p, w0 * branch_weight_decay};
   g.direction = nearest.distance > 0.0f ? (nearest.point - p) / nearest.distance : glm::vec2(1.0f, 0.0f);

@@ -23,11 +23,11 @@ using input::InputEvent;
 // Structuring from inside, carving from outside; a stroke from the contour is posturing's.
 void begin(StructuringGesture& gesture, const Skeleton& skeleton, const Contour* shape, glm::vec2 at) {
   const contour::SkeletonField field(skeleton);
-  const StrokeOperator op = contour::choose_operator(field, at).op;
+  const StrokeOperator op = contour::choose_operator(field, shape, at).op;
   if (op == StrokeOperator::structuring) {
     gesture.branch = contour::begin_branch(field, at);
   } else if (op == StrokeOperator::removal && shape != nullptr && !shape->loops.empty()) {
-    gesture.branch = contour::begin_carving(skeleton, *shape, at);
+    gesture.branch = contour::begin_carving(field, *shape, at);
   } else {
     return;
   }

@@ -33,12 +33,13 @@ Tool tool_at(const ecs::World& world) {
   }
   const Skeleton* skeleton = world.read_singleton<Skeleton>();
   if (pointer == nullptr || skeleton == nullptr || (pointer->from_pen && !pointer->in_range)) return tool;
-  const contour::OperatorChoice choice = contour::choose_operator(contour::SkeletonField(*skeleton), pointer->position);
+  const Contour* shape = world.read_singleton<Contour>();
+  const contour::SkeletonField field(*skeleton);
+  const contour::OperatorChoice choice = contour::choose_operator(field, shape, pointer->position);
   tool.position = choice.snapped;
   tool.radius = choice.op == StrokeOperator::structuring ? choice.distance : 0.0f;
-  const Contour* shape = world.read_singleton<Contour>();
   if (choice.op == StrokeOperator::removal && shape != nullptr && !shape->loops.empty())
-    tool.radius = contour::carving_width(*skeleton, *shape, pointer->position);
+    tool.radius = contour::carving_width(field, *shape, pointer->position);
   tool.would_start = static_cast<std::uint8_t>(choice.op);
   return tool;
 }

@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "components/contour.hpp"
 #include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
@@ -20,8 +21,8 @@ namespace {
 
 using contour::PenPhase;
 
-void grab(PosturingGesture& g, const Skeleton& skeleton, glm::vec2 at) {
-  const contour::OperatorChoice choice = contour::choose_operator(contour::SkeletonField(skeleton), at);
+void grab(PosturingGesture& g, const Skeleton& skeleton, const Contour* shape, glm::vec2 at) {
+  const contour::OperatorChoice choice = contour::choose_operator(contour::SkeletonField(skeleton), shape, at);
   if (choice.op != StrokeOperator::posturing) return;
   const posture::CharacteristicBranch branch = posture::characteristic_branch(skeleton, choice.snapped);
   if (branch.nodes.size() < 2) return;
@@ -68,7 +69,7 @@ void apply_posturing(ecs::World& world) {
     const PenPhase phase = contour::pen_phase(e);
     const Skeleton& skeleton = *world.read_singleton<Skeleton>();
     if (!gesture.active) {
-      if (phase == PenPhase::press) grab(gesture, skeleton, contour::pen_position(e));
+      if (phase == PenPhase::press) grab(gesture, skeleton, world.read_singleton<Contour>(), contour::pen_position(e));
     } else if (is_escape(e)) {
       end(gesture);
     } else if (phase == PenPhase::drag) {

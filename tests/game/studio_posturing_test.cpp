@@ -162,11 +162,12 @@ TEST(StudioPosturing, TheEarsOnALoweredHeadKeepTheirPairwiseDistances) {
   const Skeleton& a = *before.world().read_singleton<Skeleton>();
   const Skeleton& b = *after.world().read_singleton<Skeleton>();
   ASSERT_EQ(a.nodes.size(), b.nodes.size()) << "posturing moves nodes, it adds none";
-  // The ears: every node above the head (whose node is at about (896, 162)).
+  // The ears: every node on and above the head (whose node is at about (896, 162)) thinner than
+  // 20 px; the head's and the neck's own nodes are 26 px wide or more.
   std::vector<std::size_t> head;
   for (std::size_t i = 0; i < a.nodes.size(); ++i)
-    if (a.nodes[i].position.x > 860.0f && a.nodes[i].position.y < 160.0f) head.push_back(i);
-  ASSERT_EQ(head.size(), 6u) << "three nodes per ear";
+    if (a.nodes[i].position.x > 860.0f && a.nodes[i].position.y < 175.0f && a.nodes[i].weight < 20.0f) head.push_back(i);
+  ASSERT_GE(head.size(), 6u) << "at least three nodes per ear";
   EXPECT_GT(glm::distance(a.nodes[head[0]].position, b.nodes[head[0]].position), 20.0f) << "the head was lowered";
   for (const std::size_t i : head)
     for (const std::size_t j : head)

@@ -63,7 +63,7 @@ TEST(StudioSession, AStrokeFromInsideGrowsAProtrusionAlongIt) {
 
 TEST(StudioSession, AStrokeStartedNearTheContourAddsADetail) {
   Simulation sim = make_studio_simulation();
-  run(upward_stroke(280.0f), sim);
+  run(upward_stroke(290.0f), sim);  // 20 px in: past the posturing band (13.5 px), nearer the contour than the skeleton
   EXPECT_EQ(sim.world().read_singleton<Skeleton>()->edges.back().rank, -1);
 }
 
