@@ -32,7 +32,7 @@ BranchGesture begin_carving(const SkeletonField& shape, const Contour& contour, 
   if (!nearest.found) return g;
   const float w0 = carving_width(shape, contour, p);
   g.anchored.push_back({p, w0});
-  g.tip = {p, w0 * branch_weight_decay};
+  g.tip = {p, tapered(w0)};
   g.direction = nearest.distance > 0.0f ? (nearest.point - p) / nearest.distance : glm::vec2(1.0f, 0.0f);
   return g;
 }

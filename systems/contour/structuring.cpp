@@ -72,9 +72,9 @@ float distance_to_half_line(glm::vec2 p, glm::vec2 origin, glm::vec2 direction) 
 
 BranchGesture begin_branch(const SkeletonField& shape, glm::vec2 start) {
   BranchGesture g;
-  const auto w0 = static_cast<float>(dimension_at(shape, glm::dvec2(start)));
+  const float w0 = std::max(least_branch_weight, static_cast<float>(dimension_at(shape, glm::dvec2(start))));
   g.anchored.push_back({start, w0});
-  g.tip = {start, w0 * branch_weight_decay};
+  g.tip = {start, tapered(w0)};
   g.direction = least_change_direction(shape, start, {1.0f, 0.0f});
   return g;
 }
@@ -85,7 +85,7 @@ bool follow_tool(BranchGesture& g, glm::vec2 tool) {
   if (distance_to_half_line(g.tip.position, last.position, g.direction) <= last.weight) return false;
   // The tip is anchored where it left the half-line's neighbourhood; a new tip follows.
   g.anchored.push_back(g.tip);
-  g.tip.weight = g.anchored.back().weight * branch_weight_decay;
+  g.tip.weight = tapered(g.anchored.back().weight);
   return true;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The pieces of the structuring operator (seed 000 §4.2) that capture a gesture as a branch.
 // The branch's first weight is the shape's "dimension" where the stroke starts. Each later vertex
-// weighs 0.9 times the previous one. A vertex is anchored when the tip strays from the half-line
+// weighs 0.9 times the previous one, down to a least weight. A vertex is anchored when the tip strays from the half-line
 // [b_k, b_k + d) by more than the weight w_k, where d = -grad F(b_k) is the direction in which the
 // shape changes least, so a straight gesture makes one long edge instead of many short ones.
 // The tip follows the tool through the egg guide (egg_guide.hpp), 1:1 only along d.
@@ -17,6 +17,13 @@
 namespace sks::contour {
 
 inline constexpr float branch_weight_decay = 0.9f;
+// No branch tapers thinner than this (canvas pixels): a thinner part would not show as more than
+// a hairline, nor could a pen grab it, and the contour's lattice is as fine as the thinnest
+// weight, so tips tapered to a fraction of a pixel made every extraction cost seconds.
+inline constexpr float least_branch_weight = 3.0f;
+
+// The weight of the vertex after one of weight `w`.
+inline float tapered(float w) { return w * branch_weight_decay > least_branch_weight ? w * branch_weight_decay : least_branch_weight; }
 
 // The distance from p to the contour along the field's gradient: the radius of the shape there.
 // 0 where no part of the shape reaches p.

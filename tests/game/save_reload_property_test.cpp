@@ -103,13 +103,16 @@ double area(const ContourLoop& loop) {
   return 0.5 * twice;
 }
 
-// Two dozen strokes only: past about twenty random strokes (branches tapered to a fraction of a
-// pixel among wide ones) the studio's ticks grow to seconds and its memory to gigabytes, which
-// is its own fault to mend (issue 23), not this test's to wait for.
-TEST(SaveReloadProperty, EveryStudioDocumentSavedAfterRandomStrokesOpensAsSaved) {
+// Hundreds of strokes as ten documents of two dozen each: past about thirty random strokes (fast
+// tips that tracking cannot follow, so each tick extracts the contour afresh at half the smallest
+// weight) a studio tick grows to tens of milliseconds, which is the studio's to mend (issue 23),
+// not this test's to wait for.
+class StudioSaveReload : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(StudioSaveReload, EveryDocumentSavedAfterRandomStrokesOpensAsSaved) {
   test::TempDir dir;
   Simulation studio = make_studio_simulation();
-  Draws draw(1220);
+  Draws draw(GetParam());
   int tick = 1;
   std::string script;
   for (int stroke = 0; stroke < 24; ++stroke) script += random_stroke(draw, tick);
@@ -137,6 +140,8 @@ TEST(SaveReloadProperty, EveryStudioDocumentSavedAfterRandomStrokesOpensAsSaved)
           << "loop " << l << " saved at tick " << at;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(TenDocuments, StudioSaveReload, ::testing::Range<std::uint64_t>(1220, 1230));
 
 }  // namespace
 }  // namespace sks::game

@@ -1,5 +1,6 @@
 #include "systems/contour/structuring.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -105,6 +106,21 @@ TEST(Structuring, TurningAnchorsVerticesByTheHalfLineRuleWithDecayingWeights) {
   ASSERT_GE(g.anchored.size(), 3u);
   for (std::size_t i = 1; i < g.anchored.size(); ++i)
     EXPECT_FLOAT_EQ(g.anchored[i].weight, g.anchored[i - 1].weight * branch_weight_decay);
+}
+
+TEST(Structuring, AWindingBranchTapersToTheLeastWeightAndNoThinner) {
+  const Skeleton base = initial_skeleton();
+  BranchGesture g = begin_branch(SkeletonField(base), {640, 290});  // 20 px below the top
+  // A zigzag: every turn anchors a vertex, 0.9 of the one before, until the least weight.
+  for (int i = 1; i <= 2000; ++i) {
+    const float x = 640.0f + ((i / 40) % 2 == 0 ? 1.0f : -1.0f) * static_cast<float>(i % 40);
+    if (follow_tool(g, {x, 290.0f - 0.2f * static_cast<float>(i)})) g.direction = next_direction(base, g);
+  }
+  ASSERT_GT(g.anchored.size(), 30u) << "0.9^29 of 20 px is under 1 px";
+  EXPECT_FLOAT_EQ(g.anchored.back().weight, least_branch_weight);
+  EXPECT_FLOAT_EQ(g.tip.weight, least_branch_weight);
+  for (std::size_t i = 1; i < g.anchored.size(); ++i)
+    EXPECT_FLOAT_EQ(g.anchored[i].weight, std::max(least_branch_weight, g.anchored[i - 1].weight * branch_weight_decay)) << i;
 }
 
 TEST(Structuring, TheLiveBranchJoinsTheSkeletonsNodesAndEdges) {
