@@ -1,5 +1,6 @@
 # The presentation site: glTF scenes read into buildings, scenery, viewpoints and the sun.
 add_library(sketchstage_scene STATIC
+  scene/auto_framing.cpp
   scene/building_settings.cpp
   scene/presentation_scene.cpp
   scene/scene_setup.cpp

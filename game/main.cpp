@@ -210,7 +210,9 @@ int main(int argc, char** argv) {
     cmd->add_option("file", scene_render.scene_path, "glTF scene (.gltf or .glb)")->required()->check(existing_file);
     cmd->add_option("--out", scene_render.out_path, "Image to write: PNG, or linear-light OpenEXR for a .exr name")->required();
     add_size_option(cmd, scene_render.width, scene_render.height, "Frame size WxH");
-    cmd->add_option("--viewpoint", scene_render.viewpoint, "Viewpoint, 0 for the file's first camera")->capture_default_str();
+    cmd->add_option("--viewpoint", scene_render.viewpoint,
+                    "Viewpoint by number (0: the file's first camera, or the first framed one where it has none) or "
+                    "name; auto: the overview framed on the buildings")->capture_default_str();
     cmd->add_flag("--no-shadows", scene_render.no_shadows, "Skip the shadow pass");
     cmd->add_option("--hud", scene_render.hud, "A HUD line to draw at the top-left");
   };

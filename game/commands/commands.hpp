@@ -116,7 +116,7 @@ struct SceneImageOptions {
   std::string out_path;      // PNG, or OpenEXR (linear float) for a .exr name
   int width = 1280;
   int height = 720;
-  std::uint32_t viewpoint = 0;  // in document order
+  std::string viewpoint = "0";  // in document order, or "auto": the overview framed on the buildings
   bool no_shadows = false;
   std::string hud;           // a HUD line over the top-left corner; empty: none
 };

@@ -10,6 +10,7 @@
 #include "engine/gltf/extras_writer.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/gltf_loader.hpp"
+#include "game/scene/auto_framing.hpp"
 #include "game/scene/building_settings.hpp"
 
 namespace sks::game {
@@ -122,6 +123,7 @@ PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::s
       out.sun.node = node.index;
     }
   }
+  if (out.viewpoints.empty()) out.viewpoints = framing_viewpoints(out);
   return out;
 }
 
@@ -137,10 +139,27 @@ void save_presentation_scene(const PresentationScene& scene, const std::filesyst
   gltf::write_extras(source, target, edits);
 }
 
+namespace {
+
+// "3 cameras", or "0 cameras (5 viewpoints framed: overview, front, right, back, left)".
+std::string cameras(const PresentationScene& scene) {
+  std::size_t from_file = 0;
+  std::string framed;
+  for (const Viewpoint& v : scene.viewpoints) {
+    if (v.node != framed_viewpoint_node) ++from_file;
+    else framed += (framed.empty() ? "" : ", ") + v.name;
+  }
+  std::string text = std::to_string(from_file) + (from_file == 1 ? " camera" : " cameras");
+  if (!framed.empty()) text += " (" + std::to_string(scene.viewpoints.size() - from_file) + " viewpoints framed: " + framed + ")";
+  return text;
+}
+
+}  // namespace
+
 std::string scene_summary(const PresentationScene& scene) {
   auto count = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
   return count(scene.file_node_count, "node", "nodes") + ", " + count(scene.buildings.size(), "building", "buildings") + ", " +
-         std::to_string(scene.scenery.size()) + " scenery, " + count(scene.viewpoints.size(), "camera", "cameras") + ", " +
+         std::to_string(scene.scenery.size()) + " scenery, " + cameras(scene) + ", " +
          count(scene.file_light_count, "light", "lights") + (scene.sun.from_file ? " (sun from the file)" : " (default sun)") + ", " +
          count(scene.triangle_count(), "triangle", "triangles");
 }

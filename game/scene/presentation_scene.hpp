@@ -1,6 +1,7 @@
 #pragma once
 // A presentation site read from glTF (docs/scene-format.md): mesh nodes become buildings or
-// scenery, camera nodes the walkthrough's viewpoints in document order, the first directional
+// scenery, camera nodes the walkthrough's viewpoints in document order (a scene without cameras
+// gets viewpoints framed on its buildings, game/scene/auto_framing.hpp), the first directional
 // KHR_lights_punctual light the sun (a default sun without one). Saving writes each building's
 // importance and deformation back into the same glTF and leaves everything else as it was.
 
@@ -35,7 +36,7 @@ struct PresentationScene {
   std::size_t file_light_count = 0;
   std::vector<SceneBuilding> buildings;  // by node index
   std::vector<SceneScenery> scenery;     // by node index
-  std::vector<Viewpoint> viewpoints;     // by node index, `order` 0, 1, ...
+  std::vector<Viewpoint> viewpoints;     // by node index, `order` 0, 1, ...; framed ones without cameras
   Sun sun;
 
   std::size_t triangle_count() const;

@@ -80,6 +80,21 @@ add_test(NAME cli_scene_render_writes_a_png COMMAND ${CMAKE_COMMAND} -DCLI=${cli
          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_scene_render.cmake)
 add_test(NAME cli_scene_render_bad_size COMMAND ${cli} scene render ${demo_site} --out ${cli_dir}/bad.png --size 3x)
 set_tests_properties(cli_scene_render_bad_size PROPERTIES WILL_FAIL TRUE)
+# A scene without cameras (most real files) is framed: summarised, rendered by number and by name.
+file(WRITE ${cli_dir}/no_camera.gltf "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"name\":\"kiosk\",\"mesh\":0}],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[4,6,4]},{\"bufferView\":1,\"componentType\":5123,\"count\":12,\"type\":\"SCALAR\"}],\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":48},{\"buffer\":0,\"byteOffset\":48,\"byteLength\":24}],\"buffers\":[{\"byteLength\":72,\"uri\":\"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAQAAAAAAAAAAAAAAAAAAAAAAAAIBAAAAAAAAAwEAAAAAAAAACAAEAAAABAAMAAAADAAIAAQACAAMA\"}]}")
+add_test(NAME cli_scene_check_frames_a_scene_without_cameras COMMAND ${cli} scene check ${cli_dir}/no_camera.gltf)
+set_tests_properties(cli_scene_check_frames_a_scene_without_cameras PROPERTIES
+                     PASS_REGULAR_EXPRESSION "0 cameras \\(5 viewpoints framed: overview, front, right, back, left\\)")
+add_test(NAME cli_render_a_scene_without_cameras COMMAND ${cli} render ${cli_dir}/no_camera.gltf --out ${cli_dir}/no_camera.png --size 96x54)
+set_tests_properties(cli_render_a_scene_without_cameras PROPERTIES PASS_REGULAR_EXPRESSION "viewpoint 0 'overview' rendered 96x54")
+add_test(NAME cli_render_a_framed_viewpoint_by_name
+         COMMAND ${cli} render ${cli_dir}/no_camera.gltf --viewpoint back --out ${cli_dir}/no_camera_back.png --size 96x54)
+set_tests_properties(cli_render_a_framed_viewpoint_by_name PROPERTIES PASS_REGULAR_EXPRESSION "viewpoint 3 'back' rendered")
+add_test(NAME cli_render_the_demo_site_framed COMMAND ${cli} render ${demo_site} --viewpoint auto --out ${cli_dir}/auto.png --size 96x54)
+set_tests_properties(cli_render_the_demo_site_framed PROPERTIES PASS_REGULAR_EXPRESSION "viewpoint 0 'overview' rendered")
+add_test(NAME cli_render_names_the_viewpoints_it_has COMMAND ${cli} render ${demo_site} --viewpoint nowhere --out ${cli_dir}/nowhere.png)
+set_tests_properties(cli_render_names_the_viewpoints_it_has PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--viewpoint nowhere: the scene has 4 viewpoints \\(0 to 3, a name, or auto\\)")
 
 set(studio_script ${CMAKE_SOURCE_DIR}/assets/scripts/studio_animal.txt)
 add_test(NAME cli_studio_saves_and_exports

@@ -19,7 +19,7 @@ execute_process(COMMAND ${CLI} scene render ${SCENE} --out ${DIR}/none.png --vie
 if(NOT rc EQUAL 1)
   message(FATAL_ERROR "a missing viewpoint gave exit ${rc}")
 endif()
-if(NOT err MATCHES "demo_site.gltf: --viewpoint 9: the scene has 4 viewpoints \\(0 to 3\\)\n$")
+if(NOT err MATCHES "demo_site.gltf: --viewpoint 9: the scene has 4 viewpoints \\(0 to 3, a name, or auto\\)\n$")
   message(FATAL_ERROR "unexpected message: ${err}")
 endif()
 if(EXISTS ${DIR}/none.png)

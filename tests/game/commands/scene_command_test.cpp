@@ -26,7 +26,7 @@ TEST(SceneRenderCommand, AnExrHoldsThePngsPictureInLinearLight) {
   options.scene_path = (std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets/scenes/demo_site.gltf").string();
   options.width = 320;
   options.height = 180;
-  options.viewpoint = 1;
+  options.viewpoint = "1";
   options.out_path = (dir / "site.png").string();
   ASSERT_EQ(run_scene_render(options), 0);
   options.out_path = (dir / "site.exr").string();

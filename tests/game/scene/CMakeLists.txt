@@ -1,5 +1,6 @@
 sketchstage_test(scene_tests
   SOURCES
+    auto_framing_test.cpp
     building_settings_test.cpp
     presentation_scene_test.cpp
     scene_setup_test.cpp

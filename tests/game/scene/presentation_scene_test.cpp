@@ -50,6 +50,19 @@ TEST_F(PresentationSceneTest, ClassifiesNodes) {
   EXPECT_EQ(scene_summary(scene), "6 nodes, 2 buildings, 2 scenery, 2 cameras, 0 lights (default sun), 8 triangles");
 }
 
+TEST_F(PresentationSceneTest, AFileWithoutCamerasGetsFramedViewpoints) {
+  json doc = test::quad_gltf();  // one mesh node, no camera
+  doc["nodes"] = json::array({doc["nodes"][0]});
+  doc["scenes"][0]["nodes"] = {0};
+  test::write_text(dir_ / "s.gltf", doc.dump());
+  const PresentationScene scene = load_presentation_scene(dir_ / "s.gltf");
+  ASSERT_EQ(scene.viewpoints.size(), 5u);
+  EXPECT_EQ(scene.viewpoints[0].name, "overview");
+  EXPECT_EQ(scene_summary(scene),
+            "1 node, 1 building, 0 scenery, 0 cameras (5 viewpoints framed: overview, front, right, back, left), 0 lights "
+            "(default sun), 2 triangles");
+}
+
 TEST_F(PresentationSceneTest, TheSunIsTheFirstDirectionalLight) {
   json doc = test::quad_gltf();
   doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}}, {{"type", "directional"}, {"intensity", 2.5}}};

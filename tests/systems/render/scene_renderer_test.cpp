@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "components/sun.hpp"
 #include "engine/gfx/image_io.hpp"
 #include "engine/platform/headless_context.hpp"
+#include "game/scene/auto_framing.hpp"
 #include "game/scene/presentation_scene.hpp"
 #include "game/scene/scene_setup.hpp"
 #include "systems/render/scene_camera.hpp"
@@ -225,6 +227,40 @@ TEST_F(DemoSiteRendering, RenderingDoesNotChangeTheWorld) {
 
 TEST_F(DemoSiteRendering, AskingForAViewpointTheSceneLacksThrows) {
   EXPECT_THROW(renderer_.render(world_, width_, height_, options(true, 99u)), std::runtime_error);
+}
+
+// A site without cameras (the demo site's taken away) is seen from its framed overview: the
+// buildings span most of the picture and none is cut off at its edge.
+TEST(CameraLessSiteRendering, TheFramedOverviewShowsEveryBuildingLarge) {
+  game::PresentationScene site = game::load_presentation_scene(source_dir / "assets/scenes/demo_site.gltf");
+  site.viewpoints = game::framing_viewpoints(site);
+  game::PresentationScene ground_only = site;
+  ground_only.buildings.clear();
+  const int width = 320, height = 180;
+  platform::HeadlessContext context({width, height});
+  const auto render_of = [&](const game::PresentationScene& scene) {
+    ecs::World world;
+    game::add_scene_to_world(world, scene);
+    SceneRenderer renderer(context.gl(), 1024);  // its meshes are the world's entities'
+    renderer.render(world, width, height, options(false, 0u));
+    return context.read_pixels();
+  };
+  const gfx::Rgba8Image with = render_of(site), without = render_of(ground_only);
+  int lo_x = width, hi_x = -1, lo_y = height, hi_y = -1, covered = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t* a = with.pixel(x, y);
+      const std::uint8_t* b = without.pixel(x, y);
+      if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) <= 6) continue;
+      ++covered;
+      lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+    }
+  EXPECT_GT(lo_x, 0);
+  EXPECT_LT(hi_x, width - 1);
+  EXPECT_GT(lo_y, 0);
+  EXPECT_LT(hi_y, height - 1) << "no building cut off at the picture's edge";
+  EXPECT_GT(std::max(double(hi_x - lo_x) / width, double(hi_y - lo_y) / height), 0.7) << "the site spans most of the picture";
+  EXPECT_GT(covered, width * height / 8) << "the buildings fill a good share of it";
 }
 
 // Golden images (tests/systems/render/golden): small, compared with a tolerance so that another
