@@ -2,6 +2,8 @@
 add_library(sketchstage_scene STATIC
   scene/auto_framing.cpp
   scene/building_settings.cpp
+  scene/extras_reader.cpp
+  scene/site_settings.cpp
   scene/presentation_scene.cpp
   scene/scene_setup.cpp
 )

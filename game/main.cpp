@@ -215,6 +215,14 @@ int main(int argc, char** argv) {
                     "name; auto: the overview framed on the buildings")->capture_default_str();
     cmd->add_flag("--no-shadows", scene_render.no_shadows, "Skip the shadow pass");
     cmd->add_option("--hud", scene_render.hud, "A HUD line to draw at the top-left");
+    auto* sun = cmd->add_option("--sun", scene_render.sun_time,
+                    "The sun where it stands at this date and time on the site's clock (2026-06-21T15:00, or ...Z for UTC)");
+    cmd->add_option("--lat", scene_render.latitude_deg, "With --sun: the site's latitude, degrees north")->check(CLI::Range(-90.0, 90.0))->needs(sun);
+    cmd->add_option("--lon", scene_render.longitude_deg, "With --sun: the site's longitude, degrees east")->check(CLI::Range(-180.0, 180.0))->needs(sun);
+    cmd->add_option("--tz", scene_render.utc_offset_hours, "With --sun: the site's clock, hours ahead of UTC (daylight saving included)")
+        ->check(CLI::Range(-12.0, 14.0))->needs(sun);
+    cmd->add_option("--north", scene_render.north_deg, "With --sun: true north, degrees clockwise from the scene's -z")
+        ->check(CLI::Range(-360.0, 360.0))->needs(sun);
   };
   auto* scene_render_cmd = scene_cmd->add_subcommand("render", "Render one frame of a scene from a viewpoint to an image, off-screen");
   add_render_options(scene_render_cmd);

@@ -53,6 +53,8 @@ struct Scene {
   std::size_t file_node_count = 0;   // every node in the file, shown or not
   std::size_t file_light_count = 0;  // KHR_lights_punctual lights in the file
   std::vector<Node> nodes;           // the shown scene's nodes, by index
+  std::string extras_json;           // the shown scene's own `extras` as JSON text; empty when none
+  std::string extras_pointer;        // where they are: "/scenes/N/extras"
 };
 
 }  // namespace sks::gltf

@@ -203,6 +203,12 @@ Scene read_scene(const tinygltf::Model& model, const json& root, const std::stri
     }
     out.nodes.push_back(std::move(node));
   }
+  if (!model.scenes.empty()) {
+    const std::size_t shown = model.defaultScene < 0 ? 0 : static_cast<std::size_t>(model.defaultScene);
+    out.extras_pointer = pointer("scenes", shown) + "/extras";
+    if (const json* scenes = find_path(root, {"scenes"}); scenes != nullptr && scenes->is_array() && shown < scenes->size())
+      if (const json* extras = find_path((*scenes)[shown], {"extras"})) out.extras_json = extras->dump();
+  }
   return out;
 }
 

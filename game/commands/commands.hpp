@@ -119,6 +119,11 @@ struct SceneImageOptions {
   std::string viewpoint = "0";  // in document order, or "auto": the overview framed on the buildings
   bool no_shadows = false;
   std::string hud;           // a HUD line over the top-left corner; empty: none
+  std::string sun_time;      // "2026-06-21T15:00" on the site's clock: the sun where it stands then; empty: the file's
+  std::optional<double> latitude_deg;   // the site's place and clock, over the scene's own
+  std::optional<double> longitude_deg;
+  std::optional<double> utc_offset_hours;
+  std::optional<double> north_deg;
 };
 
 struct HidDecodeOptions {

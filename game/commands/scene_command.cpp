@@ -1,9 +1,12 @@
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "engine/ecs/world.hpp"
 #include "engine/gfx/float_target.hpp"
@@ -15,6 +18,8 @@
 #include "game/scene/scene_setup.hpp"
 #include "systems/building/building_shape_system.hpp"
 #include "systems/render/scene_renderer.hpp"
+#include "systems/sun/civil_time.hpp"
+#include "systems/sun/solar_position.hpp"
 
 namespace sks::game {
 
@@ -26,8 +31,8 @@ bool is_exr_name(const std::string& path) {
   return extension == ".exr";
 }
 
-// The index of --viewpoint in `scene`, by number or name; "auto" puts the framed viewpoints in
-// place of the file's cameras.
+// The index of --viewpoint in `scene`, by number or name; "auto" (the framed overview) or a framed
+// viewpoint's name the file does not use puts the framed viewpoints in place of the file's cameras.
 std::uint32_t chosen_viewpoint(PresentationScene& scene, const SceneImageOptions& options) {
   if (options.viewpoint == "auto") {
     scene.viewpoints = framing_viewpoints(scene);
@@ -39,11 +44,48 @@ std::uint32_t chosen_viewpoint(PresentationScene& scene, const SceneImageOptions
   std::uint32_t index = digits ? static_cast<std::uint32_t>(std::stoul(options.viewpoint)) : UINT32_MAX;
   for (std::uint32_t i = 0; !digits && i < scene.viewpoints.size() && index == UINT32_MAX; ++i)
     if (scene.viewpoints[i].name == options.viewpoint) index = i;
+  if (!digits && index == UINT32_MAX) {
+    // A framed viewpoint's name ("back") frames any scene.
+    std::vector<Viewpoint> framed = framing_viewpoints(scene);
+    for (std::uint32_t i = 0; i < framed.size() && index == UINT32_MAX; ++i)
+      if (framed[i].name == options.viewpoint) index = i;
+    if (index != UINT32_MAX) scene.viewpoints = std::move(framed);
+  }
   if (index >= scene.viewpoints.size())
     throw std::runtime_error(options.scene_path + ": --viewpoint " + options.viewpoint + ": the scene has " +
                              std::to_string(scene.viewpoints.size()) + " viewpoints" +
                              (scene.viewpoints.empty() ? "" : " (0 to " + std::to_string(scene.viewpoints.size() - 1) + ", a name, or auto)"));
   return index;
+}
+
+// Puts the scene's sun where it stands at --sun on the site's clock; the file's light keeps its
+// colour and strength. Refused where no place is known or the sun is down then.
+std::optional<sun::SolarPosition> place_sun(PresentationScene& scene, const SceneImageOptions& options) {
+  if (options.sun_time.empty()) return std::nullopt;
+  SiteLocation site = scene.site.value_or(SiteLocation{});
+  const bool placed = scene.site.has_value() || (options.latitude_deg && options.longitude_deg);
+  if (!placed)
+    throw std::runtime_error(options.scene_path + ": --sun " + options.sun_time +
+                             ": the scene does not say where it is: give --lat and --lon (or extras.sketchstage.site on the scene)");
+  if (options.latitude_deg) site.latitude_deg = *options.latitude_deg;
+  if (options.longitude_deg) site.longitude_deg = *options.longitude_deg;
+  site.utc_offset_hours = options.utc_offset_hours.value_or(scene.site ? site.utc_offset_hours : std::round(site.longitude_deg / 15.0));
+  if (options.north_deg) site.north_deg = *options.north_deg;
+  sun::CivilTime when;
+  try {
+    when = sun::parse_civil_time(options.sun_time);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("--sun " + std::string(e.what()));
+  }
+  const sun::SolarPosition position =
+      sun::solar_position(sun::julian_day(when, site.utc_offset_hours), {site.latitude_deg, site.longitude_deg});
+  if (position.elevation_deg <= 0.0) {
+    char why[96];
+    std::snprintf(why, sizeof why, "the sun is down then (%.1f degrees below the horizon)", -position.elevation_deg);
+    throw std::runtime_error(options.scene_path + ": --sun " + options.sun_time + ": " + why);
+  }
+  scene.sun.direction = glm::vec3(sun::sunlight_direction(position, site.north_deg));
+  return position;
 }
 
 }  // namespace
@@ -59,6 +101,7 @@ int run_scene_check(const std::string& path) {
 int run_scene_render(const SceneImageOptions& options) {
   PresentationScene scene = load_presentation_scene(options.scene_path);
   const std::uint32_t viewpoint = chosen_viewpoint(scene, options);
+  const std::optional<sun::SolarPosition> sun_position = place_sun(scene, options);
   ecs::World world;
   add_scene_to_world(world, scene);
   systems::shape_buildings(world);  // the buildings as the file's deformations shape them
@@ -87,6 +130,9 @@ int run_scene_render(const SceneImageOptions& options) {
   std::printf("%s: viewpoint %u '%s' rendered %dx%d to %s (%s)\n", options.scene_path.c_str(), viewpoint,
               scene.viewpoints[viewpoint].name.c_str(), options.width, options.height,
               options.out_path.c_str(), exr ? "OpenEXR, linear float" : "PNG, sRGB");
+  if (sun_position)
+    std::printf("%s: the sun at %s: azimuth %.2f degrees from north, elevation %.2f\n", options.scene_path.c_str(),
+                options.sun_time.c_str(), sun_position->azimuth_deg, sun_position->elevation_deg);
   return 0;
 }
 

@@ -1,11 +1,10 @@
 #include "game/scene/building_settings.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
-#include "engine/gltf/gltf_error.hpp"
+#include "game/scene/extras_reader.hpp"
 
 namespace sks::game {
 
@@ -15,41 +14,7 @@ using nlohmann::ordered_json;
 constexpr const char* key = "sketchstage";
 constexpr std::size_t max_bumps = max_deformation_bumps;
 
-std::string text(double v) {
-  char out[32];
-  std::snprintf(out, sizeof out, "%g", v);
-  return out;
-}
-
-class Reader {
- public:
-  explicit Reader(const std::string& file) : file_(file) {}
-
-  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const { gltf::fail(file_, pointer, what); }
-
-  // The member's number, range-checked; `fallback` when absent.
-  double number(const ordered_json& object, const std::string& at, const char* name, double lo, double hi, double fallback) const {
-    const auto it = object.find(name);
-    if (it == object.end()) return fallback;
-    const std::string p = at + "/" + name;
-    if (!it->is_number()) fail(p, "expected a number");
-    const double v = it->get<double>();
-    if (!(std::isfinite(v) && v >= lo && v <= hi)) fail(p, "value " + it->dump() + " is outside " + text(lo) + " to " + text(hi));
-    return v;
-  }
-
-  const ordered_json* object(const ordered_json& parent, const std::string& at, const char* name) const {
-    const auto it = parent.find(name);
-    if (it == parent.end()) return nullptr;
-    if (!it->is_object()) fail(at + "/" + name, "expected an object");
-    return &*it;
-  }
-
- private:
-  const std::string& file_;
-};
-
-BuildingDeformation read_deformation(const Reader& r, const ordered_json& d, const std::string& at) {
+BuildingDeformation read_deformation(const ExtrasReader& r, const ordered_json& d, const std::string& at) {
   BuildingDeformation out;
   out.stretch = r.number(d, at, "stretch", 0.1, 10.0, 1.0);
   out.bend_angle_deg = r.number(d, at, "bend_angle_deg", -180.0, 180.0, 0.0);
@@ -75,10 +40,6 @@ BuildingDeformation read_deformation(const Reader& r, const ordered_json& d, con
   return out;
 }
 
-ordered_json parse_extras(const std::string& extras_json) {
-  return extras_json.empty() ? ordered_json() : ordered_json::parse(extras_json);
-}
-
 }  // namespace
 
 BuildingSettings read_building_settings(const std::string& extras_json, const std::string& node_pointer,
@@ -86,7 +47,7 @@ BuildingSettings read_building_settings(const std::string& extras_json, const st
   BuildingSettings out;
   const ordered_json extras = parse_extras(extras_json);
   if (!extras.is_object()) return out;  // glTF allows any extras; only an object can hold ours
-  const Reader r(file);
+  const ExtrasReader r(file);
   const std::string at = node_pointer + "/extras";
   const ordered_json* s = r.object(extras, at, key);
   if (s == nullptr) return out;

@@ -3,6 +3,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -124,6 +125,7 @@ PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::s
     }
   }
   if (out.viewpoints.empty()) out.viewpoints = framing_viewpoints(out);
+  out.site = read_site_location(scene.extras_json, scene.extras_pointer, file);
   return out;
 }
 
@@ -154,6 +156,17 @@ std::string cameras(const PresentationScene& scene) {
   return text;
 }
 
+// ", at 48.85 N 2.35 E (UTC+2, north 0 degrees)", or nothing without a site.
+std::string site_text(const PresentationScene& scene) {
+  if (!scene.site) return "";
+  const SiteLocation& s = *scene.site;
+  char text[128];
+  std::snprintf(text, sizeof text, ", at %.4g %s %.4g %s (UTC%+g, north %g degrees)", std::abs(s.latitude_deg),
+                s.latitude_deg < 0.0 ? "S" : "N", std::abs(s.longitude_deg), s.longitude_deg < 0.0 ? "W" : "E",
+                s.utc_offset_hours, s.north_deg);
+  return text;
+}
+
 }  // namespace
 
 std::string scene_summary(const PresentationScene& scene) {
@@ -161,7 +174,7 @@ std::string scene_summary(const PresentationScene& scene) {
   return count(scene.file_node_count, "node", "nodes") + ", " + count(scene.buildings.size(), "building", "buildings") + ", " +
          std::to_string(scene.scenery.size()) + " scenery, " + cameras(scene) + ", " +
          count(scene.file_light_count, "light", "lights") + (scene.sun.from_file ? " (sun from the file)" : " (default sun)") + ", " +
-         count(scene.triangle_count(), "triangle", "triangles");
+         count(scene.triangle_count(), "triangle", "triangles") + site_text(scene);
 }
 
 }  // namespace sks::game

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "components/sun.hpp"
 #include "components/viewpoint.hpp"
 #include "engine/gltf/gltf_scene.hpp"
+#include "game/scene/site_settings.hpp"
 
 namespace sks::game {
 
@@ -38,6 +40,7 @@ struct PresentationScene {
   std::vector<SceneScenery> scenery;     // by node index
   std::vector<Viewpoint> viewpoints;     // by node index, `order` 0, 1, ...; framed ones without cameras
   Sun sun;
+  std::optional<SiteLocation> site;      // where on Earth, when the scene says
 
   std::size_t triangle_count() const;
 };

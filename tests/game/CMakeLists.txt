@@ -92,6 +92,18 @@ add_test(NAME cli_render_a_framed_viewpoint_by_name
 set_tests_properties(cli_render_a_framed_viewpoint_by_name PROPERTIES PASS_REGULAR_EXPRESSION "viewpoint 3 'back' rendered")
 add_test(NAME cli_render_the_demo_site_framed COMMAND ${cli} render ${demo_site} --viewpoint auto --out ${cli_dir}/auto.png --size 96x54)
 set_tests_properties(cli_render_the_demo_site_framed PROPERTIES PASS_REGULAR_EXPRESSION "viewpoint 0 'overview' rendered")
+# Shadow studies: the sun where it stands at a date and time; refused at night, or with no place.
+add_test(NAME cli_render_places_the_sun
+         COMMAND ${cli} render ${demo_site} --viewpoint back --sun 2026-06-21T15:00 --lat 48.85 --lon 2.35 --tz 2
+                 --out ${cli_dir}/sun.png --size 96x54)
+set_tests_properties(cli_render_places_the_sun PROPERTIES
+                     PASS_REGULAR_EXPRESSION "the sun at 2026-06-21T15:00: azimuth 2[0-9][0-9]\\.[0-9][0-9] degrees from north, elevation [3-6][0-9]\\.")
+add_test(NAME cli_render_refuses_a_sun_below_the_horizon
+         COMMAND ${cli} render ${demo_site} --sun 2026-12-21T22:00 --lat 48.85 --lon 2.35 --out ${cli_dir}/night.png)
+set_tests_properties(cli_render_refuses_a_sun_below_the_horizon PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--sun 2026-12-21T22:00: the sun is down then \\([0-9.]+ degrees below the horizon\\)")
+add_test(NAME cli_render_asks_where_the_site_is COMMAND ${cli} render ${demo_site} --sun 2026-06-21T15:00 --out ${cli_dir}/where.png)
+set_tests_properties(cli_render_asks_where_the_site_is PROPERTIES PASS_REGULAR_EXPRESSION "give --lat and --lon")
 add_test(NAME cli_render_names_the_viewpoints_it_has COMMAND ${cli} render ${demo_site} --viewpoint nowhere --out ${cli_dir}/nowhere.png)
 set_tests_properties(cli_render_names_the_viewpoints_it_has PROPERTIES
                      PASS_REGULAR_EXPRESSION "--viewpoint nowhere: the scene has 4 viewpoints \\(0 to 3, a name, or auto\\)")

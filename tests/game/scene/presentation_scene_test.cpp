@@ -63,6 +63,44 @@ TEST_F(PresentationSceneTest, AFileWithoutCamerasGetsFramedViewpoints) {
             "(default sun), 2 triangles");
 }
 
+TEST_F(PresentationSceneTest, TheScenesSiteSaysWhereOnEarthItStands) {
+  json doc = test::quad_gltf();
+  doc["scenes"][0]["extras"] = {{"sketchstage", {{"site", {{"latitude", 48.85}, {"longitude", 2.35}, {"north_deg", 12.5}}}}}};
+  test::write_text(dir_ / "s.gltf", doc.dump());
+  const PresentationScene scene = load_presentation_scene(dir_ / "s.gltf");
+  ASSERT_TRUE(scene.site.has_value());
+  EXPECT_DOUBLE_EQ(scene.site->latitude_deg, 48.85);
+  EXPECT_DOUBLE_EQ(scene.site->longitude_deg, 2.35);
+  EXPECT_DOUBLE_EQ(scene.site->utc_offset_hours, 0.0) << "the nominal zone of 2.35 E";
+  EXPECT_DOUBLE_EQ(scene.site->north_deg, 12.5);
+  EXPECT_NE(scene_summary(scene).find(", at 48.85 N 2.35 E (UTC+0, north 12.5 degrees)"), std::string::npos) << scene_summary(scene);
+
+  doc["scenes"][0]["extras"]["sketchstage"]["site"]["utc_offset_hours"] = -3.5;
+  doc["scenes"][0]["extras"]["sketchstage"]["site"]["latitude"] = -33.9;
+  test::write_text(dir_ / "s.gltf", doc.dump());
+  EXPECT_DOUBLE_EQ(load_presentation_scene(dir_ / "s.gltf").site->utc_offset_hours, -3.5);
+}
+
+TEST_F(PresentationSceneTest, ABadSiteNamesThePlaceOfItsFault) {
+  const std::vector<std::pair<json, std::string>> cases = {
+      {{{"longitude", 2.35}}, "/scenes/0/extras/sketchstage/site/latitude: missing"},
+      {{{"latitude", 95}, {"longitude", 2.35}}, "/scenes/0/extras/sketchstage/site/latitude: value 95 is outside -90 to 90"},
+      {{{"latitude", 48}, {"longitude", "east"}}, "/scenes/0/extras/sketchstage/site/longitude: expected a number"},
+      {{{"latitude", 48}, {"longitude", 2}, {"utc_offset_hours", 15}}, "/scenes/0/extras/sketchstage/site/utc_offset_hours: value 15 is outside -12 to 14"},
+  };
+  for (const auto& [site, fault] : cases) {
+    json doc = test::quad_gltf();
+    doc["scenes"][0]["extras"] = {{"sketchstage", {{"site", site}}}};
+    test::write_text(dir_ / "s.gltf", doc.dump());
+    try {
+      load_presentation_scene(dir_ / "s.gltf");
+      ADD_FAILURE() << "accepted " << site.dump();
+    } catch (const gltf::GltfError& e) {
+      EXPECT_NE(std::string(e.what()).find(fault), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST_F(PresentationSceneTest, TheSunIsTheFirstDirectionalLight) {
   json doc = test::quad_gltf();
   doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}}, {{"type", "directional"}, {"intensity", 2.5}}};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -10,18 +11,23 @@
 #include <string>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "components/building.hpp"
 #include "components/deformed_mesh.hpp"
 #include "components/scene_mesh.hpp"
 #include "components/selected.hpp"
+#include "components/scenery.hpp"
 #include "components/sun.hpp"
+#include "engine/core/vertex_normals.hpp"
 #include "engine/gfx/image_io.hpp"
 #include "engine/platform/headless_context.hpp"
 #include "game/scene/auto_framing.hpp"
 #include "game/scene/presentation_scene.hpp"
 #include "game/scene/scene_setup.hpp"
 #include "systems/render/scene_camera.hpp"
+#include "systems/sun/civil_time.hpp"
+#include "systems/sun/solar_position.hpp"
 
 namespace sks::render {
 namespace {
@@ -261,6 +267,78 @@ TEST(CameraLessSiteRendering, TheFramedOverviewShowsEveryBuildingLarge) {
   EXPECT_LT(hi_y, height - 1) << "no building cut off at the picture's edge";
   EXPECT_GT(std::max(double(hi_x - lo_x) / width, double(hi_y - lo_y) / height), 0.7) << "the site spans most of the picture";
   EXPECT_GT(covered, width * height / 8) << "the buildings fill a good share of it";
+}
+
+// A box from `lo` to `hi` as a closed mesh (outward faces, counter-clockwise from outside).
+SceneMesh box_mesh(glm::vec3 lo, glm::vec3 hi) {
+  SceneMesh m;
+  const auto corner = [&](int c) { return glm::vec3{c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z}; };
+  // Each face's corners counter-clockwise seen from outside.
+  const int faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& f : faces) {
+    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    for (const int c : f) m.positions.push_back(corner(c));
+    for (const std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+  }
+  m.normals = vertex_normals(m.positions, m.indices);
+  return m;
+}
+
+// A tower's shadow, seen from straight above, points away from the sun where the solar position
+// puts it, and is as long as its height over the tangent of the sun's elevation: Paris on a June
+// morning (the sun in the east) and on a December noon (low in the south).
+TEST(SunPlacedShadows, PointWhereTheSolarPositionSays) {
+  game::PresentationScene site;
+  SceneMesh ground;
+  ground.positions = {{-60, 0, -60}, {-60, 0, 60}, {60, 0, 60}, {60, 0, -60}};
+  ground.indices = {0, 1, 2, 0, 2, 3};
+  ground.normals = vertex_normals(ground.positions, ground.indices);
+  site.scenery.push_back(game::SceneScenery{Scenery{0, "ground"}, ground});
+  game::SceneBuilding tower;
+  tower.building.name = "tower";
+  tower.mesh = box_mesh({-2, 0, -2}, {2, 10, 2});
+  site.buildings.push_back(tower);
+  Viewpoint above;  // straight down, north (-z) up the picture, east (+x) to the right
+  above.orthographic = true;
+  above.xmag = above.ymag = 40.0f;
+  above.position = {0, 100, 0};
+  above.orientation = glm::angleAxis(-0.5f * 3.14159265f, glm::vec3(1, 0, 0));
+  above.znear = 1.0f;
+  above.zfar = 200.0f;
+  site.viewpoints = {above};
+  const int size = 320;
+  platform::HeadlessContext context({size, size});
+  for (const char* when : {"2026-06-21T09:00", "2026-12-21T12:00"}) {
+    const sun::SolarPosition position = sun::solar_position(sun::julian_day(sun::parse_civil_time(when), 1.0), {48.85, 2.35});
+    site.sun.direction = glm::vec3(sun::sunlight_direction(position, 0.0));
+    ecs::World world;
+    game::add_scene_to_world(world, site);
+    SceneRenderer renderer(context.gl(), 2048);
+    renderer.render(world, size, size, options(false, 0u));
+    const gfx::Rgba8Image lit = context.read_pixels();
+    renderer.render(world, size, size, options(true, 0u));
+    const gfx::Rgba8Image shadowed = context.read_pixels();
+    // The shadow: ground pixels (outside the tower's own square) that the shadow pass visibly darkened.
+    const float metres_per_pixel = 80.0f / static_cast<float>(size);
+    glm::dvec2 sum{0.0};
+    int count = 0;
+    float reach = 0.0f;
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        const glm::vec2 ground_at = (glm::vec2(static_cast<float>(x), static_cast<float>(y)) + 0.5f) * metres_per_pixel - 40.0f;  // x, z
+        if (std::abs(ground_at.x) <= 2.5f && std::abs(ground_at.y) <= 2.5f) continue;
+        if (luminance(lit.pixel(x, y)) - luminance(shadowed.pixel(x, y)) < 8) continue;  // a low sun shades little
+        sum += glm::dvec2(ground_at);
+        ++count;
+        reach = std::max(reach, glm::length(ground_at));
+      }
+    ASSERT_GT(count, 100) << when << ": a shadow on the ground";
+    const glm::vec2 away = glm::normalize(glm::vec2(site.sun.direction.x, site.sun.direction.z));
+    const glm::vec2 seen = glm::normalize(glm::vec2(sum / static_cast<double>(count)));
+    EXPECT_GT(glm::dot(away, seen), std::cos(5.0f * 3.14159265f / 180.0f)) << when << ": within 5 degrees of away from the sun";
+    const float length = 10.0f / std::tan(static_cast<float>(position.elevation_deg) * 3.14159265f / 180.0f);
+    EXPECT_NEAR(reach, length, 0.15f * length + 3.0f) << when << ": as long as the sun's height makes it";
+  }
 }
 
 // Golden images (tests/systems/render/golden): small, compared with a tolerance so that another
