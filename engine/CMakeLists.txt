@@ -21,6 +21,7 @@ add_library(sketchstage_engine STATIC
   core/atomic_file.cpp
   core/content_hash.cpp
   core/portable_math.cpp
+  core/civil_time.cpp
   core/vertex_normals.cpp
   sim/verify.cpp
 )

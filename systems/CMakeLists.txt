@@ -55,8 +55,8 @@ add_library(sketchstage_systems STATIC
   camera/walkthrough_keys.cpp
   camera/free_orbit.cpp
   presentation/screen_projection.cpp
-  sun/civil_time.cpp
   sun/solar_position.cpp
+  sun/sun_clock_system.cpp
   presentation/id_buffer.cpp
   dispatch/building_operators.cpp
   dispatch/operator_dispatch.cpp

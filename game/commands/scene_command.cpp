@@ -18,7 +18,7 @@
 #include "game/scene/scene_setup.hpp"
 #include "systems/building/building_shape_system.hpp"
 #include "systems/render/scene_renderer.hpp"
-#include "systems/sun/civil_time.hpp"
+#include "engine/core/civil_time.hpp"
 #include "systems/sun/solar_position.hpp"
 
 namespace sks::game {
@@ -58,9 +58,10 @@ std::uint32_t chosen_viewpoint(PresentationScene& scene, const SceneImageOptions
   return index;
 }
 
-// Puts the scene's sun where it stands at --sun on the site's clock; the file's light keeps its
-// colour and strength. Refused where no place is known or the sun is down then.
-std::optional<sun::SolarPosition> place_sun(PresentationScene& scene, const SceneImageOptions& options) {
+// Puts the scene's sun where it stands at --sun (or the site's own time) on the site's clock; the
+// file's light keeps its colour and strength. Refused where no place is known or the sun is down.
+std::optional<sun::SolarPosition> place_sun(PresentationScene& scene, SceneImageOptions options) {
+  if (options.sun_time.empty() && scene.site && scene.site->time) options.sun_time = civil_time_text(*scene.site->time);
   if (options.sun_time.empty()) return std::nullopt;
   SiteLocation site = scene.site.value_or(SiteLocation{});
   const bool placed = scene.site.has_value() || (options.latitude_deg && options.longitude_deg);
@@ -71,14 +72,14 @@ std::optional<sun::SolarPosition> place_sun(PresentationScene& scene, const Scen
   if (options.longitude_deg) site.longitude_deg = *options.longitude_deg;
   site.utc_offset_hours = options.utc_offset_hours.value_or(scene.site ? site.utc_offset_hours : std::round(site.longitude_deg / 15.0));
   if (options.north_deg) site.north_deg = *options.north_deg;
-  sun::CivilTime when;
+  CivilTime when;
   try {
-    when = sun::parse_civil_time(options.sun_time);
+    when = parse_civil_time(options.sun_time);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error("--sun " + std::string(e.what()));
   }
   const sun::SolarPosition position =
-      sun::solar_position(sun::julian_day(when, site.utc_offset_hours), {site.latitude_deg, site.longitude_deg});
+      sun::solar_position(julian_day(when, site.utc_offset_hours), {site.latitude_deg, site.longitude_deg});
   if (position.elevation_deg <= 0.0) {
     char why[96];
     std::snprintf(why, sizeof why, "the sun is down then (%.1f degrees below the horizon)", -position.elevation_deg);
@@ -102,6 +103,7 @@ int run_scene_render(const SceneImageOptions& options) {
   PresentationScene scene = load_presentation_scene(options.scene_path);
   const std::uint32_t viewpoint = chosen_viewpoint(scene, options);
   const std::optional<sun::SolarPosition> sun_position = place_sun(scene, options);
+  const std::string sun_time = sun_position && options.sun_time.empty() ? civil_time_text(*scene.site->time) : options.sun_time;
   ecs::World world;
   add_scene_to_world(world, scene);
   systems::shape_buildings(world);  // the buildings as the file's deformations shape them
@@ -132,7 +134,7 @@ int run_scene_render(const SceneImageOptions& options) {
               options.out_path.c_str(), exr ? "OpenEXR, linear float" : "PNG, sRGB");
   if (sun_position)
     std::printf("%s: the sun at %s: azimuth %.2f degrees from north, elevation %.2f\n", options.scene_path.c_str(),
-                options.sun_time.c_str(), sun_position->azimuth_deg, sun_position->elevation_deg);
+                sun_time.c_str(), sun_position->azimuth_deg, sun_position->elevation_deg);
   return 0;
 }
 

@@ -1,6 +1,7 @@
 #include "game/scene/site_settings.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "game/scene/extras_reader.hpp"
 
@@ -24,6 +25,14 @@ std::optional<SiteLocation> read_site_location(const std::string& scene_extras_j
   out.longitude_deg = r.number(*site, sp, "longitude", -180.0, 180.0, 0.0);
   out.utc_offset_hours = r.number(*site, sp, "utc_offset_hours", -12.0, 14.0, std::round(out.longitude_deg / 15.0));
   out.north_deg = r.number(*site, sp, "north_deg", -360.0, 360.0, 0.0);
+  if (const auto time = site->find("time"); time != site->end()) {
+    if (!time->is_string()) r.fail(sp + "/time", "expected a date and time like \"2026-06-21T15:00\"");
+    try {
+      out.time = parse_civil_time(time->get<std::string>());
+    } catch (const std::invalid_argument& e) {
+      r.fail(sp + "/time", e.what());
+    }
+  }
   return out;
 }
 

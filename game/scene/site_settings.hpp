@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "engine/core/civil_time.hpp"
+
 namespace sks::game {
 
 struct SiteLocation {
@@ -12,6 +14,7 @@ struct SiteLocation {
   double longitude_deg = 0.0;     // east positive
   double utc_offset_hours = 0.0;  // the site's standard clock; absent: the nominal zone, longitude / 15
   double north_deg = 0.0;         // true north turned from the scene's -z, clockwise seen from above
+  std::optional<CivilTime> time;  // a time to study: the sun stands where it is then, not the file's light
 };
 
 // Nothing when the scene's extras hold no `sketchstage.site`; faults name the file and pointer.

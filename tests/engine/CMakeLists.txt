@@ -8,6 +8,7 @@ sketchstage_test(engine_tests
     core/prng_test.cpp
     core/atomic_file_test.cpp
     core/portable_math_test.cpp
+    core/civil_time_test.cpp
     core/vertex_normals_test.cpp
     time/fixed_timestep_test.cpp
     input/quantize_test.cpp

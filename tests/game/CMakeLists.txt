@@ -16,7 +16,7 @@ sketchstage_test(game_tests
     commands/script_command_test.cpp
     commands/present_command_test.cpp
     save_reload_property_test.cpp
-  LIBS sketchstage_game)
+  LIBS sketchstage_game nlohmann_json::nlohmann_json)
 add_subdirectory(scene)
 
 add_executable(game_window_tests window_replay_test.cpp window_playback_test.cpp)

@@ -3,12 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <span>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "components/building.hpp"
 #include "components/deformed_mesh.hpp"
 #include "components/gesture.hpp"
 #include "components/presentation_camera.hpp"
 #include "components/presentation_mode.hpp"
+#include "components/site_clock.hpp"
+#include "components/sun.hpp"
 #include "components/stroke.hpp"
 #include "components/viewpoint.hpp"
 #include "engine/core/atomic_file.hpp"
@@ -99,6 +105,37 @@ TEST(PresentationSession, ARecordedPresentationVerifiesAndNamesAChangedScene) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("has changed since it was recorded"), std::string::npos) << e.what();
   }
+}
+
+// A site that says where it stands and when to study it: the presentation opens with the sun
+// where it is then, T moves it on an hour, and the session replays bit for bit.
+TEST(PresentationSession, ASitesTimeOfDayPlacesTheSunAndTMovesItInAReplayableSession) {
+  test::TempDir dir;
+  const std::vector<std::uint8_t> bytes = read_whole_file(site);
+  nlohmann::json doc = nlohmann::json::parse(bytes.begin(), bytes.end());
+  doc["scenes"][0]["extras"]["sketchstage"]["site"] = {{"latitude", 48.85}, {"longitude", 2.35}, {"utc_offset_hours", 2},
+                                                       {"time", "2026-06-21T09:00"}};
+  const std::filesystem::path copy = dir / "site.gltf";
+  const std::string text = doc.dump();
+  write_file_atomically(copy, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+  std::filesystem::copy_file(site.parent_path() / "demo_site.bin", dir / "demo_site.bin");
+  const PresentationScene scene = load_presentation_scene(copy);
+  const glm::vec3 file_light = scene.sun.direction;
+  const std::filesystem::path journal_path = dir / "study.ssrec";
+  {
+    Simulation s = make_presentation_simulation(0, scene, test::shipped_gestures());
+    const glm::vec3 at_nine = s.world().read_singleton<Sun>()->direction;
+    EXPECT_NE(at_nine, file_light) << "the site's time, not the file's light";
+    EXPECT_LT(at_nine.x, -0.8f) << "a morning sun in the east shines west";
+    test::record_presentation(s, copy, "at 3 key T\nat 4 key T\nat 20 end\n", journal_path);
+    EXPECT_EQ(s.world().read_singleton<SiteClock>()->hour, 11);
+    EXPECT_EQ(s.world().read_singleton<PresentationMode>()->feedback.rfind("sun 2026-06-21T11:00", 0), 0u);
+  }
+  const SessionInput input = load_session_input(journal_path.string());
+  Simulation replay = make_session_simulation(input);
+  const VerifyReport report = verify_journal(*input.journal, replay);
+  EXPECT_FALSE(report.divergence.has_value()) << describe(*report.divergence);
+  EXPECT_EQ(replay.world().read_singleton<SiteClock>()->hour, 11);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@
 #include "game/scene/presentation_scene.hpp"
 #include "game/scene/scene_setup.hpp"
 #include "systems/render/scene_camera.hpp"
-#include "systems/sun/civil_time.hpp"
+#include "engine/core/civil_time.hpp"
 #include "systems/sun/solar_position.hpp"
 
 namespace sks::render {
@@ -309,7 +309,7 @@ TEST(SunPlacedShadows, PointWhereTheSolarPositionSays) {
   const int size = 320;
   platform::HeadlessContext context({size, size});
   for (const char* when : {"2026-06-21T09:00", "2026-12-21T12:00"}) {
-    const sun::SolarPosition position = sun::solar_position(sun::julian_day(sun::parse_civil_time(when), 1.0), {48.85, 2.35});
+    const sun::SolarPosition position = sun::solar_position(julian_day(parse_civil_time(when), 1.0), {48.85, 2.35});
     site.sun.direction = glm::vec3(sun::sunlight_direction(position, 0.0));
     ecs::World world;
     game::add_scene_to_world(world, site);

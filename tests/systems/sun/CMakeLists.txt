@@ -1,5 +1,5 @@
 sketchstage_test(sun_tests
   SOURCES
-    civil_time_test.cpp
     solar_position_test.cpp
+    sun_clock_system_test.cpp
   LIBS sketchstage_systems)

@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "systems/sun/civil_time.hpp"
+#include "engine/core/civil_time.hpp"
 
 namespace sks::sun {
 namespace {

@@ -1,9 +1,9 @@
-#include "systems/sun/civil_time.hpp"
+#include "engine/core/civil_time.hpp"
 
 #include <cstdio>
 #include <stdexcept>
 
-namespace sks::sun {
+namespace sks {
 
 namespace {
 
@@ -103,4 +103,4 @@ CivilTime add_minutes(const CivilTime& t, int minutes) {
   return out;
 }
 
-}  // namespace sks::sun
+}  // namespace sks

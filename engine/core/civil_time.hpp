@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-namespace sks::sun {
+namespace sks {
 
 struct CivilTime {
   int year = 2000;
@@ -32,4 +32,4 @@ double julian_day(const CivilTime& time, double utc_offset_hours);
 // `time` moved on by `minutes` (negative: back), across days, months and years.
 CivilTime add_minutes(const CivilTime& time, int minutes);
 
-}  // namespace sks::sun
+}  // namespace sks

@@ -1,10 +1,10 @@
-#include "systems/sun/civil_time.hpp"
+#include "engine/core/civil_time.hpp"
 
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
-namespace sks::sun {
+namespace sks {
 namespace {
 
 TEST(CivilTime, ReadsWhatPresentersWrite) {
@@ -50,4 +50,4 @@ TEST(CivilTime, MinutesCarryAcrossDaysMonthsAndYears) {
 }
 
 }  // namespace
-}  // namespace sks::sun
+}  // namespace sks
