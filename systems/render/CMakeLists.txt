@@ -10,6 +10,7 @@ add_library(sketchstage_render STATIC
   hud_line.cpp
   label_placement.cpp
   shown_geometry.cpp
+  atmosphere.cpp
   light_frustum.cpp
   scene_camera.cpp
   shadow_map.cpp

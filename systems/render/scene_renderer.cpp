@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "components/selected.hpp"
@@ -45,6 +46,7 @@ SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
     : api_(api),
       shadow_program_(api, "scene shadow pass", shaders::shadow_vertex, shaders::shadow_fragment),
       lit_program_(api, "scene lit pass", shaders::lit_vertex, shaders::lit_fragment),
+      sky_program_(api, "scene sky pass", shaders::sky_vertex, shaders::sky_fragment),
       shadow_light_uniform_(shadow_program_.uniform("u_light")),
       lit_{lit_program_.uniform("u_view_projection"), lit_program_.uniform("u_shadow_map"),
            lit_program_.uniform("u_light"),           lit_program_.uniform("u_shadow_texel"),
@@ -53,7 +55,15 @@ SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
            lit_program_.uniform("u_sky"),             lit_program_.uniform("u_ground"),
            lit_program_.uniform("u_base_colour"),     lit_program_.uniform("u_camera"),
            lit_program_.uniform("u_highlight"),       lit_program_.uniform("u_highlight_colour"),
+           lit_program_.uniform("u_haze"),            lit_program_.uniform("u_haze_distance"),
            lit_program_.uniform("u_linear")},
+      sky_{sky_program_.uniform("u_inverse_view_projection"), sky_program_.uniform("u_to_sun"),
+           sky_program_.uniform("u_zenith"),          sky_program_.uniform("u_horizon"),
+           sky_program_.uniform("u_sun_glow"),        sky_program_.uniform("u_sun"),
+           sky_program_.uniform("u_sky"),             sky_program_.uniform("u_ground_colour"),
+           sky_program_.uniform("u_ground_height"),   sky_program_.uniform("u_haze_distance"),
+           sky_program_.uniform("u_linear")},
+      sky_triangle_(api),
       shadow_map_(api, shadow_map_size),
       meshes_(api),
       hud_(api) {
@@ -82,7 +92,10 @@ void SceneRenderer::render_shadow_pass(const ecs::World& world) {
 
 bool SceneRenderer::update_geometry(const ecs::World& world) {
   const bool meshes_changed = meshes_.update(world);
-  if (meshes_changed) bounds_ = site_bounds(world);
+  if (meshes_changed) {
+    bounds_ = site_bounds(world);
+    ground_ = far_ground(world);
+  }
   const Sun* sun = world.read_singleton<Sun>();
   const LightFrustum frustum =
       fit_light_frustum(sun != nullptr ? sun->direction : Sun{}.direction, bounds_, shadow_map_.size());
@@ -136,6 +149,11 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   api_.ClearColor(encoded(style::sky.r), encoded(style::sky.g), encoded(style::sky.b), 1.0f);
   api_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   api_.Disable(GL_SCISSOR_TEST);
+  const SkyLook look = sky_look(to_sun);
+  const glm::vec3 sun_light = sun.color * (std::max(sun.intensity, 0.0f) / style::reference_sun_lux);
+  const glm::vec3 sky_light = glm::vec3(style::sky_light.r, style::sky_light.g, style::sky_light.b) * (0.15f + 0.85f * look.daylight);
+  const glm::mat4 view_projection = camera.projection * camera.view;
+  draw_sky(view_projection, to_sun, sun_light, look, sky_light, options.linear);
   api_.Enable(GL_DEPTH_TEST);
   api_.DepthFunc(GL_LESS);
   api_.Enable(GL_CULL_FACE);
@@ -147,14 +165,16 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   api_.Uniform1i(lit_.shadow_map, 0);
   api_.Uniform1i(lit_.shadows, options.shadows ? 1 : 0);
   api_.Uniform1i(lit_.linear, options.linear ? 1 : 0);
-  set(api_, lit_.view_projection, camera.projection * camera.view);
+  set(api_, lit_.view_projection, view_projection);
   set(api_, lit_.light, frustum_.view_projection);
   api_.Uniform1f(lit_.shadow_texel, frustum_.texel_size);
   const float step = 1.0f / static_cast<float>(shadow_map_.size());
   api_.Uniform2f(lit_.shadow_step, step, step);
   set(api_, lit_.to_sun, to_sun);
-  set(api_, lit_.sun, sun.color * (std::max(sun.intensity, 0.0f) / style::reference_sun_lux));
-  set(api_, lit_.sky, style::sky_light);
+  set(api_, lit_.sun, sun_light);
+  set(api_, lit_.sky, sky_light);
+  set(api_, lit_.haze, look.horizon);
+  api_.Uniform1f(lit_.haze_distance, haze_distance(ground_));
   set(api_, lit_.ground, style::ground_light);
   set(api_, lit_.camera, camera.position);
   set(api_, lit_.highlight_colour, style::selection);
@@ -169,6 +189,28 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   api_.UseProgram(0);
   api_.Disable(GL_CULL_FACE);
   api_.Disable(GL_DEPTH_TEST);
+}
+
+void SceneRenderer::draw_sky(const glm::mat4& view_projection, glm::vec3 to_sun, glm::vec3 sun, const SkyLook& look,
+                             glm::vec3 sky_light, bool linear) {
+  api_.Disable(GL_DEPTH_TEST);
+  api_.DepthMask(GL_FALSE);
+  sky_program_.use();
+  set(api_, sky_.inverse_view_projection, glm::inverse(view_projection));
+  set(api_, sky_.to_sun, to_sun);
+  set(api_, sky_.zenith, look.zenith);
+  set(api_, sky_.horizon, look.horizon);
+  set(api_, sky_.sun_glow, look.sun_glow);
+  set(api_, sky_.sun, sun);
+  set(api_, sky_.sky, sky_light);
+  set(api_, sky_.ground_colour, ground_.colour);
+  api_.Uniform1f(sky_.ground_height, ground_.height);
+  api_.Uniform1f(sky_.haze_distance, haze_distance(ground_));
+  api_.Uniform1i(sky_.linear, linear ? 1 : 0);
+  api_.BindVertexArray(sky_triangle_.id());
+  api_.DrawArrays(GL_TRIANGLES, 0, 3);
+  api_.BindVertexArray(0);
+  api_.DepthMask(GL_TRUE);
 }
 
 float SceneRenderer::highlight(const ecs::World& world, ecs::Entity entity) const {

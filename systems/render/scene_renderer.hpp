@@ -15,6 +15,8 @@
 #include "engine/ecs/world.hpp"
 #include "engine/gfx/gl.hpp"
 #include "engine/gfx/shader_program.hpp"
+#include "engine/gfx/gl_objects.hpp"
+#include "systems/render/atmosphere.hpp"
 #include "systems/render/hud_line.hpp"
 #include "systems/render/light_frustum.hpp"
 #include "systems/render/scene_mesh_buffers.hpp"
@@ -64,24 +66,34 @@ class SceneRenderer {
  private:
   struct LitUniforms {
     GLint view_projection, shadow_map, light, shadow_texel, shadow_step, shadows, to_sun, sun, sky, ground,
-        base_colour, camera, highlight, highlight_colour, linear;
+        base_colour, camera, highlight, highlight_colour, haze, haze_distance, linear;
+  };
+  struct SkyUniforms {
+    GLint inverse_view_projection, to_sun, zenith, horizon, sun_glow, sun, sky, ground_colour, ground_height, haze_distance,
+        linear;
   };
 
   // Uploads what changed; true when the shadow map must be rendered again.
   bool update_geometry(const ecs::World& world);
   void draw_shadow_map();
   void draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options);
+  void draw_sky(const glm::mat4& view_projection, glm::vec3 to_sun, glm::vec3 sun, const SkyLook& look, glm::vec3 sky_light,
+                bool linear);
   float highlight(const ecs::World& world, ecs::Entity entity) const;
 
   const gl::Api& api_;
   gfx::ShaderProgram shadow_program_;
   gfx::ShaderProgram lit_program_;
+  gfx::ShaderProgram sky_program_;
   GLint shadow_light_uniform_;
   LitUniforms lit_;
+  SkyUniforms sky_;
+  gfx::VertexArray sky_triangle_;  // empty: the sky's vertices come from gl_VertexID
   ShadowMap shadow_map_;
   SceneMeshBuffers meshes_;
   HudLine hud_;
   SiteBounds bounds_;
+  FarGround ground_;
   LightFrustum frustum_;
   bool shadow_map_current_ = false;
   SceneFrameStats stats_;

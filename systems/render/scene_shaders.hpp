@@ -1,7 +1,8 @@
 #pragma once
-// GLSL for the presentation scene: a depth-only pass from the sun into the shadow map, and one
-// lit pass (Lambert sun with 3x3 PCF shadows, a hemisphere sky term, the selection's tint and
-// rim) that writes sRGB, since the default framebuffers we draw into are not sRGB-capable.
+// GLSL for the presentation scene: a depth-only pass from the sun into the shadow map, the sky
+// and the endless ground under it (systems/render/atmosphere.hpp), and one lit pass (Lambert sun
+// with 3x3 PCF shadows, a hemisphere sky term, haze by distance, the selection's tint and rim)
+// that writes sRGB, since the default framebuffers we draw into are not sRGB-capable.
 
 namespace sks::render::shaders {
 
@@ -13,6 +14,59 @@ void main() { gl_Position = u_light * vec4(a_position, 1.0); }
 
 inline constexpr const char* shadow_fragment = R"glsl(#version 330 core
 void main() {}
+)glsl";
+
+// One triangle over the whole viewport; each pixel's view ray from the inverse view-projection,
+// so perspective and orthographic cameras alike see the sky above and the ground below.
+inline constexpr const char* sky_vertex = R"glsl(#version 330 core
+out vec2 v_ndc;
+void main() {
+  vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  v_ndc = p;
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)glsl";
+
+// Below the horizon the ray meets the ground plane, lit as flat ground is (without shadows: the
+// site's casters stand on the site's own ground) and hazed by its distance as the lit pass hazes.
+inline constexpr const char* sky_fragment = R"glsl(#version 330 core
+in vec2 v_ndc;
+uniform mat4 u_inverse_view_projection;
+uniform vec3 u_to_sun;
+uniform vec3 u_zenith;
+uniform vec3 u_horizon;
+uniform vec3 u_sun_glow;
+uniform vec3 u_sun;               // irradiance, linear
+uniform vec3 u_sky;
+uniform vec3 u_ground_colour;
+uniform float u_ground_height;
+uniform float u_haze_distance;
+uniform int u_linear;
+out vec4 frag_colour;
+
+vec3 srgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+void main() {
+  vec4 near = u_inverse_view_projection * vec4(v_ndc, -1.0, 1.0);
+  vec4 middle = u_inverse_view_projection * vec4(v_ndc, 0.0, 1.0);
+  vec3 origin = near.xyz / near.w;
+  vec3 ray = normalize(middle.xyz / middle.w - origin);
+  vec3 colour;
+  if (ray.y < 0.0 && origin.y > u_ground_height) {
+    float distance = (u_ground_height - origin.y) / ray.y;
+    vec3 ground = u_ground_colour * (u_sky + u_sun * max(u_to_sun.y, 0.0));
+    colour = mix(ground, u_horizon, 1.0 - exp(-distance / u_haze_distance));
+  } else {
+    colour = mix(u_horizon, u_zenith, sqrt(max(ray.y, 0.0)));
+    float toward = max(dot(ray, u_to_sun), 0.0);
+    colour += u_sun_glow * pow(toward, 12.0);
+    colour += vec3(6.0) * smoothstep(0.99996, 0.99999, toward) * step(0.0, u_to_sun.y);  // the disc, half a degree
+  }
+  frag_colour = vec4(u_linear != 0 ? colour : srgb(colour), 1.0);
+}
 )glsl";
 
 inline constexpr const char* lit_vertex = R"glsl(#version 330 core
@@ -49,6 +103,8 @@ uniform vec3 u_base_colour;
 uniform vec3 u_camera;
 uniform float u_highlight;        // 0..1
 uniform vec3 u_highlight_colour;
+uniform vec3 u_haze;              // the horizon's colour
+uniform float u_haze_distance;
 uniform int u_linear;             // 1: linear light out (float targets), 0: sRGB
 
 out vec4 frag_colour;
@@ -83,6 +139,7 @@ void main() {
     colour = mix(colour, u_highlight_colour * (0.4 + 0.6 * n_dot_l * shadow), 0.35 * u_highlight);
     colour += u_highlight_colour * rim * 0.8 * u_highlight;
   }
+  colour = mix(colour, u_haze, 1.0 - exp(-length(v_world - u_camera) / u_haze_distance));
   frag_colour = vec4(u_linear != 0 ? colour : srgb(colour), 1.0);
 }
 )glsl";

@@ -269,6 +269,51 @@ TEST(CameraLessSiteRendering, TheFramedOverviewShowsEveryBuildingLarge) {
   EXPECT_GT(covered, width * height / 8) << "the buildings fill a good share of it";
 }
 
+// The ground runs on to the horizon under the sky: from every viewpoint of the demo site, from
+// its framed views and from high straight above, what lies more than 5 degrees below the horizon
+// is ground (green above blue), never sky showing past the edge of the site's ground. The site's
+// ground is drawn alone, so that blue water and sky-lit walls do not count.
+TEST(SkyAndHorizon, NoSkyShowsBelowTheHorizonFromAnyViewpoint) {
+  game::PresentationScene site = game::load_presentation_scene(source_dir / "assets/scenes/demo_site.gltf");
+  Viewpoint high_above;  // 3 km up, looking straight down, north up the picture
+  high_above.name = "high above";
+  high_above.position = {0, 3000, 0};
+  high_above.orientation = glm::angleAxis(-0.5f * 3.14159265f, glm::vec3(1, 0, 0));
+  std::vector<Viewpoint> views = site.viewpoints;
+  for (const Viewpoint& v : game::framing_viewpoints(site)) views.push_back(v);
+  views.push_back(high_above);
+  for (std::uint32_t i = 0; i < views.size(); ++i) views[i].order = i;
+  site.viewpoints = views;
+  site.buildings.clear();
+  std::erase_if(site.scenery, [](const game::SceneScenery& s) { return s.scenery.name != "ground"; });
+  ASSERT_EQ(site.scenery.size(), 1u) << "the demo site has one ground";
+  const int width = 192, height = 108;
+  platform::HeadlessContext context({width, height});
+  ecs::World world;
+  game::add_scene_to_world(world, site);
+  SceneRenderer renderer(context.gl(), 1024);
+  for (std::uint32_t i = 0; i < views.size(); ++i) {
+    renderer.render(world, width, height, options(true, i));
+    const gfx::Rgba8Image image = context.read_pixels();
+    const SceneCamera camera = scene_camera(world, static_cast<float>(width) / static_cast<float>(height), i);
+    const glm::mat4 inverse = glm::inverse(camera.projection * camera.view);
+    int below = 0, sky_like = 0;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        const glm::vec2 ndc{(static_cast<float>(x) + 0.5f) / static_cast<float>(width) * 2.0f - 1.0f,
+                            1.0f - (static_cast<float>(y) + 0.5f) / static_cast<float>(height) * 2.0f};
+        const glm::vec4 near = inverse * glm::vec4(ndc, -1.0f, 1.0f), middle = inverse * glm::vec4(ndc, 0.0f, 1.0f);
+        const glm::vec3 ray = glm::normalize(glm::vec3(middle) / middle.w - glm::vec3(near) / near.w);
+        if (ray.y > -0.0872f) continue;  // sin(5 degrees)
+        ++below;
+        const std::uint8_t* p = image.pixel(x, y);
+        if (p[2] >= p[1]) ++sky_like;  // as blue as green or bluer
+      }
+    EXPECT_GT(below, 0) << views[i].name;
+    EXPECT_EQ(sky_like, 0) << views[i].name << ": " << sky_like << " of " << below << " pixels below the horizon look like sky";
+  }
+}
+
 // A box from `lo` to `hi` as a closed mesh (outward faces, counter-clockwise from outside).
 SceneMesh box_mesh(glm::vec3 lo, glm::vec3 hi) {
   SceneMesh m;
