@@ -153,7 +153,6 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   const glm::vec3 sun_light = sun.color * (std::max(sun.intensity, 0.0f) / style::reference_sun_lux);
   const glm::vec3 sky_light = glm::vec3(style::sky_light.r, style::sky_light.g, style::sky_light.b) * (0.15f + 0.85f * look.daylight);
   const glm::mat4 view_projection = camera.projection * camera.view;
-  draw_sky(view_projection, to_sun, sun_light, look, sky_light, options.linear);
   api_.Enable(GL_DEPTH_TEST);
   api_.DepthFunc(GL_LESS);
   api_.Enable(GL_CULL_FACE);
@@ -185,15 +184,18 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
     ++stats_.draws;
   }
   api_.BindVertexArray(0);
+  api_.Disable(GL_CULL_FACE);
+  draw_sky(view_projection, to_sun, sun_light, look, sky_light, options.linear);
   api_.BindTexture(GL_TEXTURE_2D, 0);
   api_.UseProgram(0);
-  api_.Disable(GL_CULL_FACE);
   api_.Disable(GL_DEPTH_TEST);
 }
 
 void SceneRenderer::draw_sky(const glm::mat4& view_projection, glm::vec3 to_sun, glm::vec3 sun, const SkyLook& look,
                              glm::vec3 sky_light, bool linear) {
-  api_.Disable(GL_DEPTH_TEST);
+  // Only where nothing was drawn: the depth buffer still holds the clear value there.
+  api_.Enable(GL_DEPTH_TEST);
+  api_.DepthFunc(GL_LEQUAL);
   api_.DepthMask(GL_FALSE);
   sky_program_.use();
   set(api_, sky_.inverse_view_projection, glm::inverse(view_projection));
@@ -211,6 +213,7 @@ void SceneRenderer::draw_sky(const glm::mat4& view_projection, glm::vec3 to_sun,
   api_.DrawArrays(GL_TRIANGLES, 0, 3);
   api_.BindVertexArray(0);
   api_.DepthMask(GL_TRUE);
+  api_.DepthFunc(GL_LESS);
 }
 
 float SceneRenderer::highlight(const ecs::World& world, ecs::Entity entity) const {

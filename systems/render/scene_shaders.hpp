@@ -1,7 +1,7 @@
 #pragma once
 // GLSL for the presentation scene: a depth-only pass from the sun into the shadow map, the sky
 // and the endless ground under it (systems/render/atmosphere.hpp), and one lit pass (Lambert sun
-// with 3x3 PCF shadows, a hemisphere sky term, haze by distance, the selection's tint and rim)
+// with 4-tap PCF shadows over a 3x3 footprint, a hemisphere sky term, haze by distance, the selection's tint and rim)
 // that writes sRGB, since the default framebuffers we draw into are not sRGB-capable.
 
 namespace sks::render::shaders {
@@ -16,22 +16,27 @@ inline constexpr const char* shadow_fragment = R"glsl(#version 330 core
 void main() {}
 )glsl";
 
-// One triangle over the whole viewport; each pixel's view ray from the inverse view-projection,
-// so perspective and orthographic cameras alike see the sky above and the ground below.
+// One triangle over the whole viewport at the far plane, drawn after the site where the depth
+// buffer is still clear, so covered pixels cost nothing. Each pixel's view ray comes from the
+// inverse view-projection at the near and middle depths, whose homogeneous points are linear
+// across the screen: perspective and orthographic cameras alike see the sky above, ground below.
 inline constexpr const char* sky_vertex = R"glsl(#version 330 core
-out vec2 v_ndc;
+uniform mat4 u_inverse_view_projection;
+out vec4 v_near;
+out vec4 v_middle;
 void main() {
   vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
-  v_ndc = p;
-  gl_Position = vec4(p, 0.0, 1.0);
+  v_near = u_inverse_view_projection * vec4(p, -1.0, 1.0);
+  v_middle = u_inverse_view_projection * vec4(p, 0.0, 1.0);
+  gl_Position = vec4(p, 1.0, 1.0);
 }
 )glsl";
 
 // Below the horizon the ray meets the ground plane, lit as flat ground is (without shadows: the
 // site's casters stand on the site's own ground) and hazed by its distance as the lit pass hazes.
 inline constexpr const char* sky_fragment = R"glsl(#version 330 core
-in vec2 v_ndc;
-uniform mat4 u_inverse_view_projection;
+in vec4 v_near;
+in vec4 v_middle;
 uniform vec3 u_to_sun;
 uniform vec3 u_zenith;
 uniform vec3 u_horizon;
@@ -50,10 +55,8 @@ vec3 srgb(vec3 c) {
 }
 
 void main() {
-  vec4 near = u_inverse_view_projection * vec4(v_ndc, -1.0, 1.0);
-  vec4 middle = u_inverse_view_projection * vec4(v_ndc, 0.0, 1.0);
-  vec3 origin = near.xyz / near.w;
-  vec3 ray = normalize(middle.xyz / middle.w - origin);
+  vec3 origin = v_near.xyz / v_near.w;
+  vec3 ray = normalize(v_middle.xyz / v_middle.w - origin);
   vec3 colour;
   if (ray.y < 0.0 && origin.y > u_ground_height) {
     float distance = (u_ground_height - origin.y) / ray.y;
@@ -62,7 +65,8 @@ void main() {
   } else {
     colour = mix(u_horizon, u_zenith, sqrt(max(ray.y, 0.0)));
     float toward = max(dot(ray, u_to_sun), 0.0);
-    colour += u_sun_glow * pow(toward, 12.0);
+    float t4 = toward * toward * toward * toward;
+    colour += u_sun_glow * (t4 * t4 * t4);
     colour += vec3(6.0) * smoothstep(0.99996, 0.99999, toward) * step(0.0, u_to_sun.y);  // the disc, half a degree
   }
   frag_colour = vec4(u_linear != 0 ? colour : srgb(colour), 1.0);
@@ -85,7 +89,8 @@ void main() {
 // Shadow lookups move the receiver along its normal by about a texel, more where the sun grazes
 // it (normal-offset shadows), and compare a hair closer to the light: together with the shadow
 // pass's slope-scaled polygon offset this keeps lit faces free of acne without detaching shadows.
-// Each sampler2DShadow tap is a hardware 2x2 comparison, so 3x3 taps soften edges over 1.5 texels.
+// Each sampler2DShadow tap is a hardware 2x2 comparison, so four taps half a texel apart weigh a
+// 3x3 footprint 1-2-1 in each axis: edges soften over about 1.5 texels at under half the taps.
 inline constexpr const char* lit_fragment = R"glsl(#version 330 core
 in vec3 v_world;
 in vec3 v_normal;
@@ -117,9 +122,9 @@ float lit_fraction(vec3 n, float n_dot_l) {
   if (s.z > 1.0) return 1.0;
   float depth = s.z - 0.0005;
   float sum = 0.0;
-  for (int y = -1; y <= 1; ++y)
-    for (int x = -1; x <= 1; ++x) sum += texture(u_shadow_map, vec3(s.xy + vec2(x, y) * u_shadow_step, depth));
-  return sum / 9.0;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x) sum += texture(u_shadow_map, vec3(s.xy + (vec2(x, y) - 0.5) * u_shadow_step, depth));
+  return 0.25 * sum;
 }
 
 vec3 srgb(vec3 c) {
