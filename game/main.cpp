@@ -51,6 +51,10 @@ void add_size_option(CLI::App* cmd, int& width, int& height, const char* what) {
       ->default_str("1280x720");
 }
 
+void add_msaa_option(CLI::App* cmd, int& samples) {
+  cmd->add_option("--msaa", samples, "Anti-aliasing: samples a pixel (1 turns it off)")->check(CLI::Range(1, 16))->capture_default_str();
+}
+
 // CLI::ExistingFile's check, worded as the readers word theirs ("FILE: what is wrong").
 const CLI::Validator existing_file(
     [](std::string& path) -> std::string {
@@ -91,6 +95,7 @@ int main(int argc, char** argv) {
   replay_cmd->add_flag("--headless", replay.headless, "Render off-screen (OSMesa) as fast as possible");
   replay_cmd->add_option("--frames", replay.frames_dir, "Folder to write PNG frames into");
   add_size_option(replay_cmd, replay.width, replay.height, "Frame size WxH");
+  add_msaa_option(replay_cmd, replay.msaa);
   replay_cmd->add_option("--every", replay.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   replay_cmd->add_option("--speed", replay.speed, "Playback speed in a window")->capture_default_str()->check(CLI::PositiveNumber);
 
@@ -130,6 +135,7 @@ int main(int argc, char** argv) {
   studio_cmd->add_option("--frames", studio.frames_dir, "With --script: folder to write PNG frames into");
   studio_cmd->add_option("--every", studio.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   add_size_option(studio_cmd, studio.width, studio.height, "Frame size WxH");
+  add_msaa_option(studio_cmd, studio.msaa);
   studio_cmd->add_option("--save", studio.save_path, "Contour document to write at the end (JSON); in the window, where Ctrl+S saves");
   studio_cmd->add_option("--svg", studio.svg_path, "SVG of the final contour");
   add_frame_delay_option(studio_cmd, studio.frame_delay_ms);
@@ -151,6 +157,7 @@ int main(int argc, char** argv) {
   present_cmd->add_option("--frames", present.frames_dir, "With --script: folder to write PNG frames into")->needs(present_script);
   present_cmd->add_option("--every", present.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   add_size_option(present_cmd, present.width, present.height, "Window or frame size WxH");
+  add_msaa_option(present_cmd, present.msaa);
   add_frame_delay_option(present_cmd, present.frame_delay_ms);
 
   auto* gestures_cmd = app.add_subcommand("gestures", "Train, apply and evaluate gesture recognizers");
@@ -210,6 +217,7 @@ int main(int argc, char** argv) {
     cmd->add_option("file", scene_render.scene_path, "glTF scene (.gltf or .glb)")->required()->check(existing_file);
     cmd->add_option("--out", scene_render.out_path, "Image to write: PNG, or linear-light OpenEXR for a .exr name")->required();
     add_size_option(cmd, scene_render.width, scene_render.height, "Frame size WxH");
+    add_msaa_option(cmd, scene_render.msaa);
     cmd->add_option("--viewpoint", scene_render.viewpoint,
                     "Viewpoint by number (0: the file's first camera, or the first framed one where it has none) or "
                     "name; auto: the overview framed on the buildings")->capture_default_str();

@@ -8,6 +8,7 @@ add_library(sketchstage_gfx STATIC
   shader_program.cpp
   image_io.cpp
   float_target.cpp
+  multisample_target.cpp
 )
 target_link_libraries(sketchstage_gfx
   PUBLIC sketchstage_engine

@@ -18,6 +18,8 @@ class FloatTarget {
 
   // Draws go here until another framebuffer is bound (0: the default one).
   void bind() const;
+  // For a multisampled target to resolve into.
+  GLuint framebuffer() const { return framebuffer_.id(); }
   // The pixels, top-down, after all drawing so far has finished.
   RgbaFloatImage read() const;
 

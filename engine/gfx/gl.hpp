@@ -80,6 +80,12 @@ namespace sks::gl {
   X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                    \
   X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)          \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)      \
+  X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                  \
+  X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)            \
+  X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                  \
+  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)    \
+  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                    \
   X(PFNGLDRAWBUFFERPROC, DrawBuffer)
 
 struct Api {

@@ -41,9 +41,15 @@ struct FramebufferKind {
   static void remove(const gl::Api& api, GLuint& id) { api.DeleteFramebuffers(1, &id); }
 };
 
+struct RenderbufferKind {
+  static void make(const gl::Api& api, GLuint& id) { api.GenRenderbuffers(1, &id); }
+  static void remove(const gl::Api& api, GLuint& id) { api.DeleteRenderbuffers(1, &id); }
+};
+
 using Buffer = GlObject<BufferKind>;
 using VertexArray = GlObject<VertexArrayKind>;
 using Texture = GlObject<TextureKind>;
 using Framebuffer = GlObject<FramebufferKind>;
+using Renderbuffer = GlObject<RenderbufferKind>;
 
 }  // namespace sks::gfx

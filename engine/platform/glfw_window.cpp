@@ -89,6 +89,7 @@ void set_context_hints(const WindowOptions& options) {
   glfwWindowHint(GLFW_DEPTH_BITS, 24);
   glfwWindowHint(GLFW_STENCIL_BITS, 8);
   glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
+  glfwWindowHint(GLFW_SAMPLES, options.samples > 1 ? options.samples : 0);  // a soft request: fewer where none are offered
 }
 
 }  // namespace

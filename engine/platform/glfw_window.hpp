@@ -20,6 +20,7 @@ struct WindowOptions {
   int height = 720;
   bool vsync = true;
   bool visible = true;
+  int samples = 4;  // multisampled anti-aliasing, samples a pixel; 1: off
 };
 
 struct PixelSize {

@@ -3,10 +3,12 @@
 #include <GL/osmesa.h>
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "engine/gfx/multisample_target.hpp"
 #include "engine/gfx/readback.hpp"
 #include "engine/platform/current_context.hpp"
 
@@ -18,6 +20,7 @@ struct HeadlessContext::State final : ContextHandle {
   int height = 0;
   std::vector<std::uint8_t> buffer;  // OSMesa renders here; it must not move while the context lives
   gl::Api api;
+  std::optional<gfx::MultisampleTarget> multisampled;  // drawn into when samples > 1
 
   void release_current() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 };
@@ -89,6 +92,10 @@ HeadlessContext::HeadlessContext(const HeadlessOptions& options) : state_(std::m
     make_current();
     state_->api = gl::load(&osmesa_proc_address);
     require_core_33(state_->api);
+    if (options.samples > 1) {
+      state_->multisampled.emplace(state_->api, options.width, options.height, options.samples);
+      state_->multisampled->bind();
+    }
   } catch (...) {
     destroy();
     throw;
@@ -98,6 +105,14 @@ HeadlessContext::HeadlessContext(const HeadlessOptions& options) : state_(std::m
 HeadlessContext::~HeadlessContext() { destroy(); }
 
 void HeadlessContext::destroy() {
+  if (state_->multisampled) {
+    // Its GL objects are this context's: delete them with it current, not whichever is.
+    try {
+      make_current();
+    } catch (const std::runtime_error&) {  // then the objects go with the context itself
+    }
+    state_->multisampled.reset();
+  }
   if (OSMesaGetCurrentContext() == state_->context) state_->release_current();
   forget_context(*state_);
   OSMesaDestroyContext(state_->context);
@@ -109,6 +124,7 @@ void HeadlessContext::make_current() {
     throw headless_error("OSMesaMakeCurrent failed for a " + std::to_string(state_->width) + "x" +
                          std::to_string(state_->height) + " RGBA8 buffer");
   record_current_context(*state_, state_->api);
+  if (state_->multisampled) state_->multisampled->bind();
 }
 
 int HeadlessContext::width() const { return state_->width; }
@@ -118,7 +134,14 @@ const gl::Api& HeadlessContext::gl() const { return state_->api; }
 gfx::Rgba8Image HeadlessContext::read_pixels() const {
   if (!is_current_context(*state_))
     throw std::logic_error("HeadlessContext::read_pixels: the context is not current; call make_current() first");
-  return gfx::read_framebuffer_rgba8(state_->api, state_->width, state_->height, GL_BACK);
+  if (!state_->multisampled) return gfx::read_framebuffer_rgba8(state_->api, state_->width, state_->height, GL_BACK);
+  state_->multisampled->resolve_into(0);
+  state_->api.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gfx::Rgba8Image image = gfx::read_framebuffer_rgba8(state_->api, state_->width, state_->height, GL_BACK);
+  state_->multisampled->bind();
+  return image;
 }
+
+int HeadlessContext::samples() const { return state_->multisampled ? state_->multisampled->samples() : 1; }
 
 }  // namespace sks::platform

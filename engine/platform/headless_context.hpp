@@ -15,6 +15,9 @@ struct HeadlessOptions {
   int height = 720;
   int depth_bits = 24;
   int stencil_bits = 8;
+  // Samples a pixel: above 1, frames are drawn into a multisampled framebuffer (bound whenever
+  // the context is made current) and resolved when read; tests that count exact pixels keep 1.
+  int samples = 1;
 };
 
 class HeadlessContext {
@@ -34,8 +37,11 @@ class HeadlessContext {
   int height() const;
   const gl::Api& gl() const;
 
-  // The framebuffer as top-down RGBA8, after all drawing so far has finished.
+  // The framebuffer as top-down RGBA8, after all drawing so far has finished (resolved from the
+  // samples where there are several).
   gfx::Rgba8Image read_pixels() const;
+  // The samples a pixel the frames are drawn with (the driver may offer fewer than asked).
+  int samples() const;
 
  private:
   void destroy();

@@ -59,6 +59,7 @@ int run_present_script(const PresentOptions& options) {
   playback.after_tick = [&](std::uint32_t tick) { p.end_tick(tick); };
   playback.what = "present";
   playback.width = options.width;
+  playback.samples = options.msaa;
   playback.height = options.height;
   const bool windowed =
       play_track(playback, options.headless, "sketchstage present: " + options.scene_path + " (scripted: " + *options.script_path + ")");

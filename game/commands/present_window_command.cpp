@@ -102,6 +102,7 @@ int run_present_window(const PresentOptions& options) {
                          " (Left/Right viewpoints, I inflate, L layout, Ctrl+Z undo, Ctrl+S save)";
   window_options.width = options.width;
   window_options.height = options.height;
+  window_options.samples = options.msaa;
   platform::GlfwWindow window = open_session_window(window_options, *p.writer, p.journal_path);
   window.make_current();
   render::PresentationView view(window.gl());

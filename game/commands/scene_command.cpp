@@ -11,6 +11,7 @@
 #include "engine/ecs/world.hpp"
 #include "engine/gfx/float_target.hpp"
 #include "engine/gfx/image_io.hpp"
+#include "engine/gfx/multisample_target.hpp"
 #include "engine/platform/headless_context.hpp"
 #include "game/commands/commands.hpp"
 #include "game/scene/auto_framing.hpp"
@@ -107,7 +108,7 @@ int run_scene_render(const SceneImageOptions& options) {
   ecs::World world;
   add_scene_to_world(world, scene);
   systems::shape_buildings(world);  // the buildings as the file's deformations shape them
-  platform::HeadlessContext context({options.width, options.height});
+  platform::HeadlessContext context({options.width, options.height, 24, 8, options.msaa});
   context.make_current();
   render::SceneRenderer renderer(context.gl());
   render::SceneRenderOptions render_options;
@@ -117,10 +118,14 @@ int run_scene_render(const SceneImageOptions& options) {
   if (exr) {
     // Linear light into float pixels: an EXR keeps what an 8-bit PNG would clip and round.
     const gfx::FloatTarget target(context.gl(), options.width, options.height);
-    target.bind();
+    std::optional<gfx::MultisampleTarget> samples;  // the same anti-aliasing as a PNG's
+    if (context.samples() > 1) samples.emplace(context.gl(), options.width, options.height, context.samples(), GL_RGBA32F);
+    if (samples) samples->bind();
+    else target.bind();
     render_options.linear = true;
     renderer.render(world, options.width, options.height, render_options);
     renderer.render_hud_line(options.hud, options.width, options.height);
+    if (samples) samples->resolve_into(target.framebuffer());
     const gfx::RgbaFloatImage image = target.read();
     gfx::write_exr(options.out_path, image.width, image.height, image.pixels);
   } else {

@@ -57,6 +57,7 @@ int run_studio_script(const StudioOptions& options) {
     if (journal) journal->end_tick(tick, simulation.world().state_hash());
   };
   playback.what = "studio";
+  playback.samples = options.msaa;
   playback.width = options.width;
   playback.height = options.height;
   play_track(playback, options.headless, "sketchstage studio (scripted: " + *options.script_path + ")");

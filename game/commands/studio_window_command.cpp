@@ -109,6 +109,7 @@ int run_studio_window(const StudioOptions& options) {
   const OpenSessionMarker marker(journal.path);
   platform::WindowOptions window_options;
   window_options.title = "sketchstage studio (Ctrl+S save, Ctrl+Z undo, D skeleton, W codons)";
+  window_options.samples = options.msaa;
   std::optional<platform::GlfwWindow> window;
   try {
     window.emplace(window_options);

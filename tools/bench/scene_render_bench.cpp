@@ -2,9 +2,12 @@
 // the shadow map cached (the usual frame: geometry and sun unchanged), rendered again every frame
 // (a building deforming), no shadows, and the shadow pass alone. Each frame ends in glFinish, so
 // real time is the frame's wall time; CPU time is the whole process's (llvmpipe rasterises on its
-// own threads), the steadier figure on a shared machine.
+// own threads), the steadier figure on a shared machine. A written frame (resolved and read back)
+// is measured with one and with four samples a pixel.
 
 #include <benchmark/benchmark.h>
+
+#include <string>
 
 #include "engine/platform/headless_context.hpp"
 #include "game/scene/presentation_scene.hpp"
@@ -18,12 +21,12 @@ constexpr int width = 1280;
 constexpr int height = 720;
 
 struct DemoSite {
-  DemoSite() {
+  explicit DemoSite(int samples = 1) : context({width, height, 24, 8, samples}), renderer(context.gl()) {
     game::add_scene_to_world(world, game::load_presentation_scene(SKETCHSTAGE_SOURCE_DIR "/assets/scenes/demo_site.gltf"));
   }
   ecs::World world;
-  platform::HeadlessContext context{{width, height}};
-  render::SceneRenderer renderer{context.gl()};
+  platform::HeadlessContext context;
+  render::SceneRenderer renderer;
 };
 
 enum class Shadows { cached, every_frame, off };
@@ -49,6 +52,21 @@ void BM_SceneFrameNoShadows(benchmark::State& state) { frame(state, Shadows::off
 BENCHMARK(BM_SceneFrameShadowMapCached)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_SceneFrameShadowMapEveryFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_SceneFrameNoShadows)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+// A frame as `render` and headless replays write it: drawn with N samples a pixel, resolved and
+// read back as top-down RGBA8 (the read-back is the same at every N).
+void BM_SceneFrameWritten(benchmark::State& state) {
+  DemoSite site(static_cast<int>(state.range(0)));
+  site.renderer.render(site.world, width, height);
+  site.context.gl().Finish();
+  for (auto _ : state) {
+    site.renderer.render(site.world, width, height);
+    site.renderer.render_hud_line("mode: present  gesture: none", width, height);
+    benchmark::DoNotOptimize(site.context.read_pixels());
+  }
+  state.SetLabel("1280x720, shadow map 2048, MSAA " + std::to_string(site.context.samples()) + "x, read back");
+}
+BENCHMARK(BM_SceneFrameWritten)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_ShadowPass(benchmark::State& state) {
   DemoSite site;

@@ -386,6 +386,59 @@ TEST(SunPlacedShadows, PointWhereTheSolarPositionSays) {
   }
 }
 
+// Under multisampling a building's edge pixels are blends of the building and what is behind
+// it: from straight above, a box turned 30 degrees shows its flat top on flat ground, two colours
+// only with one sample a pixel, and the pixels its slanted edges cross mixed with four.
+TEST(Multisampling, BlendsTheEdgePixelsOfABuilding) {
+  game::PresentationScene site;
+  SceneMesh ground;
+  ground.positions = {{-60, 0, -60}, {-60, 0, 60}, {60, 0, 60}, {60, 0, -60}};
+  ground.indices = {0, 1, 2, 0, 2, 3};
+  ground.normals = vertex_normals(ground.positions, ground.indices);
+  ground.base_color = {0.25f, 0.45f, 0.20f, 1.0f};
+  site.scenery.push_back(game::SceneScenery{Scenery{0, "ground"}, ground});
+  game::SceneBuilding box;
+  box.mesh = box_mesh({-10, 0, -10}, {10, 8, 10});
+  box.mesh.base_color = {0.60f, 0.25f, 0.20f, 1.0f};
+  const glm::quat turn = glm::angleAxis(0.5236f, glm::vec3(0, 1, 0));
+  for (glm::vec3& p : box.mesh.positions) p = turn * p;
+  for (glm::vec3& n : box.mesh.normals) n = turn * n;
+  site.buildings.push_back(box);
+  Viewpoint above;
+  above.orthographic = true;
+  above.xmag = above.ymag = 25.0f;
+  above.position = {0, 100, 0};
+  above.orientation = glm::angleAxis(-0.5f * 3.14159265f, glm::vec3(1, 0, 0));
+  above.znear = 1.0f;
+  above.zfar = 200.0f;
+  site.viewpoints = {above};
+  const auto mixed_pixels = [&](int samples) {
+    platform::HeadlessContext context({200, 200, 24, 8, samples});
+    ecs::World world;
+    game::add_scene_to_world(world, site);
+    SceneRenderer renderer(context.gl(), 1024);
+    renderer.render(world, 200, 200, options(false, 0u));
+    const gfx::Rgba8Image image = context.read_pixels();
+    const std::uint8_t* roof = image.pixel(100, 100);
+    const std::uint8_t* lawn = image.pixel(5, 5);
+    const auto near = [](const std::uint8_t* a, const std::uint8_t* b) {
+      return std::abs(a[0] - b[0]) <= 2 && std::abs(a[1] - b[1]) <= 2 && std::abs(a[2] - b[2]) <= 2;
+    };
+    int mixed = 0;
+    for (int y = 0; y < 200; ++y)
+      for (int x = 0; x < 200; ++x) mixed += near(image.pixel(x, y), roof) || near(image.pixel(x, y), lawn) ? 0 : 1;
+    return std::pair(mixed, context.samples());
+  };
+  const auto [single, one] = mixed_pixels(1);
+  const auto [multi, four] = mixed_pixels(4);
+  EXPECT_EQ(one, 1);
+  EXPECT_EQ(four, 4);
+  EXPECT_EQ(single, 0) << "one sample a pixel: every pixel is roof or lawn";
+  // The square's edges are 4 x 20 m at 4 px a metre, 320 px long; the pixels they cross are mixed
+  // wherever the edge splits a pixel's samples (on this slant, about two pixels in three).
+  EXPECT_GT(multi, 120) << "four samples blend the edges";
+}
+
 // Golden images (tests/systems/render/golden): small, compared with a tolerance so that another
 // llvmpipe build may differ by rounding. SKETCHSTAGE_UPDATE_GOLDEN=1 writes them anew.
 class DemoSiteGolden : public DemoSiteRendering, public ::testing::WithParamInterface<std::uint32_t> {};
