@@ -50,9 +50,10 @@ fi
 cp "$work/hid_recording/"* "$work/capture_track/"
 
 # Scene seeds: a one-quad scene with its buffer in a data: URI (the fuzzer reads no files), with a
-# camera, a sun and sketchstage extras; and the shipped demo site's JSON (its buffer is refused).
+# camera, a sun, sketchstage extras and a site with a time to study; and the shipped demo site's
+# JSON (its buffer is refused).
 cat > "$work/scene/quad.gltf" <<SCENE
-{"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1,2]}],
+{"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1,2],"extras":{"sketchstage":{"site":{"latitude":48.85,"longitude":2.35,"utc_offset_hours":2,"north_deg":10,"time":"2026-06-21T15:00"}}}}],
  "nodes":[{"name":"tower","mesh":0,"translation":[10,0,0],"extras":{"sketchstage":{"importance":7,"deformation":{"stretch":1.2,"bumps":[{"height":0.5,"extent":0.2,"amount":0.3}]}}}},
   {"name":"view","camera":0,"rotation":[0,0.38268343,0,0.92387953]},
   {"name":"sun","rotation":[-0.70710678,0,0,0.70710678],"extensions":{"KHR_lights_punctual":{"light":0}}}],

@@ -60,9 +60,11 @@ std::uint32_t chosen_viewpoint(PresentationScene& scene, const SceneImageOptions
 }
 
 // Puts the scene's sun where it stands at --sun (or the site's own time) on the site's clock; the
-// file's light keeps its colour and strength. Refused where no place is known or the sun is down.
+// file's light keeps its colour and strength. Refused where no place is known, or where --sun
+// asks for a time when the sun is down (a site's own night time renders dark).
 std::optional<sun::SolarPosition> place_sun(PresentationScene& scene, SceneImageOptions options) {
-  if (options.sun_time.empty() && scene.site && scene.site->time) options.sun_time = civil_time_text(*scene.site->time);
+  const bool asked = !options.sun_time.empty();
+  if (!asked && scene.site && scene.site->time) options.sun_time = civil_time_text(*scene.site->time);
   if (options.sun_time.empty()) return std::nullopt;
   SiteLocation site = scene.site.value_or(SiteLocation{});
   const bool placed = scene.site.has_value() || (options.latitude_deg && options.longitude_deg);
@@ -81,12 +83,13 @@ std::optional<sun::SolarPosition> place_sun(PresentationScene& scene, SceneImage
   }
   const sun::SolarPosition position =
       sun::solar_position(julian_day(when, site.utc_offset_hours), {site.latitude_deg, site.longitude_deg});
-  if (position.elevation_deg <= 0.0) {
+  scene.sun.direction = glm::vec3(sun::sunlight_direction(position, site.north_deg));
+  if (position.elevation_deg <= 0.0 && !asked) scene.sun.intensity = 0.0f;  // the file's own time is at night: as a presentation shows it
+  if (position.elevation_deg <= 0.0 && asked) {
     char why[96];
     std::snprintf(why, sizeof why, "the sun is down then (%.1f degrees below the horizon)", -position.elevation_deg);
     throw std::runtime_error(options.scene_path + ": --sun " + options.sun_time + ": " + why);
   }
-  scene.sun.direction = glm::vec3(sun::sunlight_direction(position, site.north_deg));
   return position;
 }
 

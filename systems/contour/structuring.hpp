@@ -1,9 +1,10 @@
 #pragma once
 // The pieces of the structuring operator (seed 000 §4.2) that capture a gesture as a branch.
 // The branch's first weight is the shape's "dimension" where the stroke starts. Each later vertex
-// weighs 0.9 times the previous one, down to a least weight. A vertex is anchored when the tip strays from the half-line
-// [b_k, b_k + d) by more than the weight w_k, where d = -grad F(b_k) is the direction in which the
-// shape changes least, so a straight gesture makes one long edge instead of many short ones.
+// weighs 0.9 times the previous one, down to a least weight. A vertex is anchored when the tip
+// strays from the half-line [b_k, b_k + d) by more than the weight w_k, where d = -grad F(b_k) is
+// the direction in which the shape changes least, so a straight gesture makes one long edge
+// instead of many short ones.
 // The tip follows the tool through the egg guide (egg_guide.hpp), 1:1 only along d.
 
 #include <vector>

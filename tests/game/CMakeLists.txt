@@ -81,7 +81,8 @@ add_test(NAME cli_scene_render_writes_a_png COMMAND ${CMAKE_COMMAND} -DCLI=${cli
 add_test(NAME cli_scene_render_bad_size COMMAND ${cli} scene render ${demo_site} --out ${cli_dir}/bad.png --size 3x)
 set_tests_properties(cli_scene_render_bad_size PROPERTIES WILL_FAIL TRUE)
 # A scene without cameras (most real files) is framed: summarised, rendered by number and by name.
-file(WRITE ${cli_dir}/no_camera.gltf "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"name\":\"kiosk\",\"mesh\":0}],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[4,6,4]},{\"bufferView\":1,\"componentType\":5123,\"count\":12,\"type\":\"SCALAR\"}],\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":48},{\"buffer\":0,\"byteOffset\":48,\"byteLength\":24}],\"buffers\":[{\"byteLength\":72,\"uri\":\"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAQAAAAAAAAAAAAAAAAAAAAAAAAIBAAAAAAAAAwEAAAAAAAAACAAEAAAABAAMAAAADAAIAAQACAAMA\"}]}")
+set(no_camera_scene "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"name\":\"kiosk\",\"mesh\":0}],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[4,6,4]},{\"bufferView\":1,\"componentType\":5123,\"count\":12,\"type\":\"SCALAR\"}],\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":48},{\"buffer\":0,\"byteOffset\":48,\"byteLength\":24}],\"buffers\":[{\"byteLength\":72,\"uri\":\"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAQAAAAAAAAAAAAAAAAAAAAAAAAIBAAAAAAAAAwEAAAAAAAAACAAEAAAABAAMAAAADAAIAAQACAAMA\"}]}")
+file(WRITE ${cli_dir}/no_camera.gltf "${no_camera_scene}")
 add_test(NAME cli_scene_check_frames_a_scene_without_cameras COMMAND ${cli} scene check ${cli_dir}/no_camera.gltf)
 set_tests_properties(cli_scene_check_frames_a_scene_without_cameras PROPERTIES
                      PASS_REGULAR_EXPRESSION "0 cameras \\(5 viewpoints framed: overview, front, right, back, left\\)")
@@ -102,6 +103,12 @@ add_test(NAME cli_render_refuses_a_sun_below_the_horizon
          COMMAND ${cli} render ${demo_site} --sun 2026-12-21T22:00 --lat 48.85 --lon 2.35 --out ${cli_dir}/night.png)
 set_tests_properties(cli_render_refuses_a_sun_below_the_horizon PROPERTIES
                      PASS_REGULAR_EXPRESSION "--sun 2026-12-21T22:00: the sun is down then \\([0-9.]+ degrees below the horizon\\)")
+string(REPLACE "\"scenes\":[{\"nodes\":[0]}]" "\"scenes\":[{\"nodes\":[0],\"extras\":{\"sketchstage\":{\"site\":{\"latitude\":48.85,\"longitude\":2.35,\"time\":\"2026-06-21T23:30\"}}}}]"
+       night_scene "${no_camera_scene}")
+file(WRITE ${cli_dir}/night.gltf "${night_scene}")
+add_test(NAME cli_render_a_sites_own_night COMMAND ${cli} render ${cli_dir}/night.gltf --out ${cli_dir}/night_site.png --size 96x54)
+set_tests_properties(cli_render_a_sites_own_night PROPERTIES
+                     PASS_REGULAR_EXPRESSION "the sun at 2026-06-21T23:30: azimuth [0-9.]+ degrees from north, elevation -[0-9.]+")
 add_test(NAME cli_render_asks_where_the_site_is COMMAND ${cli} render ${demo_site} --sun 2026-06-21T15:00 --out ${cli_dir}/where.png)
 set_tests_properties(cli_render_asks_where_the_site_is PROPERTIES PASS_REGULAR_EXPRESSION "give --lat and --lon")
 add_test(NAME cli_render_names_the_viewpoints_it_has COMMAND ${cli} render ${demo_site} --viewpoint nowhere --out ${cli_dir}/nowhere.png)

@@ -329,28 +329,40 @@ SceneMesh box_mesh(glm::vec3 lo, glm::vec3 hi) {
   return m;
 }
 
+// A flat square of ground, `half` metres each side of the origin, facing the sky.
+game::SceneScenery ground_square(float half, glm::vec4 colour = glm::vec4(1.0f)) {
+  SceneMesh ground;
+  ground.positions = {{-half, 0, -half}, {-half, 0, half}, {half, 0, half}, {half, 0, -half}};
+  ground.indices = {0, 1, 2, 0, 2, 3};
+  ground.normals = vertex_normals(ground.positions, ground.indices);
+  ground.base_color = colour;
+  return game::SceneScenery{Scenery{0, "ground"}, ground};
+}
+
+// An orthographic view straight down from 100 m, `half` metres each side of the picture's
+// centre: north (-z) up the picture, east (+x) to the right.
+Viewpoint straight_down(float half) {
+  Viewpoint above;
+  above.orthographic = true;
+  above.xmag = above.ymag = half;
+  above.position = {0, 100, 0};
+  above.orientation = glm::angleAxis(-0.5f * 3.14159265f, glm::vec3(1, 0, 0));
+  above.znear = 1.0f;
+  above.zfar = 200.0f;
+  return above;
+}
+
 // A tower's shadow, seen from straight above, points away from the sun where the solar position
 // puts it, and is as long as its height over the tangent of the sun's elevation: Paris on a June
 // morning (the sun in the east) and on a December noon (low in the south).
 TEST(SunPlacedShadows, PointWhereTheSolarPositionSays) {
   game::PresentationScene site;
-  SceneMesh ground;
-  ground.positions = {{-60, 0, -60}, {-60, 0, 60}, {60, 0, 60}, {60, 0, -60}};
-  ground.indices = {0, 1, 2, 0, 2, 3};
-  ground.normals = vertex_normals(ground.positions, ground.indices);
-  site.scenery.push_back(game::SceneScenery{Scenery{0, "ground"}, ground});
+  site.scenery.push_back(ground_square(60.0f));
   game::SceneBuilding tower;
   tower.building.name = "tower";
   tower.mesh = box_mesh({-2, 0, -2}, {2, 10, 2});
   site.buildings.push_back(tower);
-  Viewpoint above;  // straight down, north (-z) up the picture, east (+x) to the right
-  above.orthographic = true;
-  above.xmag = above.ymag = 40.0f;
-  above.position = {0, 100, 0};
-  above.orientation = glm::angleAxis(-0.5f * 3.14159265f, glm::vec3(1, 0, 0));
-  above.znear = 1.0f;
-  above.zfar = 200.0f;
-  site.viewpoints = {above};
+  site.viewpoints = {straight_down(40.0f)};
   const int size = 320;
   platform::HeadlessContext context({size, size});
   for (const char* when : {"2026-06-21T09:00", "2026-12-21T12:00"}) {
@@ -391,12 +403,7 @@ TEST(SunPlacedShadows, PointWhereTheSolarPositionSays) {
 // only with one sample a pixel, and the pixels its slanted edges cross mixed with four.
 TEST(Multisampling, BlendsTheEdgePixelsOfABuilding) {
   game::PresentationScene site;
-  SceneMesh ground;
-  ground.positions = {{-60, 0, -60}, {-60, 0, 60}, {60, 0, 60}, {60, 0, -60}};
-  ground.indices = {0, 1, 2, 0, 2, 3};
-  ground.normals = vertex_normals(ground.positions, ground.indices);
-  ground.base_color = {0.25f, 0.45f, 0.20f, 1.0f};
-  site.scenery.push_back(game::SceneScenery{Scenery{0, "ground"}, ground});
+  site.scenery.push_back(ground_square(60.0f, {0.25f, 0.45f, 0.20f, 1.0f}));
   game::SceneBuilding box;
   box.mesh = box_mesh({-10, 0, -10}, {10, 8, 10});
   box.mesh.base_color = {0.60f, 0.25f, 0.20f, 1.0f};
@@ -404,14 +411,7 @@ TEST(Multisampling, BlendsTheEdgePixelsOfABuilding) {
   for (glm::vec3& p : box.mesh.positions) p = turn * p;
   for (glm::vec3& n : box.mesh.normals) n = turn * n;
   site.buildings.push_back(box);
-  Viewpoint above;
-  above.orthographic = true;
-  above.xmag = above.ymag = 25.0f;
-  above.position = {0, 100, 0};
-  above.orientation = glm::angleAxis(-0.5f * 3.14159265f, glm::vec3(1, 0, 0));
-  above.znear = 1.0f;
-  above.zfar = 200.0f;
-  site.viewpoints = {above};
+  site.viewpoints = {straight_down(25.0f)};
   const auto mixed_pixels = [&](int samples) {
     platform::HeadlessContext context({200, 200, 24, 8, samples});
     ecs::World world;
