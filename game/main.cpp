@@ -52,7 +52,9 @@ void add_size_option(CLI::App* cmd, int& width, int& height, const char* what) {
 }
 
 void add_msaa_option(CLI::App* cmd, int& samples) {
-  cmd->add_option("--msaa", samples, "Anti-aliasing: samples a pixel (1 turns it off)")->check(CLI::Range(1, 16))->capture_default_str();
+  cmd->add_option("--msaa", samples,
+                  "Anti-aliasing: samples a pixel, 1 turns it off (default 4; 1 in a window on a software renderer such as llvmpipe)")
+      ->check(CLI::Range(1, 16));
 }
 
 // CLI::ExistingFile's check, worded as the readers word theirs ("FILE: what is wrong").

@@ -5,6 +5,7 @@
 
 #include "engine/platform/glfw_window.hpp"
 #include "engine/platform/headless_context.hpp"
+#include "game/anti_aliasing.hpp"
 #include "game/progress_bar.hpp"
 
 namespace sks::game {
@@ -16,7 +17,7 @@ std::optional<platform::GlfwWindow> open_window(const TrackPlayback& p, const st
   options.title = title;
   options.width = p.width;
   options.height = p.height;
-  options.samples = p.samples;
+  set_window_samples(options, p.samples);
   try {
     return std::optional<platform::GlfwWindow>(std::in_place, options);
   } catch (const std::exception& e) {
@@ -46,7 +47,7 @@ void play_track_off_screen(const TrackPlayback& p) {
   std::optional<platform::HeadlessContext> context;
   std::unique_ptr<render::View> view;
   if (p.frames.enabled()) {
-    context.emplace(platform::HeadlessOptions{p.width, p.height, 24, 8, p.samples});
+    context.emplace(platform::HeadlessOptions{p.width, p.height, 24, 8, frame_samples(p.samples)});
     context->make_current();
     view = p.make_view(context->gl());
   }

@@ -28,7 +28,7 @@ struct TrackPlayback {
   int width = 1280;
   int height = 720;
   double speed = 1.0;
-  int samples = 4;  // anti-aliasing, in the window and off-screen
+  int samples = 0;  // --msaa: anti-aliasing in the window and off-screen (game/anti_aliasing.hpp)
 };
 
 // Nothing when no window can open: nothing has been played then, and one line on stderr said

@@ -75,6 +75,10 @@ int x11_scroll_button(double x_offset, double y_offset) {
 
 void* glfw_proc_address(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
+// True when a hidden window's context draws with a software rasterizer: what the real window's
+// context will be, on the same display and driver.
+bool software_renderer(const WindowOptions& options);
+
 void set_context_hints(const WindowOptions& options) {
   glfwDefaultWindowHints();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -90,6 +94,26 @@ void set_context_hints(const WindowOptions& options) {
   glfwWindowHint(GLFW_STENCIL_BITS, 8);
   glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
   glfwWindowHint(GLFW_SAMPLES, options.samples > 1 ? options.samples : 0);  // a soft request: fewer where none are offered
+}
+
+bool software_renderer(const WindowOptions& options) {
+  WindowOptions probe = options;
+  probe.visible = false;
+  probe.samples = 1;
+  set_context_hints(probe);
+  GLFWwindow* window = glfwCreateWindow(16, 16, "sketchstage probe", nullptr, nullptr);
+  if (window == nullptr) return false;  // the real window will say why it cannot open
+  GLFWwindow* previous = glfwGetCurrentContext();
+  glfwMakeContextCurrent(window);
+  using GetString = const unsigned char* (*)(unsigned int);
+  const auto get_string = reinterpret_cast<GetString>(glfwGetProcAddress("glGetString"));
+  const unsigned char* text = get_string != nullptr ? get_string(GL_RENDERER) : nullptr;
+  const std::string renderer = text != nullptr ? reinterpret_cast<const char*>(text) : "";
+  glfwMakeContextCurrent(previous);
+  glfwDestroyWindow(window);
+  for (const char* software : {"llvmpipe", "softpipe", "swrast"})
+    if (renderer.find(software) != std::string::npos) return true;
+  return false;
 }
 
 }  // namespace
@@ -194,7 +218,9 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) : state_(std::make_unique<S
     throw std::runtime_error("cannot open a window of " + std::to_string(options.width) + "x" +
                              std::to_string(options.height));
   acquire_glfw();
-  set_context_hints(options);
+  WindowOptions chosen = options;
+  if (chosen.samples > 1 && !chosen.samples_on_software_renderer && software_renderer(chosen)) chosen.samples = 1;
+  set_context_hints(chosen);
   last_glfw_error().clear();
   state_->window = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (state_->window == nullptr) {

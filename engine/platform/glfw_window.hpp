@@ -21,6 +21,9 @@ struct WindowOptions {
   bool vsync = true;
   bool visible = true;
   int samples = 4;  // multisampled anti-aliasing, samples a pixel; 1: off
+  // False: on a software renderer (llvmpipe), whose frame rate 4 samples halve, the window gets
+  // one sample a pixel; true when the user asked for the samples.
+  bool samples_on_software_renderer = false;
 };
 
 struct PixelSize {

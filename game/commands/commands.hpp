@@ -23,7 +23,7 @@ struct ReplayOptions {
   int height = 720;
   std::uint32_t every = 1;  // write a frame every N ticks
   double speed = 1.0;
-  int msaa = 4;  // samples a pixel in windows and frames; 1: no anti-aliasing
+  int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
 };
 
 struct RecordOptions {
@@ -57,7 +57,7 @@ struct StudioOptions {
   std::optional<std::string> save_path;      // the document at the end (JSON)
   std::optional<std::string> svg_path;
   std::uint32_t frame_delay_ms = 0;          // tests: every window frame this much slower
-  int msaa = 4;  // samples a pixel in windows and frames; 1: no anti-aliasing
+  int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
 };
 
 struct GesturesTrainOptions {
@@ -81,7 +81,7 @@ struct PresentOptions {
   int width = 1280;
   int height = 720;
   std::uint32_t frame_delay_ms = 0;        // tests: every window frame this much slower
-  int msaa = 4;  // samples a pixel in windows and frames; 1: no anti-aliasing
+  int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
 };
 
 struct GesturesDrawOptions {
@@ -127,7 +127,7 @@ struct SceneImageOptions {
   std::optional<double> longitude_deg;
   std::optional<double> utc_offset_hours;
   std::optional<double> north_deg;
-  int msaa = 4;  // samples a pixel in windows and frames; 1: no anti-aliasing
+  int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
 };
 
 struct HidDecodeOptions {

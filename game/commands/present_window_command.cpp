@@ -15,6 +15,7 @@
 #include "engine/input/keys.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/platform/glfw_window.hpp"
+#include "game/anti_aliasing.hpp"
 #include "game/commands/commands.hpp"
 #include "game/live_loop.hpp"
 #include "game/presentation_session.hpp"
@@ -102,7 +103,7 @@ int run_present_window(const PresentOptions& options) {
                          " (Left/Right viewpoints, I inflate, L layout, Ctrl+Z undo, Ctrl+S save)";
   window_options.width = options.width;
   window_options.height = options.height;
-  window_options.samples = options.msaa;
+  set_window_samples(window_options, options.msaa);
   platform::GlfwWindow window = open_session_window(window_options, *p.writer, p.journal_path);
   window.make_current();
   render::PresentationView view(window.gl());

@@ -13,6 +13,7 @@
 #include "engine/gfx/image_io.hpp"
 #include "engine/gfx/multisample_target.hpp"
 #include "engine/platform/headless_context.hpp"
+#include "game/anti_aliasing.hpp"
 #include "game/commands/commands.hpp"
 #include "game/scene/auto_framing.hpp"
 #include "game/scene/presentation_scene.hpp"
@@ -111,7 +112,7 @@ int run_scene_render(const SceneImageOptions& options) {
   ecs::World world;
   add_scene_to_world(world, scene);
   systems::shape_buildings(world);  // the buildings as the file's deformations shape them
-  platform::HeadlessContext context({options.width, options.height, 24, 8, options.msaa});
+  platform::HeadlessContext context({options.width, options.height, 24, 8, frame_samples(options.msaa)});
   context.make_current();
   render::SceneRenderer renderer(context.gl());
   render::SceneRenderOptions render_options;

@@ -10,6 +10,7 @@
 #include "engine/input/input_gate.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/platform/glfw_window.hpp"
+#include "game/anti_aliasing.hpp"
 #include "game/commands/commands.hpp"
 #include "game/live_loop.hpp"
 #include "game/session_recovery.hpp"
@@ -109,7 +110,7 @@ int run_studio_window(const StudioOptions& options) {
   const OpenSessionMarker marker(journal.path);
   platform::WindowOptions window_options;
   window_options.title = "sketchstage studio (Ctrl+S save, Ctrl+Z undo, D skeleton, W codons)";
-  window_options.samples = options.msaa;
+  set_window_samples(window_options, options.msaa);
   std::optional<platform::GlfwWindow> window;
   try {
     window.emplace(window_options);

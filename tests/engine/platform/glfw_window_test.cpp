@@ -67,6 +67,31 @@ TEST(GlfwWindow, OpensA1280x720CoreContext) {
   EXPECT_FALSE(window->should_close());
 }
 
+// Four samples a pixel halve llvmpipe's frame rate, so a window on a software renderer gets one
+// unless its samples were asked for; on a GPU it gets the four.
+TEST(GlfwWindow, ASoftwareRendererGetsSamplesOnlyWhenAskedFor) {
+  OPEN_WINDOW_OR_SKIP(probe);
+  const std::string renderer = reinterpret_cast<const char*>(probe->gl().GetString(GL_RENDERER));
+  probe.reset();
+  const bool software = renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+  const auto samples_of = [](bool asked) {
+    WindowOptions options{"sketchstage samples test", 320, 180, false, false};
+    options.samples = 4;
+    options.samples_on_software_renderer = asked;
+    GlfwWindow window(options);
+    GLint samples = 0;
+    window.gl().GetIntegerv(GL_SAMPLES, &samples);
+    return samples;
+  };
+  const GLint by_default = samples_of(false), asked = samples_of(true);
+  if (software) {
+    EXPECT_LE(by_default, 1) << renderer;
+  } else {
+    EXPECT_EQ(by_default, asked) << renderer;
+  }
+  EXPECT_GE(asked, by_default) << renderer << ": asked for, the samples are there where the display offers them";
+}
+
 TEST(GlfwWindow, ClearSwapAndReadBack) {
   OPEN_WINDOW_OR_SKIP(window);
   const gl::Api& gl = window->gl();
