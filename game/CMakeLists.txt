@@ -7,7 +7,7 @@ add_library(sketchstage_scene STATIC
   scene/presentation_scene.cpp
   scene/scene_setup.cpp
 )
-target_link_libraries(sketchstage_scene PUBLIC sketchstage_engine sketchstage_gltf PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sketchstage_scene PUBLIC sketchstage_engine sketchstage_gltf sketchstage_systems PRIVATE nlohmann_json::nlohmann_json)
 
 # The sessions (drawing, studio, presentation) without any GPU or window: what record, verify, hash and the fuzzers need.
 add_library(sketchstage_session STATIC

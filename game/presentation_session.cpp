@@ -15,7 +15,6 @@
 #include "components/scene_mesh.hpp"
 #include "components/selected.hpp"
 #include "components/shown_deformation.hpp"
-#include "components/site_clock.hpp"
 #include "components/stroke.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/content_hash.hpp"
@@ -38,31 +37,6 @@ namespace sks::game {
 namespace {
 
 std::uint64_t file_hash(const std::filesystem::path& path) { return content_hash(read_whole_file(path.string())); }
-
-// Where the scene says it stands, and the time it says to study, if any.
-SiteClock site_clock(const PresentationScene& scene) {
-  SiteClock clock;
-  clock.daylight_intensity = scene.sun.intensity;
-  if (!scene.site) return clock;
-  clock.located = true;
-  clock.latitude_deg = scene.site->latitude_deg;
-  clock.longitude_deg = scene.site->longitude_deg;
-  clock.utc_offset_hours = scene.site->utc_offset_hours;
-  clock.north_deg = scene.site->north_deg;
-  if (!scene.site->time) return clock;
-  CivilTime local = *scene.site->time;
-  if (local.utc) {  // the site's clock keeps its own time
-    local.utc = false;
-    local = add_minutes(local, static_cast<int>(std::lround(60.0 * clock.utc_offset_hours)));
-  }
-  clock.set = true;
-  clock.year = local.year;
-  clock.month = local.month;
-  clock.day = local.day;
-  clock.hour = local.hour;
-  clock.minute = local.minute;
-  return clock;
-}
 
 }  // namespace
 
@@ -105,7 +79,6 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
   world.register_component<AutomaticLayout>();
   world.singleton<recognition::GestureClassifier>().set_json = gestures_json;
   add_scene_to_world(world, scene);
-  world.singleton<SiteClock>() = site_clock(scene);
   systems::place_sun_by_clock(world);
   // The site as the file left it, before the first input arrives.
   systems::move_camera(world);

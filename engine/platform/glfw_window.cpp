@@ -76,7 +76,7 @@ int x11_scroll_button(double x_offset, double y_offset) {
 void* glfw_proc_address(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
 // True when a hidden window's context draws with a software rasterizer: what the real window's
-// context will be, on the same display and driver.
+// context will be, on the same display and driver. Probed once a process.
 bool software_renderer(const WindowOptions& options);
 
 void set_context_hints(const WindowOptions& options) {
@@ -96,7 +96,7 @@ void set_context_hints(const WindowOptions& options) {
   glfwWindowHint(GLFW_SAMPLES, options.samples > 1 ? options.samples : 0);  // a soft request: fewer where none are offered
 }
 
-bool software_renderer(const WindowOptions& options) {
+bool probe_software_renderer(const WindowOptions& options) {
   WindowOptions probe = options;
   probe.visible = false;
   probe.samples = 1;
@@ -114,6 +114,11 @@ bool software_renderer(const WindowOptions& options) {
   for (const char* software : {"llvmpipe", "softpipe", "swrast"})
     if (renderer.find(software) != std::string::npos) return true;
   return false;
+}
+
+bool software_renderer(const WindowOptions& options) {
+  static const bool software = probe_software_renderer(options);
+  return software;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "components/site_clock.hpp"
 #include "engine/ecs/world.hpp"
 #include "engine/gfx/float_target.hpp"
 #include "engine/gfx/image_io.hpp"
@@ -22,6 +23,7 @@
 #include "systems/render/scene_renderer.hpp"
 #include "engine/core/civil_time.hpp"
 #include "systems/sun/solar_position.hpp"
+#include "systems/sun/sun_clock_system.hpp"
 
 namespace sks::game {
 
@@ -60,35 +62,32 @@ std::uint32_t chosen_viewpoint(PresentationScene& scene, const SceneImageOptions
   return index;
 }
 
-// Puts the scene's sun where it stands at --sun (or the site's own time) on the site's clock; the
-// file's light keeps its colour and strength. Refused where no place is known, or where --sun
+// Sets the world's SiteClock from --sun and the place flags over the scene's own site, and puts
+// the Sun where that clock says (systems/sun). Refused where no place is known, or where --sun
 // asks for a time when the sun is down (a site's own night time renders dark).
-std::optional<sun::SolarPosition> place_sun(PresentationScene& scene, SceneImageOptions options) {
+std::optional<sun::SolarPosition> place_sun(ecs::World& world, const SceneImageOptions& options) {
+  SiteClock& clock = world.singleton<SiteClock>();
   const bool asked = !options.sun_time.empty();
-  if (!asked && scene.site && scene.site->time) options.sun_time = civil_time_text(*scene.site->time);
-  if (options.sun_time.empty()) return std::nullopt;
-  SiteLocation site = scene.site.value_or(SiteLocation{});
-  const bool placed = scene.site.has_value() || (options.latitude_deg && options.longitude_deg);
-  if (!placed)
-    throw std::runtime_error(options.scene_path + ": --sun " + options.sun_time +
-                             ": the scene does not say where it is: give --lat and --lon (or extras.sketchstage.site on the scene)");
-  if (options.latitude_deg) site.latitude_deg = *options.latitude_deg;
-  if (options.longitude_deg) site.longitude_deg = *options.longitude_deg;
-  site.utc_offset_hours = options.utc_offset_hours.value_or(scene.site ? site.utc_offset_hours : std::round(site.longitude_deg / 15.0));
-  if (options.north_deg) site.north_deg = *options.north_deg;
-  CivilTime when;
-  try {
-    when = parse_civil_time(options.sun_time);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error("--sun " + std::string(e.what()));
+  if (asked) {
+    if (!clock.located && !(options.latitude_deg && options.longitude_deg))
+      throw std::runtime_error(options.scene_path + ": --sun " + options.sun_time +
+                               ": the scene does not say where it is: give --lat and --lon (or extras.sketchstage.site on the scene)");
+    if (options.latitude_deg) clock.latitude_deg = *options.latitude_deg;
+    if (options.longitude_deg) clock.longitude_deg = *options.longitude_deg;
+    if (!clock.located) clock.utc_offset_hours = std::round(clock.longitude_deg / 15.0);
+    if (options.utc_offset_hours) clock.utc_offset_hours = *options.utc_offset_hours;
+    if (options.north_deg) clock.north_deg = *options.north_deg;
+    clock.located = true;
+    try {
+      systems::set_site_time(clock, parse_civil_time(options.sun_time));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("--sun " + std::string(e.what()));
+    }
   }
-  const sun::SolarPosition position =
-      sun::solar_position(julian_day(when, site.utc_offset_hours), {site.latitude_deg, site.longitude_deg});
-  scene.sun.direction = glm::vec3(sun::sunlight_direction(position, site.north_deg));
-  if (position.elevation_deg <= 0.0 && !asked) scene.sun.intensity = 0.0f;  // the file's own time is at night: as a presentation shows it
-  if (position.elevation_deg <= 0.0 && asked) {
+  const std::optional<sun::SolarPosition> position = systems::place_sun_by_clock(world);
+  if (position && asked && position->elevation_deg <= 0.0) {
     char why[96];
-    std::snprintf(why, sizeof why, "the sun is down then (%.1f degrees below the horizon)", -position.elevation_deg);
+    std::snprintf(why, sizeof why, "the sun is down then (%.1f degrees below the horizon)", -position->elevation_deg);
     throw std::runtime_error(options.scene_path + ": --sun " + options.sun_time + ": " + why);
   }
   return position;
@@ -107,10 +106,9 @@ int run_scene_check(const std::string& path) {
 int run_scene_render(const SceneImageOptions& options) {
   PresentationScene scene = load_presentation_scene(options.scene_path);
   const std::uint32_t viewpoint = chosen_viewpoint(scene, options);
-  const std::optional<sun::SolarPosition> sun_position = place_sun(scene, options);
-  const std::string sun_time = sun_position && options.sun_time.empty() ? civil_time_text(*scene.site->time) : options.sun_time;
   ecs::World world;
   add_scene_to_world(world, scene);
+  const std::optional<sun::SolarPosition> sun_position = place_sun(world, options);
   systems::shape_buildings(world);  // the buildings as the file's deformations shape them
   platform::HeadlessContext context({options.width, options.height, 24, 8, frame_samples(options.msaa)});
   context.make_current();
@@ -141,9 +139,10 @@ int run_scene_render(const SceneImageOptions& options) {
   std::printf("%s: viewpoint %u '%s' rendered %dx%d to %s (%s)\n", options.scene_path.c_str(), viewpoint,
               scene.viewpoints[viewpoint].name.c_str(), options.width, options.height,
               options.out_path.c_str(), exr ? "OpenEXR, linear float" : "PNG, sRGB");
-  if (sun_position)
+  if (sun_position) {
     std::printf("%s: the sun at %s: azimuth %.2f degrees from north, elevation %.2f\n", options.scene_path.c_str(),
-                sun_time.c_str(), sun_position->azimuth_deg, sun_position->elevation_deg);
+                civil_time_text(systems::site_time(*world.read_singleton<SiteClock>())).c_str(), sun_position->azimuth_deg, sun_position->elevation_deg);
+  }
   return 0;
 }
 

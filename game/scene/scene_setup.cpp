@@ -1,5 +1,8 @@
 #include "game/scene/scene_setup.hpp"
 
+#include "components/site_clock.hpp"
+#include "systems/sun/sun_clock_system.hpp"
+
 namespace sks::game {
 
 void add_scene_to_world(ecs::World& world, const PresentationScene& scene) {
@@ -15,6 +18,16 @@ void add_scene_to_world(ecs::World& world, const PresentationScene& scene) {
   }
   for (const Viewpoint& v : scene.viewpoints) world.emplace<Viewpoint>(world.create(), v);
   world.singleton<Sun>() = scene.sun;
+  SiteClock& clock = world.singleton<SiteClock>();
+  clock = SiteClock{};
+  clock.daylight_intensity = scene.sun.intensity;
+  if (!scene.site) return;
+  clock.located = true;
+  clock.latitude_deg = scene.site->latitude_deg;
+  clock.longitude_deg = scene.site->longitude_deg;
+  clock.utc_offset_hours = scene.site->utc_offset_hours;
+  clock.north_deg = scene.site->north_deg;
+  if (scene.site->time) systems::set_site_time(clock, *scene.site->time);
 }
 
 }  // namespace sks::game

@@ -1,7 +1,8 @@
 #pragma once
 // Puts a loaded presentation site into the World: one entity per building (Building + SceneMesh),
 // per piece of scenery (Scenery + SceneMesh) and per viewpoint, in that order and each by node
-// index, so the same file always gives the same entities; and the Sun singleton.
+// index, so the same file always gives the same entities; and the Sun and SiteClock singletons
+// (where the scene says it stands, and the time it says to study, if any).
 
 #include "engine/ecs/world.hpp"
 #include "game/scene/presentation_scene.hpp"

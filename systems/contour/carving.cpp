@@ -19,18 +19,25 @@ ContourNearest nearest_on_contour(const Contour& contour, glm::vec2 p) {
   return best;
 }
 
-float carving_width(const SkeletonField& shape, const Contour& contour, glm::vec2 p) {
+namespace {
+
+float width_past_band(const SkeletonField& shape, const ContourNearest& nearest) {
   const auto heaviest = static_cast<float>(shape.max_weight());
-  const ContourNearest nearest = nearest_on_contour(contour, p);
   const auto past_band = nearest.distance - static_cast<float>(posturing_band(shape, glm::dvec2(nearest.point)));
   return std::clamp(past_band, least_carving_width, std::max(least_carving_width, 0.5f * heaviest));
+}
+
+}  // namespace
+
+float carving_width(const SkeletonField& shape, const Contour& contour, glm::vec2 p) {
+  return width_past_band(shape, nearest_on_contour(contour, p));
 }
 
 BranchGesture begin_carving(const SkeletonField& shape, const Contour& contour, glm::vec2 p) {
   BranchGesture g;
   const ContourNearest nearest = nearest_on_contour(contour, p);
   if (!nearest.found) return g;
-  const float w0 = carving_width(shape, contour, p);
+  const float w0 = width_past_band(shape, nearest);
   g.anchored.push_back({p, w0});
   g.tip = {p, tapered(w0)};
   g.direction = nearest.distance > 0.0f ? (nearest.point - p) / nearest.distance : glm::vec2(1.0f, 0.0f);

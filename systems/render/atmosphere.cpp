@@ -25,9 +25,8 @@ constexpr glm::vec3 low_sun{1.00f, 0.50f, 0.24f};
 
 }  // namespace
 
-FarGround far_ground(const ecs::World& world) {
+FarGround far_ground(const ecs::World& world, const SiteBounds& bounds) {
   FarGround ground;
-  const SiteBounds bounds = site_bounds(world);
   if (bounds.empty) return ground;
   ground.height = bounds.min.y;
   const glm::vec2 across{bounds.max.x - bounds.min.x, bounds.max.z - bounds.min.z};

@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "engine/ecs/world.hpp"
+#include "systems/render/shown_geometry.hpp"
 
 namespace sks::render {
 
@@ -17,7 +18,8 @@ struct FarGround {
   float site_radius = 100.0f;    // half the site's diagonal across xz, metres
 };
 
-FarGround far_ground(const ecs::World& world);
+// `bounds` are the world's site_bounds (systems/render/shown_geometry.hpp), worked out once.
+FarGround far_ground(const ecs::World& world, const SiteBounds& bounds);
 
 // What the sky and the haze look like for a sun at `to_sun` (unit, towards the sun).
 struct SkyLook {

@@ -94,7 +94,7 @@ bool SceneRenderer::update_geometry(const ecs::World& world) {
   const bool meshes_changed = meshes_.update(world);
   if (meshes_changed) {
     bounds_ = site_bounds(world);
-    ground_ = far_ground(world);
+    ground_ = far_ground(world, bounds_);
   }
   const Sun* sun = world.read_singleton<Sun>();
   const LightFrustum frustum =

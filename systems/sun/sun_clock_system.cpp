@@ -15,9 +15,7 @@ namespace sks::systems {
 
 namespace {
 
-CivilTime clock_time(const SiteClock& c) { return {c.year, c.month, c.day, c.hour, c.minute, 0, false}; }
-
-void set_clock_time(SiteClock& c, const CivilTime& t) {
+void set_clock_fields(SiteClock& c, const CivilTime& t) {
   c.year = t.year;
   c.month = t.month;
   c.day = t.day;
@@ -45,22 +43,36 @@ constexpr int minutes_per_press = 60;
 
 }  // namespace
 
-std::string place_sun_by_clock(ecs::World& world) {
+CivilTime site_time(const SiteClock& c) { return {c.year, c.month, c.day, c.hour, c.minute, 0, false}; }
+
+void set_site_time(SiteClock& clock, const CivilTime& time) {
+  CivilTime local = time;
+  if (local.utc) {
+    local.utc = false;
+    local = add_minutes(local, static_cast<int>(std::lround(60.0 * clock.utc_offset_hours)));
+  }
+  set_clock_fields(clock, local);
+  clock.set = true;
+}
+
+std::optional<sun::SolarPosition> place_sun_by_clock(ecs::World& world) {
   const SiteClock* clock = world.read_singleton<SiteClock>();
-  if (clock == nullptr || !clock->located || !clock->set) return "";
-  const CivilTime when = clock_time(*clock);
+  if (clock == nullptr || !clock->located || !clock->set) return std::nullopt;
   const sun::SolarPosition position =
-      sun::solar_position(julian_day(when, clock->utc_offset_hours), {clock->latitude_deg, clock->longitude_deg});
+      sun::solar_position(julian_day(site_time(*clock), clock->utc_offset_hours), {clock->latitude_deg, clock->longitude_deg});
   Sun& s = world.singleton<Sun>();
   s.direction = glm::vec3(sun::sunlight_direction(position, clock->north_deg));
-  const bool up = position.elevation_deg > 0.0;
-  s.intensity = up ? clock->daylight_intensity : 0.0f;
+  s.intensity = position.elevation_deg > 0.0 ? clock->daylight_intensity : 0.0f;
+  return position;
+}
+
+std::string sun_report(const SiteClock& clock, const sun::SolarPosition& position) {
+  const std::string when = civil_time_text(site_time(clock));
   char text[96];
-  if (up)
-    std::snprintf(text, sizeof text, "sun %s: azimuth %.0f, elevation %.0f", civil_time_text(when).c_str(),
-                  position.azimuth_deg, position.elevation_deg);
+  if (position.elevation_deg > 0.0)
+    std::snprintf(text, sizeof text, "sun %s: azimuth %.0f, elevation %.0f", when.c_str(), position.azimuth_deg, position.elevation_deg);
   else
-    std::snprintf(text, sizeof text, "sun %s: below the horizon", civil_time_text(when).c_str());
+    std::snprintf(text, sizeof text, "sun %s: below the horizon", when.c_str());
   return text;
 }
 
@@ -77,8 +89,8 @@ void move_sun_by_keys(ecs::World& world) {
     SiteClock& clock = world.singleton<SiteClock>();
     const bool back = (e.mods & input::key_mod::shift) != 0;
     if (!clock.set) start_at_midsummer_noon(clock);
-    else set_clock_time(clock, add_minutes(clock_time(clock), back ? -minutes_per_press : minutes_per_press));
-    say(world, place_sun_by_clock(world));
+    else set_clock_fields(clock, add_minutes(site_time(clock), back ? -minutes_per_press : minutes_per_press));
+    if (const std::optional<sun::SolarPosition> position = place_sun_by_clock(world)) say(world, sun_report(clock, *position));
   }
 }
 
