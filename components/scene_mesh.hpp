@@ -1,16 +1,67 @@
 #pragma once
 // The rest geometry of a building or a piece of scenery: its glTF node's triangles in world space
-// (metres, y up), counter-clockwise from the front, with per-vertex normals, and its material's
-// base colour.
+// (metres, y up), counter-clockwise from the front, with per-vertex normals and texture
+// coordinates, in parts that each have a material (glTF metallic-roughness as far as the
+// presentation draws it). Images are shared, still encoded, and hashed by their content hash,
+// not byte by byte: they change the pixels, never the simulation.
 
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <tuple>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 namespace sks {
+
+// An image file's bytes (PNG, JPEG, ...) as the scene file held them.
+struct EncodedImage {
+  std::string name;  // for messages: "demo_site.gltf /images/0 (facade.png)"
+  std::vector<std::uint8_t> bytes;
+};
+
+struct SurfaceTexture {
+  std::shared_ptr<const EncodedImage> image;  // null: no texture
+  std::uint64_t image_hash = 0;               // content_hash of image->bytes
+  std::uint16_t wrap_s = 10497;               // GL_REPEAT, GL_CLAMP_TO_EDGE or GL_MIRRORED_REPEAT
+  std::uint16_t wrap_t = 10497;
+
+  static constexpr auto fields() {
+    return std::make_tuple(&SurfaceTexture::image_hash, &SurfaceTexture::wrap_s, &SurfaceTexture::wrap_t);
+  }
+};
+
+enum class SurfaceAlpha : std::uint8_t { opaque, mask, blend };
+
+struct SurfaceMaterial {
+  glm::vec4 base_color{1.0f};  // linear RGBA, times base_color_texture
+  SurfaceTexture base_color_texture;
+  glm::vec3 emissive{0.0f};    // linear, times emissive_texture
+  SurfaceTexture emissive_texture;
+  SurfaceAlpha alpha = SurfaceAlpha::opaque;
+  float alpha_cutoff = 0.5f;   // SurfaceAlpha::mask only
+  bool double_sided = false;
+
+  static constexpr auto fields() {
+    return std::make_tuple(&SurfaceMaterial::base_color, &SurfaceMaterial::base_color_texture, &SurfaceMaterial::emissive,
+                           &SurfaceMaterial::emissive_texture, &SurfaceMaterial::alpha, &SurfaceMaterial::alpha_cutoff,
+                           &SurfaceMaterial::double_sided);
+  }
+};
+
+// A run of the mesh's indices drawn with one material.
+struct SurfacePart {
+  std::uint32_t first_index = 0;
+  std::uint32_t index_count = 0;
+  SurfaceMaterial material;
+
+  static constexpr auto fields() {
+    return std::make_tuple(&SurfacePart::first_index, &SurfacePart::index_count, &SurfacePart::material);
+  }
+};
 
 struct SceneMesh {
   static constexpr std::uint16_t component_id = 51;
@@ -18,14 +69,32 @@ struct SceneMesh {
 
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;      // per vertex, unit (engine/core/vertex_normals.hpp)
+  std::vector<glm::vec2> uvs;          // per vertex, or empty: no texture coordinates
   std::vector<std::uint32_t> indices;  // three per triangle
-  glm::vec4 base_color{1.0f};          // linear RGBA
+  std::vector<SurfacePart> parts;      // consecutive, covering `indices`; empty: one white opaque part
 
   std::size_t triangle_count() const { return indices.size() / 3; }
+  // The material of the first part (the default white one without parts).
+  const SurfaceMaterial& first_material() const {
+    static const SurfaceMaterial white;
+    return parts.empty() ? white : parts.front().material;
+  }
 
   static constexpr auto fields() {
-    return std::make_tuple(&SceneMesh::positions, &SceneMesh::normals, &SceneMesh::indices, &SceneMesh::base_color);
+    return std::make_tuple(&SceneMesh::positions, &SceneMesh::normals, &SceneMesh::uvs, &SceneMesh::indices, &SceneMesh::parts);
   }
 };
+
+// An untextured opaque material of one colour (linear RGBA).
+inline SurfaceMaterial plain_material(glm::vec4 base_color) {
+  SurfaceMaterial material;
+  material.base_color = base_color;
+  return material;
+}
+
+// One part over all of `mesh`'s indices in `material`.
+inline void paint_whole(SceneMesh& mesh, const SurfaceMaterial& material) {
+  mesh.parts = {SurfacePart{0, static_cast<std::uint32_t>(mesh.indices.size()), material}};
+}
 
 }  // namespace sks

@@ -4,6 +4,7 @@ add_library(sketchstage_scene STATIC
   scene/building_settings.cpp
   scene/extras_reader.cpp
   scene/site_settings.cpp
+  scene/scene_materials.cpp
   scene/presentation_scene.cpp
   scene/scene_setup.cpp
 )

@@ -86,7 +86,8 @@ namespace sks::gl {
   X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)    \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                    \
-  X(PFNGLDRAWBUFFERPROC, DrawBuffer)
+  X(PFNGLDRAWBUFFERPROC, DrawBuffer)                              \
+  X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)
 
 struct Api {
 #define SKS_GL_MEMBER(type, name) type name = nullptr;

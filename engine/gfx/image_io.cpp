@@ -7,6 +7,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/atomic_file.hpp"
@@ -87,6 +88,28 @@ OpenedImage open_image(const std::filesystem::path& path) {
   return image;
 }
 
+constexpr int max_decoded_side = 16384;
+
+bool starts_with(std::span<const std::uint8_t> bytes, std::string_view magic, std::size_t at = 0) {
+  if (bytes.size() < at + magic.size()) return false;
+  for (std::size_t i = 0; i < magic.size(); ++i)
+    if (bytes[at + i] != static_cast<std::uint8_t>(magic[i])) return false;
+  return true;
+}
+
+// A file name whose extension makes OpenImageIO pick the reader the bytes need; empty if none.
+std::string format_file_name(std::span<const std::uint8_t> bytes) {
+  if (starts_with(bytes, "\x89PNG\r\n\x1a\n")) return "image.png";
+  if (starts_with(bytes, "\xff\xd8\xff")) return "image.jpg";
+  if (starts_with(bytes, "RIFF") && starts_with(bytes, "WEBP", 8)) return "image.webp";
+  if (starts_with(bytes, "BM")) return "image.bmp";
+  if (starts_with(bytes, "GIF8")) return "image.gif";
+  if (starts_with(bytes, "\x76\x2f\x31\x01")) return "image.exr";
+  if (starts_with(bytes, "#?")) return "image.hdr";
+  if (bytes.size() >= 18 && (bytes[2] == 2 || bytes[2] == 10 || bytes[2] == 3 || bytes[2] == 11)) return "image.tga";
+  return {};
+}
+
 template <class T>
 std::vector<T> read_channels(const std::filesystem::path& path, OpenedImage& image, OIIO::TypeDesc type) {
   std::vector<T> values(pixel_count(image.width, image.height) * static_cast<std::size_t>(image.channels));
@@ -127,6 +150,31 @@ void write_exr(const std::filesystem::path& path, int width, int height, std::sp
 Rgba8Image read_image_rgba8(const std::filesystem::path& path) {
   OpenedImage image = open_image(path);
   const std::vector<std::uint8_t> values = read_channels<std::uint8_t>(path, image, OIIO::TypeDesc::UINT8);
+  return {image.width, image.height,
+          expand_to_rgba<std::uint8_t>(values, pixel_count(image.width, image.height), image.channels, 255)};
+}
+
+Rgba8Image decode_image_rgba8(std::span<const std::uint8_t> bytes, const std::string& name) {
+  const std::string format = format_file_name(bytes);
+  if (format.empty()) throw std::runtime_error(name + ": not an image format this program reads (PNG, JPEG, WebP, ...)");
+  OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  // OpenImageIO 2.4's readers take the proxy from this hint (the pointer's address, as its docs say).
+  void* proxy = &memory;
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  OpenedImage image;
+  image.input = OIIO::ImageInput::open(format, &config, &memory);
+  if (!image.input) throw std::runtime_error(name + ": cannot decode the image: " + oiio_message(OIIO::geterror()));
+  const OIIO::ImageSpec& spec = image.input->spec();
+  image.width = spec.width;
+  image.height = spec.height;
+  image.channels = spec.nchannels;
+  if (image.width <= 0 || image.height <= 0 || image.channels <= 0) throw std::runtime_error(name + ": the image has no pixels");
+  if (image.width > max_decoded_side || image.height > max_decoded_side)
+    throw std::runtime_error(name + ": " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                             " pixels is larger than " + std::to_string(max_decoded_side) + " a side");
+  const std::vector<std::uint8_t> values = read_channels<std::uint8_t>(name, image, OIIO::TypeDesc::UINT8);
   return {image.width, image.height,
           expand_to_rgba<std::uint8_t>(values, pixel_count(image.width, image.height), image.channels, 255)};
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <string>
 
 #include "engine/gfx/image.hpp"
 
@@ -20,6 +21,11 @@ void write_exr(const std::filesystem::path& path, int width, int height, std::sp
 
 // Any format OpenImageIO reads, converted to RGBA8: grey is replicated, a missing alpha is opaque.
 Rgba8Image read_image_rgba8(const std::filesystem::path& path);
+
+// An image file's bytes in memory (PNG, JPEG, WebP, BMP, GIF, TGA, EXR or HDR, told apart by
+// their first bytes), decoded to RGBA8 as read_image_rgba8 does; errors start with `name`.
+// Refused beyond 16384 pixels a side, so a forged header cannot exhaust memory.
+Rgba8Image decode_image_rgba8(std::span<const std::uint8_t> bytes, const std::string& name);
 
 // The same for float data (EXR and friends), without any colour conversion.
 RgbaFloatImage read_image_rgba_float(const std::filesystem::path& path);

@@ -89,4 +89,6 @@ GLint ShaderProgram::uniform(const char* uniform_name) const {
   return location;
 }
 
+GLint ShaderProgram::optional_uniform(const char* uniform_name) const { return api_.GetUniformLocation(program_, uniform_name); }
+
 }  // namespace sks::gfx

@@ -20,6 +20,9 @@ class ShaderProgram {
   void use() const;
   // Throws std::runtime_error when the program has no active uniform of that name.
   GLint uniform(const char* uniform_name) const;
+  // -1 (which glUniform* ignores) when the program has no such active uniform: for a uniform one
+  // variant of a shader uses and another compiles away.
+  GLint optional_uniform(const char* uniform_name) const;
 
  private:
   const gl::Api& api_;

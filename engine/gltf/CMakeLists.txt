@@ -7,6 +7,8 @@ add_library(sketchstage_gltf STATIC
   node_graph.cpp
   json_shape.cpp
   file_checks.cpp
+  material_reader.cpp
+  image_reader.cpp
   scene_reader.cpp
   gltf_loader.cpp
   extras_writer.cpp

@@ -201,6 +201,54 @@ std::vector<glm::vec3> read_positions(const tinygltf::Model& model, int accessor
   return positions;
 }
 
+namespace {
+
+float texcoord_component(const std::uint8_t* p, int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return static_cast<float>(*p) / 255.0f;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return static_cast<float>(v) / 65535.0f;
+    }
+    default: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor, std::size_t vertex_count,
+                                      const std::string& user, const std::string& file) {
+  const tinygltf::Accessor& a = find_accessor(model, accessor, user, file);
+  const std::string ap = accessor_pointer(accessor);
+  if (a.type != TINYGLTF_TYPE_VEC2) fail(file, ap + "/type", "texture coordinates must be VEC2");
+  const int type = a.componentType;
+  const bool is_float = type == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  if (!is_float && !((type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) && a.normalized))
+    fail(file, ap + "/componentType", "texture coordinates must be FLOAT, or normalized UNSIGNED_BYTE or UNSIGNED_SHORT");
+  if (a.count != vertex_count)
+    fail(file, ap + "/count", std::to_string(a.count) + " texture coordinates for " + std::to_string(vertex_count) + " positions");
+  const std::size_t size = component_size(type);
+  const std::size_t element = 2 * size;
+  std::vector<glm::vec2> uvs(a.count, glm::vec2(0.0f));
+  const auto read = [&](std::size_t i, const std::uint8_t* bytes) {
+    uvs[i] = glm::vec2(texcoord_component(bytes, type), texcoord_component(bytes + size, type));
+  };
+  if (a.bufferView >= 0) {  // without a buffer view the data starts as zeros (glTF 3.6.2.1)
+    const Run run = checked_run(model, a.bufferView, a.byteOffset, a.count, element, size, true, ap, file);
+    for (std::size_t i = 0; i < a.count; ++i) read(i, run.first + i * run.stride);
+  }
+  apply_sparse(model, a, accessor, element, size, file, read);
+  for (std::size_t i = 0; i < uvs.size(); ++i)
+    if (!std::isfinite(uvs[i].x) || !std::isfinite(uvs[i].y))
+      fail(file, ap, "texture coordinate " + std::to_string(i) + " is not finite (NaN or infinity)");
+  return uvs;
+}
+
 std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor, std::size_t vertex_count,
                                         const std::string& user, const std::string& file) {
   const tinygltf::Accessor& a = find_accessor(model, accessor, user, file);

@@ -1,5 +1,5 @@
 #pragma once
-// Reads the two kinds of accessor a triangle mesh needs, positions and indices, checking what
+// Reads the accessors a triangle mesh needs, positions, texture coordinates and indices, checking what
 // tinygltf 2.7 leaves unchecked: accessor, buffer-view and buffer indices, component types and
 // element types, strides, alignment, every byte range against what is really there, sparse
 // substitutions, finite positions and indices below the vertex count. Faults name the JSON
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <tiny_gltf.h>
 
@@ -23,6 +24,10 @@ void check_accessor(const tinygltf::Model& model, int accessor, const std::strin
 // `user` is the pointer that referred to the accessor (for "does not exist" faults).
 std::vector<glm::vec3> read_positions(const tinygltf::Model& model, int accessor, const std::string& user,
                                       const std::string& file);
+
+// TEXCOORD_n: FLOAT, or normalized UNSIGNED_BYTE or UNSIGNED_SHORT, VEC2; exactly `vertex_count`.
+std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor, std::size_t vertex_count,
+                                      const std::string& user, const std::string& file);
 
 std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor, std::size_t vertex_count,
                                         const std::string& user, const std::string& file);

@@ -10,6 +10,7 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/gltf/confined_files.hpp"
 #include "engine/gltf/glb_container.hpp"
+#include "engine/gltf/image_reader.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/json_shape.hpp"
 #include "engine/gltf/scene_reader.hpp"
@@ -62,11 +63,11 @@ json parse_json(std::string_view text, const std::string& file) {
   }
 }
 
-// Every buffer URI is checked before tinygltf resolves it (images are never read), so that the
-// faults tinygltf would report without a place get their JSON pointer.
+// Every buffer URI is checked before tinygltf resolves it, so that the faults tinygltf would
+// report without a place get their JSON pointer.
 void check_buffers(const json& root, bool binary, const ConfinedFolder& folder, const std::string& file) {
-  // Images are never read, but a malformed image URI is still a malformed file (and the one that
-  // makes tinygltf 2.7 throw).
+  // A malformed image URI is a malformed file (and the one that makes tinygltf 2.7 throw); a
+  // missing image only a warning (image_reader.hpp).
   if (const auto images = root.find("images"); images != root.end() && images->is_array())
     for (std::size_t i = 0; i < images->size(); ++i)
       if ((*images)[i].is_object() && (*images)[i].contains("uri") && (*images)[i]["uri"].is_string())
@@ -93,11 +94,6 @@ void check_buffers(const json& root, bool binary, const ConfinedFolder& folder, 
   }
 }
 
-// Images are not part of a presentation scene: accept their bytes without decoding.
-bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-  return true;
-}
-
 std::string first_line(const std::string& text) {
   std::string line = text.substr(0, text.find('\n'));
   return line.empty() ? "tinygltf refused the file" : line;
@@ -119,7 +115,7 @@ Scene load(std::span<const std::uint8_t> bytes, const std::string& file, const C
   try {
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(confined_callbacks(folder));
-    loader.SetImageLoader(&ignore_image, nullptr);
+    loader.SetImageLoader(&store_encoded_image, nullptr);
     const std::string base = folder.folder.string();
     ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base)
                 : loader.LoadASCIIFromString(&model, &err, &warn, text.data(), static_cast<unsigned>(text.size()), base);
@@ -130,7 +126,9 @@ Scene load(std::span<const std::uint8_t> bytes, const std::string& file, const C
   }
   if (!ok) fail(file, "tinygltf", first_line(err));
   try {
-    return read_scene(model, root, file);
+    Scene scene = read_scene(model, root, file);
+    scene.images = read_images(model, folder, file, scene.warnings);
+    return scene;
   } catch (const json::exception& e) {
     fail(file, "", std::string("unexpected JSON: ") + e.what());  // a type the checks did not foresee
   }

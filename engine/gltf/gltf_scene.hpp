@@ -1,7 +1,9 @@
 #pragma once
 // What the glTF loader hands over: the nodes of the shown scene in document order, each with its
 // composed world transform and, where it has them, its triangles in world space, its camera, its
-// punctual light and its `extras` as JSON text. Plain data; knows nothing of buildings.
+// punctual light and its `extras` as JSON text; the file's materials and its images still
+// encoded (decoding is a renderer's business); warnings about what could not be used. Plain data;
+// knows nothing of buildings.
 
 #include <cstdint>
 #include <optional>
@@ -9,17 +11,56 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 namespace sks::gltf {
 
+enum class AlphaMode : std::uint8_t { opaque, mask, blend };
+
+// A material's use of a texture: which of the file's images, and how it repeats (GL wrap enums,
+// as glTF samplers give them).
+struct TextureUse {
+  std::int32_t image = -1;  // into Scene::images; -1: none
+  std::uint16_t wrap_s = 10497;  // GL_REPEAT
+  std::uint16_t wrap_t = 10497;
+};
+
+// glTF metallic-roughness, as much of it as the presentation draws. Colours linear.
+struct Material {
+  std::string name;
+  glm::vec4 base_color{1.0f};
+  TextureUse base_color_texture;
+  glm::vec3 emissive{0.0f};  // emissiveFactor times KHR_materials_emissive_strength
+  TextureUse emissive_texture;
+  AlphaMode alpha_mode = AlphaMode::opaque;
+  float alpha_cutoff = 0.5f;
+  bool double_sided = false;
+};
+
+// An image as the file holds it (PNG, JPEG, ...), from a buffer view, a data: URI or a file
+// beside the glTF. `encoded` is empty when it could not be read (a warning says why).
+struct Image {
+  std::string name;
+  std::string pointer;  // "/images/N", for messages about it
+  std::vector<std::uint8_t> encoded;
+};
+
+// The triangles of consecutive primitives that share a material.
+struct MeshPart {
+  std::uint32_t first_index = 0;
+  std::uint32_t index_count = 0;
+  std::int32_t material = -1;  // into Scene::materials; -1: glTF's default material
+};
+
 // World-space triangles, counter-clockwise seen from the front (a mirroring transform has been
 // undone by flipping the winding). Metres, y up, as glTF.
 struct TriangleMesh {
   std::vector<glm::vec3> positions;
+  std::vector<glm::vec2> uvs;          // TEXCOORD_0, one per position; empty when no primitive has them
   std::vector<std::uint32_t> indices;  // three per triangle, each below positions.size()
-  glm::vec4 base_color{1.0f};          // the first primitive's material (linear), white without one
+  std::vector<MeshPart> parts;         // cover `indices` in order
 };
 
 struct Camera {
@@ -55,6 +96,10 @@ struct Scene {
   std::vector<Node> nodes;           // the shown scene's nodes, by index
   std::string extras_json;           // the shown scene's own `extras` as JSON text; empty when none
   std::string extras_pointer;        // where they are: "/scenes/N/extras"
+  std::vector<Material> materials;   // the file's, by index
+  std::vector<Image> images;         // the file's, by index
+  // What the file asks for that is drawn without: "file: /pointer: what", in file order.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace sks::gltf

@@ -57,7 +57,30 @@ constexpr Member orthographic[] = {{"xmag", Type::number, true}, {"ymag", Type::
                                    {"znear", Type::number, true}};
 constexpr Member camera[] = {{"type", Type::string, true}, {"perspective", Type::object, false, perspective},
                              {"orthographic", Type::object, false, orthographic}};
+constexpr Member texture_info[] = {{"index", Type::index, true}, {"texCoord", Type::index}, {"scale", Type::number},
+                                   {"strength", Type::number}, {"extensions", Type::object}};
+constexpr Member pbr[] = {{"baseColorFactor", Type::numbers}, {"baseColorTexture", Type::object, false, texture_info},
+                          {"metallicFactor", Type::number}, {"roughnessFactor", Type::number},
+                          {"metallicRoughnessTexture", Type::object, false, texture_info}};
+constexpr Member material[] = {{"name", Type::string},
+                               {"pbrMetallicRoughness", Type::object, false, pbr},
+                               {"normalTexture", Type::object, false, texture_info},
+                               {"occlusionTexture", Type::object, false, texture_info},
+                               {"emissiveTexture", Type::object, false, texture_info},
+                               {"emissiveFactor", Type::numbers},
+                               {"alphaMode", Type::string},
+                               {"alphaCutoff", Type::number},
+                               {"doubleSided", Type::boolean},
+                               {"extensions", Type::object}};
+constexpr Member texture[] = {{"sampler", Type::index}, {"source", Type::index}, {"extensions", Type::object}};
+constexpr Member sampler[] = {{"magFilter", Type::integer}, {"minFilter", Type::integer}, {"wrapS", Type::integer},
+                              {"wrapT", Type::integer}};
+constexpr Member image[] = {{"uri", Type::string}, {"mimeType", Type::string}, {"bufferView", Type::index}};
 constexpr Member top_level[] = {{"scene", Type::index},
+                                {"materials", Type::objects, false, material},
+                                {"textures", Type::objects, false, texture},
+                                {"samplers", Type::objects, false, sampler},
+                                {"images", Type::objects, false, image},
                                 {"accessors", Type::objects, false, accessor},
                                 {"bufferViews", Type::objects, false, buffer_view},
                                 {"buffers", Type::objects, false, buffer},

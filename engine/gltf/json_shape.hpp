@@ -1,8 +1,9 @@
 #pragma once
 // The types and required members of what a presentation reads from a glTF file (accessors,
-// buffer views, buffers, meshes, nodes, scenes, cameras), checked in its JSON before tinygltf
-// sees it: tinygltf 2.7 drops a member of the wrong type without a word (a node's `"mesh": "0"`
-// loses the building) and names a missing one without saying where.
+// buffer views, buffers, meshes, nodes, scenes, cameras, materials, textures, samplers,
+// images), checked in its JSON before tinygltf sees it: tinygltf 2.7 drops a member of the wrong
+// type without a word (a node's `"mesh": "0"` loses the building) and names a missing one
+// without saying where.
 
 #include <string>
 

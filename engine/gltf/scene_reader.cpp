@@ -5,6 +5,7 @@
 #include "engine/gltf/accessor_reader.hpp"
 #include "engine/gltf/file_checks.hpp"
 #include "engine/gltf/gltf_error.hpp"
+#include "engine/gltf/material_reader.hpp"
 #include "engine/gltf/node_graph.hpp"
 
 namespace sks::gltf {
@@ -34,16 +35,12 @@ void triangulate(int mode, const std::vector<std::uint32_t>& in, std::vector<std
   }
 }
 
-glm::vec4 base_color(const tinygltf::Model& model, int material, const std::string& where, const std::string& file) {
-  if (material < 0) return glm::vec4(1.0f);
-  if (static_cast<std::size_t>(material) >= model.materials.size())
-    fail(file, where + "/material", "material " + std::to_string(material) + " does not exist");
-  const std::vector<double>& f = model.materials[static_cast<std::size_t>(material)].pbrMetallicRoughness.baseColorFactor;
-  const std::string mp = pointer("materials", static_cast<std::size_t>(material)) + "/pbrMetallicRoughness/baseColorFactor";
-  if (f.size() != 4) fail(file, mp, "must have 4 numbers");
-  for (double v : f)
-    if (!(v >= 0.0 && v <= 1.0)) fail(file, mp, "numbers must be 0 to 1");
-  return glm::vec4(glm::dvec4(f[0], f[1], f[2], f[3]));
+// Consecutive primitives with the same material share one part.
+void add_part(TriangleMesh& mesh, std::uint32_t first_index, std::int32_t material) {
+  const auto count = static_cast<std::uint32_t>(mesh.indices.size()) - first_index;
+  if (count == 0) return;
+  if (!mesh.parts.empty() && mesh.parts.back().material == material) mesh.parts.back().index_count += count;
+  else mesh.parts.push_back({first_index, count, material});
 }
 
 TriangleMesh read_mesh(const tinygltf::Model& model, int mesh_index, const glm::dmat4& world, std::size_t& triangles,
@@ -57,8 +54,9 @@ TriangleMesh read_mesh(const tinygltf::Model& model, int mesh_index, const glm::
     const std::string pp = mp + "/primitives/" + std::to_string(p);
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode > TINYGLTF_MODE_TRIANGLE_FAN) fail(file, pp + "/mode", "unknown mode " + std::to_string(mode));
+    if (prim.material >= 0 && static_cast<std::size_t>(prim.material) >= model.materials.size())
+      fail(file, pp + "/material", "material " + std::to_string(prim.material) + " does not exist");
     const auto position = prim.attributes.find("POSITION");
-    if (p == 0) out.base_color = base_color(model, prim.material, pp, file);
     // Points and lines are not part of a building's surface; a primitive without positions is drawn as nothing.
     if (mode < TINYGLTF_MODE_TRIANGLES || position == prim.attributes.end()) continue;
     const std::vector<glm::vec3> local = read_positions(model, position->second, pp + "/attributes/POSITION", file);
@@ -81,9 +79,21 @@ TriangleMesh read_mesh(const tinygltf::Model& model, int mesh_index, const glm::
         fail(file, pp + "/attributes/POSITION", "position " + std::to_string(i) + " is not finite in world space");
       out.positions.push_back(v);
     }
+    // Texture coordinates are all or none for a mesh: a primitive without them gets (0, 0).
+    const auto texcoord = prim.attributes.find("TEXCOORD_0");
+    if (texcoord != prim.attributes.end()) {
+      out.uvs.resize(base, glm::vec2(0.0f));
+      const std::vector<glm::vec2> uvs = read_texcoords(model, texcoord->second, local.size(), pp + "/attributes/TEXCOORD_0", file);
+      out.uvs.insert(out.uvs.end(), uvs.begin(), uvs.end());
+    } else if (!out.uvs.empty()) {
+      out.uvs.resize(out.positions.size(), glm::vec2(0.0f));
+    }
+    const auto first_index = static_cast<std::uint32_t>(out.indices.size());
     for (std::size_t t = 0; t < tris.size(); t += 3)
       out.indices.insert(out.indices.end(), {base + tris[t], base + tris[t + (mirrored ? 2 : 1)], base + tris[t + (mirrored ? 1 : 2)]});
+    add_part(out, first_index, prim.material);
   }
+  if (!out.uvs.empty()) out.uvs.resize(out.positions.size(), glm::vec2(0.0f));
   return out;
 }
 
@@ -172,6 +182,7 @@ Scene read_scene(const tinygltf::Model& model, const json& root, const std::stri
   const json* json_nodes = find_path(root, {"nodes"});
 
   Scene out;
+  out.materials = read_materials(model, root, file, out.warnings);
   out.file_node_count = model.nodes.size();
   out.file_light_count = lights.size();
   std::size_t triangles = 0;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -93,11 +94,43 @@ std::optional<sun::SolarPosition> place_sun(ecs::World& world, const SceneImageO
   return position;
 }
 
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
+// Every distinct image the scene's materials use, decoded as a renderer would: a check reports
+// what a render would only find when it draws.
+std::vector<std::string> image_faults(const PresentationScene& scene, std::size_t& decoded) {
+  std::vector<std::string> faults;
+  std::set<std::uint64_t> seen;
+  const auto check = [&](const SurfaceTexture& texture) {
+    if (texture.image == nullptr || !seen.insert(texture.image_hash).second) return;
+    try {
+      gfx::decode_image_rgba8(texture.image->bytes, texture.image->name);
+      ++decoded;
+    } catch (const std::runtime_error& e) {
+      faults.push_back(std::string(e.what()) + "; drawn without it");
+    }
+  };
+  const auto check_mesh = [&](const SceneMesh& mesh) {
+    for (const SurfacePart& part : mesh.parts) {
+      check(part.material.base_color_texture);
+      check(part.material.emissive_texture);
+    }
+  };
+  for (const SceneBuilding& b : scene.buildings) check_mesh(b.mesh);
+  for (const SceneScenery& s : scene.scenery) check_mesh(s.mesh);
+  return faults;
+}
+
 }  // namespace
 
 int run_scene_check(const std::string& path) {
   const PresentationScene scene = load_presentation_scene(path);
-  std::printf("%s: %s\n", path.c_str(), scene_summary(scene).c_str());
+  print_warnings(scene.warnings);
+  std::size_t decoded = 0;
+  print_warnings(image_faults(scene, decoded));
+  std::printf("%s: %s, %zu %s\n", path.c_str(), scene_summary(scene).c_str(), decoded, decoded == 1 ? "texture" : "textures");
   return 0;
 }
 
@@ -105,6 +138,7 @@ int run_scene_check(const std::string& path) {
 // gives the same pixels on every machine, display or not.
 int run_scene_render(const SceneImageOptions& options) {
   PresentationScene scene = load_presentation_scene(options.scene_path);
+  print_warnings(scene.warnings);
   const std::uint32_t viewpoint = chosen_viewpoint(scene, options);
   ecs::World world;
   add_scene_to_world(world, scene);
@@ -136,6 +170,7 @@ int run_scene_render(const SceneImageOptions& options) {
     const gfx::Rgba8Image image = context.read_pixels();
     gfx::write_png(options.out_path, image.width, image.height, image.pixels);
   }
+  print_warnings(renderer.take_warnings());
   std::printf("%s: viewpoint %u '%s' rendered %dx%d to %s (%s)\n", options.scene_path.c_str(), viewpoint,
               scene.viewpoints[viewpoint].name.c_str(), options.width, options.height,
               options.out_path.c_str(), exr ? "OpenEXR, linear float" : "PNG, sRGB");

@@ -13,6 +13,7 @@
 #include "engine/gltf/gltf_loader.hpp"
 #include "game/scene/auto_framing.hpp"
 #include "game/scene/building_settings.hpp"
+#include "game/scene/scene_materials.hpp"
 
 namespace sks::game {
 
@@ -24,12 +25,13 @@ constexpr std::array<const char*, 25> scenery_words{
 
 std::string node_pointer(std::uint32_t i) { return "/nodes/" + std::to_string(i); }
 
-SceneMesh to_mesh(gltf::TriangleMesh&& m) {
+SceneMesh to_mesh(gltf::TriangleMesh&& m, const SceneMaterials& materials) {
   SceneMesh out;
   out.positions = std::move(m.positions);
+  out.uvs = std::move(m.uvs);
   out.indices = std::move(m.indices);
   out.normals = vertex_normals(out.positions, out.indices);
-  out.base_color = m.base_color;
+  out.parts = materials.parts(m.parts);
   return out;
 }
 
@@ -93,6 +95,8 @@ std::size_t PresentationScene::triangle_count() const {
 
 PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::string& file) {
   PresentationScene out;
+  const SceneMaterials materials(scene, file);
+  out.warnings = scene.warnings;
   out.file_node_count = scene.file_node_count;
   out.file_light_count = scene.file_light_count;
   for (const gltf::Node& node : scene.nodes) {
@@ -108,11 +112,11 @@ PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::s
         b.building.name = node.name;
         b.building.importance = settings.importance;
         b.building.deformation = settings.deformation;
-        b.mesh = to_mesh(std::move(mesh));
+        b.mesh = to_mesh(std::move(mesh), materials);
         b.extras_json = node.extras_json;
         out.buildings.push_back(std::move(b));
       } else {
-        out.scenery.push_back(SceneScenery{Scenery{node.index, node.name}, to_mesh(std::move(mesh))});
+        out.scenery.push_back(SceneScenery{Scenery{node.index, node.name}, to_mesh(std::move(mesh), materials)});
       }
     }
     if (node.camera) out.viewpoints.push_back(to_viewpoint(node, static_cast<std::uint32_t>(out.viewpoints.size()), file));

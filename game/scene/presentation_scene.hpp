@@ -41,6 +41,7 @@ struct PresentationScene {
   std::vector<Viewpoint> viewpoints;     // by node index, `order` 0, 1, ...; framed ones without cameras
   Sun sun;
   std::optional<SiteLocation> site;      // where on Earth, when the scene says
+  std::vector<std::string> warnings;     // what the file asks for that is drawn without (gltf::Scene::warnings)
 
   std::size_t triangle_count() const;
 };

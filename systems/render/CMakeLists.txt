@@ -14,6 +14,8 @@ add_library(sketchstage_render STATIC
   light_frustum.cpp
   scene_camera.cpp
   shadow_map.cpp
+  texture_library.cpp
+  surface_draws.cpp
   scene_mesh_buffers.cpp
   scene_renderer.cpp
   camera_blend.cpp

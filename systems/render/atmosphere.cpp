@@ -45,7 +45,8 @@ FarGround far_ground(const ecs::World& world, const SiteBounds& bounds) {
     if (hi.y - lo.y >= flat_mesh_height || !(area > widest)) continue;
     widest = area;
     ground.height = hi.y;
-    ground.colour = glm::vec3(mesh.base_color);
+    ground.colour = glm::vec3(mesh.first_material().base_color);
+    ground.texture = mesh.first_material().base_color_texture;
   }
   return ground;
 }

@@ -6,6 +6,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "components/scene_mesh.hpp"
 #include "engine/ecs/world.hpp"
 #include "systems/render/shown_geometry.hpp"
 
@@ -15,6 +16,7 @@ namespace sks::render {
 struct FarGround {
   float height = 0.0f;           // world y of the plane
   glm::vec3 colour{0.30f, 0.42f, 0.22f};  // linear base colour, the widest flat mesh's
+  SurfaceTexture texture;        // and its base colour texture, whose mean colour tints `colour`
   float site_radius = 100.0f;    // half the site's diagonal across xz, metres
 };
 

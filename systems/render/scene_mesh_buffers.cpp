@@ -5,13 +5,37 @@
 #include <stdexcept>
 #include <string>
 
+#include <glm/common.hpp>
+
 #include "components/scene_mesh.hpp"
 #include "systems/render/shown_geometry.hpp"
 
 namespace sks::render {
 
 namespace {
-constexpr GLsizei vertex_stride = 6 * sizeof(float);
+constexpr GLsizei vertex_stride = 8 * sizeof(float);
+
+// Parts past the indices would draw outside the index buffer.
+std::vector<SurfacePart> checked_parts(ecs::Entity entity, const SceneMesh& scene_mesh) {
+  const auto count = static_cast<std::uint32_t>(scene_mesh.indices.size());
+  if (scene_mesh.parts.empty()) return {SurfacePart{0, count, SurfaceMaterial{}}};
+  for (const SurfacePart& part : scene_mesh.parts)
+    if (part.first_index > count || part.index_count > count - part.first_index)
+      throw std::logic_error("SceneMesh of entity " + std::to_string(entity.index) + ": a part runs past its " +
+                             std::to_string(count) + " indices");
+  return scene_mesh.parts;
+}
+
+glm::vec3 bounds_centre(const std::vector<glm::vec3>& positions) {
+  if (positions.empty()) return glm::vec3(0.0f);
+  glm::vec3 lo = positions.front();
+  glm::vec3 hi = lo;
+  for (const glm::vec3& p : positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  return 0.5f * (lo + hi);
+}
 }  // namespace
 
 bool SceneMeshBuffers::update(const ecs::World& world) {
@@ -52,7 +76,8 @@ std::unique_ptr<SceneMeshBuffers::Mesh> SceneMeshBuffers::make_mesh(const ecs::W
                            std::to_string(scene_mesh.positions.size()) + " vertices");
   auto mesh = std::make_unique<Mesh>(api_);
   mesh->entity = entity;
-  mesh->base_colour = scene_mesh.base_color;
+  mesh->parts = checked_parts(entity, scene_mesh);
+  mesh->centre = bounds_centre(scene_mesh.positions);
   mesh->index_count = static_cast<GLsizei>(scene_mesh.indices.size());
   api_.BindVertexArray(mesh->array.id());
   api_.BindBuffer(GL_ARRAY_BUFFER, mesh->vertices.id());
@@ -60,6 +85,8 @@ std::unique_ptr<SceneMeshBuffers::Mesh> SceneMeshBuffers::make_mesh(const ecs::W
   api_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, vertex_stride, nullptr);
   api_.EnableVertexAttribArray(1);
   api_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, vertex_stride, reinterpret_cast<const void*>(3 * sizeof(float)));
+  api_.EnableVertexAttribArray(2);
+  api_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, vertex_stride, reinterpret_cast<const void*>(6 * sizeof(float)));
   // The element buffer binding is part of the vertex array's state.
   api_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh->indices.id());
   api_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_mesh.indices.size() * sizeof(std::uint32_t)),
@@ -76,11 +103,13 @@ void SceneMeshBuffers::upload_vertices(const ecs::World& world, const SceneMesh&
   mesh.deformed = shown.deformed != nullptr;
   mesh.revision = mesh.deformed ? shown.deformed->revision : 0;
   staging_.clear();
-  staging_.reserve(shown.positions.size() * 6);
+  staging_.reserve(shown.positions.size() * 8);
+  const bool has_uvs = scene_mesh.uvs.size() == shown.positions.size();
   for (std::size_t i = 0; i < shown.positions.size(); ++i) {
     const glm::vec3 p = shown.positions[i];
     const glm::vec3 n = shown.normals[i];
-    staging_.insert(staging_.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    const glm::vec2 uv = has_uvs ? scene_mesh.uvs[i] : glm::vec2(0.0f);
+    staging_.insert(staging_.end(), {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y});
   }
   // A deformed building changes again and again; a static one never does.
   api_.BindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());

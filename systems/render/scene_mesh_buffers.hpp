@@ -1,6 +1,6 @@
 #pragma once
-// The GPU copies of the World's scene meshes: one vertex buffer (positions and normals
-// interleaved), index buffer and vertex array per SceneMesh entity. A mesh is uploaded when it
+// The GPU copies of the World's scene meshes: one vertex buffer (positions, normals and texture
+// coordinates interleaved), index buffer and vertex array per SceneMesh entity, with its parts. A mesh is uploaded when it
 // first appears; its vertices again only when its DeformedMesh comes, goes or changes revision.
 // The rest geometry (SceneMesh) is taken as fixed for as long as its entity lives.
 
@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include <glm/vec4.hpp>
+#include <glm/vec3.hpp>
 
 #include "components/scene_mesh.hpp"
 #include "engine/ecs/world.hpp"
@@ -23,7 +23,8 @@ class SceneMeshBuffers {
   struct Mesh {
     explicit Mesh(const gl::Api& api) : array(api), vertices(api), indices(api) {}
     ecs::Entity entity;
-    glm::vec4 base_colour{1.0f};
+    std::vector<SurfacePart> parts;  // never empty: a SceneMesh without parts gets one white part
+    glm::vec3 centre{0.0f};          // of the rest geometry's bounds, to order see-through parts
     GLsizei index_count = 0;
     bool deformed = false;
     std::uint32_t revision = 0;  // the DeformedMesh's, when `deformed`

@@ -33,36 +33,69 @@ void set(const gl::Api& api, GLint location, const glm::mat4& m) {
   api.UniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(m));
 }
 
-void draw_mesh(const gl::Api& api, const SceneMeshBuffers::Mesh& mesh) {
-  api.BindVertexArray(mesh.array.id());
-  api.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+void draw_part(const gl::Api& api, const PartDraw& draw) {
+  api.BindVertexArray(draw.mesh->array.id());
+  const std::uintptr_t offset = std::uintptr_t{draw.part->first_index} * sizeof(std::uint32_t);
+  api.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(draw.part->index_count), GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
 }
 
 }  // namespace
 
 SceneRenderer::SceneRenderer(int shadow_map_size) : SceneRenderer(gl::current(), shadow_map_size) {}
 
+SceneRenderer::LitUniforms::LitUniforms(const gfx::ShaderProgram& p)
+    : view_projection(p.uniform("u_view_projection")),
+      shadow_map(p.uniform("u_shadow_map")),
+      light(p.uniform("u_light")),
+      shadow_texel(p.uniform("u_shadow_texel")),
+      shadow_step(p.uniform("u_shadow_step")),
+      shadows(p.uniform("u_shadows")),
+      to_sun(p.uniform("u_to_sun")),
+      sun(p.uniform("u_sun")),
+      sky(p.uniform("u_sky")),
+      ground(p.uniform("u_ground")),
+      base_colour(p.uniform("u_base_colour")),
+      base_texture(p.uniform("u_base_texture")),
+      textured(p.uniform("u_textured")),
+      emissive(p.uniform("u_emissive")),
+      emissive_texture(p.uniform("u_emissive_texture")),
+      emissive_textured(p.uniform("u_emissive_textured")),
+      alpha_cutoff(p.optional_uniform("u_alpha_cutoff")),  // only the alpha-tested variant has it
+      double_sided(p.uniform("u_double_sided")),
+      blend(p.uniform("u_blend")),
+      camera(p.uniform("u_camera")),
+      highlight(p.uniform("u_highlight")),
+      highlight_colour(p.uniform("u_highlight_colour")),
+      haze(p.uniform("u_haze")),
+      haze_distance(p.uniform("u_haze_distance")),
+      linear(p.uniform("u_linear")) {}
+
+SceneRenderer::ShadowUniforms::ShadowUniforms(const gfx::ShaderProgram& p)
+    : light(p.uniform("u_light")),
+      base_texture(p.uniform("u_base_texture")),
+      textured(p.uniform("u_textured")),
+      base_alpha(p.uniform("u_base_alpha")),
+      alpha_cutoff(p.uniform("u_alpha_cutoff")) {}
+
 SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
     : api_(api),
       shadow_program_(api, "scene shadow pass", shaders::shadow_vertex, shaders::shadow_fragment),
-      lit_program_(api, "scene lit pass", shaders::lit_vertex, shaders::lit_fragment),
+      shadow_cutout_program_(api, "scene cut-out shadow pass", shaders::shadow_vertex, shaders::shadow_cutout_fragment),
+      lit_program_(api, "scene lit pass", shaders::lit_vertex, (std::string(shaders::lit_fragment_head) + shaders::lit_fragment).c_str()),
+      lit_cutout_program_(api, "scene cut-out lit pass", shaders::lit_vertex,
+                          (std::string(shaders::lit_fragment_alpha_test) + shaders::lit_fragment).c_str()),
       sky_program_(api, "scene sky pass", shaders::sky_vertex, shaders::sky_fragment),
       shadow_light_uniform_(shadow_program_.uniform("u_light")),
-      lit_{lit_program_.uniform("u_view_projection"), lit_program_.uniform("u_shadow_map"),
-           lit_program_.uniform("u_light"),           lit_program_.uniform("u_shadow_texel"),
-           lit_program_.uniform("u_shadow_step"),     lit_program_.uniform("u_shadows"),
-           lit_program_.uniform("u_to_sun"),          lit_program_.uniform("u_sun"),
-           lit_program_.uniform("u_sky"),             lit_program_.uniform("u_ground"),
-           lit_program_.uniform("u_base_colour"),     lit_program_.uniform("u_camera"),
-           lit_program_.uniform("u_highlight"),       lit_program_.uniform("u_highlight_colour"),
-           lit_program_.uniform("u_haze"),            lit_program_.uniform("u_haze_distance"),
-           lit_program_.uniform("u_linear")},
+      shadow_cutout_(shadow_cutout_program_),
+      lit_(lit_program_),
+      lit_cutout_(lit_cutout_program_),
       sky_{sky_program_.uniform("u_inverse_view_projection"), sky_program_.uniform("u_to_sun"),
            sky_program_.uniform("u_zenith"),          sky_program_.uniform("u_horizon"),
            sky_program_.uniform("u_sun_glow"),        sky_program_.uniform("u_sun"),
            sky_program_.uniform("u_sky"),             sky_program_.uniform("u_ground_colour"),
            sky_program_.uniform("u_ground_height"),   sky_program_.uniform("u_haze_distance"),
            sky_program_.uniform("u_linear")},
+      textures_(api),
       sky_triangle_(api),
       shadow_map_(api, shadow_map_size),
       meshes_(api),
@@ -95,6 +128,7 @@ bool SceneRenderer::update_geometry(const ecs::World& world) {
   if (meshes_changed) {
     bounds_ = site_bounds(world);
     ground_ = far_ground(world, bounds_);
+    ground_.colour *= glm::vec3(textures_.mean_colour(ground_.texture));
   }
   const Sun* sun = world.read_singleton<Sun>();
   const LightFrustum frustum =
@@ -110,19 +144,46 @@ void SceneRenderer::draw_shadow_map() {
   api_.DepthFunc(GL_LESS);
   // Closed buildings and trees cast from their back faces, so their lit faces never meet their
   // own depth; single-sided flat scenery (ground, courts, water) faces the sun and casts nothing.
-  api_.Enable(GL_CULL_FACE);
   api_.CullFace(GL_FRONT);
   api_.Enable(GL_POLYGON_OFFSET_FILL);
   api_.PolygonOffset(shadow_slope_bias, shadow_constant_bias);
+  const SurfaceDraws draws = surface_draws(meshes_.meshes(), glm::vec3(0.0f));
   shadow_program_.use();
   set(api_, shadow_light_uniform_, frustum_.view_projection);
-  for (const auto& mesh : meshes_.meshes()) draw_mesh(api_, *mesh);
+  draw_shadow_parts(draws.opaque, nullptr);
+  shadow_cutout_program_.use();
+  set(api_, shadow_cutout_.light, frustum_.view_projection);
+  api_.Uniform1i(shadow_cutout_.base_texture, 1);
+  draw_shadow_parts(draws.cutout, &shadow_cutout_);
+  draw_shadow_parts(draws.see_through, &shadow_cutout_);
   api_.Disable(GL_POLYGON_OFFSET_FILL);
+  api_.Enable(GL_CULL_FACE);
   api_.CullFace(GL_BACK);
   api_.BindVertexArray(0);
+  api_.ActiveTexture(GL_TEXTURE1);
+  api_.BindTexture(GL_TEXTURE_2D, 0);
+  api_.ActiveTexture(GL_TEXTURE0);
   shadow_map_.end();
   shadow_map_current_ = true;
   stats_.shadow_pass = true;
+}
+
+void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const ShadowUniforms* cutout) {
+  for (const PartDraw& draw : draws) {
+    const SurfaceMaterial& m = draw.part->material;
+    if (m.double_sided) api_.Disable(GL_CULL_FACE);
+    else api_.Enable(GL_CULL_FACE);
+    if (cutout != nullptr) {
+      const GLuint texture = textures_.texture(m.base_color_texture);
+      api_.ActiveTexture(GL_TEXTURE1);
+      api_.BindTexture(GL_TEXTURE_2D, texture);
+      api_.Uniform1i(cutout->textured, texture != 0 ? 1 : 0);
+      api_.Uniform1f(cutout->base_alpha, m.base_color.w);
+      // A see-through surface casts where it is more solid than not.
+      api_.Uniform1f(cutout->alpha_cutoff, m.alpha == SurfaceAlpha::mask ? m.alpha_cutoff : 0.5f);
+    }
+    draw_part(api_, draw);
+  }
 }
 
 void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options) {
@@ -150,45 +211,98 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   api_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   api_.Disable(GL_SCISSOR_TEST);
   const SkyLook look = sky_look(to_sun);
-  const glm::vec3 sun_light = sun.color * (std::max(sun.intensity, 0.0f) / style::reference_sun_lux);
-  const glm::vec3 sky_light = glm::vec3(style::sky_light.r, style::sky_light.g, style::sky_light.b) * (0.15f + 0.85f * look.daylight);
-  const glm::mat4 view_projection = camera.projection * camera.view;
+  FrameLight frame;
+  frame.view_projection = camera.projection * camera.view;
+  frame.camera = camera.position;
+  frame.to_sun = to_sun;
+  frame.sun = sun.color * (std::max(sun.intensity, 0.0f) / style::reference_sun_lux);
+  frame.sky = glm::vec3(style::sky_light.r, style::sky_light.g, style::sky_light.b) * (0.15f + 0.85f * look.daylight);
+  frame.haze = look.horizon;
+  frame.shadows = options.shadows;
+  frame.linear = options.linear;
   api_.Enable(GL_DEPTH_TEST);
   api_.DepthFunc(GL_LESS);
-  api_.Enable(GL_CULL_FACE);
   api_.CullFace(GL_BACK);
-
-  lit_program_.use();
   api_.ActiveTexture(GL_TEXTURE0);
   api_.BindTexture(GL_TEXTURE_2D, shadow_map_.texture());
-  api_.Uniform1i(lit_.shadow_map, 0);
-  api_.Uniform1i(lit_.shadows, options.shadows ? 1 : 0);
-  api_.Uniform1i(lit_.linear, options.linear ? 1 : 0);
-  set(api_, lit_.view_projection, view_projection);
-  set(api_, lit_.light, frustum_.view_projection);
-  api_.Uniform1f(lit_.shadow_texel, frustum_.texel_size);
-  const float step = 1.0f / static_cast<float>(shadow_map_.size());
-  api_.Uniform2f(lit_.shadow_step, step, step);
-  set(api_, lit_.to_sun, to_sun);
-  set(api_, lit_.sun, sun_light);
-  set(api_, lit_.sky, sky_light);
-  set(api_, lit_.haze, look.horizon);
-  api_.Uniform1f(lit_.haze_distance, haze_distance(ground_));
-  set(api_, lit_.ground, style::ground_light);
-  set(api_, lit_.camera, camera.position);
-  set(api_, lit_.highlight_colour, style::selection);
-  for (const auto& mesh : meshes_.meshes()) {
-    set(api_, lit_.base_colour, glm::vec3(mesh->base_colour));
-    api_.Uniform1f(lit_.highlight, highlight(world, mesh->entity));
-    draw_mesh(api_, *mesh);
-    ++stats_.draws;
+
+  const SurfaceDraws draws = surface_draws(meshes_.meshes(), camera.position);
+  use_lit_program(lit_program_, lit_, frame);
+  draw_lit_parts(world, draws.opaque, lit_);
+  if (!draws.cutout.empty()) {
+    use_lit_program(lit_cutout_program_, lit_cutout_, frame);
+    draw_lit_parts(world, draws.cutout, lit_cutout_);
   }
   api_.BindVertexArray(0);
   api_.Disable(GL_CULL_FACE);
-  draw_sky(view_projection, to_sun, sun_light, look, sky_light, options.linear);
-  api_.BindTexture(GL_TEXTURE_2D, 0);
+  draw_sky(frame.view_projection, to_sun, frame.sun, look, frame.sky, options.linear);
+  if (!draws.see_through.empty()) {
+    // Over the sky too; the frame's alpha stays opaque.
+    api_.Enable(GL_BLEND);
+    api_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    api_.DepthMask(GL_FALSE);
+    use_lit_program(lit_program_, lit_, frame);
+    api_.Uniform1i(lit_.blend, 1);
+    draw_lit_parts(world, draws.see_through, lit_);
+    api_.Uniform1i(lit_.blend, 0);
+    api_.DepthMask(GL_TRUE);
+    api_.Disable(GL_BLEND);
+    api_.Disable(GL_CULL_FACE);
+    api_.BindVertexArray(0);
+  }
+  for (GLenum unit : {GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
+    api_.ActiveTexture(unit);
+    api_.BindTexture(GL_TEXTURE_2D, 0);
+  }
   api_.UseProgram(0);
   api_.Disable(GL_DEPTH_TEST);
+}
+
+void SceneRenderer::use_lit_program(const gfx::ShaderProgram& program, const LitUniforms& u, const FrameLight& frame) {
+  program.use();
+  api_.Uniform1i(u.shadow_map, 0);
+  api_.Uniform1i(u.base_texture, 1);
+  api_.Uniform1i(u.emissive_texture, 2);
+  api_.Uniform1i(u.shadows, frame.shadows ? 1 : 0);
+  api_.Uniform1i(u.linear, frame.linear ? 1 : 0);
+  api_.Uniform1i(u.blend, 0);
+  set(api_, u.view_projection, frame.view_projection);
+  set(api_, u.light, frustum_.view_projection);
+  api_.Uniform1f(u.shadow_texel, frustum_.texel_size);
+  const float step = 1.0f / static_cast<float>(shadow_map_.size());
+  api_.Uniform2f(u.shadow_step, step, step);
+  set(api_, u.to_sun, frame.to_sun);
+  set(api_, u.sun, frame.sun);
+  set(api_, u.sky, frame.sky);
+  set(api_, u.haze, frame.haze);
+  api_.Uniform1f(u.haze_distance, haze_distance(ground_));
+  set(api_, u.ground, style::ground_light);
+  set(api_, u.camera, frame.camera);
+  set(api_, u.highlight_colour, style::selection);
+}
+
+void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const LitUniforms& u) {
+  for (const PartDraw& draw : draws) {
+    const SurfaceMaterial& m = draw.part->material;
+    if (m.double_sided) api_.Disable(GL_CULL_FACE);
+    else api_.Enable(GL_CULL_FACE);
+    api_.Uniform4f(u.base_colour, m.base_color.x, m.base_color.y, m.base_color.z, m.base_color.w);
+    const GLuint base = textures_.texture(m.base_color_texture);
+    api_.ActiveTexture(GL_TEXTURE1);
+    api_.BindTexture(GL_TEXTURE_2D, base);
+    api_.Uniform1i(u.textured, base != 0 ? 1 : 0);
+    const GLuint emissive = textures_.texture(m.emissive_texture);
+    api_.ActiveTexture(GL_TEXTURE2);
+    api_.BindTexture(GL_TEXTURE_2D, emissive);
+    api_.Uniform1i(u.emissive_textured, emissive != 0 ? 1 : 0);
+    set(api_, u.emissive, m.emissive);
+    api_.Uniform1f(u.alpha_cutoff, m.alpha_cutoff);
+    api_.Uniform1i(u.double_sided, m.double_sided ? 1 : 0);
+    api_.Uniform1f(u.highlight, highlight(world, draw.mesh->entity));
+    draw_part(api_, draw);
+    ++stats_.draws;
+  }
+  api_.ActiveTexture(GL_TEXTURE0);
 }
 
 void SceneRenderer::draw_sky(const glm::mat4& view_projection, glm::vec3 to_sun, glm::vec3 sun, const SkyLook& look,

@@ -1,15 +1,19 @@
 #pragma once
 // Draws the presentation site: a shadow pass from the sun into a depth map fitted to the site,
-// then one lit pass (sun with PCF shadows on everything, ground included; a sky term; the
-// selected building tinted with a rim), gamma-correct, into the current framebuffer. Reads the
-// World, never writes it; the same World and size give the same pixels every time. Meshes are
-// uploaded once and again only when their DeformedMesh changes; the shadow map is rendered again
-// only when the drawn geometry or the sun changes.
+// then the lit pass (each part in its material: base colour and texture, emission, cut-out and
+// see-through alpha, one or both sides; sun with PCF shadows on everything, ground included; a
+// sky term; the selected building tinted with a rim), gamma-correct, into the current
+// framebuffer. Reads the World, never writes it; the same World and size give the same pixels
+// every time. Meshes are uploaded once and again only when their DeformedMesh changes, textures
+// once per image; the shadow map is rendered again only when the drawn geometry or the sun
+// changes.
 
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "components/presentation_camera.hpp"
 #include "engine/ecs/world.hpp"
@@ -21,6 +25,8 @@
 #include "systems/render/light_frustum.hpp"
 #include "systems/render/scene_mesh_buffers.hpp"
 #include "systems/render/shadow_map.hpp"
+#include "systems/render/surface_draws.hpp"
+#include "systems/render/texture_library.hpp"
 
 namespace sks::render {
 
@@ -36,7 +42,7 @@ struct SceneRenderOptions {
 
 struct SceneFrameStats {
   bool shadow_pass = false;  // the shadow map was rendered for this frame
-  std::size_t draws = 0;     // meshes drawn in the lit pass
+  std::size_t draws = 0;     // surface parts drawn in the lit pass (one per material of each mesh)
 };
 
 class SceneRenderer {
@@ -62,11 +68,26 @@ class SceneRenderer {
 
   const SceneFrameStats& last_frame() const { return stats_; }
   std::size_t upload_count() const { return meshes_.upload_count(); }
+  std::size_t texture_decode_count() const { return textures_.decode_count(); }
+  // Images that could not be decoded since the last call, each once ("file /images/2 (x.png): why").
+  std::vector<std::string> take_warnings() { return textures_.take_warnings(); }
 
  private:
   struct LitUniforms {
-    GLint view_projection, shadow_map, light, shadow_texel, shadow_step, shadows, to_sun, sun, sky, ground,
-        base_colour, camera, highlight, highlight_colour, haze, haze_distance, linear;
+    explicit LitUniforms(const gfx::ShaderProgram& program);
+    GLint view_projection, shadow_map, light, shadow_texel, shadow_step, shadows, to_sun, sun, sky, ground, base_colour,
+        base_texture, textured, emissive, emissive_texture, emissive_textured, alpha_cutoff, double_sided, blend, camera,
+        highlight, highlight_colour, haze, haze_distance, linear;
+  };
+  struct ShadowUniforms {
+    explicit ShadowUniforms(const gfx::ShaderProgram& program);
+    GLint light, base_texture, textured, base_alpha, alpha_cutoff;
+  };
+  // What every lit part of one frame shares.
+  struct FrameLight {
+    glm::mat4 view_projection;
+    glm::vec3 camera, to_sun, sun, sky, haze;
+    bool shadows, linear;
   };
   struct SkyUniforms {
     GLint inverse_view_projection, to_sun, zenith, horizon, sun_glow, sun, sky, ground_colour, ground_height, haze_distance,
@@ -76,18 +97,26 @@ class SceneRenderer {
   // Uploads what changed; true when the shadow map must be rendered again.
   bool update_geometry(const ecs::World& world);
   void draw_shadow_map();
+  void draw_shadow_parts(const std::vector<PartDraw>& draws, const ShadowUniforms* cutout);
   void draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options);
+  void use_lit_program(const gfx::ShaderProgram& program, const LitUniforms& u, const FrameLight& frame);
+  void draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const LitUniforms& u);
   void draw_sky(const glm::mat4& view_projection, glm::vec3 to_sun, glm::vec3 sun, const SkyLook& look, glm::vec3 sky_light,
                 bool linear);
   float highlight(const ecs::World& world, ecs::Entity entity) const;
 
   const gl::Api& api_;
   gfx::ShaderProgram shadow_program_;
+  gfx::ShaderProgram shadow_cutout_program_;
   gfx::ShaderProgram lit_program_;
+  gfx::ShaderProgram lit_cutout_program_;
   gfx::ShaderProgram sky_program_;
   GLint shadow_light_uniform_;
+  ShadowUniforms shadow_cutout_;
   LitUniforms lit_;
+  LitUniforms lit_cutout_;
   SkyUniforms sky_;
+  TextureLibrary textures_;
   gfx::VertexArray sky_triangle_;  // empty: the sky's vertices come from gl_VertexID
   ShadowMap shadow_map_;
   SceneMeshBuffers meshes_;

@@ -1,19 +1,41 @@
 #pragma once
-// GLSL for the presentation scene: a depth-only pass from the sun into the shadow map, the sky
-// and the endless ground under it (systems/render/atmosphere.hpp), and one lit pass (Lambert sun
-// with 4-tap PCF shadows over a 3x3 footprint, a hemisphere sky term, haze by distance, the selection's tint and rim)
-// that writes sRGB, since the default framebuffers we draw into are not sRGB-capable.
+// GLSL for the presentation scene: a depth-only pass from the sun into the shadow map (with an
+// alpha-tested variant for cut-out and see-through materials), the sky and the endless ground
+// under it (systems/render/atmosphere.hpp), and the lit pass (the material's base colour and
+// texture, Lambert sun with 4-tap PCF shadows over a 3x3 footprint, a hemisphere sky term,
+// emission, haze by distance, the selection's tint and rim) that writes sRGB, since the default
+// framebuffers we draw into are not sRGB-capable. The lit pass comes in two variants: with the
+// alpha test (MASK materials) and without, because a shader that may discard loses the early
+// depth test, which llvmpipe leans on.
 
 namespace sks::render::shaders {
 
 inline constexpr const char* shadow_vertex = R"glsl(#version 330 core
 layout(location = 0) in vec3 a_position;
+layout(location = 2) in vec2 a_uv;
 uniform mat4 u_light;
-void main() { gl_Position = u_light * vec4(a_position, 1.0); }
+out vec2 v_uv;
+void main() {
+  v_uv = a_uv;
+  gl_Position = u_light * vec4(a_position, 1.0);
+}
 )glsl";
 
 inline constexpr const char* shadow_fragment = R"glsl(#version 330 core
 void main() {}
+)glsl";
+
+// Cut-out leaves and see-through glass cast where they are at least `u_alpha_cutoff` opaque.
+inline constexpr const char* shadow_cutout_fragment = R"glsl(#version 330 core
+in vec2 v_uv;
+uniform sampler2D u_base_texture;
+uniform int u_textured;
+uniform float u_base_alpha;
+uniform float u_alpha_cutoff;
+void main() {
+  float alpha = u_base_alpha * (u_textured != 0 ? texture(u_base_texture, v_uv).a : 1.0);
+  if (alpha < u_alpha_cutoff) discard;
+}
 )glsl";
 
 // One triangle over the whole viewport at the far plane, drawn after the site where the depth
@@ -76,12 +98,15 @@ void main() {
 inline constexpr const char* lit_vertex = R"glsl(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
 uniform mat4 u_view_projection;
 out vec3 v_world;
 out vec3 v_normal;
+out vec2 v_uv;
 void main() {
   v_world = a_position;
   v_normal = a_normal;
+  v_uv = a_uv;
   gl_Position = u_view_projection * vec4(a_position, 1.0);
 }
 )glsl";
@@ -91,9 +116,12 @@ void main() {
 // pass's slope-scaled polygon offset this keeps lit faces free of acne without detaching shadows.
 // Each sampler2DShadow tap is a hardware 2x2 comparison, so four taps half a texel apart weigh a
 // 3x3 footprint 1-2-1 in each axis: edges soften over about 1.5 texels at under half the taps.
-inline constexpr const char* lit_fragment = R"glsl(#version 330 core
+inline constexpr const char* lit_fragment_head = "#version 330 core\n";
+inline constexpr const char* lit_fragment_alpha_test = "#version 330 core\n#define ALPHA_TEST 1\n";
+inline constexpr const char* lit_fragment = R"glsl(
 in vec3 v_world;
 in vec3 v_normal;
+in vec2 v_uv;
 
 uniform sampler2DShadow u_shadow_map;
 uniform mat4 u_light;
@@ -104,7 +132,15 @@ uniform vec3 u_to_sun;
 uniform vec3 u_sun;               // irradiance, linear
 uniform vec3 u_sky;
 uniform vec3 u_ground;
-uniform vec3 u_base_colour;
+uniform vec4 u_base_colour;       // linear RGBA
+uniform sampler2D u_base_texture; // sRGB, so it samples linear
+uniform int u_textured;
+uniform vec3 u_emissive;
+uniform sampler2D u_emissive_texture;
+uniform int u_emissive_textured;
+uniform float u_alpha_cutoff;
+uniform int u_double_sided;       // back faces are lit as seen, their normal turned toward the eye
+uniform int u_blend;              // see-through (BLEND): alpha out for blending; otherwise opaque
 uniform vec3 u_camera;
 uniform float u_highlight;        // 0..1
 uniform vec3 u_highlight_colour;
@@ -133,11 +169,18 @@ vec3 srgb(vec3 c) {
 }
 
 void main() {
+  vec4 base = u_base_colour;
+  if (u_textured != 0) base *= texture(u_base_texture, v_uv);
+#ifdef ALPHA_TEST
+  if (base.a < u_alpha_cutoff) discard;
+#endif
   vec3 n = normalize(v_normal);
+  if (u_double_sided != 0 && !gl_FrontFacing) n = -n;
   float n_dot_l = max(dot(n, u_to_sun), 0.0);
   float shadow = n_dot_l > 0.0 ? lit_fraction(n, n_dot_l) : 0.0;
   vec3 ambient = mix(u_ground, u_sky, 0.5 + 0.5 * n.y);
-  vec3 colour = u_base_colour * (ambient + u_sun * (n_dot_l * shadow));
+  vec3 colour = base.rgb * (ambient + u_sun * (n_dot_l * shadow));
+  colour += u_emissive_textured != 0 ? u_emissive * texture(u_emissive_texture, v_uv).rgb : u_emissive;
   if (u_highlight > 0.0) {
     float facing = max(dot(n, normalize(u_camera - v_world)), 0.0);
     float rim = pow(1.0 - facing, 3.0);
@@ -145,7 +188,7 @@ void main() {
     colour += u_highlight_colour * rim * 0.8 * u_highlight;
   }
   colour = mix(colour, u_haze, 1.0 - exp(-length(v_world - u_camera) / u_haze_distance));
-  frag_colour = vec4(u_linear != 0 ? colour : srgb(colour), 1.0);
+  frag_colour = vec4(u_linear != 0 ? colour : srgb(colour), u_blend != 0 ? base.a : 1.0);
 }
 )glsl";
 

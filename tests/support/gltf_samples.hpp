@@ -53,6 +53,31 @@ inline nlohmann::json quad_gltf(std::vector<float> positions = {0, 0, 0, 1, 0, 0
   };
 }
 
+// quad_gltf with texture coordinates (accessor 2, buffer view 2: the image's top-left corner at
+// the quad's top-left, (0, 1, 0)) and material 0: base colour texture 0, image 0 holding
+// `image_bytes` in a data: URI, sampler 0 (repeat).
+inline nlohmann::json textured_quad_gltf(const std::vector<std::uint8_t>& image_bytes) {
+  using nlohmann::json;
+  json doc = quad_gltf();
+  const float uvs[8] = {0, 1, 1, 1, 1, 0, 0, 0};
+  std::vector<std::uint8_t> bytes(92, 0);
+  const std::vector<float> positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  std::memcpy(bytes.data(), positions.data(), 48);
+  const std::uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
+  std::memcpy(bytes.data() + 48, indices, 12);
+  std::memcpy(bytes.data() + 60, uvs, 32);
+  doc["buffers"][0] = {{"byteLength", 92}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}};
+  doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 60}, {"byteLength", 32}});
+  doc["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
+  doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 2;
+  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  doc["materials"] = {{{"name", "logo"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
+  doc["samplers"] = {{{"wrapS", 10497}, {"wrapT", 10497}}};
+  doc["images"] = {{{"name", "logo.png"}, {"uri", "data:image/png;base64," + base64(image_bytes)}}};
+  return doc;
+}
+
 inline void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }

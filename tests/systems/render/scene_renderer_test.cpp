@@ -335,7 +335,7 @@ game::SceneScenery ground_square(float half, glm::vec4 colour = glm::vec4(1.0f))
   ground.positions = {{-half, 0, -half}, {-half, 0, half}, {half, 0, half}, {half, 0, -half}};
   ground.indices = {0, 1, 2, 0, 2, 3};
   ground.normals = vertex_normals(ground.positions, ground.indices);
-  ground.base_color = colour;
+  paint_whole(ground, plain_material(colour));
   return game::SceneScenery{Scenery{0, "ground"}, ground};
 }
 
@@ -406,7 +406,7 @@ TEST(Multisampling, BlendsTheEdgePixelsOfABuilding) {
   site.scenery.push_back(ground_square(60.0f, {0.25f, 0.45f, 0.20f, 1.0f}));
   game::SceneBuilding box;
   box.mesh = box_mesh({-10, 0, -10}, {10, 8, 10});
-  box.mesh.base_color = {0.60f, 0.25f, 0.20f, 1.0f};
+  paint_whole(box.mesh, plain_material({0.60f, 0.25f, 0.20f, 1.0f}));
   const glm::quat turn = glm::angleAxis(0.5236f, glm::vec3(0, 1, 0));
   for (glm::vec3& p : box.mesh.positions) p = turn * p;
   for (glm::vec3& n : box.mesh.normals) n = turn * n;

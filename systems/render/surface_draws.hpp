@@ -1,0 +1,29 @@
+#pragma once
+// The order the scene's surface parts are drawn in: opaque ones first (no blending, no alpha
+// test, so the early depth test culls what is hidden), then cut-outs (MASK: alpha-tested), then
+// see-through ones (BLEND) from the farthest to the nearest, over everything else.
+
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "systems/render/scene_mesh_buffers.hpp"
+
+namespace sks::render {
+
+struct PartDraw {
+  const SceneMeshBuffers::Mesh* mesh = nullptr;
+  const SurfacePart* part = nullptr;
+};
+
+struct SurfaceDraws {
+  std::vector<PartDraw> opaque;
+  std::vector<PartDraw> cutout;
+  std::vector<PartDraw> see_through;  // back to front from `camera`
+};
+
+// Ties in distance keep the meshes' order, so the same World gives the same picture.
+SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::Mesh>>& meshes, glm::vec3 camera);
+
+}  // namespace sks::render
