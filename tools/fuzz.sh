@@ -65,6 +65,17 @@ cat > "$work/scene/quad.gltf" <<SCENE
  "buffers":[{"byteLength":60,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAACAPwAAgD8AAAAAAAAAAAAAgD8AAAAAAAABAAIAAAACAAMA"}]}
 SCENE
 cp assets/scenes/demo_site.gltf "$work/scene/"
+# A textured quad: coordinates, a MASK material with emission, a sampler and a 2x2 PNG in a data: URI.
+cat > "$work/scene/textured.gltf" <<SCENE
+{"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"name":"wall","mesh":0}],
+ "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":2},"indices":1,"material":0}]}],
+ "materials":[{"pbrMetallicRoughness":{"baseColorFactor":[1,1,1,0.8],"baseColorTexture":{"index":0}},"alphaMode":"MASK","alphaCutoff":0.4,"doubleSided":true,"emissiveFactor":[0.2,0.1,0]}],
+ "textures":[{"source":0,"sampler":0}],"samplers":[{"wrapS":33071,"wrapT":33648}],
+ "images":[{"uri":"data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAEUlEQVR4nGP4z8AAQg0MMAYAPlkG+8Dk/nsAAAAASUVORK5CYII="}],
+ "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3"},{"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"},{"bufferView":2,"componentType":5126,"count":4,"type":"VEC2"}],
+ "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":12},{"buffer":0,"byteOffset":60,"byteLength":32}],
+ "buffers":[{"byteLength":92,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAACAPwAAgD8AAAAAAAAAAAAAgD8AAAAAAAABAAIAAAACAAMAAAAAAAAAgD8AAIA/AACAPwAAgD8AAAAAAAAAAAAAAAA="}]}
+SCENE
 
 for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_scene; do
   corpus="$work/${target#fuzz_}"

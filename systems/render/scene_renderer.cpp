@@ -171,7 +171,8 @@ void SceneRenderer::draw_shadow_map() {
 void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const ShadowUniforms* cutout) {
   for (const PartDraw& draw : draws) {
     const SurfaceMaterial& m = draw.part->material;
-    if (m.double_sided) api_.Disable(GL_CULL_FACE);
+    // Cut-outs and glass are thin sheets (leaf cards, panes) with no back to cast from.
+    if (m.double_sided || cutout != nullptr) api_.Disable(GL_CULL_FACE);
     else api_.Enable(GL_CULL_FACE);
     if (cutout != nullptr) {
       const GLuint texture = textures_.texture(m.base_color_texture);

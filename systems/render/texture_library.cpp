@@ -65,6 +65,9 @@ void TextureLibrary::upload(const SurfaceTexture& texture, Entry& entry) {
   }
   ++decode_count_;
   entry.mean = mean_linear_colour(image);
+  // Uploads happen mid-frame, on whichever unit is active: what is bound there stays bound.
+  GLint bound = 0;
+  api_.GetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
   api_.BindTexture(GL_TEXTURE_2D, entry.texture.id());
   api_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   // glTF's texture coordinates start at the image's top-left, as its rows are stored: no flip.
@@ -76,7 +79,7 @@ void TextureLibrary::upload(const SurfaceTexture& texture, Entry& entry) {
   api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, texture.wrap_s);
   api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, texture.wrap_t);
-  api_.BindTexture(GL_TEXTURE_2D, 0);
+  api_.BindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound));
   entry.usable = true;
   gl::check_error(api_, "texture upload");
 }

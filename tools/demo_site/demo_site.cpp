@@ -9,6 +9,7 @@
 #include "engine/core/prng.hpp"
 #include "game/scene/building_settings.hpp"
 #include "tools/demo_site/site_mesh.hpp"
+#include "tools/demo_site/site_textures.hpp"
 
 namespace sks::demo_site {
 
@@ -17,16 +18,24 @@ namespace {
 using ordered = nlohmann::ordered_json;
 constexpr int rings = 24;  // bands up each building's height: enough for a smooth bend and twist
 
+struct Primitive {
+  const Mesh* mesh;
+  int material;
+};
+
 struct Writer {
   ordered root;
   std::vector<std::uint8_t> bin;
 
+  // `target` 0: none (an image's bytes).
   int view(const void* data, std::size_t bytes, int target) {
     const std::size_t offset = bin.size();
     bin.resize(offset + bytes);
     std::memcpy(bin.data() + offset, data, bytes);
     bin.resize((bin.size() + 3) / 4 * 4, 0);  // keep every view 4-byte aligned
-    root["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}, {"target", target}});
+    ordered entry = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}};
+    if (target != 0) entry["target"] = target;
+    root["bufferViews"].push_back(entry);
     return static_cast<int>(root["bufferViews"].size()) - 1;
   }
 
@@ -35,24 +44,55 @@ struct Writer {
     return static_cast<int>(root["accessors"].size()) - 1;
   }
 
+  // A texture of the generated image, repeating, trilinear.
+  int texture(const PaletteImage& image) {
+    const std::vector<std::uint8_t> png = encode_palette_png(image);
+    root["images"].push_back({{"bufferView", view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
+    if (!root.contains("samplers")) root["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}};
+    root["textures"].push_back({{"sampler", 0}, {"source", root["images"].size() - 1}});
+    return static_cast<int>(root["textures"].size()) - 1;
+  }
+
+  ordered& add_material(const char* name, float r, float g, float b, float a = 1.0f) {
+    root["materials"].push_back({{"name", name}, {"pbrMetallicRoughness", {{"baseColorFactor", {r, g, b, a}}, {"metallicFactor", 0.0f}, {"roughnessFactor", 0.9f}}}});
+    return root["materials"].back();
+  }
+
   int material(const char* name, float r, float g, float b) {
-    root["materials"].push_back({{"name", name}, {"pbrMetallicRoughness", {{"baseColorFactor", {r, g, b, 1.0f}}, {"metallicFactor", 0.0f}, {"roughnessFactor", 0.9f}}}});
+    add_material(name, r, g, b);
     return static_cast<int>(root["materials"].size()) - 1;
   }
 
-  int mesh(const char* name, const Mesh& m, int material_index) {
-    glm::vec3 lo = m.positions.front();
-    glm::vec3 hi = lo;
-    for (const glm::vec3& p : m.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
+  // White times `texture`, with `lights` (an emissive texture, or -1) glowing at `glow`.
+  int textured_material(const char* name, int texture_index, int lights = -1, float glow = 0.0f) {
+    ordered& m = add_material(name, 1.0f, 1.0f, 1.0f);
+    m["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", texture_index}};
+    if (lights >= 0) {
+      m["emissiveTexture"] = {{"index", lights}};
+      m["emissiveFactor"] = {glow, glow, glow};
     }
-    const int positions = accessor(view(m.positions.data(), m.positions.size() * 12, 34962), 5126, m.positions.size(), "VEC3");
-    root["accessors"][static_cast<std::size_t>(positions)]["min"] = {lo.x, lo.y, lo.z};
-    root["accessors"][static_cast<std::size_t>(positions)]["max"] = {hi.x, hi.y, hi.z};
-    const int normals = accessor(view(m.normals.data(), m.normals.size() * 12, 34962), 5126, m.normals.size(), "VEC3");
-    const int indices = accessor(view(m.indices.data(), m.indices.size() * 2, 34963), 5123, m.indices.size(), "SCALAR");
-    root["meshes"].push_back({{"name", name}, {"primitives", {{{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}}, {"indices", indices}, {"material", material_index}}}}});
+    return static_cast<int>(root["materials"].size()) - 1;
+  }
+
+  int mesh(const char* name, std::initializer_list<Primitive> primitives) {
+    ordered list = ordered::array();
+    for (const Primitive& p : primitives) {
+      const Mesh& m = *p.mesh;
+      glm::vec3 lo = m.positions.front();
+      glm::vec3 hi = lo;
+      for (const glm::vec3& q : m.positions) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+      }
+      const int positions = accessor(view(m.positions.data(), m.positions.size() * 12, 34962), 5126, m.positions.size(), "VEC3");
+      root["accessors"][static_cast<std::size_t>(positions)]["min"] = {lo.x, lo.y, lo.z};
+      root["accessors"][static_cast<std::size_t>(positions)]["max"] = {hi.x, hi.y, hi.z};
+      const int normals = accessor(view(m.normals.data(), m.normals.size() * 12, 34962), 5126, m.normals.size(), "VEC3");
+      const int uvs = accessor(view(m.uvs.data(), m.uvs.size() * 8, 34962), 5126, m.uvs.size(), "VEC2");
+      const int indices = accessor(view(m.indices.data(), m.indices.size() * 2, 34963), 5123, m.indices.size(), "SCALAR");
+      list.push_back({{"attributes", {{"POSITION", positions}, {"NORMAL", normals}, {"TEXCOORD_0", uvs}}}, {"indices", indices}, {"material", p.material}});
+    }
+    root["meshes"].push_back({{"name", name}, {"primitives", list}});
     return static_cast<int>(root["meshes"].size()) - 1;
   }
 
@@ -107,6 +147,13 @@ bool clear_of(const std::vector<Keep>& keep, float x, float z) {
   return true;
 }
 
+// Makes material `index` see-through (BLEND) with `alpha`.
+void make_see_through(Writer& w, int index, float alpha) {
+  ordered& m = w.root["materials"][static_cast<std::size_t>(index)];
+  m["pbrMetallicRoughness"]["baseColorFactor"][3] = alpha;
+  m["alphaMode"] = "BLEND";
+}
+
 void add_extras(ordered& node, int importance) {
   node["extras"]["sketchstage"] = ordered::parse(game::building_settings_json("", static_cast<std::uint8_t>(importance), BuildingDeformation{}));
 }
@@ -121,52 +168,68 @@ DemoSiteFiles make_demo_site(const std::string& bin_name) {
   w.root["scenes"] = {{{"name", "demo site"}, {"nodes", ordered::array()}}};
   std::vector<Keep> keep;
 
-  const int concrete = w.material("concrete", 0.80f, 0.78f, 0.74f);
+  // Facades with windows that light up at night, glass curtain walls, flat roofs.
+  const int facade = w.textured_material("facade", w.texture(facade_texture()), w.texture(facade_lights_texture()), 0.12f);
+  const int curtain_wall = w.textured_material("curtain wall", w.texture(curtain_wall_texture()));
+  const int roof = w.material("roof", 0.30f, 0.30f, 0.32f);
   for (int i = 0; i < 13; ++i) {
     const Tower& t = condominiums[i];
     const std::string name = "condominium_" + std::to_string(i + 1);
-    const int mesh = w.mesh(name.c_str(), box_tower(t.width, t.depth, t.height, rings, 3), concrete);
+    const Mesh walls = box_walls(t.width, t.depth, t.height, rings, 3);
+    const Mesh top = box_roof(t.width, t.depth, t.height, 3);
+    const int mesh = w.mesh(name.c_str(), {{&walls, facade}, {&top, roof}});
     ordered& node = w.node(name, {t.x, 0, t.z});
     node["mesh"] = mesh;
     if (t.yaw_deg != 0) node["rotation"] = yaw_rotation(t.yaw_deg);
     add_extras(node, t.importance);
     keep.push_back({t.x, t.z, 11, 11});
   }
-  const int glass = w.material("glass", 0.70f, 0.78f, 0.86f);
   for (int i = 0; i < 3; ++i) {
     const Round& r = round_towers[i];
     const std::string name = "round_tower_" + std::to_string(i + 1);
     ordered& node = w.node(name, {r.x, 0, r.z});
-    node["mesh"] = w.mesh(name.c_str(), round_tower(r.radius, r.height, 24, rings), glass);
+    const Mesh walls = round_walls(r.radius, r.height, 24, rings);
+    const Mesh top = disc(r.radius, r.radius, r.height, 24);
+    node["mesh"] = w.mesh(name.c_str(), {{&walls, curtain_wall}, {&top, roof}});
     add_extras(node, r.importance);
     keep.push_back({r.x, r.z, r.radius, r.radius});
   }
 
   // Scenery: named by the scenery rule (docs/scene-format.md), without sketchstage extras.
   // Wide enough that no viewpoint sees past its edge (the entrance looks down to 40 m ahead).
-  w.node("ground", {0, 0, 20})["mesh"] = w.mesh("ground", quad(420, 440, 0), w.material("lawn", 0.36f, 0.52f, 0.30f));
-  w.node("garden", {0, 0, 10})["mesh"] = w.mesh("garden", quad(60, 30, 0.02f), w.material("flower beds", 0.45f, 0.62f, 0.32f));
-  w.node("pond", {-25, 0, -20})["mesh"] = w.mesh("pond", disc(18, 12, 0.05f, 32), w.material("water", 0.18f, 0.36f, 0.62f));
+  const Mesh ground = quad(420, 440, 0, {70, 440.0f / 6.0f});  // the lawn texture is 6 m across
+  w.node("ground", {0, 0, 20})["mesh"] = w.mesh("ground", {{&ground, w.textured_material("lawn", w.texture(lawn_texture()))}});
+  const Mesh garden = quad(60, 30, 0.02f);
+  w.node("garden", {0, 0, 10})["mesh"] = w.mesh("garden", {{&garden, w.material("flower beds", 0.45f, 0.62f, 0.32f)}});
+  const Mesh pond = disc(18, 12, 0.05f, 32);
+  w.node("pond", {-25, 0, -20})["mesh"] = w.mesh("pond", {{&pond, w.material("water", 0.18f, 0.36f, 0.62f)}});
   keep.push_back({-25, -20, 18, 12});
-  Mesh pool = box_tower(25, 12, 0.4f, 1, 1);
-  w.node("swimming_pool", {35, 0, -25})["mesh"] = w.mesh("swimming_pool", pool, w.material("pool water", 0.30f, 0.70f, 0.85f));
+  // A tiled basin, its water a see-through sheet just under the rim.
+  const Mesh basin = box_tower(25, 12, 0.4f, 1, 1);
+  const Mesh water = quad(24.6f, 11.6f, 0.42f);
+  const int tiles = w.textured_material("pool tiles", w.texture(pool_tiles_texture()));
+  const int pool_water = w.material("pool water", 0.10f, 0.42f, 0.58f);
+  make_see_through(w, pool_water, 0.55f);
+  w.node("swimming_pool", {35, 0, -25})["mesh"] = w.mesh("swimming_pool", {{&basin, tiles}, {&water, pool_water}});
   keep.push_back({35, -25, 12.5f, 6});
-  const int clay = w.material("court", 0.62f, 0.36f, 0.26f);
+  const int clay = w.textured_material("court", w.texture(court_texture()));
+  const Mesh court = quad(24, 11, 0.03f);
   for (int i = 0; i < 2; ++i) {
     const std::string name = "tennis_court_" + std::to_string(i + 1);
     const float z = i == 0 ? 48.0f : 62.0f;
-    w.node(name, {0, 0, z})["mesh"] = w.mesh(name.c_str(), quad(24, 11, 0.03f), clay);
+    w.node(name, {0, 0, z})["mesh"] = w.mesh(name.c_str(), {{&court, clay}});
     keep.push_back({0, z, 12, 5.5f});
   }
   Mesh playground;
   for (int i = 0; i < 5; ++i)
     playground.append(box_tower(2.0f + static_cast<float>(i % 2), 2.0f, 1.0f + static_cast<float>(i) * 0.6f, 1, 1),
                       {static_cast<float>(i % 3) * 4.5f - 4.5f, 0, static_cast<float>(i / 3) * 5.0f - 2.5f});
-  w.node("playground", {-85, 0, 45})["mesh"] = w.mesh("playground", playground, w.material("play", 0.88f, 0.62f, 0.20f));
+  w.node("playground", {-85, 0, 45})["mesh"] = w.mesh("playground", {{&playground, w.material("play", 0.88f, 0.62f, 0.20f)}});
   keep.push_back({-85, 45, 8, 6});
 
-  // The garden's trees, merged into one mesh: one draw for all of them.
-  Mesh trees;
+  // The garden's trees, merged into one mesh of two parts (bark, leaves): two draws for all of them.
+  Mesh trunks;
+  Mesh crowns;
   Prng prng(20060001);
   for (int placed = 0, tries = 0; placed < 90 && tries < 5000; ++tries) {
     const float x = prng.next_unit_float() * 230.0f - 115.0f;
@@ -175,11 +238,13 @@ DemoSiteFiles make_demo_site(const std::string& bin_name) {
     // Drawn one statement each: the order of a call's arguments differs between compilers.
     const float height = 6.0f + prng.next_unit_float() * 5.0f;
     const float crown = 1.8f + prng.next_unit_float() * 1.2f;
-    trees.append(tree(height, crown, 8), {x, 0, z});
+    trunks.append(tree_trunk(height), {x, 0, z});
+    crowns.append(tree_crown(height, crown, 8), {x, 0, z});
     keep.push_back({x, z, 1, 1});
     ++placed;
   }
-  w.node("garden_trees", {0, 0, 0})["mesh"] = w.mesh("garden_trees", trees, w.material("leaves", 0.18f, 0.42f, 0.20f));
+  w.node("garden_trees", {0, 0, 0})["mesh"] =
+      w.mesh("garden_trees", {{&trunks, w.material("bark", 0.30f, 0.20f, 0.12f)}, {&crowns, w.material("leaves", 0.18f, 0.42f, 0.20f)}});
 
   // Viewpoints, in walkthrough order (fig. 5.4 and 5.5 and two more).
   struct View {

@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "tools/demo_site/site_textures.hpp"
+
 namespace sks::demo_site {
 
 namespace {
@@ -12,14 +14,24 @@ constexpr double pi = 3.14159265358979323846;
 
 std::uint16_t index(std::size_t i) { return static_cast<std::uint16_t>(i); }
 
-// A grid of (columns+1) x (rings+1) vertices from `origin` along `across` and `up`, facing `normal`.
-void add_grid(Mesh& m, glm::vec3 origin, glm::vec3 across, glm::vec3 up, glm::vec3 normal, int columns, int rings) {
+// How many whole `unit`s fit `length`, at least one.
+float whole_units(float length, float unit) {
+  const int n = static_cast<int>(length / unit + 0.5f);
+  return static_cast<float>(n < 1 ? 1 : n);
+}
+
+// A grid of (columns+1) x (rings+1) vertices from `origin` along `across` and `up`, facing
+// `normal`; texture coordinates from (0, uv_extent.y) at the origin to (uv_extent.x, 0).
+void add_grid(Mesh& m, glm::vec3 origin, glm::vec3 across, glm::vec3 up, glm::vec3 normal, int columns, int rings,
+              glm::vec2 uv_extent) {
   const std::size_t base = m.positions.size();
   for (int r = 0; r <= rings; ++r)
     for (int c = 0; c <= columns; ++c) {
-      m.positions.push_back(origin + across * (static_cast<float>(c) / static_cast<float>(columns)) +
-                            up * (static_cast<float>(r) / static_cast<float>(rings)));
+      const float u = static_cast<float>(c) / static_cast<float>(columns);
+      const float v = static_cast<float>(r) / static_cast<float>(rings);
+      m.positions.push_back(origin + across * u + up * v);
       m.normals.push_back(normal);
+      m.uvs.push_back({u * uv_extent.x, (1.0f - v) * uv_extent.y});
     }
   const auto row = static_cast<std::size_t>(columns + 1);
   for (int r = 0; r < rings; ++r)
@@ -35,6 +47,7 @@ void Mesh::append(const Mesh& other, glm::vec3 offset) {
   const std::size_t base = positions.size();
   for (const glm::vec3& p : other.positions) positions.push_back(p + offset);
   normals.insert(normals.end(), other.normals.begin(), other.normals.end());
+  uvs.insert(uvs.end(), other.uvs.begin(), other.uvs.end());
   for (std::uint16_t i : other.indices) indices.push_back(index(base + i));
 }
 
@@ -51,27 +64,46 @@ double turn_sin(double turns) {
 
 double turn_cos(double turns) { return turn_sin(turns + 0.25); }
 
-Mesh box_tower(float width, float depth, float height, int rings, int columns) {
+Mesh box_walls(float width, float depth, float height, int rings, int columns) {
   Mesh m;
   const float hw = width / 2;
   const float hd = depth / 2;
   const glm::vec3 up(0, height, 0);
-  add_grid(m, {-hw, 0, hd}, {width, 0, 0}, up, {0, 0, 1}, columns, rings);     // front (+z)
-  add_grid(m, {hw, 0, hd}, {0, 0, -depth}, up, {1, 0, 0}, columns, rings);     // right (+x)
-  add_grid(m, {hw, 0, -hd}, {-width, 0, 0}, up, {0, 0, -1}, columns, rings);   // back (-z)
-  add_grid(m, {-hw, 0, -hd}, {0, 0, depth}, up, {-1, 0, 0}, columns, rings);   // left (-x)
-  add_grid(m, {-hw, height, hd}, {width, 0, 0}, {0, 0, -depth}, {0, 1, 0}, columns, columns);  // roof
+  const float storeys = whole_units(height, storey_height) / facade_bays;
+  const glm::vec2 front(whole_units(width, bay_width) / facade_bays, storeys);
+  const glm::vec2 side(whole_units(depth, bay_width) / facade_bays, storeys);
+  add_grid(m, {-hw, 0, hd}, {width, 0, 0}, up, {0, 0, 1}, columns, rings, front);     // front (+z)
+  add_grid(m, {hw, 0, hd}, {0, 0, -depth}, up, {1, 0, 0}, columns, rings, side);      // right (+x)
+  add_grid(m, {hw, 0, -hd}, {-width, 0, 0}, up, {0, 0, -1}, columns, rings, front);   // back (-z)
+  add_grid(m, {-hw, 0, -hd}, {0, 0, depth}, up, {-1, 0, 0}, columns, rings, side);    // left (-x)
   return m;
 }
 
-Mesh round_tower(float radius, float height, int segments, int rings) {
+Mesh box_roof(float width, float depth, float height, int columns) {
   Mesh m;
+  add_grid(m, {-width / 2, height, depth / 2}, {width, 0, 0}, {0, 0, -depth}, {0, 1, 0}, columns, columns,
+           {width / 4.0f, depth / 4.0f});
+  return m;
+}
+
+Mesh box_tower(float width, float depth, float height, int rings, int columns) {
+  Mesh m = box_walls(width, depth, height, rings, columns);
+  m.append(box_roof(width, depth, height, columns), glm::vec3(0));
+  return m;
+}
+
+Mesh round_walls(float radius, float height, int segments, int rings) {
+  Mesh m;
+  const float panels = whole_units(2.0f * static_cast<float>(pi) * radius, 1.5f) / 4.0f;
+  const float storeys = whole_units(height, storey_height) / 4.0f;
   for (int r = 0; r <= rings; ++r)
     for (int s = 0; s <= segments; ++s) {
       const double t = static_cast<double>(s) / segments;
+      const float v = static_cast<float>(r) / static_cast<float>(rings);
       const glm::vec3 n(static_cast<float>(turn_cos(t)), 0.0f, static_cast<float>(-turn_sin(t)));
-      m.positions.push_back(n * radius + glm::vec3(0, height * static_cast<float>(r) / static_cast<float>(rings), 0));
+      m.positions.push_back(n * radius + glm::vec3(0, height * v, 0));
       m.normals.push_back(n);
+      m.uvs.push_back({static_cast<float>(t) * panels, (1.0f - v) * storeys});
     }
   const auto row = static_cast<std::size_t>(segments + 1);
   for (int r = 0; r < rings; ++r)
@@ -79,33 +111,37 @@ Mesh round_tower(float radius, float height, int segments, int rings) {
       const std::size_t a = static_cast<std::size_t>(r) * row + static_cast<std::size_t>(s);
       m.indices.insert(m.indices.end(), {index(a), index(a + 1), index(a + row + 1), index(a), index(a + row + 1), index(a + row)});
     }
-  m.append(disc(radius, radius, height, segments), glm::vec3(0));
   return m;
 }
 
 Mesh disc(float rx, float rz, float y, int segments) {
   Mesh m;
-  m.positions.push_back({0, y, 0});
-  m.normals.push_back({0, 1, 0});
+  const auto add = [&](glm::vec3 p) {
+    m.positions.push_back(p);
+    m.normals.push_back({0, 1, 0});
+    m.uvs.push_back({p.x / 4.0f, p.z / 4.0f});
+  };
+  add({0, y, 0});
   for (int s = 0; s < segments; ++s) {
     const double t = static_cast<double>(s) / segments;
-    m.positions.push_back({rx * static_cast<float>(turn_cos(t)), y, -rz * static_cast<float>(turn_sin(t))});
-    m.normals.push_back({0, 1, 0});
+    add({rx * static_cast<float>(turn_cos(t)), y, -rz * static_cast<float>(turn_sin(t))});
   }
   for (int s = 0; s < segments; ++s)
     m.indices.insert(m.indices.end(), {0, index(1 + static_cast<std::size_t>(s)), index(1 + static_cast<std::size_t>((s + 1) % segments))});
   return m;
 }
 
-Mesh quad(float width, float depth, float y) {
+Mesh quad(float width, float depth, float y, glm::vec2 uv_extent) {
   Mesh m;
-  add_grid(m, {-width / 2, y, depth / 2}, {width, 0, 0}, {0, 0, -depth}, {0, 1, 0}, 1, 1);
+  add_grid(m, {-width / 2, y, depth / 2}, {width, 0, 0}, {0, 0, -depth}, {0, 1, 0}, 1, 1, uv_extent);
   return m;
 }
 
-Mesh tree(float height, float crown_radius, int sides) {
+Mesh tree_trunk(float height) { return box_tower(0.35f, 0.35f, height * 0.35f, 1, 1); }
+
+Mesh tree_crown(float height, float crown_radius, int sides) {
   const float trunk = height * 0.35f;
-  Mesh m = box_tower(0.35f, 0.35f, trunk, 1, 1);
+  Mesh m;
   const glm::vec3 apex(0, height, 0);
   for (int s = 0; s < sides; ++s) {
     const double t0 = static_cast<double>(s) / sides;
@@ -116,6 +152,7 @@ Mesh tree(float height, float crown_radius, int sides) {
     const std::size_t base = m.positions.size();
     m.positions.insert(m.positions.end(), {a, b, apex});
     m.normals.insert(m.normals.end(), {n, n, n});
+    m.uvs.insert(m.uvs.end(), {{0, 1}, {1, 1}, {0.5f, 0}});
     m.indices.insert(m.indices.end(), {index(base), index(base + 1), index(base + 2)});
   }
   return m;

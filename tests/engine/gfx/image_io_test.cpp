@@ -176,5 +176,25 @@ TEST_F(ImageIo, ReadingAFileThatIsNoImageNamesIt) {
   expect_error_naming([&] { (void)read_image_rgba8(folder_); }, "is not a regular file");
 }
 
+TEST_F(ImageIo, DecodesAnImageFromMemory) {
+  const std::vector<std::uint8_t> pixels = gradient_rgba8(9, 4);
+  const fs::path path = folder_ / "gradient.png";
+  write_png(path, 9, 4, pixels);
+  const std::vector<char> bytes = file_bytes(path);
+  const Rgba8Image image =
+      decode_image_rgba8(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), "scene.gltf /images/0");
+  EXPECT_EQ(image.width, 9);
+  EXPECT_EQ(image.height, 4);
+  EXPECT_EQ(image.pixels, pixels) << "straight alpha, as stored";
+}
+
+TEST_F(ImageIo, DecodingBytesThatAreNoImageNamesThem) {
+  const std::vector<std::uint8_t> text = {'h', 'e', 'l', 'l', 'o'};
+  expect_error_naming([&] { decode_image_rgba8(text, "scene.gltf /images/3 (wall.png)"); }, "scene.gltf /images/3 (wall.png): not an image format");
+  // A PNG signature with nothing after it.
+  const std::vector<std::uint8_t> cut = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0};
+  expect_error_naming([&] { decode_image_rgba8(cut, "scene.gltf /images/4"); }, "scene.gltf /images/4: cannot decode the image");
+}
+
 }  // namespace
 }  // namespace sks::gfx

@@ -57,7 +57,9 @@ Comparison render_both(int msaa, const std::filesystem::path& dir) {
 TEST(SceneRenderCommand, AnExrHoldsThePngsPictureInLinearLight) {
   test::TempDir dir;
   const Comparison single = render_both(1, dir.path());
-  EXPECT_EQ(single.far_off, 0) << "sRGB of the EXR is the PNG, within rounding";
+  // The one exception is the pool's see-through water: a PNG's framebuffer is not sRGB-capable, so
+  // it blends sRGB bytes where an EXR blends linear light (under 0.1% of the values here).
+  EXPECT_LT(single.far_off, single.values / 1000) << "sRGB of the EXR is the PNG, within rounding, but for blending";
   EXPECT_GT(single.brightest, 0.5f);
   EXPECT_LT(single.first_red, 250) << "linear values, not sRGB ones stored as floats";
   // Multisampled, the EXR averages its samples in linear light and the PNG its sRGB bytes (the

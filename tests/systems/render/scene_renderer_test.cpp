@@ -28,9 +28,14 @@
 #include "systems/render/scene_camera.hpp"
 #include "engine/core/civil_time.hpp"
 #include "systems/sun/solar_position.hpp"
+#include "tests/support/test_sites.hpp"
 
 namespace sks::render {
 namespace {
+
+using test::box_mesh;
+using test::ground_square;
+using test::straight_down;
 
 const std::filesystem::path source_dir = SKETCHSTAGE_SOURCE_DIR;
 
@@ -111,7 +116,11 @@ game::PresentationScene* DemoSiteRendering::scene_ = nullptr;
 
 TEST_F(DemoSiteRendering, ShowsTheSiteUnderTheSky) {
   const gfx::Rgba8Image image = render();
-  EXPECT_EQ(renderer_.last_frame().draws, scene_->buildings.size() + scene_->scenery.size());
+  std::size_t parts = 0;  // one draw per material of each mesh
+  for (const game::SceneBuilding& b : scene_->buildings) parts += b.mesh.parts.size();
+  for (const game::SceneScenery& s : scene_->scenery) parts += s.mesh.parts.size();
+  EXPECT_GT(parts, scene_->buildings.size() + scene_->scenery.size());
+  EXPECT_EQ(renderer_.last_frame().draws, parts);
   EXPECT_TRUE(renderer_.last_frame().shadow_pass);
   // The sky fills the top rows; the site (not sky-coloured) a row below the horizon.
   const std::uint8_t* sky = image.pixel(width_ / 2, 2);
@@ -148,6 +157,19 @@ TEST_F(DemoSiteRendering, TowersCastShadowsOntoTheGround) {
   }
   ASSERT_GE(seen, 3);
   EXPECT_GE(darkened * 2, seen) << darkened << " of " << seen << " shadow points are darkened";
+}
+
+// A fresh renderer uploads the site's textures while its first lit pass runs, the shadow map
+// already bound: that frame's shadows must be the same as a later frame's.
+TEST_F(DemoSiteRendering, AFreshRenderersFirstFrameHasItsShadows) {
+  const std::uint32_t overview = 1;
+  const gfx::Rgba8Image later = [&] {
+    render(options(true, overview));
+    return render(options(true, overview));
+  }();
+  SceneRenderer fresh(context_.gl(), 1024);
+  fresh.render(world_, width_, height_, options(true, overview));
+  EXPECT_EQ(different_pixels(context_.read_pixels(), later, 2), 0);
 }
 
 TEST_F(DemoSiteRendering, TurningTheSunMovesTheShadows) {
@@ -312,44 +334,6 @@ TEST(SkyAndHorizon, NoSkyShowsBelowTheHorizonFromAnyViewpoint) {
     EXPECT_GT(below, 0) << views[i].name;
     EXPECT_EQ(sky_like, 0) << views[i].name << ": " << sky_like << " of " << below << " pixels below the horizon look like sky";
   }
-}
-
-// A box from `lo` to `hi` as a closed mesh (outward faces, counter-clockwise from outside).
-SceneMesh box_mesh(glm::vec3 lo, glm::vec3 hi) {
-  SceneMesh m;
-  const auto corner = [&](int c) { return glm::vec3{c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z}; };
-  // Each face's corners counter-clockwise seen from outside.
-  const int faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
-  for (const auto& f : faces) {
-    const auto base = static_cast<std::uint32_t>(m.positions.size());
-    for (const int c : f) m.positions.push_back(corner(c));
-    for (const std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
-  }
-  m.normals = vertex_normals(m.positions, m.indices);
-  return m;
-}
-
-// A flat square of ground, `half` metres each side of the origin, facing the sky.
-game::SceneScenery ground_square(float half, glm::vec4 colour = glm::vec4(1.0f)) {
-  SceneMesh ground;
-  ground.positions = {{-half, 0, -half}, {-half, 0, half}, {half, 0, half}, {half, 0, -half}};
-  ground.indices = {0, 1, 2, 0, 2, 3};
-  ground.normals = vertex_normals(ground.positions, ground.indices);
-  paint_whole(ground, plain_material(colour));
-  return game::SceneScenery{Scenery{0, "ground"}, ground};
-}
-
-// An orthographic view straight down from 100 m, `half` metres each side of the picture's
-// centre: north (-z) up the picture, east (+x) to the right.
-Viewpoint straight_down(float half) {
-  Viewpoint above;
-  above.orthographic = true;
-  above.xmag = above.ymag = half;
-  above.position = {0, 100, 0};
-  above.orientation = glm::angleAxis(-0.5f * 3.14159265f, glm::vec3(1, 0, 0));
-  above.znear = 1.0f;
-  above.zfar = 200.0f;
-  return above;
 }
 
 // A tower's shadow, seen from straight above, points away from the sun where the solar position

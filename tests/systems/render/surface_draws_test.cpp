@@ -1,0 +1,68 @@
+#include "systems/render/surface_draws.hpp"
+
+#include <gtest/gtest.h>
+
+#include "engine/platform/headless_context.hpp"
+
+namespace sks::render {
+namespace {
+
+SceneMesh triangle_at(float x, std::vector<SurfaceAlpha> alphas) {
+  SceneMesh mesh;
+  for (std::size_t i = 0; i < alphas.size(); ++i) {
+    const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), {{x, 0, 0}, {x + 1, 0, 0}, {x, 1, 0}});
+    mesh.normals.insert(mesh.normals.end(), 3, glm::vec3(0, 0, 1));
+    mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2});
+    SurfaceMaterial material;
+    material.alpha = alphas[i];
+    mesh.parts.push_back({static_cast<std::uint32_t>(3 * i), 3, material});
+  }
+  return mesh;
+}
+
+TEST(SurfaceDraws, OpaqueThenCutOutsThenGlassFromFarToNear) {
+  platform::HeadlessContext context({16, 16});
+  SceneMeshBuffers buffers(context.gl());
+  ecs::World world;
+  world.emplace<SceneMesh>(world.create(), triangle_at(0, {SurfaceAlpha::blend, SurfaceAlpha::opaque}));
+  world.emplace<SceneMesh>(world.create(), triangle_at(50, {SurfaceAlpha::blend, SurfaceAlpha::mask}));
+  world.emplace<SceneMesh>(world.create(), triangle_at(20, {SurfaceAlpha::blend}));
+  buffers.update(world);
+  const SurfaceDraws draws = surface_draws(buffers.meshes(), glm::vec3(-100, 0, 0));
+  ASSERT_EQ(draws.opaque.size(), 1u);
+  ASSERT_EQ(draws.cutout.size(), 1u);
+  ASSERT_EQ(draws.see_through.size(), 3u);
+  EXPECT_EQ(draws.opaque[0].part->first_index, 3u);
+  EXPECT_EQ(draws.cutout[0].mesh, buffers.meshes()[1].get());
+  EXPECT_EQ(draws.see_through[0].mesh, buffers.meshes()[1].get()) << "the farthest first";
+  EXPECT_EQ(draws.see_through[1].mesh, buffers.meshes()[2].get());
+  EXPECT_EQ(draws.see_through[2].mesh, buffers.meshes()[0].get());
+}
+
+TEST(SurfaceDraws, AMeshWithoutPartsIsOneOpaquePart) {
+  platform::HeadlessContext context({16, 16});
+  SceneMeshBuffers buffers(context.gl());
+  ecs::World world;
+  SceneMesh mesh = triangle_at(0, {SurfaceAlpha::opaque});
+  mesh.parts.clear();
+  world.emplace<SceneMesh>(world.create(), mesh);
+  buffers.update(world);
+  const SurfaceDraws draws = surface_draws(buffers.meshes(), glm::vec3(0.0f));
+  ASSERT_EQ(draws.opaque.size(), 1u);
+  EXPECT_EQ(draws.opaque[0].part->index_count, 3u);
+  EXPECT_EQ(draws.opaque[0].part->material.base_color, glm::vec4(1.0f));
+}
+
+TEST(SurfaceDraws, APartPastTheIndicesIsRefused) {
+  platform::HeadlessContext context({16, 16});
+  SceneMeshBuffers buffers(context.gl());
+  ecs::World world;
+  SceneMesh mesh = triangle_at(0, {SurfaceAlpha::opaque});
+  mesh.parts[0].index_count = 6;
+  world.emplace<SceneMesh>(world.create(), mesh);
+  EXPECT_THROW(buffers.update(world), std::logic_error);
+}
+
+}  // namespace
+}  // namespace sks::render
