@@ -1,6 +1,7 @@
 // Frame time of the demo site at 1280x720 under OSMesa (llvmpipe) with a 2048x2048 shadow map:
 // the shadow map cached (the usual frame: geometry and sun unchanged), rendered again every frame
-// (a building deforming), no shadows, and the shadow pass alone. Each frame ends in glFinish, so
+// (a building deforming), no shadows, without textures (the materials' price), and the shadow
+// pass alone. Each frame ends in glFinish, so
 // real time is the frame's wall time; CPU time is the whole process's (llvmpipe rasterises on its
 // own threads), the steadier figure on a shared machine. A written frame (resolved and read back)
 // is measured with one and with four samples a pixel.
@@ -20,9 +21,24 @@ namespace {
 constexpr int width = 1280;
 constexpr int height = 720;
 
+// The site's parts without their textures and emission, to price the materials.
+void strip_textures(game::PresentationScene& scene) {
+  const auto strip = [](SceneMesh& mesh) {
+    for (SurfacePart& part : mesh.parts) {
+      part.material.base_color_texture = {};
+      part.material.emissive_texture = {};
+      part.material.emissive = glm::vec3(0.0f);
+    }
+  };
+  for (game::SceneBuilding& b : scene.buildings) strip(b.mesh);
+  for (game::SceneScenery& s : scene.scenery) strip(s.mesh);
+}
+
 struct DemoSite {
-  explicit DemoSite(int samples = 1) : context({width, height, 24, 8, samples}), renderer(context.gl()) {
-    game::add_scene_to_world(world, game::load_presentation_scene(SKETCHSTAGE_SOURCE_DIR "/assets/scenes/demo_site.gltf"));
+  explicit DemoSite(int samples = 1, bool textured = true) : context({width, height, 24, 8, samples}), renderer(context.gl()) {
+    game::PresentationScene scene = game::load_presentation_scene(SKETCHSTAGE_SOURCE_DIR "/assets/scenes/demo_site.gltf");
+    if (!textured) strip_textures(scene);
+    game::add_scene_to_world(world, scene);
   }
   ecs::World world;
   platform::HeadlessContext context;
@@ -31,8 +47,8 @@ struct DemoSite {
 
 enum class Shadows { cached, every_frame, off };
 
-void frame(benchmark::State& state, Shadows shadows) {
-  DemoSite site;
+void frame(benchmark::State& state, Shadows shadows, bool textured = true) {
+  DemoSite site(1, textured);
   site.renderer.render(site.world, width, height);  // uploads and the first shadow map
   site.context.gl().Finish();
   render::SceneRenderOptions options;
@@ -43,15 +59,17 @@ void frame(benchmark::State& state, Shadows shadows) {
     site.renderer.render_hud_line("mode: present  gesture: none", width, height);
     site.context.gl().Finish();
   }
-  state.SetLabel("1280x720, shadow map 2048");
+  state.SetLabel(std::string("1280x720, shadow map 2048") + (textured ? "" : ", no textures"));
 }
 
 void BM_SceneFrameShadowMapCached(benchmark::State& state) { frame(state, Shadows::cached); }
 void BM_SceneFrameShadowMapEveryFrame(benchmark::State& state) { frame(state, Shadows::every_frame); }
 void BM_SceneFrameNoShadows(benchmark::State& state) { frame(state, Shadows::off); }
+void BM_SceneFrameUntextured(benchmark::State& state) { frame(state, Shadows::cached, false); }
 BENCHMARK(BM_SceneFrameShadowMapCached)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_SceneFrameShadowMapEveryFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_SceneFrameNoShadows)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_SceneFrameUntextured)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // A frame as `render` and headless replays write it: drawn with N samples a pixel, resolved and
 // read back as top-down RGBA8 (the read-back is the same at every N).
