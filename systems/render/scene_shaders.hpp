@@ -73,7 +73,8 @@ out vec4 frag_colour;
 
 vec3 srgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
-  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+  vec3 s1 = sqrt(c), s2 = sqrt(s1), s3 = sqrt(s2);
+  return mix(12.92 * c, 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, step(vec3(0.0031308), c));
 }
 
 void main() {
@@ -100,19 +101,31 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 uniform mat4 u_view_projection;
+uniform mat4 u_light;
+uniform float u_shadow_texel;     // metres per texel
+uniform vec3 u_to_sun;
+uniform int u_double_sided;
 out vec3 v_world;
 out vec3 v_normal;
 out vec2 v_uv;
+out vec3 v_shadow;                // the receiver in the shadow map: x, y, depth in 0..1
 void main() {
   v_world = a_position;
   v_normal = a_normal;
   v_uv = a_uv;
+  // The sun's projection is orthographic, so the shadow coordinate interpolates exactly; a
+  // two-sided surface is offset toward the side the sun lights.
+  vec3 n = a_normal;
+  if (u_double_sided != 0 && dot(n, u_to_sun) < 0.0) n = -n;
+  float n_dot_l = max(dot(n, u_to_sun), 0.0);
+  vec3 p = a_position + n * (1.5 * u_shadow_texel * (1.0 - n_dot_l) + 0.5 * u_shadow_texel);
+  v_shadow = (u_light * vec4(p, 1.0)).xyz * 0.5 + 0.5;
   gl_Position = u_view_projection * vec4(a_position, 1.0);
 }
 )glsl";
 
 // Shadow lookups move the receiver along its normal by about a texel, more where the sun grazes
-// it (normal-offset shadows), and compare a hair closer to the light: together with the shadow
+// it (normal-offset shadows, worked out per vertex), and compare a hair closer to the light: together with the shadow
 // pass's slope-scaled polygon offset this keeps lit faces free of acne without detaching shadows.
 // Each sampler2DShadow tap is a hardware 2x2 comparison, so four taps half a texel apart weigh a
 // 3x3 footprint 1-2-1 in each axis: edges soften over about 1.5 texels at under half the taps.
@@ -122,10 +135,9 @@ inline constexpr const char* lit_fragment = R"glsl(
 in vec3 v_world;
 in vec3 v_normal;
 in vec2 v_uv;
+in vec3 v_shadow;
 
 uniform sampler2DShadow u_shadow_map;
-uniform mat4 u_light;
-uniform float u_shadow_texel;     // metres per texel
 uniform vec2 u_shadow_step;       // 1 / map size
 uniform int u_shadows;
 uniform vec3 u_to_sun;
@@ -150,22 +162,19 @@ uniform int u_linear;             // 1: linear light out (float targets), 0: sRG
 
 out vec4 frag_colour;
 
-float lit_fraction(vec3 n, float n_dot_l) {
-  if (u_shadows == 0) return 1.0;
-  vec3 p = v_world + n * (1.5 * u_shadow_texel * (1.0 - n_dot_l) + 0.5 * u_shadow_texel);
-  vec4 q = u_light * vec4(p, 1.0);
-  vec3 s = q.xyz / q.w * 0.5 + 0.5;
-  if (s.z > 1.0) return 1.0;
-  float depth = s.z - 0.0005;
+float lit_fraction() {
+  if (u_shadows == 0 || v_shadow.z > 1.0) return 1.0;
+  float depth = v_shadow.z - 0.0005;
   float sum = 0.0;
   for (int y = 0; y < 2; ++y)
-    for (int x = 0; x < 2; ++x) sum += texture(u_shadow_map, vec3(s.xy + (vec2(x, y) - 0.5) * u_shadow_step, depth));
+    for (int x = 0; x < 2; ++x) sum += texture(u_shadow_map, vec3(v_shadow.xy + (vec2(x, y) - 0.5) * u_shadow_step, depth));
   return 0.25 * sum;
 }
 
 vec3 srgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
-  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+  vec3 s1 = sqrt(c), s2 = sqrt(s1), s3 = sqrt(s2);
+  return mix(12.92 * c, 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, step(vec3(0.0031308), c));
 }
 
 void main() {
@@ -177,7 +186,7 @@ void main() {
   vec3 n = normalize(v_normal);
   if (u_double_sided != 0 && !gl_FrontFacing) n = -n;
   float n_dot_l = max(dot(n, u_to_sun), 0.0);
-  float shadow = n_dot_l > 0.0 ? lit_fraction(n, n_dot_l) : 0.0;
+  float shadow = n_dot_l > 0.0 ? lit_fraction() : 0.0;
   vec3 ambient = mix(u_ground, u_sky, 0.5 + 0.5 * n.y);
   vec3 colour = base.rgb * (ambient + u_sun * (n_dot_l * shadow));
   colour += u_emissive_textured != 0 ? u_emissive * texture(u_emissive_texture, v_uv).rgb : u_emissive;
