@@ -75,7 +75,7 @@ void TextureLibrary::upload(const SurfaceTexture& texture, Entry& entry) {
                   image.pixels.data());
   api_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   api_.GenerateMipmap(GL_TEXTURE_2D);
-  api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+  api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, texture.wrap_s);
   api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, texture.wrap_t);
