@@ -57,6 +57,19 @@ void add_msaa_option(CLI::App* cmd, int& samples) {
       ->check(CLI::Range(1, 16));
 }
 
+void add_style_option(CLI::App* cmd, sks::DrawingStyle& style) {
+  cmd->add_option_function<std::string>(
+         "--style",
+         [&style](const std::string& name) {
+           using sks::DrawingStyle;
+           style = name == "sketch" ? DrawingStyle::sketch : name == "outlined" ? DrawingStyle::outlined : DrawingStyle::shaded;
+         },
+         "How the site is drawn: shaded (lit, with materials), outlined (and its silhouette and crease lines) or sketch "
+         "(graphite lines and hatching on paper); V moves a presentation on to the next")
+      ->check(CLI::IsMember({"shaded", "outlined", "sketch"}))
+      ->default_str("shaded");
+}
+
 // CLI::ExistingFile's check, worded as the readers word theirs ("FILE: what is wrong").
 const CLI::Validator existing_file(
     [](std::string& path) -> std::string {
@@ -98,6 +111,7 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("--frames", replay.frames_dir, "Folder to write PNG frames into");
   add_size_option(replay_cmd, replay.width, replay.height, "Frame size WxH");
   add_msaa_option(replay_cmd, replay.msaa);
+  add_style_option(replay_cmd, replay.style);
   replay_cmd->add_option("--every", replay.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   replay_cmd->add_option("--speed", replay.speed, "Playback speed in a window")->capture_default_str()->check(CLI::PositiveNumber);
 
@@ -160,6 +174,7 @@ int main(int argc, char** argv) {
   present_cmd->add_option("--every", present.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   add_size_option(present_cmd, present.width, present.height, "Window or frame size WxH");
   add_msaa_option(present_cmd, present.msaa);
+  add_style_option(present_cmd, present.style);
   add_frame_delay_option(present_cmd, present.frame_delay_ms);
 
   auto* gestures_cmd = app.add_subcommand("gestures", "Train, apply and evaluate gesture recognizers");
@@ -220,6 +235,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--out", scene_render.out_path, "Image to write: PNG, or linear-light OpenEXR for a .exr name")->required();
     add_size_option(cmd, scene_render.width, scene_render.height, "Frame size WxH");
     add_msaa_option(cmd, scene_render.msaa);
+    add_style_option(cmd, scene_render.style);
     cmd->add_option("--viewpoint", scene_render.viewpoint,
                     "Viewpoint by number (0: the file's first camera, or the first framed one where it has none) or "
                     "name; auto: the overview framed on the buildings")->capture_default_str();

@@ -12,6 +12,7 @@
 #include "components/pointer.hpp"
 #include "components/presentation_camera.hpp"
 #include "components/presentation_mode.hpp"
+#include "components/presentation_style.hpp"
 #include "components/scene_mesh.hpp"
 #include "components/selected.hpp"
 #include "components/shown_deformation.hpp"
@@ -27,6 +28,7 @@
 #include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/layout/automatic_layout_system.hpp"
 #include "systems/pointer/pointer_system.hpp"
+#include "systems/presentation/style_keys.hpp"
 #include "systems/recognition/gesture_classifier.hpp"
 #include "systems/recognition/gesture_recognition_system.hpp"
 #include "systems/strokes/stroke_capture_system.hpp"
@@ -56,6 +58,7 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
           {"operators", systems::apply_operator_commands},
           {"walkthrough", systems::walk_viewpoints_by_keys},
           {"sun", systems::move_sun_by_keys},
+          {"style", systems::cycle_style_by_keys},
           {"orbit", systems::orbit_camera},
           {"camera", systems::move_camera},
           {"layout", systems::run_automatic_layout},
@@ -76,6 +79,7 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
   world.register_component<Selected>();
   world.register_component<OperatorCommand>();
   world.singleton<PresentationMode>();
+  world.singleton<PresentationStyle>();
   world.register_component<AutomaticLayout>();
   world.singleton<recognition::GestureClassifier>().set_json = gestures_json;
   add_scene_to_world(world, scene);

@@ -30,6 +30,7 @@ inline std::vector<std::string> presentation_help() {
           "> and < chevrons, or the Right and Left keys: next and previous viewpoint",
           "L: automatic layout   Ctrl+Z undo   Ctrl+Shift+Z redo   Ctrl+S save",
           "T / Shift+T: the sun an hour later / earlier (a site that says where it stands)",
+          "V: the next drawing style: shaded, outlined, sketch",
           "H or F1: hide this help"};
 }
 

@@ -55,6 +55,7 @@ add_library(sketchstage_systems STATIC
   camera/walkthrough_keys.cpp
   camera/free_orbit.cpp
   presentation/screen_projection.cpp
+  presentation/style_keys.cpp
   sun/solar_position.cpp
   sun/sun_clock_system.cpp
   presentation/id_buffer.cpp

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "components/presentation_style.hpp"
+
 namespace sks::game {
 
 struct DrawOptions {
@@ -24,6 +26,7 @@ struct ReplayOptions {
   std::uint32_t every = 1;  // write a frame every N ticks
   double speed = 1.0;
   int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
+  DrawingStyle style = DrawingStyle::shaded;  // --style: how a presentation is drawn (V moves it on)
 };
 
 struct RecordOptions {
@@ -82,6 +85,7 @@ struct PresentOptions {
   int height = 720;
   std::uint32_t frame_delay_ms = 0;        // tests: every window frame this much slower
   int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
+  DrawingStyle style = DrawingStyle::shaded;  // --style: how a presentation is drawn (V moves it on)
 };
 
 struct GesturesDrawOptions {
@@ -128,6 +132,7 @@ struct SceneImageOptions {
   std::optional<double> utc_offset_hours;
   std::optional<double> north_deg;
   int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
+  DrawingStyle style = DrawingStyle::shaded;  // --style: how a presentation is drawn (V moves it on)
 };
 
 struct HidDecodeOptions {

@@ -55,7 +55,11 @@ int run_present_script(const PresentOptions& options) {
   if (options.save_path) gltf::check_save_target(*options.save_path);
   ScriptedPresentation p(options);
   TrackPlayback playback{p.player, p.simulation, p.frames,
-                         [](const gl::Api& api) { return std::make_unique<render::PresentationView>(api); }};
+                         [&](const gl::Api& api) {
+                           auto view = std::make_unique<render::PresentationView>(api);
+                           view->set_initial_style(options.style);
+                           return view;
+                         }};
   playback.after_tick = [&](std::uint32_t tick) { p.end_tick(tick); };
   playback.what = "present";
   playback.width = options.width;

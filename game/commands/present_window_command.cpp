@@ -107,6 +107,7 @@ int run_present_window(const PresentOptions& options) {
   platform::GlfwWindow window = open_session_window(window_options, *p.writer, p.journal_path);
   window.make_current();
   render::PresentationView view(window.gl());
+  view.set_initial_style(options.style);
   input::InputGate gate;
   gate.attach_recorder(&*p.writer);
   std::fprintf(stderr, "recording to %s%s\n", p.journal_path.c_str(),

@@ -36,7 +36,7 @@ int run_replay(const ReplayOptions& options) {
   Simulation simulation = make_session_simulation(input);
   TrackPlayer player(simulation, input.track);
   FrameWriter frames(options.frames_dir, options.every);
-  TrackPlayback playback{player, simulation, frames, [&](const gl::Api& api) { return make_session_view(input, api); }};
+  TrackPlayback playback{player, simulation, frames, [&](const gl::Api& api) { return make_session_view(input, api, options.style); }};
   playback.width = options.width;
   playback.height = options.height;
   playback.speed = options.speed;

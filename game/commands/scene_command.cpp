@@ -150,6 +150,7 @@ int run_scene_render(const SceneImageOptions& options) {
   render::SceneRenderOptions render_options;
   render_options.shadows = !options.no_shadows;
   render_options.viewpoint = viewpoint;
+  render_options.style = options.style;
   const bool exr = is_exr_name(options.out_path);
   if (exr) {
     // Linear light into float pixels: an EXR keeps what an 8-bit PNG would clip and round.

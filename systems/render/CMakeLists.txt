@@ -17,6 +17,8 @@ add_library(sketchstage_render STATIC
   texture_library.cpp
   surface_draws.cpp
   scene_mesh_buffers.cpp
+  mesh_edges.cpp
+  edge_line_buffers.cpp
   scene_renderer.cpp
   camera_blend.cpp
   presentation_view.cpp

@@ -47,6 +47,7 @@ FarGround far_ground(const ecs::World& world, const SiteBounds& bounds) {
     ground.height = hi.y;
     ground.colour = glm::vec3(mesh.first_material().base_color);
     ground.texture = mesh.first_material().base_color_texture;
+    ground.mesh = pool->entities()[pos];
   }
   return ground;
 }

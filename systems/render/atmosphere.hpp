@@ -17,6 +17,7 @@ struct FarGround {
   float height = 0.0f;           // world y of the plane
   glm::vec3 colour{0.30f, 0.42f, 0.22f};  // linear base colour, the widest flat mesh's
   SurfaceTexture texture;        // and its base colour texture, whose mean colour tints `colour`
+  ecs::Entity mesh;              // that mesh's entity; none when the site has no flat mesh
   float site_radius = 100.0f;    // half the site's diagonal across xz, metres
 };
 

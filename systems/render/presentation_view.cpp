@@ -31,11 +31,14 @@ void PresentationView::before_tick(const ecs::World& world) {
 void PresentationView::draw(const ecs::World& world, int framebuffer_width, int framebuffer_height, double between_ticks) {
   SceneRenderOptions options;
   options.canvas = true;
+  options.style = initial_style_;
   const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
   if (camera != nullptr && previous_camera_) options.camera = blend_cameras(*previous_camera_, *camera, between_ticks);
   scene_.render(world, framebuffer_width, framebuffer_height, options);
   strokes_.render_over(world, framebuffer_width, framebuffer_height);
   std::string hud = presentation_hud_text(world);
+  const DrawingStyle style = shown_style(initial_style_, world.read_singleton<PresentationStyle>());
+  if (style != DrawingStyle::shaded) hud += std::string(" | style: ") + style_name(style);
   if (!notice().empty()) hud += " | " + notice();
   scene_.render_hud_line(hud, framebuffer_width, framebuffer_height);
   const std::vector<std::string>& help = shown_help();

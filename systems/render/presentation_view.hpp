@@ -2,7 +2,8 @@
 // One frame of a presentation as the presenter sees it: the site from the camera (between the
 // last two ticks' poses), in the 1280x720 canvas fitted into the framebuffer, so that what the pen
 // touches is what the simulation picks; the strokes being drawn over it; the HUD line with the
-// state, the last stroke's effect and, while drawing, the gesture recognised so far.
+// state, the last stroke's effect and, while drawing, the gesture recognised so far, and the
+// drawing style where it is not the shaded one.
 
 #include <optional>
 #include <string>
@@ -27,11 +28,14 @@ class PresentationView final : public View {
   void draw(const ecs::World& world, int framebuffer_width, int framebuffer_height, double between_ticks) override;
 
   SceneRenderer& scene() { return scene_; }
+  // The style the session starts in (--style); V presses move it on.
+  void set_initial_style(DrawingStyle style) { initial_style_ = style; }
 
  private:
   SceneRenderer scene_;
   StrokeRenderer strokes_;
   std::optional<PresentationCamera> previous_camera_;  // as the tick before the last one left it
+  DrawingStyle initial_style_ = DrawingStyle::shaded;
 };
 
 }  // namespace sks::render

@@ -47,6 +47,10 @@ inline constexpr Rgb sky_light{0.34f, 0.40f, 0.50f};           // hemisphere ter
 inline constexpr Rgb ground_light{0.16f, 0.14f, 0.11f};        // and from below (bounced)
 inline constexpr float reference_sun_lux = 3.0f;               // KHR_lights_punctual intensity drawn at full sun
 inline constexpr Rgb selection{1.0f, 0.55f, 0.12f};            // the selected building's tint and rim
+// The outlined and sketch styles' lines, and the sketch's hatching.
+inline constexpr Rgba outline{0.008f, 0.008f, 0.01f, 1.0f};
+inline constexpr Rgba sketch_line{0.02f, 0.018f, 0.016f, 0.8f};
+inline constexpr Rgb graphite{0.09f, 0.085f, 0.08f};
 inline constexpr int selection_fade_ticks = 12;                // the highlight fades in over these
 // The HUD line, in framebuffer pixels at a 720-pixel-high frame (it scales with the height).
 inline constexpr float hud_text_height = 16.0f;

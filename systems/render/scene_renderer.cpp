@@ -12,6 +12,7 @@
 #include "engine/gfx/canvas_fit.hpp"
 #include "systems/render/render_style.hpp"
 #include "systems/render/scene_camera.hpp"
+#include "systems/render/edge_shaders.hpp"
 #include "systems/render/scene_shaders.hpp"
 
 namespace sks::render {
@@ -68,7 +69,10 @@ SceneRenderer::LitUniforms::LitUniforms(const gfx::ShaderProgram& p)
       highlight_colour(p.uniform("u_highlight_colour")),
       haze(p.uniform("u_haze")),
       haze_distance(p.uniform("u_haze_distance")),
-      linear(p.uniform("u_linear")) {}
+      linear(p.uniform("u_linear")),
+      style(p.uniform("u_style")),
+      paper(p.uniform("u_paper")),
+      ink(p.uniform("u_ink")) {}
 
 SceneRenderer::ShadowUniforms::ShadowUniforms(const gfx::ShaderProgram& p)
     : light(p.uniform("u_light")),
@@ -76,6 +80,19 @@ SceneRenderer::ShadowUniforms::ShadowUniforms(const gfx::ShaderProgram& p)
       textured(p.uniform("u_textured")),
       base_alpha(p.uniform("u_base_alpha")),
       alpha_cutoff(p.uniform("u_alpha_cutoff")) {}
+
+SceneRenderer::EdgeUniforms::EdgeUniforms(const gfx::ShaderProgram& p)
+    : view_projection(p.uniform("u_view_projection")),
+      camera(p.uniform("u_camera")),
+      orthographic(p.uniform("u_orthographic")),
+      forward(p.uniform("u_forward")),
+      viewport(p.uniform("u_viewport")),
+      width(p.uniform("u_width")),
+      silhouette_width(p.uniform("u_silhouette_width")),
+      extension(p.uniform("u_extension")),
+      wobble(p.uniform("u_wobble")),
+      phase(p.uniform("u_phase")),
+      colour(p.uniform("u_colour")) {}
 
 SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
     : api_(api),
@@ -85,6 +102,7 @@ SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
       lit_cutout_program_(api, "scene cut-out lit pass", shaders::lit_vertex,
                           (std::string(shaders::lit_fragment_alpha_test) + shaders::lit_fragment).c_str()),
       sky_program_(api, "scene sky pass", shaders::sky_vertex, shaders::sky_fragment),
+      edge_program_(api, "scene edge lines", shaders::edge_vertex, shaders::edge_fragment),
       shadow_light_uniform_(shadow_program_.uniform("u_light")),
       shadow_cutout_(shadow_cutout_program_),
       lit_(lit_program_),
@@ -94,11 +112,14 @@ SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
            sky_program_.uniform("u_sun_glow"),        sky_program_.uniform("u_sun"),
            sky_program_.uniform("u_sky"),             sky_program_.uniform("u_ground_colour"),
            sky_program_.uniform("u_ground_height"),   sky_program_.uniform("u_haze_distance"),
-           sky_program_.uniform("u_linear")},
+           sky_program_.uniform("u_linear"),        sky_program_.uniform("u_style"),
+           sky_program_.uniform("u_paper")},
+      edge_(edge_program_),
       textures_(api),
       sky_triangle_(api),
       shadow_map_(api, shadow_map_size),
       meshes_(api),
+      edges_(api),
       hud_(api) {
   gl::check_error(api_, "SceneRenderer set-up");
 }
@@ -221,6 +242,8 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   frame.haze = look.horizon;
   frame.shadows = options.shadows;
   frame.linear = options.linear;
+  frame.style = shown_style(options.style, world.read_singleton<PresentationStyle>());
+  stats_.style = frame.style;
   api_.Enable(GL_DEPTH_TEST);
   api_.DepthFunc(GL_LESS);
   api_.CullFace(GL_BACK);
@@ -236,7 +259,8 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   }
   api_.BindVertexArray(0);
   api_.Disable(GL_CULL_FACE);
-  draw_sky(frame.view_projection, to_sun, frame.sun, look, frame.sky, options.linear);
+  draw_sky(frame, look);
+  if (frame.style != DrawingStyle::shaded) draw_edges(world, frame, camera, area.width, area.height);
   if (!draws.see_through.empty()) {
     // Over the sky too; the frame's alpha stays opaque.
     api_.Enable(GL_BLEND);
@@ -280,6 +304,9 @@ void SceneRenderer::use_lit_program(const gfx::ShaderProgram& program, const Lit
   set(api_, u.ground, style::ground_light);
   set(api_, u.camera, frame.camera);
   set(api_, u.highlight_colour, style::selection);
+  api_.Uniform1i(u.style, static_cast<GLint>(frame.style));
+  set(api_, u.paper, style::paper);
+  set(api_, u.ink, style::graphite);
 }
 
 void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const LitUniforms& u) {
@@ -306,27 +333,72 @@ void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<Pa
   api_.ActiveTexture(GL_TEXTURE0);
 }
 
-void SceneRenderer::draw_sky(const glm::mat4& view_projection, glm::vec3 to_sun, glm::vec3 sun, const SkyLook& look,
-                             glm::vec3 sky_light, bool linear) {
+void SceneRenderer::draw_sky(const FrameLight& frame, const SkyLook& look) {
   // Only where nothing was drawn: the depth buffer still holds the clear value there.
   api_.Enable(GL_DEPTH_TEST);
   api_.DepthFunc(GL_LEQUAL);
   api_.DepthMask(GL_FALSE);
   sky_program_.use();
-  set(api_, sky_.inverse_view_projection, glm::inverse(view_projection));
-  set(api_, sky_.to_sun, to_sun);
+  set(api_, sky_.inverse_view_projection, glm::inverse(frame.view_projection));
+  set(api_, sky_.to_sun, frame.to_sun);
   set(api_, sky_.zenith, look.zenith);
   set(api_, sky_.horizon, look.horizon);
   set(api_, sky_.sun_glow, look.sun_glow);
-  set(api_, sky_.sun, sun);
-  set(api_, sky_.sky, sky_light);
+  set(api_, sky_.sun, frame.sun);
+  set(api_, sky_.sky, frame.sky);
   set(api_, sky_.ground_colour, ground_.colour);
   api_.Uniform1f(sky_.ground_height, ground_.height);
   api_.Uniform1f(sky_.haze_distance, haze_distance(ground_));
-  api_.Uniform1i(sky_.linear, linear ? 1 : 0);
+  api_.Uniform1i(sky_.linear, frame.linear ? 1 : 0);
+  api_.Uniform1i(sky_.style, static_cast<GLint>(frame.style));
+  set(api_, sky_.paper, style::paper);
   api_.BindVertexArray(sky_triangle_.id());
   api_.DrawArrays(GL_TRIANGLES, 0, 3);
   api_.BindVertexArray(0);
+  api_.DepthMask(GL_TRUE);
+  api_.DepthFunc(GL_LESS);
+}
+
+void SceneRenderer::draw_edges(const ecs::World& world, const FrameLight& frame, const SceneCamera& camera, int viewport_width,
+                               int viewport_height) {
+  edges_.update(world, ground_.mesh);
+  const bool sketch = frame.style == DrawingStyle::sketch;
+  // Line widths are for a 720-pixel-high picture and grow with it.
+  const float scale = std::max(1.0f, static_cast<float>(viewport_height) / 720.0f);
+  const bool orthographic = camera.projection[3][3] == 1.0f;
+  const glm::vec3 forward = -glm::vec3(camera.view[0][2], camera.view[1][2], camera.view[2][2]);
+  const style::Rgba ink = sketch ? style::sketch_line : style::outline;
+  const auto encoded = [&](float linear) { return frame.linear ? linear : srgb_byte_value(linear); };
+  api_.Enable(GL_DEPTH_TEST);
+  api_.DepthFunc(GL_LEQUAL);
+  api_.DepthMask(GL_FALSE);
+  api_.Disable(GL_CULL_FACE);
+  api_.Enable(GL_BLEND);
+  api_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  edge_program_.use();
+  set(api_, edge_.view_projection, frame.view_projection);
+  set(api_, edge_.camera, camera.position);
+  api_.Uniform1i(edge_.orthographic, orthographic ? 1 : 0);
+  set(api_, edge_.forward, forward);
+  api_.Uniform2f(edge_.viewport, static_cast<float>(viewport_width), static_cast<float>(viewport_height));
+  api_.Uniform4f(edge_.colour, encoded(ink.r), encoded(ink.g), encoded(ink.b), ink.a);
+  // The sketch draws every line twice, each stroke wobbling its own way and running past the ends.
+  const int strokes = sketch ? 2 : 1;
+  for (int stroke = 0; stroke < strokes; ++stroke) {
+    api_.Uniform1f(edge_.width, (sketch ? 1.1f : 1.25f) * scale);
+    api_.Uniform1f(edge_.silhouette_width, (sketch ? 1.6f : 2.5f) * scale);
+    api_.Uniform1f(edge_.extension, sketch ? (stroke == 0 ? 6.0f : 3.0f) * scale : 0.0f);
+    api_.Uniform1f(edge_.wobble, sketch ? 1.3f * scale : 0.0f);
+    api_.Uniform1f(edge_.phase, stroke == 0 ? 0.0f : 2.1f);
+    for (const EdgeLineBuffers::Lines* lines : edges_.lines()) {
+      if (lines->index_count == 0) continue;
+      api_.BindVertexArray(lines->array.id());
+      api_.DrawElements(GL_TRIANGLES, lines->index_count, GL_UNSIGNED_INT, nullptr);
+      if (stroke == 0) ++stats_.line_draws;
+    }
+  }
+  api_.BindVertexArray(0);
+  api_.Disable(GL_BLEND);
   api_.DepthMask(GL_TRUE);
   api_.DepthFunc(GL_LESS);
 }

@@ -16,13 +16,16 @@
 #include <vector>
 
 #include "components/presentation_camera.hpp"
+#include "components/presentation_style.hpp"
 #include "engine/ecs/world.hpp"
 #include "engine/gfx/gl.hpp"
 #include "engine/gfx/shader_program.hpp"
 #include "engine/gfx/gl_objects.hpp"
 #include "systems/render/atmosphere.hpp"
+#include "systems/render/edge_line_buffers.hpp"
 #include "systems/render/hud_line.hpp"
 #include "systems/render/light_frustum.hpp"
+#include "systems/render/scene_camera.hpp"
 #include "systems/render/scene_mesh_buffers.hpp"
 #include "systems/render/shadow_map.hpp"
 #include "systems/render/surface_draws.hpp"
@@ -38,11 +41,15 @@ struct SceneRenderOptions {
   // mapped (the live presentation); otherwise the whole framebuffer at its own aspect.
   bool canvas = false;
   bool linear = false;  // linear light out, for float targets (EXR), instead of sRGB
+  // The style a session starts in; the World's PresentationStyle (V presses) moves it on.
+  DrawingStyle style = DrawingStyle::shaded;
 };
 
 struct SceneFrameStats {
   bool shadow_pass = false;  // the shadow map was rendered for this frame
   std::size_t draws = 0;     // surface parts drawn in the lit pass (one per material of each mesh)
+  DrawingStyle style = DrawingStyle::shaded;  // as drawn
+  std::size_t line_draws = 0;  // meshes whose edges were drawn (outlined and sketch styles)
 };
 
 class SceneRenderer {
@@ -77,7 +84,7 @@ class SceneRenderer {
     explicit LitUniforms(const gfx::ShaderProgram& program);
     GLint view_projection, shadow_map, light, shadow_texel, shadow_step, shadows, to_sun, sun, sky, ground, base_colour,
         base_texture, textured, emissive, emissive_texture, emissive_textured, alpha_cutoff, double_sided, blend, camera,
-        highlight, highlight_colour, haze, haze_distance, linear;
+        highlight, highlight_colour, haze, haze_distance, linear, style, paper, ink;
   };
   struct ShadowUniforms {
     explicit ShadowUniforms(const gfx::ShaderProgram& program);
@@ -88,10 +95,15 @@ class SceneRenderer {
     glm::mat4 view_projection;
     glm::vec3 camera, to_sun, sun, sky, haze;
     bool shadows, linear;
+    DrawingStyle style;
   };
   struct SkyUniforms {
     GLint inverse_view_projection, to_sun, zenith, horizon, sun_glow, sun, sky, ground_colour, ground_height, haze_distance,
-        linear;
+        linear, style, paper;
+  };
+  struct EdgeUniforms {
+    explicit EdgeUniforms(const gfx::ShaderProgram& program);
+    GLint view_projection, camera, orthographic, forward, viewport, width, silhouette_width, extension, wobble, phase, colour;
   };
 
   // Uploads what changed; true when the shadow map must be rendered again.
@@ -101,8 +113,8 @@ class SceneRenderer {
   void draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options);
   void use_lit_program(const gfx::ShaderProgram& program, const LitUniforms& u, const FrameLight& frame);
   void draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const LitUniforms& u);
-  void draw_sky(const glm::mat4& view_projection, glm::vec3 to_sun, glm::vec3 sun, const SkyLook& look, glm::vec3 sky_light,
-                bool linear);
+  void draw_sky(const FrameLight& frame, const SkyLook& look);
+  void draw_edges(const ecs::World& world, const FrameLight& frame, const SceneCamera& camera, int viewport_width, int viewport_height);
   float highlight(const ecs::World& world, ecs::Entity entity) const;
 
   const gl::Api& api_;
@@ -111,15 +123,18 @@ class SceneRenderer {
   gfx::ShaderProgram lit_program_;
   gfx::ShaderProgram lit_cutout_program_;
   gfx::ShaderProgram sky_program_;
+  gfx::ShaderProgram edge_program_;
   GLint shadow_light_uniform_;
   ShadowUniforms shadow_cutout_;
   LitUniforms lit_;
   LitUniforms lit_cutout_;
   SkyUniforms sky_;
+  EdgeUniforms edge_;
   TextureLibrary textures_;
   gfx::VertexArray sky_triangle_;  // empty: the sky's vertices come from gl_VertexID
   ShadowMap shadow_map_;
   SceneMeshBuffers meshes_;
+  EdgeLineBuffers edges_;
   HudLine hud_;
   SiteBounds bounds_;
   FarGround ground_;

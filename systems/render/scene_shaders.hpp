@@ -69,6 +69,8 @@ uniform vec3 u_ground_colour;
 uniform float u_ground_height;
 uniform float u_haze_distance;
 uniform int u_linear;
+uniform int u_style;              // 2: sketch, on paper
+uniform vec3 u_paper;
 out vec4 frag_colour;
 
 vec3 srgb(vec3 c) {
@@ -77,7 +79,15 @@ vec3 srgb(vec3 c) {
   return mix(12.92 * c, 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, step(vec3(0.0031308), c));
 }
 
+// A value in 0..1 per pixel, for the paper's grain.
+float grain(vec2 pixel) { return fract(sin(dot(pixel, vec2(12.9898, 78.233))) * 43758.5453); }
+
 void main() {
+  if (u_style == 2) {
+    vec3 paper = u_paper * (0.985 + 0.015 * grain(floor(gl_FragCoord.xy)));
+    frag_colour = vec4(u_linear != 0 ? paper : srgb(paper), 1.0);
+    return;
+  }
   vec3 origin = v_near.xyz / v_near.w;
   vec3 ray = normalize(v_middle.xyz / v_middle.w - origin);
   vec3 colour;
@@ -159,8 +169,24 @@ uniform vec3 u_highlight_colour;
 uniform vec3 u_haze;              // the horizon's colour
 uniform float u_haze_distance;
 uniform int u_linear;             // 1: linear light out (float targets), 0: sRGB
+uniform int u_style;              // 0 shaded, 1 outlined (shaded; lines drawn after), 2 sketch
+uniform vec3 u_paper;
+uniform vec3 u_ink;
 
 out vec4 frag_colour;
+
+// The sketch style: paper washed with a hint of the material, lighter where the sun falls, and
+// diagonal hatching, denser toward full shade.
+vec3 sketch_tone(vec3 base, float light, float distance) {
+  vec3 wash = mix(u_paper, u_paper * clamp(base * 1.8, 0.0, 1.0), 0.22);
+  vec3 colour = wash * (0.86 + 0.14 * light);
+  float shade = 1.0 - light;
+  float diagonal = fract((gl_FragCoord.x - gl_FragCoord.y) / 6.0);
+  float cross_hatch = fract((gl_FragCoord.x + gl_FragCoord.y) / 6.0);
+  float hatch = step(diagonal, 0.22) * smoothstep(0.3, 0.7, shade) + step(cross_hatch, 0.18) * smoothstep(0.75, 1.0, shade);
+  colour = mix(colour, u_ink, min(hatch, 1.0) * 0.42);
+  return mix(colour, u_paper, 1.0 - exp(-distance / (0.6 * u_haze_distance)));
+}
 
 float lit_fraction() {
   if (u_shadows == 0 || v_shadow.z > 1.0) return 1.0;
@@ -196,7 +222,9 @@ void main() {
     colour = mix(colour, u_highlight_colour * (0.4 + 0.6 * n_dot_l * shadow), 0.35 * u_highlight);
     colour += u_highlight_colour * rim * 0.8 * u_highlight;
   }
-  colour = mix(colour, u_haze, 1.0 - exp(-length(v_world - u_camera) / u_haze_distance));
+  float distance = length(v_world - u_camera);
+  colour = u_style == 2 ? sketch_tone(base.rgb, n_dot_l * shadow, distance)
+                        : mix(colour, u_haze, 1.0 - exp(-distance / u_haze_distance));
   frag_colour = vec4(u_linear != 0 ? colour : srgb(colour), u_blend != 0 ? base.a : 1.0);
 }
 )glsl";

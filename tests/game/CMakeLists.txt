@@ -93,6 +93,11 @@ add_test(NAME cli_render_a_framed_viewpoint_by_name
 set_tests_properties(cli_render_a_framed_viewpoint_by_name PROPERTIES PASS_REGULAR_EXPRESSION "viewpoint 3 'back' rendered")
 add_test(NAME cli_render_the_demo_site_framed COMMAND ${cli} render ${demo_site} --viewpoint auto --out ${cli_dir}/auto.png --size 96x54)
 set_tests_properties(cli_render_the_demo_site_framed PROPERTIES PASS_REGULAR_EXPRESSION "viewpoint 0 'overview' rendered")
+# The drawing styles; an unknown one is refused by name.
+add_test(NAME cli_render_in_the_sketch_style COMMAND ${cli} render ${demo_site} --style sketch --out ${cli_dir}/sketch.png --size 96x54)
+set_tests_properties(cli_render_in_the_sketch_style PROPERTIES PASS_REGULAR_EXPRESSION "viewpoint 0 'entrance' rendered 96x54")
+add_test(NAME cli_render_refuses_an_unknown_style COMMAND ${cli} render ${demo_site} --style watercolour --out ${cli_dir}/x.png)
+set_tests_properties(cli_render_refuses_an_unknown_style PROPERTIES PASS_REGULAR_EXPRESSION "--style: watercolour not in \\{shaded,outlined,sketch\\}")
 # Shadow studies: the sun where it stands at a date and time; refused at night, or with no place.
 add_test(NAME cli_render_places_the_sun
          COMMAND ${cli} render ${demo_site} --viewpoint back --sun 2026-06-21T15:00 --lat 48.85 --lon 2.35 --tz 2

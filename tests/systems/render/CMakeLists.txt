@@ -12,6 +12,7 @@ sketchstage_test(render_tests
     label_placement_test.cpp
     scene_mesh_buffers_test.cpp
     surface_draws_test.cpp
+    mesh_edges_test.cpp
     camera_blend_test.cpp
   LIBS sketchstage_render sketchstage_platform
   PROPERTIES LABELS render)
@@ -21,6 +22,7 @@ sketchstage_test(scene_render_tests
   SOURCES
     scene_renderer_test.cpp
     scene_renderer_materials_test.cpp
+    scene_renderer_styles_test.cpp
     presentation_view_test.cpp
   LIBS sketchstage_render sketchstage_platform sketchstage_scene sketchstage_session
   PROPERTIES LABELS render)
