@@ -4,7 +4,8 @@
 // the eye and one away (a silhouette); silhouettes are drawn wider, as SketchUp's profiles. The
 // quad is pulled a little toward the eye so it wins the depth test against its own faces, and
 // lines behind nearer faces stay hidden. The sketch style extends each line past its ends and
-// wobbles it across, smoothly in world space so that joined segments stay joined.
+// wobbles it across, smoothly in world space so that joined segments stay joined. Edges between
+// two faces turned away are dropped before they are rasterised: the mesh's near side hides them.
 
 namespace sks::render::shaders {
 
@@ -30,11 +31,14 @@ vec3 pulled(vec3 p) { return p + (u_orthographic != 0 ? -u_forward * 0.3 : (u_ca
 
 void main() {
   vec3 eye = toward_eye(0.5 * (a_this + a_other));
-  float facing = dot(a_normal_a, eye) * dot(a_normal_b, eye);
-  bool silhouette = facing <= 0.0 && a_normal_a != a_normal_b;
+  float facing_a = dot(a_normal_a, eye), facing_b = dot(a_normal_b, eye);
+  bool boundary = a_normal_a == a_normal_b;
+  bool silhouette = facing_a * facing_b <= 0.0 && !boundary;
+  // An edge between two faces turned away lies on the far side of its mesh, behind its near faces.
+  bool behind = facing_a < 0.0 && facing_b < 0.0 && !boundary;
   vec4 p = u_view_projection * vec4(pulled(a_this), 1.0);
   vec4 q = u_view_projection * vec4(pulled(a_other), 1.0);
-  if ((a_side_smooth.y > 0.5 && !silhouette) || p.w < 1e-3 || q.w < 1e-3) {
+  if ((a_side_smooth.y > 0.5 && !silhouette) || behind || p.w < 1e-3 || q.w < 1e-3) {
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume: nothing drawn
     return;
   }

@@ -86,6 +86,26 @@ void BM_SceneFrameWritten(benchmark::State& state) {
 }
 BENCHMARK(BM_SceneFrameWritten)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
+// Each drawing style (0 shaded, 1 outlined, 2 sketch) at one sample a pixel, and the frame the
+// issue sets a target for: outlined with materials and shadows at four samples a pixel.
+void styled_frame(benchmark::State& state, DrawingStyle style, int samples) {
+  DemoSite site(samples);
+  render::SceneRenderOptions options;
+  options.style = style;
+  site.renderer.render(site.world, width, height, options);
+  site.context.gl().Finish();
+  for (auto _ : state) {
+    site.renderer.render(site.world, width, height, options);
+    site.renderer.render_hud_line("mode: present  gesture: none", width, height);
+    site.context.gl().Finish();
+  }
+  state.SetLabel(std::string("1280x720, ") + style_name(style) + ", MSAA " + std::to_string(site.context.samples()) + "x");
+}
+void BM_SceneFrameStyle(benchmark::State& state) { styled_frame(state, static_cast<DrawingStyle>(state.range(0)), 1); }
+void BM_SceneFrameOutlinedMsaa4(benchmark::State& state) { styled_frame(state, DrawingStyle::outlined, 4); }
+BENCHMARK(BM_SceneFrameStyle)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_SceneFrameOutlinedMsaa4)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
 void BM_ShadowPass(benchmark::State& state) {
   DemoSite site;
   site.renderer.render(site.world, width, height);
