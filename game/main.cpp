@@ -70,6 +70,19 @@ void add_style_option(CLI::App* cmd, sks::DrawingStyle& style) {
       ->default_str("shaded");
 }
 
+void add_gl_option(CLI::App* cmd, sks::platform::HeadlessGl& gl) {
+  cmd->add_option_function<std::string>(
+         "--gl",
+         [&gl](const std::string& name) {
+           using sks::platform::HeadlessGl;
+           gl = name == "egl" ? HeadlessGl::egl : name == "osmesa" ? HeadlessGl::osmesa : HeadlessGl::automatic;
+         },
+         "Off-screen frames: egl (a GPU with no display, or Mesa's software device), osmesa (llvmpipe), or auto: EGL on "
+         "a GPU where there is one, OSMesa otherwise")
+      ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
+      ->default_str("auto");
+}
+
 // CLI::ExistingFile's check, worded as the readers word theirs ("FILE: what is wrong").
 const CLI::Validator existing_file(
     [](std::string& path) -> std::string {
@@ -112,6 +125,7 @@ int main(int argc, char** argv) {
   add_size_option(replay_cmd, replay.width, replay.height, "Frame size WxH");
   add_msaa_option(replay_cmd, replay.msaa);
   add_style_option(replay_cmd, replay.style);
+  add_gl_option(replay_cmd, replay.gl);
   replay_cmd->add_option("--every", replay.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   replay_cmd->add_option("--speed", replay.speed, "Playback speed in a window")->capture_default_str()->check(CLI::PositiveNumber);
 
@@ -175,6 +189,7 @@ int main(int argc, char** argv) {
   add_size_option(present_cmd, present.width, present.height, "Window or frame size WxH");
   add_msaa_option(present_cmd, present.msaa);
   add_style_option(present_cmd, present.style);
+  add_gl_option(present_cmd, present.gl);
   add_frame_delay_option(present_cmd, present.frame_delay_ms);
 
   auto* gestures_cmd = app.add_subcommand("gestures", "Train, apply and evaluate gesture recognizers");
@@ -236,6 +251,7 @@ int main(int argc, char** argv) {
     add_size_option(cmd, scene_render.width, scene_render.height, "Frame size WxH");
     add_msaa_option(cmd, scene_render.msaa);
     add_style_option(cmd, scene_render.style);
+    add_gl_option(cmd, scene_render.gl);
     cmd->add_option("--viewpoint", scene_render.viewpoint,
                     "Viewpoint by number (0: the file's first camera, or the first framed one where it has none) or "
                     "name; auto: the overview framed on the buildings")->capture_default_str();

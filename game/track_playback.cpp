@@ -47,7 +47,7 @@ void play_track_off_screen(const TrackPlayback& p) {
   std::optional<platform::HeadlessContext> context;
   std::unique_ptr<render::View> view;
   if (p.frames.enabled()) {
-    context.emplace(platform::HeadlessOptions{p.width, p.height, 24, 8, frame_samples(p.samples)});
+    context.emplace(platform::HeadlessOptions{p.width, p.height, 24, 8, frame_samples(p.samples), p.gl});
     context->make_current();
     view = p.make_view(context->gl());
   }

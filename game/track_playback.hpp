@@ -11,6 +11,7 @@
 #include <string>
 
 #include "engine/gfx/gl.hpp"
+#include "engine/platform/headless_context.hpp"
 #include "engine/sim/track_player.hpp"
 #include "game/frame_writer.hpp"
 #include "game/window_playback.hpp"
@@ -29,6 +30,7 @@ struct TrackPlayback {
   int height = 720;
   double speed = 1.0;
   int samples = 0;  // --msaa: anti-aliasing in the window and off-screen (game/anti_aliasing.hpp)
+  platform::HeadlessGl gl = platform::HeadlessGl::automatic;  // --gl: how frames are drawn off-screen
 };
 
 // Nothing when no window can open: nothing has been played then, and one line on stderr said

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache clang libclang-rt-14-dev pkg-config
   libglfw3-dev libx11-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
-  libopenimageio-dev openimageio-tools libhidapi-dev libosmesa6-dev mesa-common-dev libgl-dev
+  libopenimageio-dev openimageio-tools libhidapi-dev libosmesa6-dev libegl-dev mesa-common-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libxxhash-dev
   xvfb xauth xdotool
 )

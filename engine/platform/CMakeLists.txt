@@ -1,9 +1,11 @@
-# Window (GLFW) and headless (OSMesa) contexts. GLFW loads libGL itself at run time; OSMesa is
-# its own library. The GL loader is filled from the context's get-proc-address, never by
+# Window (GLFW) and headless (OSMesa, or EGL on a device) contexts. GLFW loads libGL itself at run
+# time; OSMesa and EGL (glvnd's dispatcher) are libraries of their own. The GL loader is filled from the context's get-proc-address, never by
 # linking GL symbols, so the two can live in one process.
 add_library(sketchstage_platform STATIC
   current_context.cpp
   headless_context.cpp
+  headless_osmesa.cpp
+  headless_egl.cpp
   glfw_input.cpp
   glfw_window.cpp
   x11_event_times.cpp
@@ -11,7 +13,7 @@ add_library(sketchstage_platform STATIC
 # Xlib for the server's event times (x11_event_times.cpp), which GLFW does not pass on.
 target_link_libraries(sketchstage_platform
   PUBLIC sketchstage_gfx sketchstage_engine
-  PRIVATE glfw PkgConfig::OSMESA X11::X11 ${CMAKE_DL_LIBS})
+  PRIVATE glfw PkgConfig::OSMESA PkgConfig::EGL X11::X11 ${CMAKE_DL_LIBS})
 
 # HID devices through hidapi's hidraw back end: enumeration, hot-plug rescans, non-blocking
 # reads, and what sysfs adds (report descriptors). Parsing stays in engine/hid, which knows no hidapi.

@@ -1,14 +1,20 @@
 #pragma once
-// An OpenGL 3.3+ core context with no window: OSMesa (llvmpipe) rendering into a buffer of its
-// own. Used by headless frame rendering, golden images and every GL test, so it must work on a
-// machine with no display and no GPU.
+// An OpenGL 3.3+ core context with no window, rendering into a buffer of its own: OSMesa
+// (llvmpipe), which works on any machine, display or GPU or not, and gives the same pixels on
+// every one (golden images and every GL test use it); or EGL on a device, a GPU server's with no
+// display.
 
 #include <memory>
+#include <string>
 
 #include "engine/gfx/gl.hpp"
 #include "engine/gfx/image.hpp"
 
 namespace sks::platform {
+
+// auto: EGL on a GPU where there is one, OSMesa otherwise; egl: EGL on the first device that
+// works (Mesa's software one too); osmesa: OSMesa.
+enum class HeadlessGl { automatic, egl, osmesa };
 
 struct HeadlessOptions {
   int width = 1280;
@@ -18,6 +24,7 @@ struct HeadlessOptions {
   // Samples a pixel: above 1, frames are drawn into a multisampled framebuffer (bound whenever
   // the context is made current) and resolved when read; tests that count exact pixels keep 1.
   int samples = 1;
+  HeadlessGl gl = HeadlessGl::osmesa;
 };
 
 class HeadlessContext {
@@ -42,6 +49,8 @@ class HeadlessContext {
   gfx::Rgba8Image read_pixels() const;
   // The samples a pixel the frames are drawn with (the driver may offer fewer than asked).
   int samples() const;
+  // Which way it was made and the GL renderer: "OSMesa: llvmpipe (LLVM 15.0.6, 256 bits)".
+  std::string description() const;
 
  private:
   void destroy();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "components/presentation_style.hpp"
+#include "engine/platform/headless_context.hpp"
 
 namespace sks::game {
 
@@ -27,6 +28,7 @@ struct ReplayOptions {
   double speed = 1.0;
   int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
   DrawingStyle style = DrawingStyle::shaded;  // --style: how a presentation is drawn (V moves it on)
+  platform::HeadlessGl gl = platform::HeadlessGl::automatic;  // --gl: off-screen frames by EGL on a GPU or by OSMesa
 };
 
 struct RecordOptions {
@@ -86,6 +88,7 @@ struct PresentOptions {
   std::uint32_t frame_delay_ms = 0;        // tests: every window frame this much slower
   int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
   DrawingStyle style = DrawingStyle::shaded;  // --style: how a presentation is drawn (V moves it on)
+  platform::HeadlessGl gl = platform::HeadlessGl::automatic;  // --gl: off-screen frames by EGL on a GPU or by OSMesa
 };
 
 struct GesturesDrawOptions {
@@ -133,6 +136,7 @@ struct SceneImageOptions {
   std::optional<double> north_deg;
   int msaa = 0;  // samples a pixel in windows and frames, 1: no anti-aliasing; 0: 4 (1 in a window on a software renderer)
   DrawingStyle style = DrawingStyle::shaded;  // --style: how a presentation is drawn (V moves it on)
+  platform::HeadlessGl gl = platform::HeadlessGl::automatic;  // --gl: off-screen frames by EGL on a GPU or by OSMesa
 };
 
 struct HidDecodeOptions {

@@ -64,6 +64,7 @@ int run_present_script(const PresentOptions& options) {
   playback.what = "present";
   playback.width = options.width;
   playback.samples = options.msaa;
+  playback.gl = options.gl;
   playback.height = options.height;
   const bool windowed =
       play_track(playback, options.headless, "sketchstage present: " + options.scene_path + " (scripted: " + *options.script_path + ")");

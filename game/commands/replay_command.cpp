@@ -41,6 +41,7 @@ int run_replay(const ReplayOptions& options) {
   playback.height = options.height;
   playback.speed = options.speed;
   playback.samples = options.msaa;
+  playback.gl = options.gl;
   const std::uint32_t ticks = player.tick_count();
   std::optional<PlaybackTiming> timing;
   if (!options.headless) timing = play_track_in_window(playback, "sketchstage replay: " + input.path);

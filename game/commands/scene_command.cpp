@@ -144,7 +144,7 @@ int run_scene_render(const SceneImageOptions& options) {
   add_scene_to_world(world, scene);
   const std::optional<sun::SolarPosition> sun_position = place_sun(world, options);
   systems::shape_buildings(world);  // the buildings as the file's deformations shape them
-  platform::HeadlessContext context({options.width, options.height, 24, 8, frame_samples(options.msaa)});
+  platform::HeadlessContext context({options.width, options.height, 24, 8, frame_samples(options.msaa), options.gl});
   context.make_current();
   render::SceneRenderer renderer(context.gl());
   render::SceneRenderOptions render_options;
@@ -172,9 +172,9 @@ int run_scene_render(const SceneImageOptions& options) {
     gfx::write_png(options.out_path, image.width, image.height, image.pixels);
   }
   print_warnings(renderer.take_warnings());
-  std::printf("%s: viewpoint %u '%s' rendered %dx%d to %s (%s)\n", options.scene_path.c_str(), viewpoint,
-              scene.viewpoints[viewpoint].name.c_str(), options.width, options.height,
-              options.out_path.c_str(), exr ? "OpenEXR, linear float" : "PNG, sRGB");
+  std::printf("%s: viewpoint %u '%s' rendered %dx%d to %s (%s) by %s\n", options.scene_path.c_str(), viewpoint,
+              scene.viewpoints[viewpoint].name.c_str(), options.width, options.height, options.out_path.c_str(),
+              exr ? "OpenEXR, linear float" : "PNG, sRGB", context.description().c_str());
   if (sun_position) {
     std::printf("%s: the sun at %s: azimuth %.2f degrees from north, elevation %.2f\n", options.scene_path.c_str(),
                 civil_time_text(systems::site_time(*world.read_singleton<SiteClock>())).c_str(), sun_position->azimuth_deg, sun_position->elevation_deg);

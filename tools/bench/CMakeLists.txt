@@ -15,3 +15,7 @@ add_executable(sketchstage_bench
   hid_bench.cpp
 )
 target_link_libraries(sketchstage_bench PRIVATE sketchstage_game benchmark::benchmark benchmark::benchmark_main)
+
+# Frame times as a presenter sees them, on whichever GL: tools/bench/gpu_frames.sh runs it on a GPU.
+add_executable(sketchstage_frame_times frame_times.cpp)
+target_link_libraries(sketchstage_frame_times PRIVATE sketchstage_game)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -101,6 +103,62 @@ TEST(HeadlessContext, InvalidSizeSaysSo) {
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("invalid framebuffer size 0x10"), std::string::npos) << error.what();
   }
+}
+
+// EGL on a device: a GPU server's, or here Mesa's software device. Skipped, saying why, where this
+// machine's EGL offers no device at all.
+std::optional<HeadlessContext> egl_context(HeadlessOptions options) {
+  options.gl = HeadlessGl::egl;
+  try {
+    return std::optional<HeadlessContext>(std::in_place, options);
+  } catch (const std::runtime_error& e) {
+    std::printf("no EGL context here: %s\n", e.what());
+    return std::nullopt;
+  }
+}
+
+TEST(HeadlessContext, EglOnADeviceReadsBackTheSamePixelsAsOsmesa) {
+  std::optional<HeadlessContext> egl = egl_context({8, 6});
+  if (!egl) GTEST_SKIP() << "this machine's EGL has no device";
+  EXPECT_EQ(egl->description().rfind("EGL device ", 0), 0u) << egl->description();
+  const gl::Api& gl = egl->gl();
+  EXPECT_EQ(&gl::current(), &gl);
+  gl.ClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.Enable(GL_SCISSOR_TEST);
+  gl.Scissor(0, 3, 8, 3);
+  gl.ClearColor(unit(200), unit(100), unit(50), 1.0f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.Disable(GL_SCISSOR_TEST);
+  const gfx::Rgba8Image image = egl->read_pixels();
+  expect_pixel(image, 2, 0, 200, 100, 50, 255);
+  expect_pixel(image, 2, 5, 0, 0, 255, 255);
+  // And it lives beside an OSMesa context, each with its own pixels.
+  HeadlessContext osmesa({8, 6});
+  EXPECT_EQ(osmesa.description().rfind("OSMesa: ", 0), 0u) << osmesa.description();
+  osmesa.gl().ClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+  osmesa.gl().Clear(GL_COLOR_BUFFER_BIT);
+  egl->make_current();
+  expect_pixel(egl->read_pixels(), 2, 0, 200, 100, 50, 255);
+}
+
+TEST(HeadlessContext, EglMultisamplesLikeOsmesa) {
+  std::optional<HeadlessContext> egl = egl_context({16, 16, 24, 8, 4});
+  if (!egl) GTEST_SKIP() << "this machine's EGL has no device";
+  EXPECT_EQ(egl->samples(), 4);
+  egl->gl().ClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+  egl->gl().Clear(GL_COLOR_BUFFER_BIT);
+  expect_pixel(egl->read_pixels(), 8, 8, 255, 0, 0, 255);
+}
+
+TEST(HeadlessContext, AutomaticChoosesAWorkingContext) {
+  HeadlessOptions options{8, 8};
+  options.gl = HeadlessGl::automatic;
+  HeadlessContext context(options);  // a GPU's EGL where there is one, OSMesa otherwise: never fails for want of a GPU
+  EXPECT_FALSE(context.description().empty());
+  context.gl().ClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+  context.gl().Clear(GL_COLOR_BUFFER_BIT);
+  expect_pixel(context.read_pixels(), 1, 1, 0, 0, 255, 255);
 }
 
 TEST(GlLoader, NamesEveryMissingEntryPoint) {

@@ -1,0 +1,63 @@
+// glcorearb.h (through gl.hpp) must come before any header that includes GL/gl.h.
+#include "engine/platform/headless_backend.hpp"
+
+#include <GL/osmesa.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sks::platform {
+
+namespace {
+
+std::runtime_error osmesa_error(const std::string& what) { return std::runtime_error("headless OpenGL context (OSMesa): " + what); }
+
+void* osmesa_proc_address(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+
+class OsmesaBackend final : public HeadlessBackend {
+ public:
+  explicit OsmesaBackend(const HeadlessOptions& options) : width_(options.width), height_(options.height) {
+    GLint max_width = 0;
+    GLint max_height = 0;
+    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_width);
+    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_height);
+    if ((max_width > 0 && width_ > max_width) || (max_height > 0 && height_ > max_height))
+      throw osmesa_error("invalid framebuffer size " + std::to_string(width_) + "x" + std::to_string(height_) + " (at most " +
+                         std::to_string(max_width) + "x" + std::to_string(max_height) + ")");
+    const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, options.depth_bits, OSMESA_STENCIL_BITS,
+                              options.stencil_bits, OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                              OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (context_ == nullptr)
+      throw osmesa_error("OSMesaCreateContextAttribs could not create an OpenGL 3.3 core profile context (RGBA8, " +
+                         std::to_string(options.depth_bits) + "-bit depth, " + std::to_string(options.stencil_bits) + "-bit stencil)");
+    buffer_.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
+  }
+  ~OsmesaBackend() override {
+    if (bound()) release_current();
+    OSMesaDestroyContext(context_);
+  }
+
+  void make_current() override {
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+      throw osmesa_error("OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" + std::to_string(height_) + " RGBA8 buffer");
+  }
+  bool bound() const override { return OSMesaGetCurrentContext() == context_; }
+  void release_current() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+  gl::GetProcAddress proc_address() const override { return &osmesa_proc_address; }
+  std::string name() const override { return "OSMesa"; }
+
+ private:
+  OSMesaContext context_ = nullptr;
+  int width_;
+  int height_;
+  std::vector<std::uint8_t> buffer_;  // OSMesa renders here; it must not move while the context lives
+};
+
+}  // namespace
+
+std::unique_ptr<HeadlessBackend> make_osmesa_backend(const HeadlessOptions& options) { return std::make_unique<OsmesaBackend>(options); }
+
+}  // namespace sks::platform
