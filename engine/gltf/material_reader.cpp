@@ -85,10 +85,9 @@ Material read_material(const tinygltf::Model& model, const json& m, const std::s
     read_unit_numbers(*factor, c, mp + "/emissiveFactor", file);
     out.emissive = glm::vec3(c[0], c[1], c[2]);
   }
-  if (const json* info = member(m, "emissiveTexture")) {
+  // Without a factor an emissive texture stays dark: glTF's default emissiveFactor is black.
+  if (const json* info = member(m, "emissiveTexture"))
     out.emissive_texture = read_texture_use(model, *info, mp + "/emissiveTexture", file, warnings);
-    if (!member(m, "emissiveFactor")) out.emissive = glm::vec3(0.0f);  // glTF's default factor is black
-  }
   if (const json* extensions = member(m, "extensions"))
     if (const json* strength = member(*extensions, "KHR_materials_emissive_strength"))
       if (const json* value = member(*strength, "emissiveStrength")) {

@@ -24,9 +24,6 @@ foreach(kind script journal contour_document gesture_set scene)
   set_tests_properties(fuzz_regression_${kind} PROPERTIES LABELS fuzz)
 endforeach()
 
-# The frame-time tool runs (tools/bench/gpu_frames.sh uses it on a GPU): a few small frames.
-add_test(NAME frame_times_runs COMMAND sketchstage_frame_times --gl osmesa --size 64x36 --msaa 1 --shadow-map 256 --frames 10)
-set_tests_properties(frame_times_runs PROPERTIES PASS_REGULAR_EXPRESSION "10 frames at 64x36, outlined, MSAA 1x, shadow map 256, by OSMesa: .* frames per second, p50 [0-9.]+ ms, p99 [0-9.]+ ms")
 add_test(NAME cli_render_by_egl COMMAND sketchstage render ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf --gl egl --size 64x36
          --out ${CMAKE_BINARY_DIR}/egl_frame.png)
 # Where EGL has no device the render says so and fails; where it has one (Mesa's software device

@@ -19,3 +19,8 @@ target_link_libraries(sketchstage_bench PRIVATE sketchstage_game benchmark::benc
 # Frame times as a presenter sees them, on whichever GL: tools/bench/gpu_frames.sh runs it on a GPU.
 add_executable(sketchstage_frame_times frame_times.cpp)
 target_link_libraries(sketchstage_frame_times PRIVATE sketchstage_game)
+
+# It runs (tools/bench/gpu_frames.sh uses it on a GPU): a few small frames. Here, as the bench is
+# built only where SKETCHSTAGE_BUILD_BENCH is on.
+add_test(NAME frame_times_runs COMMAND sketchstage_frame_times --gl osmesa --size 64x36 --msaa 1 --shadow-map 256 --frames 10)
+set_tests_properties(frame_times_runs PROPERTIES PASS_REGULAR_EXPRESSION "10 frames at 64x36, outlined, MSAA 1x, shadow map 256, by OSMesa: .* frames per second, p50 [0-9.]+ ms, p99 [0-9.]+ ms")

@@ -169,7 +169,10 @@ DemoSiteFiles make_demo_site(const std::string& bin_name) {
   std::vector<Keep> keep;
 
   // Facades with windows that light up at night, glass curtain walls, flat roofs.
-  const int facade = w.textured_material("facade", w.texture(facade_texture()), w.texture(facade_lights_texture()), 0.12f);
+  // One statement each: the order in which a call's arguments run differs between compilers.
+  const int facade_image = w.texture(facade_texture());
+  const int lights_image = w.texture(facade_lights_texture());
+  const int facade = w.textured_material("facade", facade_image, lights_image, 0.12f);
   const int curtain_wall = w.textured_material("curtain wall", w.texture(curtain_wall_texture()));
   const int roof = w.material("roof", 0.30f, 0.30f, 0.32f);
   for (int i = 0; i < 13; ++i) {
