@@ -28,9 +28,14 @@ struct SurfaceTexture {
   std::uint64_t image_hash = 0;               // content_hash of image->bytes
   std::uint16_t wrap_s = 10497;               // GL_REPEAT, GL_CLAMP_TO_EDGE or GL_MIRRORED_REPEAT
   std::uint16_t wrap_t = 10497;
+  // KHR_texture_transform: texture coordinates scaled, rotated (radians) and offset, in that order.
+  glm::vec2 offset{0.0f};
+  float rotation = 0.0f;
+  glm::vec2 scale{1.0f};
 
   static constexpr auto fields() {
-    return std::make_tuple(&SurfaceTexture::image_hash, &SurfaceTexture::wrap_s, &SurfaceTexture::wrap_t);
+    return std::make_tuple(&SurfaceTexture::image_hash, &SurfaceTexture::wrap_s, &SurfaceTexture::wrap_t, &SurfaceTexture::offset,
+                           &SurfaceTexture::rotation, &SurfaceTexture::scale);
   }
 };
 

@@ -61,6 +61,7 @@ namespace sks::gl {
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                              \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                          \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                \
+  X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                  \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                  \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                \

@@ -89,6 +89,8 @@ OpenedImage open_image(const std::filesystem::path& path) {
 }
 
 constexpr int max_decoded_side = 16384;
+constexpr long long max_decoded_pixels = 8192LL * 8192LL;  // 256 MiB of RGBA8
+
 
 bool starts_with(std::span<const std::uint8_t> bytes, std::string_view magic, std::size_t at = 0) {
   if (bytes.size() < at + magic.size()) return false;
@@ -164,16 +166,21 @@ Rgba8Image decode_image_rgba8(std::span<const std::uint8_t> bytes, const std::st
   void* proxy = &memory;
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
   OpenedImage image;
-  image.input = OIIO::ImageInput::open(format, &config, &memory);
+  // The reader the first bytes call for, and only it: open() would go on to try every other format.
+  image.input = OIIO::ImageInput::create(format, false, &config, &memory);
   if (!image.input) throw std::runtime_error(name + ": cannot decode the image: " + oiio_message(OIIO::geterror()));
+  OIIO::ImageSpec opened;
+  if (!image.input->open(format, opened, config))
+    throw std::runtime_error(name + ": cannot decode the image: " + oiio_message(image.input->geterror()));
   const OIIO::ImageSpec& spec = image.input->spec();
   image.width = spec.width;
   image.height = spec.height;
   image.channels = spec.nchannels;
   if (image.width <= 0 || image.height <= 0 || image.channels <= 0) throw std::runtime_error(name + ": the image has no pixels");
-  if (image.width > max_decoded_side || image.height > max_decoded_side)
+  if (image.width > max_decoded_side || image.height > max_decoded_side ||
+      static_cast<long long>(image.width) * image.height > max_decoded_pixels)
     throw std::runtime_error(name + ": " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                             " pixels is larger than " + std::to_string(max_decoded_side) + " a side");
+                             " pixels is larger than a texture may be (16384 a side, 8192x8192 in all)");
   const std::vector<std::uint8_t> values = read_channels<std::uint8_t>(name, image, OIIO::TypeDesc::UINT8);
   return {image.width, image.height,
           expand_to_rgba<std::uint8_t>(values, pixel_count(image.width, image.height), image.channels, 255)};

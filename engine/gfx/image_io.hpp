@@ -24,7 +24,7 @@ Rgba8Image read_image_rgba8(const std::filesystem::path& path);
 
 // An image file's bytes in memory (PNG, JPEG, WebP, BMP, GIF, TGA, EXR or HDR, told apart by
 // their first bytes), decoded to RGBA8 as read_image_rgba8 does; errors start with `name`.
-// Refused beyond 16384 pixels a side, so a forged header cannot exhaust memory.
+// Refused beyond 16384 pixels a side or 8192x8192 in all, so a forged header cannot exhaust memory.
 Rgba8Image decode_image_rgba8(std::span<const std::uint8_t> bytes, const std::string& name);
 
 // The same for float data (EXR and friends), without any colour conversion.

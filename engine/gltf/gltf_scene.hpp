@@ -19,12 +19,16 @@ namespace sks::gltf {
 
 enum class AlphaMode : std::uint8_t { opaque, mask, blend };
 
-// A material's use of a texture: which of the file's images, and how it repeats (GL wrap enums,
-// as glTF samplers give them).
+// A material's use of a texture: which of the file's images, how it repeats (GL wrap enums, as
+// glTF samplers give them) and how KHR_texture_transform moves its coordinates (offset, then
+// rotation anticlockwise in radians, then scale, applied to TEXCOORD_0 as the extension says).
 struct TextureUse {
   std::int32_t image = -1;  // into Scene::images; -1: none
   std::uint16_t wrap_s = 10497;  // GL_REPEAT
   std::uint16_t wrap_t = 10497;
+  glm::vec2 offset{0.0f};
+  float rotation = 0.0f;
+  glm::vec2 scale{1.0f};
 };
 
 // glTF metallic-roughness, as much of it as the presentation draws. Colours linear.

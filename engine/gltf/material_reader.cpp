@@ -24,6 +24,27 @@ std::uint16_t wrap_mode(int mode, const std::string& where, const std::string& f
   return static_cast<std::uint16_t>(mode);
 }
 
+// Two finite numbers.
+glm::vec2 read_pair(const json& value, const std::string& where, const std::string& file) {
+  if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number() ||
+      !std::isfinite(value[0].get<double>()) || !std::isfinite(value[1].get<double>()))
+    fail(file, where, "must be 2 finite numbers");
+  return {static_cast<float>(value[0].get<double>()), static_cast<float>(value[1].get<double>())};
+}
+
+void read_texture_transform(const json& transform, TextureUse& use, const std::string& where, const std::string& file,
+                            std::vector<std::string>& warnings) {
+  if (!transform.is_object()) fail(file, where, "must be an object");
+  if (const json* offset = member(transform, "offset")) use.offset = read_pair(*offset, where + "/offset", file);
+  if (const json* scale = member(transform, "scale")) use.scale = read_pair(*scale, where + "/scale", file);
+  if (const json* rotation = member(transform, "rotation")) {
+    if (!rotation->is_number() || !std::isfinite(rotation->get<double>())) fail(file, where + "/rotation", "must be a finite number");
+    use.rotation = static_cast<float>(rotation->get<double>());
+  }
+  if (const json* set = member(transform, "texCoord"); set != nullptr && !(set->is_number_integer() && set->get<std::int64_t>() == 0))
+    warnings.push_back(file + ": " + where + "/texCoord: only TEXCOORD_0 is drawn; this texture is drawn with it");
+}
+
 // `info`: a textureInfo's JSON (index, texCoord, extensions); `where` is its pointer.
 TextureUse read_texture_use(const tinygltf::Model& model, const json& info, const std::string& where, const std::string& file,
                             std::vector<std::string>& warnings) {
@@ -35,8 +56,9 @@ TextureUse read_texture_use(const tinygltf::Model& model, const json& info, cons
   if (t >= model.textures.size()) fail(file, where + "/index", "texture " + std::to_string(t) + " does not exist");
   if (const json* set = member(info, "texCoord"); set != nullptr && !(set->is_number_integer() && set->get<std::int64_t>() == 0))
     warnings.push_back(file + ": " + where + "/texCoord: only TEXCOORD_0 is drawn; this texture is drawn with it");
-  if (const json* extensions = member(info, "extensions"); extensions != nullptr && member(*extensions, "KHR_texture_transform"))
-    warnings.push_back(file + ": " + where + "/extensions/KHR_texture_transform: not applied; the texture is drawn untransformed");
+  if (const json* extensions = member(info, "extensions"))
+    if (const json* transform = member(*extensions, "KHR_texture_transform"))
+      read_texture_transform(*transform, use, where + "/extensions/KHR_texture_transform", file, warnings);
   const tinygltf::Texture& texture = model.textures[t];
   const std::string tp = pointer("textures", t);
   if (texture.source < 0) {

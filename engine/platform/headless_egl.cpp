@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,21 +39,29 @@ bool has_word(const char* list, const char* word) {
   return false;
 }
 
+// A device's display, initialised once and kept for the life of the process, as a window
+// system connection is: terminating it would unload the driver with every context, and drivers
+// keep state of their own across that.
+EGLDisplay device_display(EGLDeviceEXT device, int index) {
+  static std::mutex mutex;
+  static std::map<EGLDeviceEXT, EGLDisplay> displays;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto found = displays.find(device); found != displays.end()) return found->second;
+  const auto get_platform_display = extension<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
+  const EGLDisplay display = get_platform_display(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+  if (display == EGL_NO_DISPLAY) throw egl_error("device " + std::to_string(index) + ": no display (" + egl_code() + ")");
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(display, &major, &minor)) throw egl_error("device " + std::to_string(index) + ": eglInitialize " + egl_code());
+  displays.emplace(device, display);
+  return display;
+}
+
 class EglBackend final : public HeadlessBackend {
  public:
   // Throws, saying what this device lacked.
   EglBackend(EGLDeviceEXT device, int index, const HeadlessOptions& options) : index_(index) {
-    const auto get_platform_display = extension<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
-    display_ = get_platform_display(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
-    if (display_ == EGL_NO_DISPLAY) throw egl_error("device " + std::to_string(index) + ": no display (" + egl_code() + ")");
-    EGLint major = 0, minor = 0;
-    if (!eglInitialize(display_, &major, &minor)) throw egl_error("device " + std::to_string(index) + ": eglInitialize " + egl_code());
-    try {
-      create(options);
-    } catch (...) {
-      eglTerminate(display_);
-      throw;
-    }
+    display_ = device_display(device, index);
+    create(options);
     const char* vendor = eglQueryString(display_, EGL_VENDOR);
     vendor_ = vendor != nullptr ? vendor : "unknown vendor";
   }
@@ -59,7 +69,6 @@ class EglBackend final : public HeadlessBackend {
     if (bound()) release_current();
     eglDestroyContext(display_, context_);
     eglDestroySurface(display_, surface_);
-    eglTerminate(display_);
   }
 
   void make_current() override {

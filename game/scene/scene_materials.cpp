@@ -29,6 +29,9 @@ SurfaceTexture surface_texture(const gltf::TextureUse& use, const std::vector<Sh
   out.image_hash = shared.hash;
   out.wrap_s = use.wrap_s;
   out.wrap_t = use.wrap_t;
+  out.offset = use.offset;
+  out.rotation = use.rotation;
+  out.scale = use.scale;
   return out;
 }
 

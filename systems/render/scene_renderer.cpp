@@ -34,6 +34,16 @@ void set(const gl::Api& api, GLint location, const glm::mat4& m) {
   api.UniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(m));
 }
 
+// KHR_texture_transform's matrix, translation * rotation * scale, column by column as the
+// ratified extension writes it in GLSL.
+void set_uv_transform(const gl::Api& api, GLint location, const SurfaceTexture& t) {
+  const float c = std::cos(t.rotation), s = std::sin(t.rotation);
+  const glm::mat3 translation(1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, t.offset.x, t.offset.y, 1.0f);
+  const glm::mat3 rotation(c, s, 0.0f, -s, c, 0.0f, 0.0f, 0.0f, 1.0f);
+  const glm::mat3 scale(t.scale.x, 0.0f, 0.0f, 0.0f, t.scale.y, 0.0f, 0.0f, 0.0f, 1.0f);
+  api.UniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(translation * rotation * scale));
+}
+
 void draw_part(const gl::Api& api, const PartDraw& draw) {
   api.BindVertexArray(draw.mesh->array.id());
   const std::uintptr_t offset = std::uintptr_t{draw.part->first_index} * sizeof(std::uint32_t);
@@ -57,9 +67,11 @@ SceneRenderer::LitUniforms::LitUniforms(const gfx::ShaderProgram& p)
       ground(p.uniform("u_ground")),
       base_colour(p.uniform("u_base_colour")),
       base_texture(p.uniform("u_base_texture")),
+      base_uv(p.uniform("u_base_uv")),
       textured(p.uniform("u_textured")),
       emissive(p.uniform("u_emissive")),
       emissive_texture(p.uniform("u_emissive_texture")),
+      emissive_uv(p.uniform("u_emissive_uv")),
       emissive_textured(p.uniform("u_emissive_textured")),
       alpha_cutoff(p.optional_uniform("u_alpha_cutoff")),  // only the alpha-tested variant has it
       double_sided(p.uniform("u_double_sided")),
@@ -77,6 +89,7 @@ SceneRenderer::LitUniforms::LitUniforms(const gfx::ShaderProgram& p)
 SceneRenderer::ShadowUniforms::ShadowUniforms(const gfx::ShaderProgram& p)
     : light(p.uniform("u_light")),
       base_texture(p.uniform("u_base_texture")),
+      base_uv(p.uniform("u_base_uv")),
       textured(p.uniform("u_textured")),
       base_alpha(p.uniform("u_base_alpha")),
       alpha_cutoff(p.uniform("u_alpha_cutoff")) {}
@@ -200,6 +213,7 @@ void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const 
       api_.ActiveTexture(GL_TEXTURE1);
       api_.BindTexture(GL_TEXTURE_2D, texture);
       api_.Uniform1i(cutout->textured, texture != 0 ? 1 : 0);
+      set_uv_transform(api_, cutout->base_uv, m.base_color_texture);
       api_.Uniform1f(cutout->base_alpha, m.base_color.w);
       // A see-through surface casts where it is more solid than not.
       api_.Uniform1f(cutout->alpha_cutoff, m.alpha == SurfaceAlpha::mask ? m.alpha_cutoff : 0.5f);
@@ -319,10 +333,12 @@ void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<Pa
     api_.ActiveTexture(GL_TEXTURE1);
     api_.BindTexture(GL_TEXTURE_2D, base);
     api_.Uniform1i(u.textured, base != 0 ? 1 : 0);
+    set_uv_transform(api_, u.base_uv, m.base_color_texture);
     const GLuint emissive = textures_.texture(m.emissive_texture);
     api_.ActiveTexture(GL_TEXTURE2);
     api_.BindTexture(GL_TEXTURE_2D, emissive);
     api_.Uniform1i(u.emissive_textured, emissive != 0 ? 1 : 0);
+    set_uv_transform(api_, u.emissive_uv, m.emissive_texture);
     set(api_, u.emissive, m.emissive);
     api_.Uniform1f(u.alpha_cutoff, m.alpha_cutoff);
     api_.Uniform1i(u.double_sided, m.double_sided ? 1 : 0);

@@ -83,12 +83,13 @@ class SceneRenderer {
   struct LitUniforms {
     explicit LitUniforms(const gfx::ShaderProgram& program);
     GLint view_projection, shadow_map, light, shadow_texel, shadow_step, shadows, to_sun, sun, sky, ground, base_colour,
-        base_texture, textured, emissive, emissive_texture, emissive_textured, alpha_cutoff, double_sided, blend, camera,
+        base_texture, base_uv, textured, emissive, emissive_texture, emissive_uv, emissive_textured, alpha_cutoff, double_sided,
+        blend, camera,
         highlight, highlight_colour, haze, haze_distance, linear, style, paper, ink;
   };
   struct ShadowUniforms {
     explicit ShadowUniforms(const gfx::ShaderProgram& program);
-    GLint light, base_texture, textured, base_alpha, alpha_cutoff;
+    GLint light, base_texture, base_uv, textured, base_alpha, alpha_cutoff;
   };
   // What every lit part of one frame shares.
   struct FrameLight {

@@ -29,11 +29,12 @@ void main() {}
 inline constexpr const char* shadow_cutout_fragment = R"glsl(#version 330 core
 in vec2 v_uv;
 uniform sampler2D u_base_texture;
+uniform mat3 u_base_uv;           // KHR_texture_transform
 uniform int u_textured;
 uniform float u_base_alpha;
 uniform float u_alpha_cutoff;
 void main() {
-  float alpha = u_base_alpha * (u_textured != 0 ? texture(u_base_texture, v_uv).a : 1.0);
+  float alpha = u_base_alpha * (u_textured != 0 ? texture(u_base_texture, (u_base_uv * vec3(v_uv, 1.0)).xy).a : 1.0);
   if (alpha < u_alpha_cutoff) discard;
 }
 )glsl";
@@ -156,9 +157,11 @@ uniform vec3 u_sky;
 uniform vec3 u_ground;
 uniform vec4 u_base_colour;       // linear RGBA
 uniform sampler2D u_base_texture; // sRGB, so it samples linear
+uniform mat3 u_base_uv;           // each texture's coordinates moved as KHR_texture_transform says
 uniform int u_textured;
 uniform vec3 u_emissive;
 uniform sampler2D u_emissive_texture;
+uniform mat3 u_emissive_uv;
 uniform int u_emissive_textured;
 uniform float u_alpha_cutoff;
 uniform int u_double_sided;       // back faces are lit as seen, their normal turned toward the eye
@@ -205,7 +208,7 @@ vec3 srgb(vec3 c) {
 
 void main() {
   vec4 base = u_base_colour;
-  if (u_textured != 0) base *= texture(u_base_texture, v_uv);
+  if (u_textured != 0) base *= texture(u_base_texture, (u_base_uv * vec3(v_uv, 1.0)).xy);
 #ifdef ALPHA_TEST
   if (base.a < u_alpha_cutoff) discard;
 #endif
@@ -215,7 +218,7 @@ void main() {
   float shadow = n_dot_l > 0.0 ? lit_fraction() : 0.0;
   vec3 ambient = mix(u_ground, u_sky, 0.5 + 0.5 * n.y);
   vec3 colour = base.rgb * (ambient + u_sun * (n_dot_l * shadow));
-  colour += u_emissive_textured != 0 ? u_emissive * texture(u_emissive_texture, v_uv).rgb : u_emissive;
+  colour += u_emissive_textured != 0 ? u_emissive * texture(u_emissive_texture, (u_emissive_uv * vec3(v_uv, 1.0)).xy).rgb : u_emissive;
   if (u_highlight > 0.0) {
     float facing = max(dot(n, normalize(u_camera - v_world)), 0.0);
     float rim = pow(1.0 - facing, 3.0);

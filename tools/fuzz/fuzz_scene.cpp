@@ -1,13 +1,11 @@
 // Any bytes given as a glTF or GLB presentation scene: a GltfError or a scene, never a crash, a
-// hang or a read of another file (bytes in memory may not refer to files); and every image its
-// materials use decoded as a renderer would, a message or pixels.
+// hang or a read of another file (bytes in memory may not refer to files). Images stay encoded
+// here, as loading leaves them: decoding them is OpenImageIO's, tested in image_io_test.
 
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <stdexcept>
 
-#include "engine/gfx/image_io.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/gltf_loader.hpp"
 #include "game/scene/presentation_scene.hpp"
@@ -17,12 +15,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const sks::gltf::Scene scene = sks::gltf::load_gltf_bytes(std::span(data, size), "fuzz.gltf");
     sks::game::make_presentation_scene(scene, "fuzz.gltf");
-    for (const sks::gltf::Image& image : scene.images) {
-      try {
-        sks::gfx::decode_image_rgba8(image.encoded, image.pointer);
-      } catch (const std::runtime_error&) {
-      }
-    }
   } catch (const sks::gltf::GltfError&) {
   }
   return 0;

@@ -191,9 +191,12 @@ TEST_F(ImageIo, DecodesAnImageFromMemory) {
 TEST_F(ImageIo, DecodingBytesThatAreNoImageNamesThem) {
   const std::vector<std::uint8_t> text = {'h', 'e', 'l', 'l', 'o'};
   expect_error_naming([&] { decode_image_rgba8(text, "scene.gltf /images/3 (wall.png)"); }, "scene.gltf /images/3 (wall.png): not an image format");
-  // A PNG signature with nothing after it.
-  const std::vector<std::uint8_t> cut = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0};
-  expect_error_naming([&] { decode_image_rgba8(cut, "scene.gltf /images/4"); }, "scene.gltf /images/4: cannot decode the image");
+  // A PNG whose header chunk is damaged (its checksum is wrong). A file cut short fails as well,
+  // but OpenImageIO 2.4 leaks a string on that path, which the sanitizer build would report.
+  const std::vector<std::uint8_t> damaged = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+                                             0, 0, 0, 2, 0, 0, 0, 2, 8, 6, 0, 0, 0, 0xde, 0xad, 0xbe, 0xef,
+                                             0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  expect_error_naming([&] { decode_image_rgba8(damaged, "scene.gltf /images/4"); }, "scene.gltf /images/4: cannot decode the image");
 }
 
 }  // namespace

@@ -76,6 +76,27 @@ TEST_F(MaterialReaderTest, ReadsAlphaSidesEmissionAndWrapModes) {
   EXPECT_EQ(load(doc).materials[0].alpha_mode, AlphaMode::blend);
 }
 
+TEST_F(MaterialReaderTest, ReadsATextureTransform) {
+  json doc = test::textured_quad_gltf(some_bytes);
+  json& info = doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"];
+  info["extensions"]["KHR_texture_transform"] = {{"offset", {0.5, -0.25}}, {"rotation", 1.5}, {"scale", {2, 3}}};
+  const Scene scene = load(doc);
+  const TextureUse& use = scene.materials[0].base_color_texture;
+  EXPECT_EQ(use.offset, glm::vec2(0.5f, -0.25f));
+  EXPECT_FLOAT_EQ(use.rotation, 1.5f);
+  EXPECT_EQ(use.scale, glm::vec2(2.0f, 3.0f));
+  EXPECT_TRUE(scene.warnings.empty());
+
+  info["extensions"]["KHR_texture_transform"]["texCoord"] = 1;
+  EXPECT_EQ(load(doc).warnings.size(), 1u) << "a second coordinate set is drawn with the first";
+  info["extensions"]["KHR_texture_transform"] = {{"offset", {0.5}}};
+  EXPECT_EQ(error_of(doc), file() + ": /materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform/offset: "
+                                    "must be 2 finite numbers");
+  info["extensions"]["KHR_texture_transform"] = {{"rotation", "half"}};
+  EXPECT_EQ(error_of(doc), file() + ": /materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform/rotation: "
+                                    "must be a finite number");
+}
+
 TEST_F(MaterialReaderTest, PrimitivesWithTheirOwnMaterialsMakeParts) {
   json doc = test::textured_quad_gltf(some_bytes);
   json second = doc["meshes"][0]["primitives"][0];

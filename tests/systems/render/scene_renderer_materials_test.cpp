@@ -116,6 +116,27 @@ TEST_F(MaterialRendering, ATextureShowsWhereItsCoordinatesPutIt) {
   EXPECT_TRUE(warnings_.empty());
 }
 
+// KHR_texture_transform moves the coordinates before the image is sampled: half the image
+// across, or a quarter turn (the ratified matrix: (u, v) becomes (-v, u), repeated).
+TEST_F(MaterialRendering, ATextureTransformMovesTheImage) {
+  const std::uint8_t colours[4][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
+  SurfaceMaterial material;
+  material.base_color_texture = texture_of(quadrant_png(colours));
+  material.base_color_texture.offset = {0.5f, 0.0f};
+  game::PresentationScene site = green_ground();
+  site.buildings.push_back(building_of(test::square_mesh(10.0f, 1.0f), material));
+  const gfx::Rgba8Image shifted = render(site);
+  EXPECT_GT(at(shifted, -5, -5)[1], 2 * at(shifted, -5, -5)[0]) << "the image's top-right (green) at the quad's top-left";
+  EXPECT_GT(at(shifted, 5, -5)[0], 2 * at(shifted, 5, -5)[1]) << "and its top-left (red) at the quad's top-right";
+
+  material.base_color_texture.offset = {0.0f, 0.0f};
+  material.base_color_texture.rotation = 1.5707963f;
+  site.buildings[0] = building_of(test::square_mesh(10.0f, 1.0f), material);
+  const gfx::Rgba8Image turned = render(site);
+  EXPECT_GT(at(turned, -5, -5)[1], 2 * at(turned, -5, -5)[0]) << "(0.25, 0.25) samples (0.75, 0.25): green";
+  EXPECT_GT(std::min({at(turned, 5, -5)[0], at(turned, 5, -5)[1], at(turned, 5, -5)[2]}), 150) << "(0.75, 0.25) samples (0.75, 0.75): white";
+}
+
 TEST_F(MaterialRendering, OneImageIsDecodedOnceForEveryMaterialThatUsesIt) {
   const std::uint8_t colours[4][4] = {{255, 0, 0, 255}, {255, 0, 0, 255}, {255, 0, 0, 255}, {255, 0, 0, 255}};
   const SurfaceTexture shared = texture_of(quadrant_png(colours));
