@@ -78,7 +78,6 @@ std::unique_ptr<SceneMeshBuffers::Mesh> SceneMeshBuffers::make_mesh(const ecs::W
   mesh->entity = entity;
   mesh->parts = checked_parts(entity, scene_mesh);
   mesh->centre = bounds_centre(scene_mesh.positions);
-  mesh->index_count = static_cast<GLsizei>(scene_mesh.indices.size());
   api_.BindVertexArray(mesh->array.id());
   api_.BindBuffer(GL_ARRAY_BUFFER, mesh->vertices.id());
   api_.EnableVertexAttribArray(0);

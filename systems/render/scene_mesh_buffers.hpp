@@ -25,7 +25,6 @@ class SceneMeshBuffers {
     ecs::Entity entity;
     std::vector<SurfacePart> parts;  // never empty: a SceneMesh without parts gets one white part
     glm::vec3 centre{0.0f};          // of the rest geometry's bounds, to order see-through parts
-    GLsizei index_count = 0;
     bool deformed = false;
     std::uint32_t revision = 0;  // the DeformedMesh's, when `deformed`
     gfx::VertexArray array;
