@@ -9,6 +9,7 @@ add_library(sketchstage_gfx STATIC
   image_io.cpp
   float_target.cpp
   multisample_target.cpp
+  software_renderer.cpp
 )
 target_link_libraries(sketchstage_gfx
   PUBLIC sketchstage_engine

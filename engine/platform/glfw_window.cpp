@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "engine/gfx/readback.hpp"
+#include "engine/gfx/software_renderer.hpp"
 #include "engine/platform/current_context.hpp"
 #include "engine/platform/glfw_input.hpp"
 #include "engine/platform/x11_event_times.hpp"
@@ -111,9 +112,7 @@ bool probe_software_renderer(const WindowOptions& options) {
   const std::string renderer = text != nullptr ? reinterpret_cast<const char*>(text) : "";
   glfwMakeContextCurrent(previous);
   glfwDestroyWindow(window);
-  for (const char* software : {"llvmpipe", "softpipe", "swrast"})
-    if (renderer.find(software) != std::string::npos) return true;
-  return false;
+  return gfx::is_software_renderer(renderer);
 }
 
 bool software_renderer(const WindowOptions& options) {

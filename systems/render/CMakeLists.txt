@@ -16,6 +16,7 @@ add_library(sketchstage_render STATIC
   shadow_map.cpp
   texture_library.cpp
   surface_draws.cpp
+  lit_programs.cpp
   scene_mesh_buffers.cpp
   mesh_edges.cpp
   edge_line_buffers.cpp

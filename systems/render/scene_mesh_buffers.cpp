@@ -26,15 +26,20 @@ std::vector<SurfacePart> checked_parts(ecs::Entity entity, const SceneMesh& scen
   return scene_mesh.parts;
 }
 
-glm::vec3 bounds_centre(const std::vector<glm::vec3>& positions) {
-  if (positions.empty()) return glm::vec3(0.0f);
+struct Bounds {
+  glm::vec3 centre{0.0f};
+  glm::vec3 half_size{0.0f};
+};
+
+Bounds bounds_of(const std::vector<glm::vec3>& positions) {
+  if (positions.empty()) return {};
   glm::vec3 lo = positions.front();
   glm::vec3 hi = lo;
   for (const glm::vec3& p : positions) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  return 0.5f * (lo + hi);
+  return {0.5f * (lo + hi), 0.5f * (hi - lo)};
 }
 }  // namespace
 
@@ -77,7 +82,9 @@ std::unique_ptr<SceneMeshBuffers::Mesh> SceneMeshBuffers::make_mesh(const ecs::W
   auto mesh = std::make_unique<Mesh>(api_);
   mesh->entity = entity;
   mesh->parts = checked_parts(entity, scene_mesh);
-  mesh->centre = bounds_centre(scene_mesh.positions);
+  const Bounds bounds = bounds_of(scene_mesh.positions);
+  mesh->centre = bounds.centre;
+  mesh->half_size = bounds.half_size;
   api_.BindVertexArray(mesh->array.id());
   api_.BindBuffer(GL_ARRAY_BUFFER, mesh->vertices.id());
   api_.EnableVertexAttribArray(0);

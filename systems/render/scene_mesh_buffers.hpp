@@ -24,7 +24,8 @@ class SceneMeshBuffers {
     explicit Mesh(const gl::Api& api) : array(api), vertices(api), indices(api) {}
     ecs::Entity entity;
     std::vector<SurfacePart> parts;  // never empty: a SceneMesh without parts gets one white part
-    glm::vec3 centre{0.0f};          // of the rest geometry's bounds, to order see-through parts
+    glm::vec3 centre{0.0f};          // of the rest geometry's bounds, to order the draws
+    glm::vec3 half_size{0.0f};       // of those bounds
     bool deformed = false;
     std::uint32_t revision = 0;  // the DeformedMesh's, when `deformed`
     gfx::VertexArray array;

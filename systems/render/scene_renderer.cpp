@@ -54,38 +54,6 @@ void draw_part(const gl::Api& api, const PartDraw& draw) {
 
 SceneRenderer::SceneRenderer(int shadow_map_size) : SceneRenderer(gl::current(), shadow_map_size) {}
 
-SceneRenderer::LitUniforms::LitUniforms(const gfx::ShaderProgram& p)
-    : view_projection(p.uniform("u_view_projection")),
-      shadow_map(p.uniform("u_shadow_map")),
-      light(p.uniform("u_light")),
-      shadow_texel(p.uniform("u_shadow_texel")),
-      shadow_step(p.uniform("u_shadow_step")),
-      shadows(p.uniform("u_shadows")),
-      to_sun(p.uniform("u_to_sun")),
-      sun(p.uniform("u_sun")),
-      sky(p.uniform("u_sky")),
-      ground(p.uniform("u_ground")),
-      base_colour(p.uniform("u_base_colour")),
-      base_texture(p.uniform("u_base_texture")),
-      base_uv(p.uniform("u_base_uv")),
-      textured(p.uniform("u_textured")),
-      emissive(p.uniform("u_emissive")),
-      emissive_texture(p.uniform("u_emissive_texture")),
-      emissive_uv(p.uniform("u_emissive_uv")),
-      emissive_textured(p.uniform("u_emissive_textured")),
-      alpha_cutoff(p.optional_uniform("u_alpha_cutoff")),  // only the alpha-tested variant has it
-      double_sided(p.uniform("u_double_sided")),
-      blend(p.uniform("u_blend")),
-      camera(p.uniform("u_camera")),
-      highlight(p.uniform("u_highlight")),
-      highlight_colour(p.uniform("u_highlight_colour")),
-      haze(p.uniform("u_haze")),
-      haze_distance(p.uniform("u_haze_distance")),
-      linear(p.uniform("u_linear")),
-      style(p.uniform("u_style")),
-      paper(p.uniform("u_paper")),
-      ink(p.uniform("u_ink")) {}
-
 SceneRenderer::ShadowUniforms::ShadowUniforms(const gfx::ShaderProgram& p)
     : light(p.uniform("u_light")),
       base_texture(p.uniform("u_base_texture")),
@@ -111,15 +79,11 @@ SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
     : api_(api),
       shadow_program_(api, "scene shadow pass", shaders::shadow_vertex, shaders::shadow_fragment),
       shadow_cutout_program_(api, "scene cut-out shadow pass", shaders::shadow_vertex, shaders::shadow_cutout_fragment),
-      lit_program_(api, "scene lit pass", shaders::lit_vertex, (std::string(shaders::lit_fragment_head) + shaders::lit_fragment).c_str()),
-      lit_cutout_program_(api, "scene cut-out lit pass", shaders::lit_vertex,
-                          (std::string(shaders::lit_fragment_alpha_test) + shaders::lit_fragment).c_str()),
       sky_program_(api, "scene sky pass", shaders::sky_vertex, shaders::sky_fragment),
       edge_program_(api, "scene edge lines", shaders::edge_vertex, shaders::edge_fragment),
       shadow_light_uniform_(shadow_program_.uniform("u_light")),
       shadow_cutout_(shadow_cutout_program_),
-      lit_(lit_program_),
-      lit_cutout_(lit_cutout_program_),
+      lit_programs_(api),
       sky_{sky_program_.uniform("u_inverse_view_projection"), sky_program_.uniform("u_to_sun"),
            sky_program_.uniform("u_zenith"),          sky_program_.uniform("u_horizon"),
            sky_program_.uniform("u_sun_glow"),        sky_program_.uniform("u_sun"),
@@ -265,12 +229,10 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   api_.BindTexture(GL_TEXTURE_2D, shadow_map_.texture());
 
   const SurfaceDraws draws = surface_draws(meshes_.meshes(), camera.position);
-  use_lit_program(lit_program_, lit_, frame);
-  draw_lit_parts(world, draws.opaque, lit_);
-  if (!draws.cutout.empty()) {
-    use_lit_program(lit_cutout_program_, lit_cutout_, frame);
-    draw_lit_parts(world, draws.cutout, lit_cutout_);
-  }
+  ++frame_serial_;
+  current_lit_ = nullptr;
+  draw_lit_parts(world, draws.opaque, frame, false);
+  draw_lit_parts(world, draws.cutout, frame, false);
   api_.BindVertexArray(0);
   api_.Disable(GL_CULL_FACE);
   draw_sky(frame, look);
@@ -280,10 +242,8 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
     api_.Enable(GL_BLEND);
     api_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     api_.DepthMask(GL_FALSE);
-    use_lit_program(lit_program_, lit_, frame);
-    api_.Uniform1i(lit_.blend, 1);
-    draw_lit_parts(world, draws.see_through, lit_);
-    api_.Uniform1i(lit_.blend, 0);
+    current_lit_ = nullptr;  // the sky's and the edges' programs came between
+    draw_lit_parts(world, draws.see_through, frame, true);
     api_.DepthMask(GL_TRUE);
     api_.Disable(GL_BLEND);
     api_.Disable(GL_CULL_FACE);
@@ -297,14 +257,18 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   api_.Disable(GL_DEPTH_TEST);
 }
 
-void SceneRenderer::use_lit_program(const gfx::ShaderProgram& program, const LitUniforms& u, const FrameLight& frame) {
-  program.use();
+const LitUniforms& SceneRenderer::use_lit_variant(const LitVariant& variant, const FrameLight& frame) {
+  LitProgram& lit = lit_programs_.get(variant);
+  const LitUniforms& u = lit.uniforms;
+  if (current_lit_ != &lit) lit.program.use();
+  current_lit_ = &lit;
+  if (lit.frame == frame_serial_) return u;
+  lit.frame = frame_serial_;
   api_.Uniform1i(u.shadow_map, 0);
   api_.Uniform1i(u.base_texture, 1);
   api_.Uniform1i(u.emissive_texture, 2);
   api_.Uniform1i(u.shadows, frame.shadows ? 1 : 0);
   api_.Uniform1i(u.linear, frame.linear ? 1 : 0);
-  api_.Uniform1i(u.blend, 0);
   set(api_, u.view_projection, frame.view_projection);
   set(api_, u.light, frustum_.view_projection);
   api_.Uniform1f(u.shadow_texel, frustum_.texel_size);
@@ -318,31 +282,39 @@ void SceneRenderer::use_lit_program(const gfx::ShaderProgram& program, const Lit
   set(api_, u.ground, style::ground_light);
   set(api_, u.camera, frame.camera);
   set(api_, u.highlight_colour, style::selection);
-  api_.Uniform1i(u.style, static_cast<GLint>(frame.style));
   set(api_, u.paper, style::paper);
   set(api_, u.ink, style::graphite);
+  return u;
 }
 
-void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const LitUniforms& u) {
+void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const FrameLight& frame,
+                                   bool blend) {
   for (const PartDraw& draw : draws) {
     const SurfaceMaterial& m = draw.part->material;
+    const GLuint base = textures_.texture(m.base_color_texture);
+    const GLuint emissive = textures_.texture(m.emissive_texture);
+    const float highlighted = highlight(world, draw.mesh->entity);
+    LitVariant variant;
+    variant.alpha_test = m.alpha == SurfaceAlpha::mask;
+    variant.base_texture = base != 0;
+    variant.sketch = frame.style == DrawingStyle::sketch;
+    variant.emissive_texture = emissive != 0 && !variant.sketch;  // the sketch draws no light of its own
+    variant.highlight = highlighted > 0.0f;
+    const LitUniforms& u = use_lit_variant(variant, frame);
     if (m.double_sided) api_.Disable(GL_CULL_FACE);
     else api_.Enable(GL_CULL_FACE);
     api_.Uniform4f(u.base_colour, m.base_color.x, m.base_color.y, m.base_color.z, m.base_color.w);
-    const GLuint base = textures_.texture(m.base_color_texture);
     api_.ActiveTexture(GL_TEXTURE1);
     api_.BindTexture(GL_TEXTURE_2D, base);
-    api_.Uniform1i(u.textured, base != 0 ? 1 : 0);
     set_uv_transform(api_, u.base_uv, m.base_color_texture);
-    const GLuint emissive = textures_.texture(m.emissive_texture);
     api_.ActiveTexture(GL_TEXTURE2);
     api_.BindTexture(GL_TEXTURE_2D, emissive);
-    api_.Uniform1i(u.emissive_textured, emissive != 0 ? 1 : 0);
     set_uv_transform(api_, u.emissive_uv, m.emissive_texture);
     set(api_, u.emissive, m.emissive);
     api_.Uniform1f(u.alpha_cutoff, m.alpha_cutoff);
     api_.Uniform1i(u.double_sided, m.double_sided ? 1 : 0);
-    api_.Uniform1f(u.highlight, highlight(world, draw.mesh->entity));
+    api_.Uniform1i(u.blend, blend ? 1 : 0);
+    api_.Uniform1f(u.highlight, highlighted);
     draw_part(api_, draw);
     ++stats_.draws;
   }

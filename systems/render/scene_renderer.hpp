@@ -25,6 +25,7 @@
 #include "systems/render/edge_line_buffers.hpp"
 #include "systems/render/hud_line.hpp"
 #include "systems/render/light_frustum.hpp"
+#include "systems/render/lit_programs.hpp"
 #include "systems/render/scene_camera.hpp"
 #include "systems/render/scene_mesh_buffers.hpp"
 #include "systems/render/shadow_map.hpp"
@@ -80,13 +81,6 @@ class SceneRenderer {
   std::vector<std::string> take_warnings() { return textures_.take_warnings(); }
 
  private:
-  struct LitUniforms {
-    explicit LitUniforms(const gfx::ShaderProgram& program);
-    GLint view_projection, shadow_map, light, shadow_texel, shadow_step, shadows, to_sun, sun, sky, ground, base_colour,
-        base_texture, base_uv, textured, emissive, emissive_texture, emissive_uv, emissive_textured, alpha_cutoff, double_sided,
-        blend, camera,
-        highlight, highlight_colour, haze, haze_distance, linear, style, paper, ink;
-  };
   struct ShadowUniforms {
     explicit ShadowUniforms(const gfx::ShaderProgram& program);
     GLint light, base_texture, base_uv, textured, base_alpha, alpha_cutoff;
@@ -112,8 +106,9 @@ class SceneRenderer {
   void draw_shadow_map();
   void draw_shadow_parts(const std::vector<PartDraw>& draws, const ShadowUniforms* cutout);
   void draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options);
-  void use_lit_program(const gfx::ShaderProgram& program, const LitUniforms& u, const FrameLight& frame);
-  void draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const LitUniforms& u);
+  // Makes the variant current, its frame-wide uniforms set once a frame.
+  const LitUniforms& use_lit_variant(const LitVariant& variant, const FrameLight& frame);
+  void draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const FrameLight& frame, bool blend);
   void draw_sky(const FrameLight& frame, const SkyLook& look);
   void draw_edges(const ecs::World& world, const FrameLight& frame, const SceneCamera& camera, int viewport_width, int viewport_height);
   float highlight(const ecs::World& world, ecs::Entity entity) const;
@@ -121,14 +116,13 @@ class SceneRenderer {
   const gl::Api& api_;
   gfx::ShaderProgram shadow_program_;
   gfx::ShaderProgram shadow_cutout_program_;
-  gfx::ShaderProgram lit_program_;
-  gfx::ShaderProgram lit_cutout_program_;
   gfx::ShaderProgram sky_program_;
   gfx::ShaderProgram edge_program_;
   GLint shadow_light_uniform_;
   ShadowUniforms shadow_cutout_;
-  LitUniforms lit_;
-  LitUniforms lit_cutout_;
+  LitPrograms lit_programs_;
+  const LitProgram* current_lit_ = nullptr;
+  std::uint64_t frame_serial_ = 0;
   SkyUniforms sky_;
   EdgeUniforms edge_;
   TextureLibrary textures_;

@@ -4,9 +4,10 @@
 // under it (systems/render/atmosphere.hpp), and the lit pass (the material's base colour and
 // texture, Lambert sun with 4-tap PCF shadows over a 3x3 footprint, a hemisphere sky term,
 // emission, haze by distance, the selection's tint and rim) that writes sRGB, since the default
-// framebuffers we draw into are not sRGB-capable. The lit pass comes in two variants: with the
-// alpha test (MASK materials) and without, because a shader that may discard loses the early
-// depth test, which llvmpipe leans on.
+// framebuffers we draw into are not sRGB-capable. The lit pass is built in variants
+// (systems/render/lit_programs.hpp) by the defines ALPHA_TEST, BASE_TEXTURE, EMISSIVE_TEXTURE,
+// HIGHLIGHT and SKETCH rather than branching on uniforms: llvmpipe runs both sides of every
+// branch, texture fetches included, and a shader that may discard loses the early depth test.
 
 namespace sks::render::shaders {
 
@@ -140,8 +141,8 @@ void main() {
 // pass's slope-scaled polygon offset this keeps lit faces free of acne without detaching shadows.
 // Each sampler2DShadow tap is a hardware 2x2 comparison, so four taps half a texel apart weigh a
 // 3x3 footprint 1-2-1 in each axis: edges soften over about 1.5 texels at under half the taps.
-inline constexpr const char* lit_fragment_head = "#version 330 core\n";
-inline constexpr const char* lit_fragment_alpha_test = "#version 330 core\n#define ALPHA_TEST 1\n";
+// Textures are stored as plain RGBA8 and their sRGB decoded here, after filtering (a cubic
+// within 0.3 % of the curve): llvmpipe's sRGB sampling cost more than a sixth of a frame.
 inline constexpr const char* lit_fragment = R"glsl(
 in vec3 v_world;
 in vec3 v_normal;
@@ -156,13 +157,11 @@ uniform vec3 u_sun;               // irradiance, linear
 uniform vec3 u_sky;
 uniform vec3 u_ground;
 uniform vec4 u_base_colour;       // linear RGBA
-uniform sampler2D u_base_texture; // sRGB, so it samples linear
+uniform sampler2D u_base_texture; // sRGB-encoded RGBA8
 uniform mat3 u_base_uv;           // each texture's coordinates moved as KHR_texture_transform says
-uniform int u_textured;
 uniform vec3 u_emissive;
 uniform sampler2D u_emissive_texture;
 uniform mat3 u_emissive_uv;
-uniform int u_emissive_textured;
 uniform float u_alpha_cutoff;
 uniform int u_double_sided;       // back faces are lit as seen, their normal turned toward the eye
 uniform int u_blend;              // see-through (BLEND): alpha out for blending; otherwise opaque
@@ -172,12 +171,12 @@ uniform vec3 u_highlight_colour;
 uniform vec3 u_haze;              // the horizon's colour
 uniform float u_haze_distance;
 uniform int u_linear;             // 1: linear light out (float targets), 0: sRGB
-uniform int u_style;              // 0 shaded, 1 outlined (shaded; lines drawn after), 2 sketch
 uniform vec3 u_paper;
 uniform vec3 u_ink;
 
 out vec4 frag_colour;
 
+#ifdef SKETCH
 // The sketch style: paper washed with a hint of the material, lighter where the sun falls, and
 // diagonal hatching, denser toward full shade.
 vec3 sketch_tone(vec3 base, float light, float distance) {
@@ -190,6 +189,7 @@ vec3 sketch_tone(vec3 base, float light, float distance) {
   colour = mix(colour, u_ink, min(hatch, 1.0) * 0.42);
   return mix(colour, u_paper, 1.0 - exp(-distance / (0.6 * u_haze_distance)));
 }
+#endif
 
 float lit_fraction() {
   if (u_shadows == 0 || v_shadow.z > 1.0) return 1.0;
@@ -206,9 +206,13 @@ vec3 srgb(vec3 c) {
   return mix(12.92 * c, 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, step(vec3(0.0031308), c));
 }
 
+vec4 decoded(vec4 texel) { return vec4(texel.rgb * (texel.rgb * (texel.rgb * 0.305306011 + 0.682171111) + 0.012522878), texel.a); }
+
 void main() {
   vec4 base = u_base_colour;
-  if (u_textured != 0) base *= texture(u_base_texture, (u_base_uv * vec3(v_uv, 1.0)).xy);
+#ifdef BASE_TEXTURE
+  base *= decoded(texture(u_base_texture, (u_base_uv * vec3(v_uv, 1.0)).xy));
+#endif
 #ifdef ALPHA_TEST
   if (base.a < u_alpha_cutoff) discard;
 #endif
@@ -218,16 +222,24 @@ void main() {
   float shadow = n_dot_l > 0.0 ? lit_fraction() : 0.0;
   vec3 ambient = mix(u_ground, u_sky, 0.5 + 0.5 * n.y);
   vec3 colour = base.rgb * (ambient + u_sun * (n_dot_l * shadow));
-  colour += u_emissive_textured != 0 ? u_emissive * texture(u_emissive_texture, (u_emissive_uv * vec3(v_uv, 1.0)).xy).rgb : u_emissive;
-  if (u_highlight > 0.0) {
-    float facing = max(dot(n, normalize(u_camera - v_world)), 0.0);
-    float rim = pow(1.0 - facing, 3.0);
-    colour = mix(colour, u_highlight_colour * (0.4 + 0.6 * n_dot_l * shadow), 0.35 * u_highlight);
-    colour += u_highlight_colour * rim * 0.8 * u_highlight;
-  }
+#ifdef EMISSIVE_TEXTURE
+  colour += u_emissive * decoded(texture(u_emissive_texture, (u_emissive_uv * vec3(v_uv, 1.0)).xy)).rgb;
+#else
+  colour += u_emissive;
+#endif
   float distance = length(v_world - u_camera);
-  colour = u_style == 2 ? sketch_tone(base.rgb, n_dot_l * shadow, distance)
-                        : mix(colour, u_haze, 1.0 - exp(-distance / u_haze_distance));
+#ifdef SKETCH
+  colour = sketch_tone(base.rgb, n_dot_l * shadow, distance);
+#else
+  colour = mix(colour, u_haze, 1.0 - exp(-distance / u_haze_distance));
+#endif
+#ifdef HIGHLIGHT
+  // After the haze and the sketch's paper, so that the selection stands out in every style.
+  float facing = max(dot(n, normalize(u_camera - v_world)), 0.0);
+  float rim = pow(1.0 - facing, 3.0);
+  colour = mix(colour, u_highlight_colour * (0.4 + 0.6 * n_dot_l * shadow), 0.35 * u_highlight);
+  colour += u_highlight_colour * rim * 0.8 * u_highlight;
+#endif
   frag_colour = vec4(u_linear != 0 ? colour : srgb(colour), u_blend != 0 ? base.a : 1.0);
 }
 )glsl";

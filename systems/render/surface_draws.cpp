@@ -2,9 +2,35 @@
 
 #include <algorithm>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace sks::render {
+
+namespace {
+
+using Mesh = SceneMeshBuffers::Mesh;
+
+// Thin against its width: a tenth of its smaller horizontal half size at most.
+bool is_ground_cover(const Mesh& mesh) {
+  return mesh.half_size.y <= 0.1f * std::min(mesh.half_size.x, mesh.half_size.z);
+}
+
+// From `camera` to the nearest point of the mesh's bounds (0 inside them).
+float distance_to_bounds(const Mesh& mesh, glm::vec3 camera) {
+  const glm::vec3 outside = glm::max(glm::abs(camera - mesh.centre) - mesh.half_size, glm::vec3(0.0f));
+  return glm::length(outside);
+}
+
+void near_to_far_then_ground_cover(std::vector<PartDraw>& draws, glm::vec3 camera) {
+  std::stable_sort(draws.begin(), draws.end(), [&](const PartDraw& a, const PartDraw& b) {
+    const bool a_cover = is_ground_cover(*a.mesh), b_cover = is_ground_cover(*b.mesh);
+    if (a_cover || b_cover) return !a_cover && b_cover;
+    return distance_to_bounds(*a.mesh, camera) < distance_to_bounds(*b.mesh, camera);
+  });
+}
+
+}  // namespace
 
 SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::Mesh>>& meshes, glm::vec3 camera) {
   SurfaceDraws draws;
@@ -18,6 +44,8 @@ SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::M
         case SurfaceAlpha::blend: draws.see_through.push_back(draw); break;
       }
     }
+  near_to_far_then_ground_cover(draws.opaque, camera);
+  near_to_far_then_ground_cover(draws.cutout, camera);
   std::stable_sort(draws.see_through.begin(), draws.see_through.end(), [&](const PartDraw& a, const PartDraw& b) {
     return glm::distance(a.mesh->centre, camera) > glm::distance(b.mesh->centre, camera);
   });

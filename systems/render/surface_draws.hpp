@@ -1,7 +1,11 @@
 #pragma once
 // The order the scene's surface parts are drawn in: opaque ones first (no blending, no alpha
 // test, so the early depth test culls what is hidden), then cut-outs (MASK: alpha-tested), then
-// see-through ones (BLEND) from the farthest to the nearest, over everything else.
+// see-through ones (BLEND) from the farthest to the nearest, over everything else. Opaque and
+// cut-out parts go from the nearest to the farthest, so that what is hidden is culled before it
+// is shaded, and flat ground cover (lawns, courts, water: thin and wide) after the rest in the
+// scene's own order, since it covers much of the picture and hides little of it, and its
+// coplanar layers must keep the order they were made in.
 
 #include <memory>
 #include <vector>
@@ -18,8 +22,8 @@ struct PartDraw {
 };
 
 struct SurfaceDraws {
-  std::vector<PartDraw> opaque;
-  std::vector<PartDraw> cutout;
+  std::vector<PartDraw> opaque;       // near to far, then ground cover
+  std::vector<PartDraw> cutout;       // the same
   std::vector<PartDraw> see_through;  // back to front from `camera`
 };
 

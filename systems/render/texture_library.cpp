@@ -9,8 +9,6 @@ namespace sks::render {
 
 namespace {
 
-constexpr GLenum srgb8_alpha8 = 0x8C43;  // GL_SRGB8_ALPHA8
-
 float linear_from_srgb(std::uint8_t byte) {
   const float c = static_cast<float>(byte) / 255.0f;
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
@@ -71,10 +69,12 @@ void TextureLibrary::upload(const SurfaceTexture& texture, Entry& entry) {
   api_.BindTexture(GL_TEXTURE_2D, entry.texture.id());
   api_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   // glTF's texture coordinates start at the image's top-left, as its rows are stored: no flip.
-  api_.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(srgb8_alpha8), image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                  image.pixels.data());
+  // Stored as they are encoded; the shader decodes sRGB (systems/render/scene_shaders.hpp).
+  api_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
   api_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   api_.GenerateMipmap(GL_TEXTURE_2D);
+  // Trilinear: the nearest level alone would save llvmpipe a tenth of a textured frame, but its
+  // level switches as a building turns away pop and shimmer.
   api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   api_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, texture.wrap_s);

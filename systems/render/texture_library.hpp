@@ -1,6 +1,6 @@
 #pragma once
 // The GPU textures of the scene's materials: each image is decoded (OpenImageIO), uploaded as
-// sRGB with mipmaps and kept, once per image content and wrap modes, however many materials and
+// its sRGB-encoded bytes with mipmaps (the shader decodes) and kept, once per image content and wrap modes, however many materials and
 // buildings use it. An image that cannot be decoded is drawn as no texture and warned about once.
 
 #include <cstdint>

@@ -5,6 +5,7 @@ sketchstage_test(platform_tests
     glfw_no_display_test.cpp
     ../gfx/image_io_test.cpp
     ../gfx/float_target_test.cpp
+    ../gfx/software_renderer_test.cpp
   LIBS sketchstage_platform glfw
   PROPERTIES LABELS platform)
 

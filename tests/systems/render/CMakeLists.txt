@@ -12,6 +12,7 @@ sketchstage_test(render_tests
     label_placement_test.cpp
     scene_mesh_buffers_test.cpp
     surface_draws_test.cpp
+    lit_programs_test.cpp
     mesh_edges_test.cpp
     camera_blend_test.cpp
   LIBS sketchstage_render sketchstage_platform

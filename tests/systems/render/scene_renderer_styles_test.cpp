@@ -5,7 +5,9 @@
 
 #include <cstdlib>
 
+#include "components/building.hpp"
 #include "components/presentation_style.hpp"
+#include "components/selected.hpp"
 #include "components/sun.hpp"
 #include "engine/platform/headless_context.hpp"
 #include "game/scene/presentation_scene.hpp"
@@ -47,10 +49,16 @@ game::PresentationScene boxes(bool with_front_box, bool with_back_box = true) {
 
 class StyleRendering : public ::testing::Test {
  protected:
-  gfx::Rgba8Image render(const game::PresentationScene& site, DrawingStyle style, std::uint32_t presses = 0) {
+  gfx::Rgba8Image render(const game::PresentationScene& site, DrawingStyle style, std::uint32_t presses = 0,
+                         bool select_buildings = false) {
     ecs::World world;
     game::add_scene_to_world(world, site);
     if (presses > 0) world.singleton<PresentationStyle>().steps = presses;
+    std::vector<ecs::Entity> buildings;
+    world.view<const Building>().each([&](ecs::Entity e, const Building&) { buildings.push_back(e); });
+    // Selected from a later tick on: fully highlighted now, as a selection that has faded in.
+    if (select_buildings)
+      for (ecs::Entity e : buildings) world.emplace<Selected>(e, Selected{static_cast<std::uint32_t>(world.tick()) + 1});
     SceneRenderer renderer(context_.gl(), 1024);
     SceneRenderOptions options;
     options.viewpoint = 0u;
@@ -121,6 +129,21 @@ TEST_F(StyleRendering, SketchDrawsOnPaperWithGraphiteLines) {
   EXPECT_LT(std::abs(sky[0] - sky[2]), 16) << "paper, not blue sky";
   EXPECT_GT(dark_pixels(sketch, 90), 100) << "graphite lines";
   EXPECT_EQ(stats_.line_draws, 1u);
+}
+
+TEST_F(StyleRendering, TheSelectionShowsInEveryStyle) {
+  for (DrawingStyle style : {DrawingStyle::shaded, DrawingStyle::outlined, DrawingStyle::sketch}) {
+    const gfx::Rgba8Image plain = render(boxes(false), style);
+    const gfx::Rgba8Image selected = render(boxes(false), style, 0, true);
+    int tinted = 0;
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        const std::uint8_t* a = plain.pixel(x, y);
+        const std::uint8_t* b = selected.pixel(x, y);
+        tinted += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 24 ? 1 : 0;
+      }
+    EXPECT_GT(tinted, 500) << "style " << static_cast<int>(style);
+  }
 }
 
 TEST_F(StyleRendering, VPressesMoveTheStartingStyleOn) {

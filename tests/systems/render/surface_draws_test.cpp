@@ -40,6 +40,38 @@ TEST(SurfaceDraws, OpaqueThenCutOutsThenGlassFromFarToNear) {
   EXPECT_EQ(draws.see_through[2].mesh, buffers.meshes()[0].get());
 }
 
+SceneMesh box(glm::vec3 lo, glm::vec3 hi) {
+  SceneMesh mesh;
+  mesh.positions = {lo, {hi.x, lo.y, lo.z}, {lo.x, hi.y, hi.z}, hi};
+  mesh.normals.assign(4, glm::vec3(0, 1, 0));
+  mesh.indices = {0, 1, 2, 1, 3, 2};
+  mesh.parts.push_back({0, 6, SurfaceMaterial{}});
+  return mesh;
+}
+
+TEST(SurfaceDraws, OpaquePartsGoNearToFarAndFlatGroundCoverLastInItsOwnOrder) {
+  platform::HeadlessContext context({16, 16});
+  SceneMeshBuffers buffers(context.gl());
+  ecs::World world;
+  world.emplace<SceneMesh>(world.create(), box({-100, 0, -100}, {100, 0.2f, 100}));  // lawn
+  world.emplace<SceneMesh>(world.create(), box({80, 0, 0}, {90, 30, 10}));           // far tower
+  world.emplace<SceneMesh>(world.create(), box({-10, 0.2f, -10}, {10, 0.25f, 10}));  // court on the lawn
+  world.emplace<SceneMesh>(world.create(), box({-60, 0, 0}, {-50, 30, 10}));         // near tower
+  world.emplace<SceneMesh>(world.create(), box({0, 0, 0}, {10, 30, 10}));            // middle tower
+  buffers.update(world);
+  const auto& meshes = buffers.meshes();
+  const SurfaceDraws draws = surface_draws(meshes, glm::vec3(-200, 20, 5));
+  ASSERT_EQ(draws.opaque.size(), 5u);
+  EXPECT_EQ(draws.opaque[0].mesh, meshes[3].get()) << "the nearest first";
+  EXPECT_EQ(draws.opaque[1].mesh, meshes[4].get());
+  EXPECT_EQ(draws.opaque[2].mesh, meshes[1].get());
+  EXPECT_EQ(draws.opaque[3].mesh, meshes[0].get()) << "then the ground cover, the lawn before the court on it";
+  EXPECT_EQ(draws.opaque[4].mesh, meshes[2].get());
+  const SurfaceDraws from_the_other_side = surface_draws(meshes, glm::vec3(200, 20, 5));
+  EXPECT_EQ(from_the_other_side.opaque[0].mesh, meshes[1].get());
+  EXPECT_EQ(from_the_other_side.opaque[3].mesh, meshes[0].get());
+}
+
 TEST(SurfaceDraws, AMeshWithoutPartsIsOneOpaquePart) {
   platform::HeadlessContext context({16, 16});
   SceneMeshBuffers buffers(context.gl());
