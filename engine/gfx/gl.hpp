@@ -61,6 +61,7 @@ namespace sks::gl {
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                              \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                          \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                \
+  X(PFNGLUNIFORM1FVPROC, Uniform1fv)                              \
   X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                  \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                  \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                \
@@ -74,6 +75,8 @@ namespace sks::gl {
   X(PFNGLBINDTEXTUREPROC, BindTexture)                            \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                        \
   X(PFNGLTEXIMAGE2DPROC, TexImage2D)                              \
+  X(PFNGLTEXIMAGE3DPROC, TexImage3D)                              \
+  X(PFNGLFRAMEBUFFERTEXTURELAYERPROC, FramebufferTextureLayer)    \
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                        \
   X(PFNGLTEXPARAMETERFVPROC, TexParameterfv)                      \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                    \

@@ -12,6 +12,7 @@ add_library(sketchstage_render STATIC
   shown_geometry.cpp
   atmosphere.cpp
   light_frustum.cpp
+  shadow_cascades.cpp
   scene_camera.cpp
   shadow_map.cpp
   texture_library.cpp

@@ -60,8 +60,26 @@ LightFrustum fit_light_frustum(glm::vec3 sun_direction, const SiteBounds& bounds
   const float cx = std::round(0.5f * (caster_min.x + caster_max.x) / f.texel_size) * f.texel_size;
   const float cy = std::round(0.5f * (caster_min.y + caster_max.y) / f.texel_size) * f.texel_size;
   // View space looks down -z: the nearest point has the largest z.
-  f.projection = glm::ortho(cx - half, cx + half, cy - half, cy + half, -light_max.z - depth_margin,
-                            -light_min.z + depth_margin);
+  f.depth_near = -light_max.z - depth_margin;
+  f.depth_far = -light_min.z + depth_margin;
+  f.projection = glm::ortho(cx - half, cx + half, cy - half, cy + half, f.depth_near, f.depth_far);
+  f.view_projection = f.projection * f.view;
+  return f;
+}
+
+LightFrustum fit_cascade_frustum(const LightFrustum& site, const std::array<glm::vec3, 8>& corners, int map_size) {
+  glm::vec3 centre(0.0f);
+  for (const glm::vec3& c : corners) centre += c;
+  centre /= 8.0f;
+  float radius = 0.0f;
+  for (const glm::vec3& c : corners) radius = std::max(radius, glm::length(c - centre));
+  LightFrustum f = site;
+  f.texel_size = quantized_side(2.0f * radius) / static_cast<float>(map_size - 2 * margin_texels);
+  const float half = 0.5f * f.texel_size * static_cast<float>(map_size);
+  const glm::vec3 light_centre = glm::vec3(f.view * glm::vec4(centre, 1.0f));
+  const float cx = std::round(light_centre.x / f.texel_size) * f.texel_size;
+  const float cy = std::round(light_centre.y / f.texel_size) * f.texel_size;
+  f.projection = glm::ortho(cx - half, cx + half, cy - half, cy + half, f.depth_near, f.depth_far);
   f.view_projection = f.projection * f.view;
   return f;
 }

@@ -5,6 +5,8 @@
 // world point always lands on the same place within a texel: shadow edges do not crawl while a
 // building deforms and the bounds change a little (and the camera never enters into it at all).
 
+#include <array>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -17,6 +19,8 @@ struct LightFrustum {
   glm::mat4 projection{1.0f};
   glm::mat4 view_projection{1.0f};
   float texel_size = 1.0f;  // metres covered by one shadow-map texel
+  float depth_near = 0.0f;  // the orthographic depth range, metres along the light from its view's origin
+  float depth_far = 1.0f;
 
   bool operator==(const LightFrustum&) const = default;
 };
@@ -24,5 +28,11 @@ struct LightFrustum {
 // `sun_direction`: the way the light travels (need not be unit; a zero vector shines straight
 // down). Empty bounds give a 1 m box at the origin.
 LightFrustum fit_light_frustum(glm::vec3 sun_direction, const SiteBounds& bounds, int map_size);
+
+// A shadow cascade for part of the view: the light's window a square around the bounding sphere
+// of `corners` (the eight corners of that part), so that its size is the same however the camera
+// turns or moves, and its centre moved in whole texels; the light and depth range are `site`'s,
+// so everything between the sun and the part casts into it.
+LightFrustum fit_cascade_frustum(const LightFrustum& site, const std::array<glm::vec3, 8>& corners, int map_size);
 
 }  // namespace sks::render

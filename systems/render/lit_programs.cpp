@@ -41,6 +41,8 @@ LitUniforms::LitUniforms(const gfx::ShaderProgram& p)
       shadow_map(p.uniform("u_shadow_map")),
       light(p.uniform("u_light")),
       shadow_texel(p.uniform("u_shadow_texel")),
+      shadow_layer(p.uniform("u_shadow_layer")),
+      shadow_bias(p.uniform("u_shadow_bias")),
       shadow_step(p.uniform("u_shadow_step")),
       shadows(p.uniform("u_shadows")),
       to_sun(p.uniform("u_to_sun")),

@@ -27,7 +27,7 @@ struct LitVariant {
 
 struct LitUniforms {
   explicit LitUniforms(const gfx::ShaderProgram& program);
-  GLint view_projection, shadow_map, light, shadow_texel, shadow_step, shadows, to_sun, sun, sky, ground, base_colour,
+  GLint view_projection, shadow_map, light, shadow_texel, shadow_layer, shadow_bias, shadow_step, shadows, to_sun, sun, sky, ground, base_colour,
       base_texture, base_uv, emissive, emissive_texture, emissive_uv, alpha_cutoff, double_sided, blend, camera, highlight,
       highlight_colour, haze, haze_distance, linear, paper, ink;
 };

@@ -1,7 +1,9 @@
 #include "systems/render/scene_renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -42,6 +44,19 @@ void set_uv_transform(const gl::Api& api, GLint location, const SurfaceTexture& 
   const glm::mat3 rotation(c, s, 0.0f, -s, c, 0.0f, 0.0f, 0.0f, 1.0f);
   const glm::mat3 scale(t.scale.x, 0.0f, 0.0f, 0.0f, t.scale.y, 0.0f, 0.0f, 0.0f, 1.0f);
   api.UniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(translation * rotation * scale));
+}
+
+// Whether the mesh's bounds reach into the light's window (depth is not looked at: whatever lies
+// between the sun and the window casts into it).
+bool within_window(const SceneMeshBuffers::Mesh& mesh, const LightFrustum& frustum) {
+  glm::vec2 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 sign{(corner & 1) ? 1.0f : -1.0f, (corner & 2) ? 1.0f : -1.0f, (corner & 4) ? 1.0f : -1.0f};
+    const glm::vec4 p = frustum.view_projection * glm::vec4(mesh.centre + sign * mesh.half_size, 1.0f);
+    lo = glm::min(lo, glm::vec2(p.x, p.y));
+    hi = glm::max(hi, glm::vec2(p.x, p.y));
+  }
+  return hi.x >= -1.0f && lo.x <= 1.0f && hi.y >= -1.0f && lo.y <= 1.0f;
 }
 
 void draw_part(const gl::Api& api, const PartDraw& draw) {
@@ -94,7 +109,7 @@ SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
       edge_(edge_program_),
       textures_(api),
       sky_triangle_(api),
-      shadow_map_(api, shadow_map_size),
+      shadow_map_(api, shadow_map_size, shadow_cascade_count),
       meshes_(api),
       edges_(api),
       hud_(api) {
@@ -105,9 +120,13 @@ void SceneRenderer::render(const ecs::World& world, int framebuffer_width, int f
                            const SceneRenderOptions& options) {
   stats_ = {};
   if (framebuffer_width <= 0 || framebuffer_height <= 0) return;
-  if (update_geometry(world)) shadow_map_current_ = false;
-  if (options.shadows && !shadow_map_current_) draw_shadow_map();
-  draw_lit(world, framebuffer_width, framebuffer_height, options);
+  if (update_geometry(world)) drawn_layers_.fill(std::nullopt);
+  const gfx::CanvasFit area = options.canvas ? gfx::fit_canvas(framebuffer_width, framebuffer_height)
+                                             : gfx::CanvasFit{0, 0, framebuffer_width, framebuffer_height};
+  const float aspect = static_cast<float>(area.width) / static_cast<float>(area.height);
+  const SceneCamera camera = options.camera ? scene_camera(*options.camera, aspect) : scene_camera(world, aspect, options.viewpoint);
+  if (options.shadows) update_shadow_maps(world, camera);
+  draw_lit(world, framebuffer_width, framebuffer_height, area, camera, options);
   gl::check_error(api_, "SceneRenderer::render");
 }
 
@@ -115,9 +134,11 @@ void SceneRenderer::render_hud_line(std::string_view text, int framebuffer_width
   hud_.render(text, framebuffer_width, framebuffer_height, row);
 }
 
-void SceneRenderer::render_shadow_pass(const ecs::World& world) {
+void SceneRenderer::render_shadow_pass(const ecs::World& world, int framebuffer_width, int framebuffer_height) {
   update_geometry(world);
-  draw_shadow_map();
+  drawn_layers_.fill(std::nullopt);
+  const float aspect = static_cast<float>(std::max(framebuffer_width, 1)) / static_cast<float>(std::max(framebuffer_height, 1));
+  update_shadow_maps(world, scene_camera(world, aspect));
   gl::check_error(api_, "SceneRenderer::render_shadow_pass");
 }
 
@@ -128,16 +149,26 @@ bool SceneRenderer::update_geometry(const ecs::World& world) {
     ground_ = far_ground(world, bounds_);
     ground_.colour *= glm::vec3(textures_.mean_colour(ground_.texture));
   }
-  const Sun* sun = world.read_singleton<Sun>();
-  const LightFrustum frustum =
-      fit_light_frustum(sun != nullptr ? sun->direction : Sun{}.direction, bounds_, shadow_map_.size());
-  const bool frustum_changed = !(frustum == frustum_);
-  frustum_ = frustum;
-  return meshes_changed || frustum_changed;
+  return meshes_changed;
 }
 
-void SceneRenderer::draw_shadow_map() {
-  shadow_map_.begin();
+void SceneRenderer::update_shadow_maps(const ecs::World& world, const SceneCamera& camera) {
+  const Sun* sun = world.read_singleton<Sun>();
+  cascades_ = fit_shadow_cascades(sun != nullptr ? sun->direction : Sun{}.direction, bounds_, camera.view, camera.projection,
+                                  shadow_map_.size());
+  for (int k = 0; k < shadow_cascade_count; ++k) {
+    const auto ki = static_cast<std::size_t>(k);
+    if (cascades_.layer[ki] != k) continue;  // this cascade reads the site's layer
+    if (drawn_layers_[ki] && *drawn_layers_[ki] == cascades_.frusta[ki]) continue;
+    draw_shadow_layer(k, cascades_.frusta[ki]);
+    drawn_layers_[ki] = cascades_.frusta[ki];
+    stats_.shadow_pass = true;
+    ++stats_.shadow_layers;
+  }
+}
+
+void SceneRenderer::draw_shadow_layer(int layer, const LightFrustum& frustum) {
+  shadow_map_.begin(layer);
   api_.Enable(GL_DEPTH_TEST);
   api_.DepthFunc(GL_LESS);
   // Closed buildings and trees cast from their back faces, so their lit faces never meet their
@@ -147,13 +178,13 @@ void SceneRenderer::draw_shadow_map() {
   api_.PolygonOffset(shadow_slope_bias, shadow_constant_bias);
   const SurfaceDraws draws = surface_draws(meshes_.meshes(), glm::vec3(0.0f));
   shadow_program_.use();
-  set(api_, shadow_light_uniform_, frustum_.view_projection);
-  draw_shadow_parts(draws.opaque, nullptr);
+  set(api_, shadow_light_uniform_, frustum.view_projection);
+  draw_shadow_parts(draws.opaque, frustum, nullptr);
   shadow_cutout_program_.use();
-  set(api_, shadow_cutout_.light, frustum_.view_projection);
+  set(api_, shadow_cutout_.light, frustum.view_projection);
   api_.Uniform1i(shadow_cutout_.base_texture, 1);
-  draw_shadow_parts(draws.cutout, &shadow_cutout_);
-  draw_shadow_parts(draws.see_through, &shadow_cutout_);
+  draw_shadow_parts(draws.cutout, frustum, &shadow_cutout_);
+  draw_shadow_parts(draws.see_through, frustum, &shadow_cutout_);
   api_.Disable(GL_POLYGON_OFFSET_FILL);
   api_.Enable(GL_CULL_FACE);
   api_.CullFace(GL_BACK);
@@ -162,12 +193,12 @@ void SceneRenderer::draw_shadow_map() {
   api_.BindTexture(GL_TEXTURE_2D, 0);
   api_.ActiveTexture(GL_TEXTURE0);
   shadow_map_.end();
-  shadow_map_current_ = true;
-  stats_.shadow_pass = true;
 }
 
-void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const ShadowUniforms* cutout) {
+void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const LightFrustum& frustum,
+                                      const ShadowUniforms* cutout) {
   for (const PartDraw& draw : draws) {
+    if (!within_window(*draw.mesh, frustum)) continue;
     const SurfaceMaterial& m = draw.part->material;
     // Cut-outs and glass are thin sheets (leaf cards, panes) with no back to cast from.
     if (m.double_sided || cutout != nullptr) api_.Disable(GL_CULL_FACE);
@@ -186,10 +217,8 @@ void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const 
   }
 }
 
-void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options) {
-  const gfx::CanvasFit area = options.canvas ? gfx::fit_canvas(width, height) : gfx::CanvasFit{0, 0, width, height};
-  const float aspect = static_cast<float>(area.width) / static_cast<float>(area.height);
-  const SceneCamera camera = options.camera ? scene_camera(*options.camera, aspect) : scene_camera(world, aspect, options.viewpoint);
+void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, const gfx::CanvasFit& area, const SceneCamera& camera,
+                             const SceneRenderOptions& options) {
   const Sun* found_sun = world.read_singleton<Sun>();
   const Sun sun = found_sun != nullptr ? *found_sun : Sun{};
   const float sun_length = glm::length(sun.direction);
@@ -226,7 +255,7 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   api_.DepthFunc(GL_LESS);
   api_.CullFace(GL_BACK);
   api_.ActiveTexture(GL_TEXTURE0);
-  api_.BindTexture(GL_TEXTURE_2D, shadow_map_.texture());
+  api_.BindTexture(GL_TEXTURE_2D_ARRAY, shadow_map_.texture());
 
   const SurfaceDraws draws = surface_draws(meshes_.meshes(), camera.position);
   ++frame_serial_;
@@ -253,6 +282,7 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
     api_.ActiveTexture(unit);
     api_.BindTexture(GL_TEXTURE_2D, 0);
   }
+  api_.BindTexture(GL_TEXTURE_2D_ARRAY, 0);
   api_.UseProgram(0);
   api_.Disable(GL_DEPTH_TEST);
 }
@@ -270,8 +300,19 @@ const LitUniforms& SceneRenderer::use_lit_variant(const LitVariant& variant, con
   api_.Uniform1i(u.shadows, frame.shadows ? 1 : 0);
   api_.Uniform1i(u.linear, frame.linear ? 1 : 0);
   set(api_, u.view_projection, frame.view_projection);
-  set(api_, u.light, frustum_.view_projection);
-  api_.Uniform1f(u.shadow_texel, frustum_.texel_size);
+  std::array<glm::mat4, shadow_cascade_count> lights;
+  std::array<float, shadow_cascade_count> texels{}, layers{}, biases{};
+  for (std::size_t k = 0; k < lights.size(); ++k) {
+    const LightFrustum& f = cascades_.frusta[k];
+    lights[k] = f.view_projection;
+    texels[k] = f.texel_size;
+    layers[k] = static_cast<float>(cascades_.layer[k]);
+    biases[k] = f.texel_size / std::max(f.depth_far - f.depth_near, 1e-3f);
+  }
+  api_.UniformMatrix4fv(u.light, shadow_cascade_count, GL_FALSE, glm::value_ptr(lights[0]));
+  api_.Uniform1fv(u.shadow_texel, shadow_cascade_count, texels.data());
+  api_.Uniform3f(u.shadow_layer, layers[0], layers[1], layers[2]);
+  api_.Uniform3f(u.shadow_bias, biases[0], biases[1], biases[2]);
   const float step = 1.0f / static_cast<float>(shadow_map_.size());
   api_.Uniform2f(u.shadow_step, step, step);
   set(api_, u.to_sun, frame.to_sun);

@@ -8,6 +8,7 @@
 // once per image; the shadow map is rendered again only when the drawn geometry or the sun
 // changes.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "components/presentation_camera.hpp"
 #include "components/presentation_style.hpp"
 #include "engine/ecs/world.hpp"
+#include "engine/gfx/canvas_fit.hpp"
 #include "engine/gfx/gl.hpp"
 #include "engine/gfx/shader_program.hpp"
 #include "engine/gfx/gl_objects.hpp"
@@ -28,6 +30,7 @@
 #include "systems/render/lit_programs.hpp"
 #include "systems/render/scene_camera.hpp"
 #include "systems/render/scene_mesh_buffers.hpp"
+#include "systems/render/shadow_cascades.hpp"
 #include "systems/render/shadow_map.hpp"
 #include "systems/render/surface_draws.hpp"
 #include "systems/render/texture_library.hpp"
@@ -47,7 +50,8 @@ struct SceneRenderOptions {
 };
 
 struct SceneFrameStats {
-  bool shadow_pass = false;  // the shadow map was rendered for this frame
+  bool shadow_pass = false;  // a shadow cascade was rendered for this frame
+  int shadow_layers = 0;     // how many
   std::size_t draws = 0;     // surface parts drawn in the lit pass (one per material of each mesh)
   DrawingStyle style = DrawingStyle::shaded;  // as drawn
   std::size_t line_draws = 0;  // meshes whose edges were drawn (outlined and sketch styles)
@@ -71,8 +75,9 @@ class SceneRenderer {
   // `text` over the top-left corner of what render() drew.
   void render_hud_line(std::string_view text, int framebuffer_width, int framebuffer_height, int row = 0);
 
-  // Renders the shadow map now, cached or not (benchmarks measure it alone).
-  void render_shadow_pass(const ecs::World& world);
+  // Renders every shadow cascade now, cached or not, for the World's camera at that size
+  // (benchmarks measure it alone).
+  void render_shadow_pass(const ecs::World& world, int framebuffer_width, int framebuffer_height);
 
   const SceneFrameStats& last_frame() const { return stats_; }
   std::size_t upload_count() const { return meshes_.upload_count(); }
@@ -101,11 +106,14 @@ class SceneRenderer {
     GLint view_projection, camera, orthographic, forward, viewport, width, silhouette_width, extension, wobble, phase, colour;
   };
 
-  // Uploads what changed; true when the shadow map must be rendered again.
+  // Uploads what changed; true when the shadow maps must be rendered again.
   bool update_geometry(const ecs::World& world);
-  void draw_shadow_map();
-  void draw_shadow_parts(const std::vector<PartDraw>& draws, const ShadowUniforms* cutout);
-  void draw_lit(const ecs::World& world, int width, int height, const SceneRenderOptions& options);
+  // Fits the cascades to the camera and renders those whose frustum moved.
+  void update_shadow_maps(const ecs::World& world, const SceneCamera& camera);
+  void draw_shadow_layer(int layer, const LightFrustum& frustum);
+  void draw_shadow_parts(const std::vector<PartDraw>& draws, const LightFrustum& frustum, const ShadowUniforms* cutout);
+  void draw_lit(const ecs::World& world, int width, int height, const gfx::CanvasFit& area, const SceneCamera& camera,
+                const SceneRenderOptions& options);
   // Makes the variant current, its frame-wide uniforms set once a frame.
   const LitUniforms& use_lit_variant(const LitVariant& variant, const FrameLight& frame);
   void draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const FrameLight& frame, bool blend);
@@ -133,8 +141,9 @@ class SceneRenderer {
   HudLine hud_;
   SiteBounds bounds_;
   FarGround ground_;
-  LightFrustum frustum_;
-  bool shadow_map_current_ = false;
+  ShadowCascades cascades_;
+  // What each layer of the map holds (none: to be drawn).
+  std::array<std::optional<LightFrustum>, shadow_cascade_count> drawn_layers_;
   SceneFrameStats stats_;
 };
 

@@ -113,31 +113,34 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 uniform mat4 u_view_projection;
-uniform mat4 u_light;
-uniform float u_shadow_texel;     // metres per texel
+uniform mat4 u_light[3];          // each shadow cascade's, nearest first
+uniform float u_shadow_texel[3];  // metres per texel in each
 uniform vec3 u_to_sun;
 uniform int u_double_sided;
 out vec3 v_world;
 out vec3 v_normal;
 out vec2 v_uv;
-out vec3 v_shadow;                // the receiver in the shadow map: x, y, depth in 0..1
+out vec3 v_shadow0;               // the receiver in each cascade: x, y, depth in 0..1
+out vec3 v_shadow1;
+out vec3 v_shadow2;
 void main() {
   v_world = a_position;
   v_normal = a_normal;
   v_uv = a_uv;
-  // The sun's projection is orthographic, so the shadow coordinate interpolates exactly; a
+  // The sun's projection is orthographic, so the shadow coordinates interpolate exactly; a
   // two-sided surface is offset toward the side the sun lights.
   vec3 n = a_normal;
   if (u_double_sided != 0 && dot(n, u_to_sun) < 0.0) n = -n;
-  float n_dot_l = max(dot(n, u_to_sun), 0.0);
-  vec3 p = a_position + n * (1.5 * u_shadow_texel * (1.0 - n_dot_l) + 0.5 * u_shadow_texel);
-  v_shadow = (u_light * vec4(p, 1.0)).xyz * 0.5 + 0.5;
+  vec3 offset = n * (1.5 * (1.0 - max(dot(n, u_to_sun), 0.0)) + 0.5);
+  v_shadow0 = (u_light[0] * vec4(a_position + offset * u_shadow_texel[0], 1.0)).xyz * 0.5 + 0.5;
+  v_shadow1 = (u_light[1] * vec4(a_position + offset * u_shadow_texel[1], 1.0)).xyz * 0.5 + 0.5;
+  v_shadow2 = (u_light[2] * vec4(a_position + offset * u_shadow_texel[2], 1.0)).xyz * 0.5 + 0.5;
   gl_Position = u_view_projection * vec4(a_position, 1.0);
 }
 )glsl";
 
 // Shadow lookups move the receiver along its normal by about a texel, more where the sun grazes
-// it (normal-offset shadows, worked out per vertex), and compare a hair closer to the light: together with the shadow
+// it (normal-offset shadows, worked out per vertex), and compare a texel closer to the light: together with the shadow
 // pass's slope-scaled polygon offset this keeps lit faces free of acne without detaching shadows.
 // Each sampler2DShadow tap is a hardware 2x2 comparison, so four taps half a texel apart weigh a
 // 3x3 footprint 1-2-1 in each axis: edges soften over about 1.5 texels at under half the taps.
@@ -147,9 +150,13 @@ inline constexpr const char* lit_fragment = R"glsl(
 in vec3 v_world;
 in vec3 v_normal;
 in vec2 v_uv;
-in vec3 v_shadow;
+in vec3 v_shadow0;
+in vec3 v_shadow1;
+in vec3 v_shadow2;
 
-uniform sampler2DShadow u_shadow_map;
+uniform sampler2DArrayShadow u_shadow_map;
+uniform vec3 u_shadow_layer;      // the map layer each cascade reads
+uniform vec3 u_shadow_bias;       // a texel of each, in its depth units
 uniform vec2 u_shadow_step;       // 1 / map size
 uniform int u_shadows;
 uniform vec3 u_to_sun;
@@ -191,12 +198,23 @@ vec3 sketch_tone(vec3 base, float light, float distance) {
 }
 #endif
 
+// Inside a cascade with room for the PCF footprint.
+bool covers(vec3 c) {
+  vec2 margin = 2.0 * u_shadow_step;
+  return all(greaterThan(c.xy, margin)) && all(lessThan(c.xy, 1.0 - margin)) && c.z <= 1.0;
+}
+
+// The nearest cascade that covers the point; the last (the whole site) covers all that casts.
 float lit_fraction() {
-  if (u_shadows == 0 || v_shadow.z > 1.0) return 1.0;
-  float depth = v_shadow.z - 0.0005;
+  // Selects, not indexing: llvmpipe gathers for an index that varies across pixels.
+  bool in0 = covers(v_shadow0), in1 = covers(v_shadow1);
+  vec3 c = in0 ? v_shadow0 : (in1 ? v_shadow1 : v_shadow2);
+  if (u_shadows == 0 || c.z > 1.0) return 1.0;
+  float layer = in0 ? u_shadow_layer.x : (in1 ? u_shadow_layer.y : u_shadow_layer.z);
+  float depth = c.z - (in0 ? u_shadow_bias.x : (in1 ? u_shadow_bias.y : u_shadow_bias.z));
   float sum = 0.0;
   for (int y = 0; y < 2; ++y)
-    for (int x = 0; x < 2; ++x) sum += texture(u_shadow_map, vec3(v_shadow.xy + (vec2(x, y) - 0.5) * u_shadow_step, depth));
+    for (int x = 0; x < 2; ++x) sum += texture(u_shadow_map, vec4(c.xy + (vec2(x, y) - 0.5) * u_shadow_step, layer, depth));
   return 0.25 * sum;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// A square depth texture and the depth-only framebuffer that renders into it, set up for
-// hardware shadow comparison (sampler2DShadow with linear filtering: each tap is a 2x2 PCF).
-// Beyond its edges everything reads as lit.
+// Square depth textures in layers of one array texture (a layer per shadow cascade) and the
+// depth-only framebuffer that renders into one layer at a time, set up for hardware shadow
+// comparison (sampler2DArrayShadow with linear filtering: each tap is a 2x2 PCF). Beyond a
+// layer's edges everything reads as lit.
 
 #include <GL/glcorearb.h>
 
@@ -13,22 +14,24 @@ namespace sks::render {
 class ShadowMap {
  public:
   // Needs the owning context current, like every later call. Throws std::runtime_error when the
-  // framebuffer is incomplete or `size` is not between 16 and 8192.
-  ShadowMap(const gl::Api& api, int size);
+  // framebuffer is incomplete, `size` is not between 16 and 8192 or `layers` not between 1 and 8.
+  ShadowMap(const gl::Api& api, int size, int layers);
   ShadowMap(const ShadowMap&) = delete;
   ShadowMap& operator=(const ShadowMap&) = delete;
 
   int size() const { return size_; }
-  GLuint texture() const { return texture_.id(); }
+  int layers() const { return layers_; }
+  GLuint texture() const { return texture_.id(); }  // a GL_TEXTURE_2D_ARRAY
 
-  // Draws into the map from here (its framebuffer, its viewport, depth cleared) until end(),
+  // Draws into `layer` from here (its framebuffer, its viewport, depth cleared) until end(),
   // which binds again the framebuffer and viewport that were bound at begin().
-  void begin();
+  void begin(int layer);
   void end();
 
  private:
   const gl::Api& api_;
   int size_;
+  int layers_;
   gfx::Texture texture_;
   gfx::Framebuffer framebuffer_;
   GLint saved_framebuffer_ = 0;

@@ -54,7 +54,7 @@ void frame(benchmark::State& state, Shadows shadows, bool textured = true) {
   render::SceneRenderOptions options;
   options.shadows = shadows != Shadows::off;
   for (auto _ : state) {
-    if (shadows == Shadows::every_frame) site.renderer.render_shadow_pass(site.world);
+    if (shadows == Shadows::every_frame) site.renderer.render_shadow_pass(site.world, width, height);
     site.renderer.render(site.world, width, height, options);
     site.renderer.render_hud_line("mode: present  gesture: none", width, height);
     site.context.gl().Finish();
@@ -110,7 +110,7 @@ void BM_ShadowPass(benchmark::State& state) {
   DemoSite site;
   site.renderer.render(site.world, width, height);
   for (auto _ : state) {
-    site.renderer.render_shadow_pass(site.world);
+    site.renderer.render_shadow_pass(site.world, width, height);
     site.context.gl().Finish();
   }
   state.SetLabel("2048x2048 depth, demo site");

@@ -7,6 +7,7 @@ sketchstage_test(render_tests
     studio_overlay_test.cpp
     shown_geometry_test.cpp
     light_frustum_test.cpp
+    shadow_cascades_test.cpp
     scene_camera_test.cpp
     hud_line_test.cpp
     label_placement_test.cpp
@@ -24,6 +25,7 @@ sketchstage_test(scene_render_tests
     scene_renderer_test.cpp
     scene_renderer_materials_test.cpp
     scene_renderer_styles_test.cpp
+    scene_renderer_shadows_test.cpp
     presentation_view_test.cpp
   LIBS sketchstage_render sketchstage_platform sketchstage_scene sketchstage_session
   PROPERTIES LABELS render)
