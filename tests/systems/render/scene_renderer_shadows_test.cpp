@@ -1,6 +1,6 @@
-// Shadows at any site size: a post's shadow beside the camera keeps its contrast on a site two
-// kilometres a side with 1,600 buildings (a hundred times the demo site) as on a small one, and
-// moving the camera redraws only the cascades that follow it.
+// Shadows at any site size: a post's shadow beside the camera keeps its contrast among 1,600 and
+// 15,876 towers (a hundred and a thousand times the demo site's buildings, two and six kilometres
+// a side) as on a small site, and moving the camera redraws only the cascades that follow it.
 
 #include <gtest/gtest.h>
 
@@ -104,12 +104,14 @@ class SiteShadows : public ::testing::Test {
   platform::HeadlessContext context_{{width, height}};
 };
 
-TEST_F(SiteShadows, APostsShadowKeepsItsContrastOnASiteAHundredTimesLarger) {
+TEST_F(SiteShadows, APostsShadowKeepsItsContrastOnSitesAHundredAndAThousandTimesLarger) {
   const double small = contrast(4);
   const double large = contrast(40);
+  const double huge = contrast(126);
   EXPECT_GT(small, 1.6) << "the post's shadow on a small site";
   EXPECT_GT(large, 1.6) << "the post's shadow among 1,600 towers";
   EXPECT_GT(large, 0.85 * small);
+  EXPECT_GT(huge, 0.85 * small) << "the post's shadow among 15,876 towers, six kilometres a side";
 }
 
 TEST_F(SiteShadows, MovingTheCameraRedrawsOnlyTheCascadesThatFollowIt) {
