@@ -67,16 +67,27 @@ LightFrustum fit_light_frustum(glm::vec3 sun_direction, const SiteBounds& bounds
   return f;
 }
 
-LightFrustum fit_cascade_frustum(const LightFrustum& site, const std::array<glm::vec3, 8>& corners, int map_size) {
-  glm::vec3 centre(0.0f);
-  for (const glm::vec3& c : corners) centre += c;
-  centre /= 8.0f;
-  float radius = 0.0f;
-  for (const glm::vec3& c : corners) radius = std::max(radius, glm::length(c - centre));
+Sphere bounding_sphere(const std::array<glm::vec3, 8>& corners) {
+  Sphere s;
+  for (const glm::vec3& c : corners) s.centre += c;
+  s.centre /= 8.0f;
+  for (const glm::vec3& c : corners) s.radius = std::max(s.radius, glm::length(c - s.centre));
+  return s;
+}
+
+bool window_holds(const LightFrustum& frustum, const Sphere& sphere) {
+  const glm::vec4 p = frustum.view_projection * glm::vec4(sphere.centre, 1.0f);
+  // Orthographic: x and y scale alike, and w is 1.
+  const float r = sphere.radius * frustum.projection[0][0];
+  return std::abs(p.x) + r <= 1.0f && std::abs(p.y) + r <= 1.0f;
+}
+
+LightFrustum fit_cascade_frustum(const LightFrustum& site, const std::array<glm::vec3, 8>& corners, int map_size, float guard) {
+  const Sphere sphere = bounding_sphere(corners);
   LightFrustum f = site;
-  f.texel_size = quantized_side(2.0f * radius) / static_cast<float>(map_size - 2 * margin_texels);
+  f.texel_size = quantized_side(2.0f * guard * sphere.radius) / static_cast<float>(map_size - 2 * margin_texels);
   const float half = 0.5f * f.texel_size * static_cast<float>(map_size);
-  const glm::vec3 light_centre = glm::vec3(f.view * glm::vec4(centre, 1.0f));
+  const glm::vec3 light_centre = glm::vec3(f.view * glm::vec4(sphere.centre, 1.0f));
   const float cx = std::round(light_centre.x / f.texel_size) * f.texel_size;
   const float cy = std::round(light_centre.y / f.texel_size) * f.texel_size;
   f.projection = glm::ortho(cx - half, cx + half, cy - half, cy + half, f.depth_near, f.depth_far);

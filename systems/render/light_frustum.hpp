@@ -33,6 +33,19 @@ LightFrustum fit_light_frustum(glm::vec3 sun_direction, const SiteBounds& bounds
 // of `corners` (the eight corners of that part), so that its size is the same however the camera
 // turns or moves, and its centre moved in whole texels; the light and depth range are `site`'s,
 // so everything between the sun and the part casts into it.
-LightFrustum fit_cascade_frustum(const LightFrustum& site, const std::array<glm::vec3, 8>& corners, int map_size);
+// `guard`: how much wider than the sphere the window is (1: just around it), so that the view
+// can move a little before the cascade must be drawn again.
+LightFrustum fit_cascade_frustum(const LightFrustum& site, const std::array<glm::vec3, 8>& corners, int map_size,
+                                 float guard = 1.0f);
+
+// The bounding sphere of a part of the view, as fit_cascade_frustum puts it around `corners`.
+struct Sphere {
+  glm::vec3 centre{0.0f};
+  float radius = 0.0f;
+  bool operator==(const Sphere&) const = default;
+};
+Sphere bounding_sphere(const std::array<glm::vec3, 8>& corners);
+// Whether the light's window of `frustum` holds all of `sphere` (depth is not looked at).
+bool window_holds(const LightFrustum& frustum, const Sphere& sphere);
 
 }  // namespace sks::render

@@ -154,8 +154,9 @@ bool SceneRenderer::update_geometry(const ecs::World& world) {
 
 void SceneRenderer::update_shadow_maps(const ecs::World& world, const SceneCamera& camera) {
   const Sun* sun = world.read_singleton<Sun>();
-  cascades_ = fit_shadow_cascades(sun != nullptr ? sun->direction : Sun{}.direction, bounds_, camera.view, camera.projection,
-                                  shadow_map_.size());
+  cascades_ = cached_cascades(fit_shadow_cascades(sun != nullptr ? sun->direction : Sun{}.direction, bounds_, camera.view,
+                                                  camera.projection, shadow_map_.size()),
+                              drawn_layers_);
   for (int k = 0; k < shadow_cascade_count; ++k) {
     const auto ki = static_cast<std::size_t>(k);
     if (cascades_.layer[ki] != k) continue;  // this cascade reads the site's layer

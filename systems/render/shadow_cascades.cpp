@@ -98,12 +98,27 @@ ShadowCascades fit_shadow_cascades(glm::vec3 sun_direction, const SiteBounds& bo
     const float end = logarithmic_weight * near * std::pow(far / near, share) + (1.0f - logarithmic_weight) * (near + (far - near) * share);
     const auto ki = static_cast<std::size_t>(k);
     cascades.split[ki] = end;
-    const LightFrustum cascade = fit_cascade_frustum(site, slice_corners(rays, world_from_view, start, end), map_size);
+    const std::array<glm::vec3, 8> corners = slice_corners(rays, world_from_view, start, end);
+    cascades.part[ki] = bounding_sphere(corners);
+    const LightFrustum cascade = fit_cascade_frustum(site, corners, map_size, cascade_guard);
     if (cascade.texel_size <= finer_enough * site.texel_size) {
       cascades.frusta[ki] = cascade;
       cascades.layer[ki] = k;
     }
     start = end;
+  }
+  return cascades;
+}
+
+ShadowCascades cached_cascades(const ShadowCascades& fitted, const std::array<std::optional<LightFrustum>, shadow_cascade_count>& drawn) {
+  ShadowCascades cascades = fitted;
+  for (std::size_t k = 0; k + 1 < cascades.frusta.size(); ++k) {
+    if (cascades.layer[k] != static_cast<int>(k) || !drawn[k]) continue;
+    const LightFrustum& held = *drawn[k];
+    const LightFrustum& wanted = fitted.frusta[k];
+    if (held.view == wanted.view && held.texel_size == wanted.texel_size && held.depth_near == wanted.depth_near &&
+        held.depth_far == wanted.depth_far && window_holds(held, fitted.part[k]))
+      cascades.frusta[k] = held;
   }
   return cascades;
 }

@@ -125,14 +125,18 @@ TEST_F(SiteShadows, MovingTheCameraRedrawsOnlyTheCascadesThatFollowIt) {
   EXPECT_EQ(renderer.last_frame().shadow_layers, 3);
   renderer.render(world, width, height, options);
   EXPECT_EQ(renderer.last_frame().shadow_layers, 0) << "nothing moved";
-  PresentationCamera walked;
-  walked.position = large.viewpoints[0].position + glm::vec3(3.0f, 0.0f, -2.0f);
-  walked.orientation = large.viewpoints[0].orientation;
-  walked.yfov = large.viewpoints[0].yfov;
+  PresentationCamera camera;
+  camera.orientation = large.viewpoints[0].orientation;
+  camera.yfov = large.viewpoints[0].yfov;
+  camera.position = large.viewpoints[0].position + glm::vec3(0.6f, 0.0f, -0.4f);
   options.viewpoint.reset();
-  options.camera = walked;
+  options.camera = camera;
   renderer.render(world, width, height, options);
-  EXPECT_GE(renderer.last_frame().shadow_layers, 1);
+  EXPECT_EQ(renderer.last_frame().shadow_layers, 0) << "a step stays within the cascades' guard band";
+  camera.position = large.viewpoints[0].position + glm::vec3(40.0f, 0.0f, -30.0f);
+  options.camera = camera;
+  renderer.render(world, width, height, options);
+  EXPECT_GE(renderer.last_frame().shadow_layers, 1) << "fifty metres on, the nearest cascade is drawn again";
   EXPECT_LE(renderer.last_frame().shadow_layers, 2) << "the site's cascade does not follow the camera";
 }
 

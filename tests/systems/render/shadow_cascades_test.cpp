@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -70,6 +71,24 @@ TEST(ShadowCascades, TurningKeepsTheSizeAndWalkingMovesInWholeTexels) {
       EXPECT_NEAR(moved, std::round(moved), 0.02f) << "cascade " << k << " axis " << axis;
     }
   }
+}
+
+TEST(ShadowCascades, WhatWasDrawnIsKeptWhileItsWindowStillHoldsThePart) {
+  const ShadowCascades first = fit_shadow_cascades(afternoon_sun, large_site, street_view({0, 2, 0}, {100, 2, 30}), lens, map_size);
+  std::array<std::optional<LightFrustum>, shadow_cascade_count> drawn;
+  for (std::size_t k = 0; k < drawn.size(); ++k) drawn[k] = first.frusta[k];
+  const ShadowCascades step =
+      fit_shadow_cascades(afternoon_sun, large_site, street_view({1.0f, 2, 0.5f}, {101, 2, 30.5f}), lens, map_size);
+  EXPECT_NE(step.frusta[0], first.frusta[0]) << "fitted anew, the window would move";
+  const ShadowCascades kept = cached_cascades(step, drawn);
+  EXPECT_EQ(kept.frusta[0], first.frusta[0]);
+  EXPECT_EQ(kept.frusta[1], first.frusta[1]);
+  EXPECT_TRUE(window_holds(kept.frusta[0], step.part[0]));
+  const ShadowCascades far_on =
+      fit_shadow_cascades(afternoon_sun, large_site, street_view({60, 2, 40}, {160, 2, 70}), lens, map_size);
+  EXPECT_EQ(cached_cascades(far_on, drawn).frusta[0], far_on.frusta[0]) << "out of the guard band: drawn again";
+  drawn[0].reset();
+  EXPECT_EQ(cached_cascades(step, drawn).frusta[0], step.frusta[0]) << "a layer holding nothing is drawn";
 }
 
 TEST(ShadowCascades, ACameraLookingAwayFromTheSiteReadsTheSitesMapOnly) {
