@@ -60,8 +60,11 @@ LightFrustum fit_light_frustum(glm::vec3 sun_direction, const SiteBounds& bounds
   const float cx = std::round(0.5f * (caster_min.x + caster_max.x) / f.texel_size) * f.texel_size;
   const float cy = std::round(0.5f * (caster_min.y + caster_max.y) / f.texel_size) * f.texel_size;
   // View space looks down -z: the nearest point has the largest z.
-  f.depth_near = -light_max.z - depth_margin;
-  f.depth_far = -light_min.z + depth_margin;
+  // In coarse steps too, so that a building deforming a little leaves the range, and with it the
+  // near cascades, as they were.
+  const float depth_step = quantized_side(light_max.z - light_min.z + 2.0f * depth_margin) / 16.0f;
+  f.depth_near = std::floor((-light_max.z - depth_margin) / depth_step) * depth_step;
+  f.depth_far = std::ceil((-light_min.z + depth_margin) / depth_step) * depth_step;
   f.projection = glm::ortho(cx - half, cx + half, cy - half, cy + half, f.depth_near, f.depth_far);
   f.view_projection = f.projection * f.view;
   return f;

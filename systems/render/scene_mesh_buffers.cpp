@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -31,7 +32,7 @@ struct Bounds {
   glm::vec3 half_size{0.0f};
 };
 
-Bounds bounds_of(const std::vector<glm::vec3>& positions) {
+Bounds bounds_of(std::span<const glm::vec3> positions) {
   if (positions.empty()) return {};
   glm::vec3 lo = positions.front();
   glm::vec3 hi = lo;
@@ -51,22 +52,36 @@ bool SceneMeshBuffers::update(const ecs::World& world) {
   bool changed = previous.size() != count;
   std::vector<std::unique_ptr<Mesh>> next;
   next.reserve(count);
+  changed_box_ = {};
+  const auto note_changed = [&](const Mesh& mesh) {
+    changed_box_.lo = glm::min(changed_box_.lo, mesh.centre - mesh.half_size);
+    changed_box_.hi = glm::max(changed_box_.hi, mesh.centre + mesh.half_size);
+    changed_box_.empty = false;
+  };
   for (std::uint32_t pos = 0; pos < count; ++pos) {
     const ecs::Entity entity = pool->entities()[pos];
     const SceneMesh& scene_mesh = pool->read_at(pos);
     const auto found = previous.find(entity);
     if (found == previous.end()) {
       next.push_back(make_mesh(world, entity, scene_mesh));
+      note_changed(*next.back());
       changed = true;
       continue;
     }
     std::unique_ptr<Mesh> mesh = std::move(found->second);
+    previous.erase(found);
     const DeformedMesh* deformed = world.find_read<DeformedMesh>(entity);
     if ((deformed != nullptr) != mesh->deformed || (deformed != nullptr && deformed->revision != mesh->revision)) {
+      note_changed(*mesh);  // where it was
       upload_vertices(world, scene_mesh, *mesh);
+      note_changed(*mesh);  // and where it is
       changed = true;
     }
     next.push_back(std::move(mesh));
+  }
+  for (const auto& [entity, gone] : previous) {
+    note_changed(*gone);
+    changed = true;
   }
   meshes_ = std::move(next);
   return changed;
@@ -82,9 +97,6 @@ std::unique_ptr<SceneMeshBuffers::Mesh> SceneMeshBuffers::make_mesh(const ecs::W
   auto mesh = std::make_unique<Mesh>(api_);
   mesh->entity = entity;
   mesh->parts = checked_parts(entity, scene_mesh);
-  const Bounds bounds = bounds_of(scene_mesh.positions);
-  mesh->centre = bounds.centre;
-  mesh->half_size = bounds.half_size;
   api_.BindVertexArray(mesh->array.id());
   api_.BindBuffer(GL_ARRAY_BUFFER, mesh->vertices.id());
   api_.EnableVertexAttribArray(0);
@@ -110,6 +122,9 @@ void SceneMeshBuffers::upload_vertices(const ecs::World& world, const SceneMesh&
   mesh.revision = mesh.deformed ? shown.deformed->revision : 0;
   staging_.clear();
   staging_.reserve(shown.positions.size() * 8);
+  const Bounds bounds = bounds_of(shown.positions);
+  mesh.centre = bounds.centre;
+  mesh.half_size = bounds.half_size;
   const bool has_uvs = scene_mesh.uvs.size() == shown.positions.size();
   for (std::size_t i = 0; i < shown.positions.size(); ++i) {
     const glm::vec3 p = shown.positions[i];

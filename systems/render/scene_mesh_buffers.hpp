@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -24,7 +25,7 @@ class SceneMeshBuffers {
     explicit Mesh(const gl::Api& api) : array(api), vertices(api), indices(api) {}
     ecs::Entity entity;
     std::vector<SurfacePart> parts;  // never empty: a SceneMesh without parts gets one white part
-    glm::vec3 centre{0.0f};          // of the rest geometry's bounds, to order the draws
+    glm::vec3 centre{0.0f};          // of the drawn (deformed or rest) geometry's bounds
     glm::vec3 half_size{0.0f};       // of those bounds
     bool deformed = false;
     std::uint32_t revision = 0;  // the DeformedMesh's, when `deformed`
@@ -40,6 +41,15 @@ class SceneMeshBuffers {
   bool update(const ecs::World& world);
 
   const std::vector<std::unique_ptr<Mesh>>& meshes() const { return meshes_; }
+
+  struct Box {
+    glm::vec3 lo{std::numeric_limits<float>::max()};
+    glm::vec3 hi{std::numeric_limits<float>::lowest()};
+    bool empty = true;
+  };
+  // Around what the last update() changed: meshes that came or went, and re-uploaded ones where
+  // they were and where they are now. A shadow map that sees none of it stays as it was.
+  const Box& changed_box() const { return changed_box_; }
   // Vertex uploads so far (a new mesh counts one), for tests of the re-upload rule.
   std::size_t upload_count() const { return upload_count_; }
 
@@ -51,6 +61,7 @@ class SceneMeshBuffers {
   std::vector<std::unique_ptr<Mesh>> meshes_;
   std::vector<float> staging_;  // reused between uploads
   std::size_t upload_count_ = 0;
+  Box changed_box_;
 };
 
 }  // namespace sks::render

@@ -46,13 +46,13 @@ void set_uv_transform(const gl::Api& api, GLint location, const SurfaceTexture& 
   api.UniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(translation * rotation * scale));
 }
 
-// Whether the mesh's bounds reach into the light's window (depth is not looked at: whatever lies
-// between the sun and the window casts into it).
-bool within_window(const SceneMeshBuffers::Mesh& mesh, const LightFrustum& frustum) {
+// Whether a box reaches into the light's window (depth is not looked at: whatever lies between
+// the sun and the window casts into it).
+bool within_window(glm::vec3 centre, glm::vec3 half_size, const LightFrustum& frustum) {
   glm::vec2 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
   for (int corner = 0; corner < 8; ++corner) {
     const glm::vec3 sign{(corner & 1) ? 1.0f : -1.0f, (corner & 2) ? 1.0f : -1.0f, (corner & 4) ? 1.0f : -1.0f};
-    const glm::vec4 p = frustum.view_projection * glm::vec4(mesh.centre + sign * mesh.half_size, 1.0f);
+    const glm::vec4 p = frustum.view_projection * glm::vec4(centre + sign * half_size, 1.0f);
     lo = glm::min(lo, glm::vec2(p.x, p.y));
     hi = glm::max(hi, glm::vec2(p.x, p.y));
   }
@@ -120,7 +120,7 @@ void SceneRenderer::render(const ecs::World& world, int framebuffer_width, int f
                            const SceneRenderOptions& options) {
   stats_ = {};
   if (framebuffer_width <= 0 || framebuffer_height <= 0) return;
-  if (update_geometry(world)) drawn_layers_.fill(std::nullopt);
+  if (update_geometry(world)) forget_layers_that_saw_the_change();
   const gfx::CanvasFit area = options.canvas ? gfx::fit_canvas(framebuffer_width, framebuffer_height)
                                              : gfx::CanvasFit{0, 0, framebuffer_width, framebuffer_height};
   const float aspect = static_cast<float>(area.width) / static_cast<float>(area.height);
@@ -150,6 +150,12 @@ bool SceneRenderer::update_geometry(const ecs::World& world) {
     ground_.colour *= glm::vec3(textures_.mean_colour(ground_.texture));
   }
   return meshes_changed;
+}
+
+void SceneRenderer::forget_layers_that_saw_the_change() {
+  const SceneMeshBuffers::Box& box = meshes_.changed_box();
+  for (std::optional<LightFrustum>& layer : drawn_layers_)
+    if (layer && (box.empty || within_window(0.5f * (box.lo + box.hi), 0.5f * (box.hi - box.lo), *layer))) layer.reset();
 }
 
 void SceneRenderer::update_shadow_maps(const ecs::World& world, const SceneCamera& camera) {
@@ -199,7 +205,7 @@ void SceneRenderer::draw_shadow_layer(int layer, const LightFrustum& frustum) {
 void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const LightFrustum& frustum,
                                       const ShadowUniforms* cutout) {
   for (const PartDraw& draw : draws) {
-    if (!within_window(*draw.mesh, frustum)) continue;
+    if (!within_window(draw.mesh->centre, draw.mesh->half_size, frustum)) continue;
     const SurfaceMaterial& m = draw.part->material;
     // Cut-outs and glass are thin sheets (leaf cards, panes) with no back to cast from.
     if (m.double_sided || cutout != nullptr) api_.Disable(GL_CULL_FACE);

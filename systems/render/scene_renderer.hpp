@@ -108,6 +108,8 @@ class SceneRenderer {
 
   // Uploads what changed; true when the shadow maps must be rendered again.
   bool update_geometry(const ecs::World& world);
+  // After a mesh changed: the layers whose window saw it are to be drawn again.
+  void forget_layers_that_saw_the_change();
   // Fits the cascades to the camera and renders those whose frustum moved.
   void update_shadow_maps(const ecs::World& world, const SceneCamera& camera);
   void draw_shadow_layer(int layer, const LightFrustum& frustum);

@@ -53,6 +53,33 @@ TEST_F(SceneMeshUploads, AMeshThatGoesIsDropped) {
   EXPECT_TRUE(buffers_.meshes().empty());
 }
 
+TEST_F(SceneMeshUploads, TheChangedBoxHoldsWhereAMeshWasAndIsAndItsBoundsFollowItsDeformation) {
+  const ecs::Entity a = world_.create();
+  world_.emplace<SceneMesh>(a, triangle());
+  SceneMesh far_mesh = triangle();
+  for (glm::vec3& p : far_mesh.positions) p += glm::vec3(100, 0, 0);
+  const ecs::Entity far = world_.create();
+  world_.emplace<SceneMesh>(far, far_mesh);
+  buffers_.update(world_);
+  EXPECT_EQ(buffers_.changed_box().hi.x, 101.0f) << "both came";
+  buffers_.update(world_);
+  EXPECT_TRUE(buffers_.changed_box().empty) << "nothing changed";
+
+  DeformedMesh stretched{triangle().positions, triangle().normals, 1};
+  stretched.positions[2].y = 8.0f;
+  world_.emplace<DeformedMesh>(a, stretched);
+  EXPECT_TRUE(buffers_.update(world_));
+  const SceneMeshBuffers::Box& box = buffers_.changed_box();
+  EXPECT_FALSE(box.empty);
+  EXPECT_EQ(box.lo, glm::vec3(0, 0, 0));
+  EXPECT_EQ(box.hi, glm::vec3(1, 8, 0)) << "the rest shape and the stretched one, not the far mesh";
+  EXPECT_EQ(buffers_.meshes()[0]->centre.y + buffers_.meshes()[0]->half_size.y, 8.0f) << "bounds of what is drawn";
+
+  world_.destroy(far);
+  buffers_.update(world_);
+  EXPECT_EQ(buffers_.changed_box().lo.x, 100.0f) << "where the mesh that went was";
+}
+
 TEST_F(SceneMeshUploads, AnIndexPastTheVerticesIsAProgrammingError) {
   SceneMesh bad = triangle();
   bad.indices[2] = 3;

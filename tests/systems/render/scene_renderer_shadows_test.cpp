@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "components/building.hpp"
 #include "components/presentation_camera.hpp"
 #include "components/sun.hpp"
 #include "engine/platform/headless_context.hpp"
@@ -138,6 +140,23 @@ TEST_F(SiteShadows, MovingTheCameraRedrawsOnlyTheCascadesThatFollowIt) {
   renderer.render(world, width, height, options);
   EXPECT_GE(renderer.last_frame().shadow_layers, 1) << "fifty metres on, the nearest cascade is drawn again";
   EXPECT_LE(renderer.last_frame().shadow_layers, 2) << "the site's cascade does not follow the camera";
+}
+
+TEST_F(SiteShadows, AChangeFarFromTheCameraRedrawsOnlyTheSitesCascade) {
+  ecs::World world;
+  game::add_scene_to_world(world, site(40));
+  std::vector<ecs::Entity> buildings;
+  world.view<const Building>().each([&](ecs::Entity e, const Building&) { buildings.push_back(e); });
+  SceneRenderer renderer(context_.gl());
+  SceneRenderOptions options;
+  options.viewpoint = 0u;
+  renderer.render(world, width, height, options);
+  world.destroy(buildings.back());  // a tower a kilometre away
+  renderer.render(world, width, height, options);
+  EXPECT_EQ(renderer.last_frame().shadow_layers, 1);
+  world.destroy(buildings.front());  // the post beside the camera
+  renderer.render(world, width, height, options);
+  EXPECT_EQ(renderer.last_frame().shadow_layers, 3);
 }
 
 }  // namespace
