@@ -1,12 +1,12 @@
 #pragma once
-// Draws the presentation site: a shadow pass from the sun into a depth map fitted to the site,
-// then the lit pass (each part in its material: base colour and texture, emission, cut-out and
-// see-through alpha, one or both sides; sun with PCF shadows on everything, ground included; a
-// sky term; the selected building tinted with a rim), gamma-correct, into the current
-// framebuffer. Reads the World, never writes it; the same World and size give the same pixels
-// every time. Meshes are uploaded once and again only when their DeformedMesh changes, textures
-// once per image; the shadow map is rendered again only when the drawn geometry or the sun
-// changes.
+// Draws the presentation site: shadow passes from the sun into three cascades (two fitted to the
+// nearest parts of the view, one to the whole site: systems/render/shadow_cascades.hpp), then the
+// lit pass (each part in its material: base colour and texture, emission, cut-out and see-through
+// alpha, one or both sides; sun with PCF shadows on everything, ground included; a sky term; the
+// selected building tinted with a rim), gamma-correct, into the current framebuffer. Reads the
+// World, never writes it; the same World, size and camera give the same pixels every time. Meshes
+// are uploaded once and again only when their DeformedMesh changes, textures once per image; a
+// cascade is rendered again only when its frustum moved or a mesh changed within its window.
 
 #include <array>
 #include <cstddef>

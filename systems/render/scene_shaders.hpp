@@ -142,7 +142,7 @@ void main() {
 // Shadow lookups move the receiver along its normal by about a texel, more where the sun grazes
 // it (normal-offset shadows, worked out per vertex), and compare a texel closer to the light: together with the shadow
 // pass's slope-scaled polygon offset this keeps lit faces free of acne without detaching shadows.
-// Each sampler2DShadow tap is a hardware 2x2 comparison, so four taps half a texel apart weigh a
+// Each sampler2DArrayShadow tap is a hardware 2x2 comparison, so four taps half a texel apart weigh a
 // 3x3 footprint 1-2-1 in each axis: edges soften over about 1.5 texels at under half the taps.
 // Textures are stored as plain RGBA8 and their sRGB decoded here, after filtering (a cubic
 // within 0.3 % of the curve): llvmpipe's sRGB sampling cost more than a sixth of a frame.
