@@ -264,7 +264,7 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
   api_.ActiveTexture(GL_TEXTURE0);
   api_.BindTexture(GL_TEXTURE_2D_ARRAY, shadow_map_.texture());
 
-  const SurfaceDraws draws = surface_draws(meshes_.meshes(), camera.position);
+  const SurfaceDraws draws = surface_draws(meshes_.meshes(), camera.position, &frame.view_projection);
   ++frame_serial_;
   current_lit_ = nullptr;
   draw_lit_parts(world, draws.opaque, frame, false);

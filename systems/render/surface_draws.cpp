@@ -32,9 +32,27 @@ void near_to_far_then_ground_cover(std::vector<PartDraw>& draws, glm::vec3 camer
 
 }  // namespace
 
-SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::Mesh>>& meshes, glm::vec3 camera) {
+bool may_be_seen(glm::vec3 centre, glm::vec3 half_size, const glm::mat4& view_projection) {
+  // Clip space: a point is inside when -w <= x, y, z <= w. Count, per plane, the corners beyond it.
+  int beyond[6] = {0, 0, 0, 0, 0, 0};
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 sign{(corner & 1) ? 1.0f : -1.0f, (corner & 2) ? 1.0f : -1.0f, (corner & 4) ? 1.0f : -1.0f};
+    const glm::vec4 p = view_projection * glm::vec4(centre + sign * half_size, 1.0f);
+    for (int axis = 0; axis < 3; ++axis) {
+      beyond[2 * axis] += p[axis] < -p.w ? 1 : 0;
+      beyond[2 * axis + 1] += p[axis] > p.w ? 1 : 0;
+    }
+  }
+  for (const int count : beyond)
+    if (count == 8) return false;
+  return true;
+}
+
+SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::Mesh>>& meshes, glm::vec3 camera,
+                           const glm::mat4* view_projection) {
   SurfaceDraws draws;
-  for (const auto& mesh : meshes)
+  for (const auto& mesh : meshes) {
+    if (view_projection != nullptr && !may_be_seen(mesh->centre, mesh->half_size, *view_projection)) continue;
     for (const SurfacePart& part : mesh->parts) {
       if (part.index_count == 0) continue;
       const PartDraw draw{mesh.get(), &part};
@@ -44,6 +62,7 @@ SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::M
         case SurfaceAlpha::blend: draws.see_through.push_back(draw); break;
       }
     }
+  }
   near_to_far_then_ground_cover(draws.opaque, camera);
   near_to_far_then_ground_cover(draws.cutout, camera);
   std::stable_sort(draws.see_through.begin(), draws.see_through.end(), [&](const PartDraw& a, const PartDraw& b) {

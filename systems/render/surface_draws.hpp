@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "systems/render/scene_mesh_buffers.hpp"
@@ -27,7 +28,12 @@ struct SurfaceDraws {
   std::vector<PartDraw> see_through;  // back to front from `camera`
 };
 
-// Ties in distance keep the meshes' order, so the same World gives the same picture.
-SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::Mesh>>& meshes, glm::vec3 camera);
+// Ties in distance keep the meshes' order, so the same World gives the same picture. With
+// `view_projection`, meshes whose bounds lie wholly outside that view are left out.
+SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::Mesh>>& meshes, glm::vec3 camera,
+                           const glm::mat4* view_projection = nullptr);
+
+// False when the box is wholly beyond one plane of the view (it may still be outside when true).
+bool may_be_seen(glm::vec3 centre, glm::vec3 half_size, const glm::mat4& view_projection);
 
 }  // namespace sks::render

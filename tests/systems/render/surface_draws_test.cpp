@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "engine/platform/headless_context.hpp"
 
 namespace sks::render {
@@ -70,6 +72,26 @@ TEST(SurfaceDraws, OpaquePartsGoNearToFarAndFlatGroundCoverLastInItsOwnOrder) {
   const SurfaceDraws from_the_other_side = surface_draws(meshes, glm::vec3(200, 20, 5));
   EXPECT_EQ(from_the_other_side.opaque[0].mesh, meshes[1].get());
   EXPECT_EQ(from_the_other_side.opaque[3].mesh, meshes[0].get());
+}
+
+TEST(SurfaceDraws, WithAViewMeshesWhollyOutsideItAreLeftOut) {
+  platform::HeadlessContext context({16, 16});
+  SceneMeshBuffers buffers(context.gl());
+  ecs::World world;
+  world.emplace<SceneMesh>(world.create(), box({-100, 0, -100}, {100, 0.2f, 100}));  // ground under the eye
+  world.emplace<SceneMesh>(world.create(), box({-5, 0, -60}, {5, 30, -50}));          // ahead
+  world.emplace<SceneMesh>(world.create(), box({-5, 0, 50}, {5, 30, 60}));            // behind
+  world.emplace<SceneMesh>(world.create(), box({80, 0, -60}, {90, 30, -50}));         // far off to the side
+  world.emplace<SceneMesh>(world.create(), box({-2, 0, -3000}, {2, 10, -2990}));      // past the far plane
+  buffers.update(world);
+  const glm::vec3 eye{0, 2, 0};
+  const glm::mat4 view_projection =
+      glm::perspective(0.8f, 16.0f / 9.0f, 0.5f, 2000.0f) * glm::lookAt(eye, glm::vec3(0, 2, -1), glm::vec3(0, 1, 0));
+  const SurfaceDraws seen = surface_draws(buffers.meshes(), eye, &view_projection);
+  ASSERT_EQ(seen.opaque.size(), 2u);
+  EXPECT_EQ(seen.opaque[0].mesh, buffers.meshes()[1].get());
+  EXPECT_EQ(seen.opaque[1].mesh, buffers.meshes()[0].get());
+  EXPECT_EQ(surface_draws(buffers.meshes(), eye).opaque.size(), 5u) << "without a view, everything";
 }
 
 TEST(SurfaceDraws, AMeshWithoutPartsIsOneOpaquePart) {
