@@ -46,14 +46,16 @@ struct SurfaceMaterial {
   SurfaceTexture base_color_texture;
   glm::vec3 emissive{0.0f};    // linear, times emissive_texture
   SurfaceTexture emissive_texture;
+  SurfaceTexture normal_texture;  // tangent space (glTF's: +x along u, +y up the image), not sRGB
+  float normal_scale = 1.0f;
   SurfaceAlpha alpha = SurfaceAlpha::opaque;
   float alpha_cutoff = 0.5f;   // SurfaceAlpha::mask only
   bool double_sided = false;
 
   static constexpr auto fields() {
     return std::make_tuple(&SurfaceMaterial::base_color, &SurfaceMaterial::base_color_texture, &SurfaceMaterial::emissive,
-                           &SurfaceMaterial::emissive_texture, &SurfaceMaterial::alpha, &SurfaceMaterial::alpha_cutoff,
-                           &SurfaceMaterial::double_sided);
+                           &SurfaceMaterial::emissive_texture, &SurfaceMaterial::normal_texture, &SurfaceMaterial::normal_scale,
+                           &SurfaceMaterial::alpha, &SurfaceMaterial::alpha_cutoff, &SurfaceMaterial::double_sided);
   }
 };
 

@@ -38,6 +38,8 @@ struct Material {
   TextureUse base_color_texture;
   glm::vec3 emissive{0.0f};  // emissiveFactor times KHR_materials_emissive_strength
   TextureUse emissive_texture;
+  TextureUse normal_texture;  // tangent-space normals, +x along TEXCOORD_0's u, +y up the image
+  float normal_scale = 1.0f;  // the normals' x and y scaled by it
   AlphaMode alpha_mode = AlphaMode::opaque;
   float alpha_cutoff = 0.5f;
   bool double_sided = false;

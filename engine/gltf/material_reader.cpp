@@ -110,6 +110,13 @@ Material read_material(const tinygltf::Model& model, const json& m, const std::s
   // Without a factor an emissive texture stays dark: glTF's default emissiveFactor is black.
   if (const json* info = member(m, "emissiveTexture"))
     out.emissive_texture = read_texture_use(model, *info, mp + "/emissiveTexture", file, warnings);
+  if (const json* info = member(m, "normalTexture")) {
+    out.normal_texture = read_texture_use(model, *info, mp + "/normalTexture", file, warnings);
+    if (const json* scale = member(*info, "scale")) {
+      if (!scale->is_number() || !std::isfinite(scale->get<double>())) fail(file, mp + "/normalTexture/scale", "must be a finite number");
+      out.normal_scale = static_cast<float>(scale->get<double>());
+    }
+  }
   if (const json* extensions = member(m, "extensions"))
     if (const json* strength = member(*extensions, "KHR_materials_emissive_strength"))
       if (const json* value = member(*strength, "emissiveStrength")) {

@@ -116,6 +116,7 @@ std::vector<std::string> image_faults(const PresentationScene& scene, std::size_
     for (const SurfacePart& part : mesh.parts) {
       check(part.material.base_color_texture);
       check(part.material.emissive_texture);
+      check(part.material.normal_texture);
     }
   };
   for (const SceneBuilding& b : scene.buildings) check_mesh(b.mesh);

@@ -58,6 +58,8 @@ SceneMaterials::SceneMaterials(const gltf::Scene& scene, const std::string& file
     out.base_color_texture = surface_texture(m.base_color_texture, images);
     out.emissive = m.emissive;
     out.emissive_texture = surface_texture(m.emissive_texture, images);
+    out.normal_texture = surface_texture(m.normal_texture, images);
+    out.normal_scale = m.normal_scale;
     out.alpha = surface_alpha(m.alpha_mode);
     out.alpha_cutoff = m.alpha_cutoff;
     out.double_sided = m.double_sided;

@@ -15,6 +15,7 @@ std::string fragment_source(const LitVariant& v) {
   if (v.emissive_texture) source += "#define EMISSIVE_TEXTURE 1\n";
   if (v.highlight) source += "#define HIGHLIGHT 1\n";
   if (v.sketch) source += "#define SKETCH 1\n";
+  if (v.normal_texture) source += "#define NORMAL_TEXTURE 1\n";
   return source + shaders::lit_fragment;
 }
 
@@ -25,6 +26,7 @@ std::string program_name(const LitVariant& v) {
   if (v.emissive_texture) name += ", emission textured";
   if (v.highlight) name += ", highlighted";
   if (v.sketch) name += ", sketch";
+  if (v.normal_texture) name += ", normal mapped";
   return name;
 }
 
@@ -32,7 +34,7 @@ std::string program_name(const LitVariant& v) {
 
 std::uint32_t LitVariant::index() const {
   return (alpha_test ? 1u : 0u) | (base_texture ? 2u : 0u) | (emissive_texture ? 4u : 0u) | (highlight ? 8u : 0u) |
-         (sketch ? 16u : 0u);
+         (sketch ? 16u : 0u) | (normal_texture ? 32u : 0u);
 }
 
 // Uniforms that only some variants use are optional: -1 where a variant compiles them away.
@@ -55,6 +57,9 @@ LitUniforms::LitUniforms(const gfx::ShaderProgram& p)
       emissive(p.optional_uniform("u_emissive")),
       emissive_texture(p.optional_uniform("u_emissive_texture")),
       emissive_uv(p.optional_uniform("u_emissive_uv")),
+      normal_texture(p.optional_uniform("u_normal_texture")),
+      normal_uv(p.optional_uniform("u_normal_uv")),
+      normal_scale(p.optional_uniform("u_normal_scale")),
       alpha_cutoff(p.optional_uniform("u_alpha_cutoff")),
       double_sided(p.uniform("u_double_sided")),
       blend(p.uniform("u_blend")),

@@ -19,16 +19,17 @@ struct LitVariant {
   bool emissive_texture = false;
   bool highlight = false;         // the selected building's tint and rim
   bool sketch = false;            // the sketch style's paper and hatching
+  bool normal_texture = false;    // normals bent by a tangent-space normal map
 
   // 0 .. variant_count - 1, one per combination.
   std::uint32_t index() const;
-  inline static constexpr std::uint32_t variant_count = 32;
+  inline static constexpr std::uint32_t variant_count = 64;
 };
 
 struct LitUniforms {
   explicit LitUniforms(const gfx::ShaderProgram& program);
   GLint view_projection, shadow_map, light, shadow_texel, shadow_layer, shadow_bias, shadow_step, shadows, to_sun, sun, sky, ground, base_colour,
-      base_texture, base_uv, emissive, emissive_texture, emissive_uv, alpha_cutoff, double_sided, blend, camera, highlight,
+      base_texture, base_uv, emissive, emissive_texture, emissive_uv, normal_texture, normal_uv, normal_scale, alpha_cutoff, double_sided, blend, camera, highlight,
       highlight_colour, haze, haze_distance, linear, paper, ink;
 };
 

@@ -285,7 +285,7 @@ void SceneRenderer::draw_lit(const ecs::World& world, int width, int height, con
     api_.Disable(GL_CULL_FACE);
     api_.BindVertexArray(0);
   }
-  for (GLenum unit : {GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
+  for (GLenum unit : {GL_TEXTURE3, GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
     api_.ActiveTexture(unit);
     api_.BindTexture(GL_TEXTURE_2D, 0);
   }
@@ -304,6 +304,7 @@ const LitUniforms& SceneRenderer::use_lit_variant(const LitVariant& variant, con
   api_.Uniform1i(u.shadow_map, 0);
   api_.Uniform1i(u.base_texture, 1);
   api_.Uniform1i(u.emissive_texture, 2);
+  api_.Uniform1i(u.normal_texture, 3);
   api_.Uniform1i(u.shadows, frame.shadows ? 1 : 0);
   api_.Uniform1i(u.linear, frame.linear ? 1 : 0);
   set(api_, u.view_projection, frame.view_projection);
@@ -341,6 +342,7 @@ void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<Pa
     const SurfaceMaterial& m = draw.part->material;
     const GLuint base = textures_.texture(m.base_color_texture);
     const GLuint emissive = textures_.texture(m.emissive_texture);
+    const GLuint normals = textures_.texture(m.normal_texture);
     const float highlighted = highlight(world, draw.mesh->entity);
     LitVariant variant;
     variant.alpha_test = m.alpha == SurfaceAlpha::mask;
@@ -348,6 +350,7 @@ void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<Pa
     variant.sketch = frame.style == DrawingStyle::sketch;
     variant.emissive_texture = emissive != 0 && !variant.sketch;  // the sketch draws no light of its own
     variant.highlight = highlighted > 0.0f;
+    variant.normal_texture = normals != 0;
     const LitUniforms& u = use_lit_variant(variant, frame);
     if (m.double_sided) api_.Disable(GL_CULL_FACE);
     else api_.Enable(GL_CULL_FACE);
@@ -358,6 +361,10 @@ void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<Pa
     api_.ActiveTexture(GL_TEXTURE2);
     api_.BindTexture(GL_TEXTURE_2D, emissive);
     set_uv_transform(api_, u.emissive_uv, m.emissive_texture);
+    api_.ActiveTexture(GL_TEXTURE3);
+    api_.BindTexture(GL_TEXTURE_2D, normals);
+    set_uv_transform(api_, u.normal_uv, m.normal_texture);
+    api_.Uniform1f(u.normal_scale, m.normal_scale);
     set(api_, u.emissive, m.emissive);
     api_.Uniform1f(u.alpha_cutoff, m.alpha_cutoff);
     api_.Uniform1i(u.double_sided, m.double_sided ? 1 : 0);

@@ -6,7 +6,7 @@
 // emission, haze by distance, the selection's tint and rim) that writes sRGB, since the default
 // framebuffers we draw into are not sRGB-capable. The lit pass is built in variants
 // (systems/render/lit_programs.hpp) by the defines ALPHA_TEST, BASE_TEXTURE, EMISSIVE_TEXTURE,
-// HIGHLIGHT and SKETCH rather than branching on uniforms: llvmpipe runs both sides of every
+// HIGHLIGHT, SKETCH and NORMAL_TEXTURE rather than branching on uniforms: llvmpipe runs both sides of every
 // branch, texture fetches included, and a shader that may discard loses the early depth test.
 
 namespace sks::render::shaders {
@@ -169,6 +169,9 @@ uniform mat3 u_base_uv;           // each texture's coordinates moved as KHR_tex
 uniform vec3 u_emissive;
 uniform sampler2D u_emissive_texture;
 uniform mat3 u_emissive_uv;
+uniform sampler2D u_normal_texture; // tangent space, linear
+uniform mat3 u_normal_uv;
+uniform float u_normal_scale;
 uniform float u_alpha_cutoff;
 uniform int u_double_sided;       // back faces are lit as seen, their normal turned toward the eye
 uniform int u_blend;              // see-through (BLEND): alpha out for blending; otherwise opaque
@@ -224,6 +227,26 @@ vec3 srgb(vec3 c) {
   return mix(12.92 * c, 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, step(vec3(0.0031308), c));
 }
 
+#ifdef NORMAL_TEXTURE
+// The surface normal bent by the normal map, in a tangent frame from the screen-space derivatives
+// of position and texture coordinates (glTF files often carry no tangents): the tangent runs
+// along u, the bitangent is normal x tangent, as glTF's tangent space has it.
+vec3 mapped_normal(vec3 n) {
+  vec2 uv = (u_normal_uv * vec3(v_uv, 1.0)).xy;
+  vec3 dp1 = dFdx(v_world), dp2 = dFdy(v_world);
+  vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
+  float det = duv1.x * duv2.y - duv2.x * duv1.y;
+  vec3 t = (duv2.y * dp1 - duv1.y * dp2) * (det < 0.0 ? -1.0 : 1.0);
+  t -= n * dot(n, t);
+  if (dot(t, t) < 1e-20) return n;  // no texture coordinates to follow
+  t = normalize(t);
+  vec3 b = cross(n, t);
+  vec3 m = texture(u_normal_texture, uv).xyz * 2.0 - 1.0;
+  m.xy *= u_normal_scale;
+  return normalize(mat3(t, b, n) * m);
+}
+#endif
+
 vec4 decoded(vec4 texel) { return vec4(texel.rgb * (texel.rgb * (texel.rgb * 0.305306011 + 0.682171111) + 0.012522878), texel.a); }
 
 void main() {
@@ -236,6 +259,9 @@ void main() {
 #endif
   vec3 n = normalize(v_normal);
   if (u_double_sided != 0 && !gl_FrontFacing) n = -n;
+#ifdef NORMAL_TEXTURE
+  n = mapped_normal(n);
+#endif
   float n_dot_l = max(dot(n, u_to_sun), 0.0);
   float shadow = n_dot_l > 0.0 ? lit_fraction() : 0.0;
   vec3 ambient = mix(u_ground, u_sky, 0.5 + 0.5 * n.y);

@@ -27,6 +27,7 @@ void strip_textures(game::PresentationScene& scene) {
     for (SurfacePart& part : mesh.parts) {
       part.material.base_color_texture = {};
       part.material.emissive_texture = {};
+      part.material.normal_texture = {};
       part.material.emissive = glm::vec3(0.0f);
     }
   };

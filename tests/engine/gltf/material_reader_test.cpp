@@ -97,6 +97,18 @@ TEST_F(MaterialReaderTest, ReadsATextureTransform) {
                                     "must be a finite number");
 }
 
+TEST_F(MaterialReaderTest, ReadsTheNormalTextureAndItsScale) {
+  json doc = test::textured_quad_gltf(some_bytes);
+  doc["materials"][0]["normalTexture"] = {{"index", 0}, {"scale", 0.5}};
+  Material material = load(doc).materials[0];
+  EXPECT_EQ(material.normal_texture.image, 0);
+  EXPECT_FLOAT_EQ(material.normal_scale, 0.5f);
+  doc["materials"][0]["normalTexture"].erase("scale");
+  EXPECT_FLOAT_EQ(load(doc).materials[0].normal_scale, 1.0f) << "glTF's default";
+  doc["materials"][0]["normalTexture"]["index"] = 4;
+  EXPECT_EQ(error_of(doc), file() + ": /materials/0/normalTexture/index: texture 4 does not exist");
+}
+
 TEST_F(MaterialReaderTest, PrimitivesWithTheirOwnMaterialsMakeParts) {
   json doc = test::textured_quad_gltf(some_bytes);
   json second = doc["meshes"][0]["primitives"][0];

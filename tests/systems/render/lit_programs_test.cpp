@@ -16,6 +16,7 @@ LitVariant variant_of(std::uint32_t bits) {
   v.emissive_texture = (bits & 4u) != 0;
   v.highlight = (bits & 8u) != 0;
   v.sketch = (bits & 16u) != 0;
+  v.normal_texture = (bits & 32u) != 0;
   return v;
 }
 
@@ -35,6 +36,7 @@ TEST(LitPrograms, EveryVariantBuildsAndHasItsOwnProgram) {
     EXPECT_EQ(program.uniforms.alpha_cutoff != -1, v.alpha_test) << program.name;
     EXPECT_EQ(program.uniforms.highlight != -1, v.highlight) << program.name;
     EXPECT_EQ(program.uniforms.paper != -1, v.sketch) << program.name;
+    EXPECT_EQ(program.uniforms.normal_texture != -1, v.normal_texture) << program.name;
   }
   EXPECT_EQ(ids.size(), LitVariant::variant_count);
   EXPECT_EQ(programs.built_count(), LitVariant::variant_count);

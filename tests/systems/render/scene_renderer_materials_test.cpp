@@ -1,11 +1,13 @@
 // The scene renderer's materials, pixel by pixel: base colour textures where the coordinates put
 // them, cut-outs that let the ground through and cast only where solid, see-through glass,
-// emission at night, one side or both, and a Khronos sample's own texture.
+// emission at night, one side or both, normal maps, and a Khronos sample's own texture.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -225,6 +227,35 @@ TEST_F(MaterialRendering, ASurfaceFacingAwayShowsOnlyWhenDoubleSided) {
   EXPECT_GT(at(culled, 0, 0)[1], at(culled, 0, 0)[0] + 60) << "a back face is not drawn";
   EXPECT_GT(at(shown, 0, 0)[0], at(shown, 0, 0)[1] + 60) << "a double-sided back face is";
   EXPECT_GT(at(shown, 0, 0)[0], 120) << "and lit as its side toward the sun";
+}
+
+// A square lit from low in the east (or the north) with a normal map of one tilt all over:
+// toward the sun it is brighter than flat, away from it darker; a flat map draws as no map.
+TEST_F(MaterialRendering, ANormalMapTurnsTheSurfaceTowardOrAwayFromTheSun) {
+  const auto square_with = [&](glm::vec3 to_sun, std::optional<glm::vec3> tilt) {
+    game::PresentationScene site = green_ground();
+    site.sun.direction = -glm::normalize(to_sun);
+    SurfaceMaterial paint = plain_material({0.6f, 0.6f, 0.6f, 1.0f});
+    if (tilt) {
+      const glm::vec3 n = glm::normalize(*tilt);
+      const auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround((v * 0.5f + 0.5f) * 255.0f)); };
+      const std::uint8_t c[4] = {byte(n.x), byte(n.y), byte(n.z), 255};
+      const std::uint8_t colours[4][4] = {{c[0], c[1], c[2], c[3]}, {c[0], c[1], c[2], c[3]}, {c[0], c[1], c[2], c[3]}, {c[0], c[1], c[2], c[3]}};
+      paint.normal_texture = texture_of(quadrant_png(colours));
+    }
+    site.buildings.push_back(building_of(test::square_mesh(10.0f, 1.0f), paint));
+    return static_cast<int>(at(render(site), 0, 0)[0]);
+  };
+  const glm::vec3 east_sun{1.0f, 0.8f, 0.0f};
+  const int flat = square_with(east_sun, std::nullopt);
+  EXPECT_NEAR(square_with(east_sun, glm::vec3(0, 0, 1)), flat, 3) << "a flat map is no map";
+  // Tangent space: +x along the texture's u (east here), +y up the image (north, -z here).
+  EXPECT_GT(square_with(east_sun, glm::vec3(0.6f, 0, 0.8f)), flat + 15) << "tilted toward the sun";
+  EXPECT_LT(square_with(east_sun, glm::vec3(-0.6f, 0, 0.8f)), flat - 15) << "tilted away";
+  const glm::vec3 north_sun{0.0f, 0.8f, -1.0f};
+  const int flat_north = square_with(north_sun, std::nullopt);
+  EXPECT_GT(square_with(north_sun, glm::vec3(0, 0.6f, 0.8f)), flat_north + 15) << "+y of the map is up the image: north";
+  EXPECT_LT(square_with(north_sun, glm::vec3(0, -0.6f, 0.8f)), flat_north - 15);
 }
 
 // BoxTextured's faces carry the Cesium logo: blue sky, green hills, grey ground, where an
