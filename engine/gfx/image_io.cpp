@@ -91,7 +91,6 @@ OpenedImage open_image(const std::filesystem::path& path) {
 constexpr int max_decoded_side = 16384;
 constexpr long long max_decoded_pixels = 8192LL * 8192LL;  // 256 MiB of RGBA8
 
-
 bool starts_with(std::span<const std::uint8_t> bytes, std::string_view magic, std::size_t at = 0) {
   if (bytes.size() < at + magic.size()) return false;
   for (std::size_t i = 0; i < magic.size(); ++i)

@@ -8,9 +8,4 @@ bool is_software_renderer(std::string_view gl_renderer) {
   return false;
 }
 
-bool is_software_renderer(const gl::Api& api) {
-  const auto* text = reinterpret_cast<const char*>(api.GetString(GL_RENDERER));
-  return text != nullptr && is_software_renderer(std::string_view(text));
-}
-
 }  // namespace sks::gfx

@@ -1,5 +1,6 @@
 #include "systems/render/lit_programs.hpp"
 
+#include <iterator>
 #include <utility>
 
 #include "systems/render/scene_shaders.hpp"
@@ -8,33 +9,44 @@ namespace sks::render {
 
 namespace {
 
+// Each feature a variant may have: its flag, the define that compiles it in, and its words in the
+// program's name. Feature i is bit i of LitVariant::index().
+struct Feature {
+  bool LitVariant::*flag;
+  const char* define;
+  const char* name;
+};
+constexpr Feature features[] = {
+    {&LitVariant::alpha_test, "ALPHA_TEST", "cut-out"},
+    {&LitVariant::base_texture, "BASE_TEXTURE", "textured"},
+    {&LitVariant::emissive_texture, "EMISSIVE_TEXTURE", "emission textured"},
+    {&LitVariant::highlight, "HIGHLIGHT", "highlighted"},
+    {&LitVariant::sketch, "SKETCH", "sketch"},
+    {&LitVariant::normal_texture, "NORMAL_TEXTURE", "normal mapped"},
+};
+static_assert(std::size(features) <= 32 && (1u << std::size(features)) == LitVariant::variant_count);
+
 std::string fragment_source(const LitVariant& v) {
   std::string source = "#version 330 core\n";
-  if (v.alpha_test) source += "#define ALPHA_TEST 1\n";
-  if (v.base_texture) source += "#define BASE_TEXTURE 1\n";
-  if (v.emissive_texture) source += "#define EMISSIVE_TEXTURE 1\n";
-  if (v.highlight) source += "#define HIGHLIGHT 1\n";
-  if (v.sketch) source += "#define SKETCH 1\n";
-  if (v.normal_texture) source += "#define NORMAL_TEXTURE 1\n";
+  for (const Feature& f : features)
+    if (v.*f.flag) source += std::string("#define ") + f.define + " 1\n";
   return source + shaders::lit_fragment;
 }
 
 std::string program_name(const LitVariant& v) {
   std::string name = "scene lit pass";
-  if (v.alpha_test) name += ", cut-out";
-  if (v.base_texture) name += ", textured";
-  if (v.emissive_texture) name += ", emission textured";
-  if (v.highlight) name += ", highlighted";
-  if (v.sketch) name += ", sketch";
-  if (v.normal_texture) name += ", normal mapped";
+  for (const Feature& f : features)
+    if (v.*f.flag) name += std::string(", ") + f.name;
   return name;
 }
 
 }  // namespace
 
 std::uint32_t LitVariant::index() const {
-  return (alpha_test ? 1u : 0u) | (base_texture ? 2u : 0u) | (emissive_texture ? 4u : 0u) | (highlight ? 8u : 0u) |
-         (sketch ? 16u : 0u) | (normal_texture ? 32u : 0u);
+  std::uint32_t bits = 0;
+  for (std::size_t i = 0; i < std::size(features); ++i)
+    if (this->*features[i].flag) bits |= 1u << i;
+  return bits;
 }
 
 // Uniforms that only some variants use are optional: -1 where a variant compiles them away.

@@ -49,7 +49,7 @@ bool SceneMeshBuffers::update(const ecs::World& world) {
   const std::size_t count = pool != nullptr ? pool->size() : 0;
   std::map<ecs::Entity, std::unique_ptr<Mesh>> previous;
   for (std::unique_ptr<Mesh>& mesh : meshes_) previous.emplace(mesh->entity, std::move(mesh));
-  bool changed = previous.size() != count;
+  bool changed = false;  // set by a mesh that came, went or moved
   std::vector<std::unique_ptr<Mesh>> next;
   next.reserve(count);
   changed_box_ = {};

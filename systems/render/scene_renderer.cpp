@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -44,19 +43,6 @@ void set_uv_transform(const gl::Api& api, GLint location, const SurfaceTexture& 
   const glm::mat3 rotation(c, s, 0.0f, -s, c, 0.0f, 0.0f, 0.0f, 1.0f);
   const glm::mat3 scale(t.scale.x, 0.0f, 0.0f, 0.0f, t.scale.y, 0.0f, 0.0f, 0.0f, 1.0f);
   api.UniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(translation * rotation * scale));
-}
-
-// Whether a box reaches into the light's window (depth is not looked at: whatever lies between
-// the sun and the window casts into it).
-bool within_window(glm::vec3 centre, glm::vec3 half_size, const LightFrustum& frustum) {
-  glm::vec2 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 sign{(corner & 1) ? 1.0f : -1.0f, (corner & 2) ? 1.0f : -1.0f, (corner & 4) ? 1.0f : -1.0f};
-    const glm::vec4 p = frustum.view_projection * glm::vec4(centre + sign * half_size, 1.0f);
-    lo = glm::min(lo, glm::vec2(p.x, p.y));
-    hi = glm::max(hi, glm::vec2(p.x, p.y));
-  }
-  return hi.x >= -1.0f && lo.x <= 1.0f && hi.y >= -1.0f && lo.y <= 1.0f;
 }
 
 void draw_part(const gl::Api& api, const PartDraw& draw) {
@@ -155,7 +141,8 @@ bool SceneRenderer::update_geometry(const ecs::World& world) {
 void SceneRenderer::forget_layers_that_saw_the_change() {
   const SceneMeshBuffers::Box& box = meshes_.changed_box();
   for (std::optional<LightFrustum>& layer : drawn_layers_)
-    if (layer && (box.empty || within_window(0.5f * (box.lo + box.hi), 0.5f * (box.hi - box.lo), *layer))) layer.reset();
+    if (layer && (box.empty || may_be_seen(0.5f * (box.lo + box.hi), 0.5f * (box.hi - box.lo), layer->view_projection, false)))
+      layer.reset();
 }
 
 void SceneRenderer::update_shadow_maps(const ecs::World& world, const SceneCamera& camera) {
@@ -163,18 +150,19 @@ void SceneRenderer::update_shadow_maps(const ecs::World& world, const SceneCamer
   cascades_ = cached_cascades(fit_shadow_cascades(sun != nullptr ? sun->direction : Sun{}.direction, bounds_, camera.view,
                                                   camera.projection, shadow_map_.size()),
                               drawn_layers_);
+  std::optional<SurfaceDraws> draws;  // made when a layer is drawn
   for (int k = 0; k < shadow_cascade_count; ++k) {
     const auto ki = static_cast<std::size_t>(k);
     if (cascades_.layer[ki] != k) continue;  // this cascade reads the site's layer
     if (drawn_layers_[ki] && *drawn_layers_[ki] == cascades_.frusta[ki]) continue;
-    draw_shadow_layer(k, cascades_.frusta[ki]);
+    if (!draws) draws = surface_draws(meshes_.meshes(), camera.position);
+    draw_shadow_layer(k, cascades_.frusta[ki], *draws);
     drawn_layers_[ki] = cascades_.frusta[ki];
-    stats_.shadow_pass = true;
     ++stats_.shadow_layers;
   }
 }
 
-void SceneRenderer::draw_shadow_layer(int layer, const LightFrustum& frustum) {
+void SceneRenderer::draw_shadow_layer(int layer, const LightFrustum& frustum, const SurfaceDraws& draws) {
   shadow_map_.begin(layer);
   api_.Enable(GL_DEPTH_TEST);
   api_.DepthFunc(GL_LESS);
@@ -183,7 +171,6 @@ void SceneRenderer::draw_shadow_layer(int layer, const LightFrustum& frustum) {
   api_.CullFace(GL_FRONT);
   api_.Enable(GL_POLYGON_OFFSET_FILL);
   api_.PolygonOffset(shadow_slope_bias, shadow_constant_bias);
-  const SurfaceDraws draws = surface_draws(meshes_.meshes(), glm::vec3(0.0f));
   shadow_program_.use();
   set(api_, shadow_light_uniform_, frustum.view_projection);
   draw_shadow_parts(draws.opaque, frustum, nullptr);
@@ -205,7 +192,7 @@ void SceneRenderer::draw_shadow_layer(int layer, const LightFrustum& frustum) {
 void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const LightFrustum& frustum,
                                       const ShadowUniforms* cutout) {
   for (const PartDraw& draw : draws) {
-    if (!within_window(draw.mesh->centre, draw.mesh->half_size, frustum)) continue;
+    if (!may_be_seen(draw.mesh->centre, draw.mesh->half_size, frustum.view_projection, false)) continue;
     const SurfaceMaterial& m = draw.part->material;
     // Cut-outs and glass are thin sheets (leaf cards, panes) with no back to cast from.
     if (m.double_sided || cutout != nullptr) api_.Disable(GL_CULL_FACE);

@@ -50,8 +50,8 @@ struct SceneRenderOptions {
 };
 
 struct SceneFrameStats {
-  bool shadow_pass = false;  // a shadow cascade was rendered for this frame
-  int shadow_layers = 0;     // how many
+  int shadow_layers = 0;     // shadow cascades rendered for this frame
+  bool shadow_pass() const { return shadow_layers > 0; }
   std::size_t draws = 0;     // surface parts drawn in the lit pass (one per material of each mesh)
   DrawingStyle style = DrawingStyle::shaded;  // as drawn
   std::size_t line_draws = 0;  // meshes whose edges were drawn (outlined and sketch styles)
@@ -112,7 +112,7 @@ class SceneRenderer {
   void forget_layers_that_saw_the_change();
   // Fits the cascades to the camera and renders those whose frustum moved.
   void update_shadow_maps(const ecs::World& world, const SceneCamera& camera);
-  void draw_shadow_layer(int layer, const LightFrustum& frustum);
+  void draw_shadow_layer(int layer, const LightFrustum& frustum, const SurfaceDraws& draws);
   void draw_shadow_parts(const std::vector<PartDraw>& draws, const LightFrustum& frustum, const ShadowUniforms* cutout);
   void draw_lit(const ecs::World& world, int width, int height, const gfx::CanvasFit& area, const SceneCamera& camera,
                 const SceneRenderOptions& options);

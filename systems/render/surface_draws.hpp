@@ -34,6 +34,8 @@ SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::M
                            const glm::mat4* view_projection = nullptr);
 
 // False when the box is wholly beyond one plane of the view (it may still be outside when true).
-bool may_be_seen(glm::vec3 centre, glm::vec3 half_size, const glm::mat4& view_projection);
+// Without `test_depth` only the side planes count: a light's window, where whatever lies between
+// the sun and the window casts into it.
+bool may_be_seen(glm::vec3 centre, glm::vec3 half_size, const glm::mat4& view_projection, bool test_depth = true);
 
 }  // namespace sks::render

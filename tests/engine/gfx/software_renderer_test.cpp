@@ -18,7 +18,7 @@ TEST(SoftwareRenderer, TheCpuRasterisersAreKnownByTheirRendererString) {
 
 TEST(SoftwareRenderer, OsMesaIsOne) {
   platform::HeadlessContext context({8, 8});
-  EXPECT_TRUE(is_software_renderer(context.gl()));
+  EXPECT_TRUE(is_software_renderer(context.description())) << context.description();
 }
 
 }  // namespace

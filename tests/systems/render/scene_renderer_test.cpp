@@ -121,7 +121,7 @@ TEST_F(DemoSiteRendering, ShowsTheSiteUnderTheSky) {
   for (const game::SceneScenery& s : scene_->scenery) parts += s.mesh.parts.size();
   EXPECT_GT(parts, scene_->buildings.size() + scene_->scenery.size());
   EXPECT_EQ(renderer_.last_frame().draws, parts);
-  EXPECT_TRUE(renderer_.last_frame().shadow_pass);
+  EXPECT_TRUE(renderer_.last_frame().shadow_pass());
   // The sky fills the top rows; the site (not sky-coloured) a row below the horizon.
   const std::uint8_t* sky = image.pixel(width_ / 2, 2);
   EXPECT_GT(sky[2], sky[0]) << "blue sky";
@@ -176,7 +176,7 @@ TEST_F(DemoSiteRendering, TurningTheSunMovesTheShadows) {
   const gfx::Rgba8Image before = render();
   world_.singleton<Sun>().direction = glm::normalize(glm::vec3(0.5f, -0.6f, 0.3f));
   const gfx::Rgba8Image after = render();
-  EXPECT_TRUE(renderer_.last_frame().shadow_pass) << "a new sun needs a new shadow map";
+  EXPECT_TRUE(renderer_.last_frame().shadow_pass()) << "a new sun needs a new shadow map";
   EXPECT_GT(different_pixels(before, after, 8), width_ * height_ / 50);
 }
 
@@ -184,7 +184,7 @@ TEST_F(DemoSiteRendering, TheSelectedBuildingAndOnlyItChanges) {
   const gfx::Rgba8Image plain = render();
   world_.emplace<Selected>(building(0), Selected{0});
   const gfx::Rgba8Image selected = render();
-  EXPECT_FALSE(renderer_.last_frame().shadow_pass) << "selecting changes no geometry";
+  EXPECT_FALSE(renderer_.last_frame().shadow_pass()) << "selecting changes no geometry";
   // Only where the building is: everything outside its projected box is as it was.
   const game::SceneBuilding& b = scene_->buildings[0];
   int min_x = width_, min_y = height_, max_x = -1, max_y = -1;
@@ -220,12 +220,12 @@ TEST_F(DemoSiteRendering, ADeformedBuildingChangesItsSilhouetteAndIsUploadedOnce
   world_.emplace<DeformedMesh>(tower, deformed);
   const gfx::Rgba8Image stretched = render();
   EXPECT_EQ(renderer_.upload_count(), uploads + 1);
-  EXPECT_TRUE(renderer_.last_frame().shadow_pass);
+  EXPECT_TRUE(renderer_.last_frame().shadow_pass());
   EXPECT_GT(different_pixels(rest, stretched, 8), 50);
 
   const gfx::Rgba8Image again = render();
   EXPECT_EQ(renderer_.upload_count(), uploads + 1) << "the same revision is not uploaded again";
-  EXPECT_FALSE(renderer_.last_frame().shadow_pass) << "nor is the shadow map rendered again";
+  EXPECT_FALSE(renderer_.last_frame().shadow_pass()) << "nor is the shadow map rendered again";
   EXPECT_EQ(different_pixels(stretched, again), 0);
 
   world_.get<DeformedMesh>(tower) = DeformedMesh{mesh.positions, mesh.normals, 2};
