@@ -1,8 +1,15 @@
-# glTF 2.0 scene I/O through tinygltf (header-only; compiled once in tinygltf_implementation.cpp).
+# glTF 2.0 scene I/O: the file's JSON read into tinygltf's model types (header-only; compiled once
+# in tinygltf_implementation.cpp) by our own reader, which checks and places every fault.
 add_library(sketchstage_gltf STATIC
   tinygltf_implementation.cpp
   glb_container.cpp
   confined_files.cpp
+  data_uri.cpp
+  model_reader.cpp
+  data_use.cpp
+  buffer_loader.cpp
+  unread_checks.cpp
+  data_checks.cpp
   accessor_reader.cpp
   node_graph.cpp
   json_shape.cpp

@@ -1,5 +1,6 @@
 #include "engine/gltf/accessor_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -273,6 +274,72 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int access
       fail(file, ap, "index " + std::to_string(i) + " is " + std::to_string(indices[i]) + ", not below the vertex count " +
                          std::to_string(vertex_count));
   return indices;
+}
+
+}  // namespace sks::gltf
+
+namespace sks::gltf {
+
+namespace {
+
+// One component as a number: normalized integers mapped to 0..1 or -1..1 (glTF 3.11), others as stored.
+double component_value(const std::uint8_t* p, int type, bool normalized) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      const auto v = static_cast<std::int8_t>(*p);
+      return normalized ? std::max(v / 127.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? std::max(v / 32767.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? v / 65535.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    default: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<AccessorValues> read_values(const tinygltf::Model& model, int accessor, const std::string& file) {
+  const tinygltf::Accessor& a = find_accessor(model, accessor, "/accessors", file);
+  const std::size_t size = component_size(a.componentType);
+  const std::size_t components = component_count(a.type);
+  if (size == 0 || components == 0) return std::nullopt;
+  const auto holds_data = [&](int view) {
+    if (view < 0) return true;
+    const int buffer = static_cast<std::size_t>(view) < model.bufferViews.size() ? model.bufferViews[static_cast<std::size_t>(view)].buffer : -1;
+    return buffer >= 0 && static_cast<std::size_t>(buffer) < model.buffers.size() && !model.buffers[static_cast<std::size_t>(buffer)].data.empty();
+  };
+  if (!holds_data(a.bufferView) || (a.sparse.isSparse && (!holds_data(a.sparse.indices.bufferView) || !holds_data(a.sparse.values.bufferView))))
+    return std::nullopt;
+  AccessorValues out;
+  out.components = components;
+  out.values.assign(a.count * components, 0.0);
+  const std::size_t element = size * components;
+  const auto read = [&](std::size_t i, const std::uint8_t* bytes) {
+    for (std::size_t c = 0; c < components; ++c) out.values[i * components + c] = component_value(bytes + c * size, a.componentType, a.normalized);
+  };
+  if (a.bufferView >= 0) {
+    const Run run = checked_run(model, a.bufferView, a.byteOffset, a.count, element, size, true, accessor_pointer(accessor), file);
+    for (std::size_t i = 0; i < a.count; ++i) read(i, run.first + i * run.stride);
+  }
+  apply_sparse(model, a, accessor, element, size, file, read);
+  return out;
 }
 
 }  // namespace sks::gltf

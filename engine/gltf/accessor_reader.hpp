@@ -6,6 +6,7 @@
 // pointer of the object at fault, e.g. "/accessors/3: byteOffset + ... exceeds bufferView 2".
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,20 @@ std::vector<glm::vec3> read_positions(const tinygltf::Model& model, int accessor
 // TEXCOORD_n: FLOAT, or normalized UNSIGNED_BYTE or UNSIGNED_SHORT, VEC2; exactly `vertex_count`.
 std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor, std::size_t vertex_count,
                                       const std::string& user, const std::string& file);
+
+// Every component of an accessor of any type, as numbers (normalized integers mapped as glTF
+// says), element by element; matrices column by column, read as if packed (what is checked
+// with them, inverse bind matrices, are FLOAT).
+struct AccessorValues {
+  std::vector<double> values;
+  std::size_t components = 1;
+  std::size_t count() const { return values.size() / components; }
+  double at(std::size_t element, std::size_t component) const { return values[element * components + component]; }
+};
+
+// Nothing when the accessor's type is unknown or its buffer holds no data; throws GltfError for a
+// fault in its layout (check_accessor's).
+std::optional<AccessorValues> read_values(const tinygltf::Model& model, int accessor, const std::string& file);
 
 std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor, std::size_t vertex_count,
                                         const std::string& user, const std::string& file);

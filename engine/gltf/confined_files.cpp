@@ -29,6 +29,12 @@ bool has_scheme(const std::string& uri) {
   return false;
 }
 
+// `C:\...` or `C:/...`: a drive letter, not a URI scheme.
+bool is_windows_path(const std::string& uri) {
+  return uri.size() >= 3 && ((uri[0] >= 'a' && uri[0] <= 'z') || (uri[0] >= 'A' && uri[0] <= 'Z')) && uri[1] == ':' &&
+         (uri[2] == '\\' || uri[2] == '/');
+}
+
 // Resolves symbolic links as far as the path exists; true when the result lies in `folder`.
 bool inside(const fs::path& folder, const std::string& path) {
   if (folder.empty()) return false;
@@ -45,45 +51,6 @@ bool inside(const fs::path& folder, const std::string& path) {
 }  // namespace
 
 bool lies_inside(const fs::path& folder, const std::string& path) { return inside(folder, path); }
-
-namespace {
-
-bool file_exists(const std::string& path, void* user) {
-  const auto& confined = *static_cast<const ConfinedFolder*>(user);
-  std::error_code error;
-  return inside(confined.folder, path) && fs::is_regular_file(path, error);
-}
-
-// No `~` or `$VAR` expansion: tinygltf's default runs wordexp over the URI.
-std::string expand_nothing(const std::string& path, void*) { return path; }
-
-bool read_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-  const auto& confined = *static_cast<const ConfinedFolder*>(user);
-  if (!inside(confined.folder, path)) {
-    if (err) *err += "refused to read outside the glTF's folder: " + path + "\n";
-    return false;
-  }
-  std::error_code error;
-  const auto size = fs::file_size(path, error);
-  if (error || size > confined.max_file_bytes) {
-    if (err) *err += "cannot read " + path + "\n";
-    return false;
-  }
-  try {
-    *out = read_whole_file(path);
-  } catch (const std::runtime_error& e) {
-    if (err) *err += std::string(e.what()) + "\n";
-    return false;
-  }
-  return true;
-}
-
-bool write_nothing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
-  if (err) *err += "the loader writes no files\n";
-  return false;
-}
-
-}  // namespace
 
 std::string percent_decoded(const std::string& uri) {
   std::string decoded;
@@ -112,22 +79,14 @@ void check_uri(const std::string& uri, const std::string& file, const std::strin
   check_uri_syntax(uri, file, pointer);
   const std::string decoded = percent_decoded(uri);
   if (decoded.empty()) fail(file, pointer, "empty URI");
+  if (is_windows_path(decoded))
+    fail(file, pointer, "'" + uri + "' is an absolute Windows path; only paths relative to the file are read");
   if (has_scheme(decoded)) fail(file, pointer, "'" + uri + "' is a URL; only paths relative to the file are read");
   if (decoded[0] == '/' || decoded.find('\\') != std::string::npos)
     fail(file, pointer, "'" + uri + "' is an absolute or Windows path; only paths relative to the file are read");
   if (decoded.find('\0') != std::string::npos) fail(file, pointer, "the URI holds a NUL character");
   for (const fs::path& part : fs::path(decoded))
     if (part == "..") fail(file, pointer, "'" + uri + "' leaves the file's folder (..)");
-}
-
-tinygltf::FsCallbacks confined_callbacks(const ConfinedFolder& folder) {
-  tinygltf::FsCallbacks callbacks{};
-  callbacks.FileExists = &file_exists;
-  callbacks.ExpandFilePath = &expand_nothing;
-  callbacks.ReadWholeFile = &read_file;
-  callbacks.WriteWholeFile = &write_nothing;
-  callbacks.user_data = const_cast<ConfinedFolder*>(&folder);
-  return callbacks;
 }
 
 }  // namespace sks::gltf

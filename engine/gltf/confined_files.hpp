@@ -1,13 +1,11 @@
 #pragma once
 // The only files a glTF may make the loader read: relative paths inside the glTF's own folder.
-// URIs are checked before tinygltf sees them (no scheme, no absolute path, no `..`, after
-// percent-decoding, as tinygltf decodes them), and tinygltf's file access goes through callbacks
-// that refuse anything whose resolved path (symbolic links followed) leaves the folder.
+// URIs are checked before any file is opened (no scheme, no absolute path, no `..`, after
+// percent-decoding), and a path whose resolution (symbolic links followed) leaves the folder is
+// refused.
 
 #include <filesystem>
 #include <string>
-
-#include <tiny_gltf.h>
 
 namespace sks::gltf {
 
@@ -29,8 +27,5 @@ struct ConfinedFolder {
   std::filesystem::path folder;  // canonical
   std::size_t max_file_bytes = std::size_t{1} << 30;
 };
-
-// Callbacks for tinygltf::TinyGLTF::SetFsCallbacks; `folder` must outlive the load.
-tinygltf::FsCallbacks confined_callbacks(const ConfinedFolder& folder);
 
 }  // namespace sks::gltf

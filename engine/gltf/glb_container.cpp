@@ -34,10 +34,13 @@ GlbParts split_glb(std::span<const std::uint8_t> bytes, const std::string& file)
   const std::uint32_t version = read_u32(bytes, 4);
   if (version != 2) fail(file, at_byte(4), "GLB version " + std::to_string(version) + ", only 2 is read");
   const std::uint32_t length = read_u32(bytes, 8);
-  if (length != bytes.size())
+  if (length > bytes.size() || length < header_size)
     fail(file, at_byte(8), "the header says " + std::to_string(length) + " bytes, the file has " + std::to_string(bytes.size()));
 
   GlbParts parts;
+  // Bytes past the stated length belong to no chunk (the validator warns, and so does the loader).
+  parts.ignored_after = bytes.size() - length;
+  bytes = bytes.first(length);
   std::size_t at = header_size;
   bool first = true;
   bool seen_bin = false;

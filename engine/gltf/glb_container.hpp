@@ -15,6 +15,7 @@ struct GlbParts {
   std::string_view json;              // the JSON chunk's text, its padding included
   std::span<const std::uint8_t> bin;  // the BIN chunk's data; empty when there is none
   std::span<const std::uint8_t> after_json;  // every chunk after the JSON one, as stored
+  std::size_t ignored_after = 0;             // bytes past the header's stated length
 };
 
 // True when the bytes start with the GLB magic "glTF".

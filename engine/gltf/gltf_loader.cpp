@@ -1,19 +1,23 @@
 #include "engine/gltf/gltf_loader.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <new>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
-#include <tiny_gltf.h>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/gltf/buffer_loader.hpp"
 #include "engine/gltf/confined_files.hpp"
+#include "engine/gltf/data_use.hpp"
 #include "engine/gltf/glb_container.hpp"
 #include "engine/gltf/image_reader.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/json_shape.hpp"
+#include "engine/gltf/model_reader.hpp"
 #include "engine/gltf/scene_reader.hpp"
+#include "engine/gltf/unread_checks.hpp"
 
 namespace sks::gltf {
 
@@ -44,8 +48,16 @@ void check_depth(std::string_view text, const std::string& file) {
   }
 }
 
-json parse_json(std::string_view text, const std::string& file) {
+// Neither JSON's first character nor a GLB's magic: a file of another kind given a glTF name.
+bool starts_like_json(std::string_view text) {
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  return first != std::string_view::npos && text[first] == '{';
+}
+
+json parse_json(std::string_view text, const std::string& file, bool binary) {
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") fail(file, "byte 0", "glTF JSON may not start with a byte-order mark");
+  if (!binary && !starts_like_json(text))
+    fail(file, "byte 0", "neither a GLB (it does not start with 'glTF') nor glTF JSON (it does not start with '{')");
   check_depth(text, file);
   try {
     json root = json::parse(text.begin(), text.end());
@@ -63,70 +75,44 @@ json parse_json(std::string_view text, const std::string& file) {
   }
 }
 
-// Every buffer URI is checked before tinygltf resolves it, so that the faults tinygltf would
-// report without a place get their JSON pointer.
-void check_buffers(const json& root, bool binary, const ConfinedFolder& folder, const std::string& file) {
-  // A malformed image URI is a malformed file (and the one that makes tinygltf 2.7 throw); a
-  // missing image only a warning (image_reader.hpp).
-  if (const auto images = root.find("images"); images != root.end() && images->is_array())
-    for (std::size_t i = 0; i < images->size(); ++i)
-      if ((*images)[i].is_object() && (*images)[i].contains("uri") && (*images)[i]["uri"].is_string())
-        check_uri_syntax((*images)[i]["uri"].get_ref<const std::string&>(), file, "/images/" + std::to_string(i) + "/uri");
-  const auto buffers = root.find("buffers");
-  if (buffers == root.end() || !buffers->is_array()) return;
-  for (std::size_t i = 0; i < buffers->size(); ++i) {
-    const json& b = (*buffers)[i];
-    const std::string bp = "/buffers/" + std::to_string(i);
-    if (!b.is_object()) fail(file, bp, "not an object");
-    const auto uri = b.find("uri");
-    if (uri == b.end()) {
-      if (!binary || i > 0) fail(file, bp, "no uri (only the first buffer of a .glb may go without)");
-      continue;
-    }
-    if (!uri->is_string()) fail(file, bp + "/uri", "not a string");
-    const std::string& text = uri->get_ref<const std::string&>();
-    check_uri(text, file, bp + "/uri");
-    if (text.rfind("data:", 0) == 0) continue;
-    if (folder.folder.empty()) fail(file, bp + "/uri", "'" + text + "': external files are not read here");
-    std::error_code error;
-    if (!fs::is_regular_file(folder.folder / percent_decoded(text), error))
-      fail(file, bp + "/uri", "'" + text + "' is not found beside the file");
-  }
-}
+// What the presentation reads of the extensions a file may require; any other required one
+// refuses the file by name (Draco-compressed meshes, say, would otherwise read as garbage).
+constexpr std::string_view supported_required[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform"};
 
-std::string first_line(const std::string& text) {
-  std::string line = text.substr(0, text.find('\n'));
-  return line.empty() ? "tinygltf refused the file" : line;
+void check_required_extensions(const json& root, const std::string& file) {
+  const auto required = root.find("extensionsRequired");
+  if (required == root.end()) return;
+  if (!required->is_array()) fail(file, "/extensionsRequired", "expected an array of extension names");
+  for (std::size_t i = 0; i < required->size(); ++i) {
+    const json& name = (*required)[i];
+    const std::string at = "/extensionsRequired/" + std::to_string(i);
+    if (!name.is_string()) fail(file, at, "expected an extension name");
+    const std::string& text = name.get_ref<const std::string&>();
+    if (std::find(std::begin(supported_required), std::end(supported_required), text) == std::end(supported_required))
+      fail(file, at, "the file requires the extension " + text + ", which sketchstage does not read (it reads " +
+                         "KHR_lights_punctual, KHR_materials_emissive_strength and KHR_texture_transform)");
+  }
 }
 
 Scene load(std::span<const std::uint8_t> bytes, const std::string& file, const ConfinedFolder& folder) {
   if (bytes.size() > max_file_bytes) fail(file, "", "larger than 1 GiB");
   const bool binary = looks_like_glb(bytes);
-  const std::string_view text = binary ? split_glb(bytes, file).json
-                                       : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  const json root = parse_json(text, file);
+  GlbParts parts;
+  if (binary) parts = split_glb(bytes, file);
+  const std::string_view text = binary ? parts.json : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  const json root = parse_json(text, file, binary);
   check_json_shape(root, file);
-  check_buffers(root, binary, folder, file);
-
-  tinygltf::Model model;
-  std::string err;
-  std::string warn;
-  bool ok = false;
+  check_required_extensions(root, file);
   try {
-    tinygltf::TinyGLTF loader;
-    loader.SetFsCallbacks(confined_callbacks(folder));
-    loader.SetImageLoader(&store_encoded_image, nullptr);
-    const std::string base = folder.folder.string();
-    ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base)
-                : loader.LoadASCIIFromString(&model, &err, &warn, text.data(), static_cast<unsigned>(text.size()), base);
-  } catch (const std::bad_alloc&) {
-    fail(file, "tinygltf", "ran out of memory on a malformed value (a bad URI, say)");
-  } catch (const std::exception& e) {
-    fail(file, "tinygltf", e.what());
-  }
-  if (!ok) fail(file, "tinygltf", first_line(err));
-  try {
-    Scene scene = read_scene(model, root, file);
+    Scene scene;
+    if (parts.ignored_after > 0)
+      scene.warnings.push_back(file + ": byte " + std::to_string(bytes.size() - parts.ignored_after) + ": " +
+                               std::to_string(parts.ignored_after) + " bytes past the GLB's stated length are ignored");
+    tinygltf::Model model = read_model(root, file);
+    const DataUse use = find_data_use(model, root);
+    load_buffers(model, root, use, BufferSources{binary, parts.bin, &folder}, file, scene.warnings);
+    read_scene(model, root, use, file, scene);
+    warn_of_unread_faults(root, model, file, scene.warnings);
     scene.images = read_images(model, folder, file, scene.warnings);
     return scene;
   } catch (const json::exception& e) {

@@ -1,9 +1,11 @@
 #pragma once
-// Loads a glTF 2.0 scene (.gltf with its files, or .glb, told apart by content) through tinygltf
-// for a presentation: untrusted input, so every tinygltf call is guarded (2.7 throws on some
-// malformed URIs), external files come only from the glTF's own folder, and everything the
-// scene uses is checked before it is read. Any fault throws one GltfError naming the file and
-// the JSON pointer (or GLB byte) of the fault.
+// Loads a glTF 2.0 scene (.gltf with its files, or .glb, told apart by content) for a
+// presentation: untrusted input, so the JSON's shape is checked before anything is read from it,
+// external files come only from the glTF's own folder, and everything the scene reads is checked
+// before it is read. A fault in what is read throws one GltfError naming the file, the JSON
+// pointer (or GLB byte) of the fault and, for data, where it is read (the mesh by index and
+// name, the primitive and the attribute); a fault in what is not read (normals, animations,
+// skins) is a warning in Scene::warnings.
 
 #include <cstdint>
 #include <filesystem>

@@ -1,8 +1,11 @@
 #include "engine/gltf/image_reader.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <system_error>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/gltf/data_uri.hpp"
 #include "engine/gltf/gltf_error.hpp"
 
 namespace sks::gltf {
@@ -23,8 +26,9 @@ std::vector<std::uint8_t> read_beside(const std::string& uri, const ConfinedFold
   }
   try {
     check_uri(uri, file, where);
-  } catch (const GltfError&) {
-    why = "'" + uri + "' is not a relative path inside the glTF's folder";
+  } catch (const GltfError& e) {
+    const std::string what = e.what();
+    why = what.substr(what.find(where + ": ") + where.size() + 2);
     return {};
   }
   const fs::path path = folder.folder / percent_decoded(uri);
@@ -45,13 +49,58 @@ std::vector<std::uint8_t> read_beside(const std::string& uri, const ConfinedFold
   }
 }
 
-}  // namespace
-
-bool store_encoded_image(tinygltf::Image* image, int, std::string*, std::string*, int, int, const unsigned char* bytes, int size,
-                         void*) {
-  if (size > 0) image->image.assign(bytes, bytes + size);
-  return true;
+// An image in a buffer view: the view exists and lies in its buffer's data.
+std::vector<std::uint8_t> read_view(const tinygltf::Model& model, int view, std::string& why) {
+  if (static_cast<std::size_t>(view) >= model.bufferViews.size()) {
+    why = "bufferView " + std::to_string(view) + " does not exist";
+    return {};
+  }
+  const tinygltf::BufferView& v = model.bufferViews[static_cast<std::size_t>(view)];
+  if (v.buffer < 0 || static_cast<std::size_t>(v.buffer) >= model.buffers.size()) {
+    why = "its bufferView's buffer " + std::to_string(v.buffer) + " does not exist";
+    return {};
+  }
+  const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(v.buffer)].data;
+  if (v.byteStride != 0) {
+    why = "its bufferView " + std::to_string(view) + " has a byteStride, which image data may not";
+    return {};
+  }
+  if (data.empty()) {
+    why = "its bufferView's buffer " + std::to_string(v.buffer) + " holds no data";
+    return {};
+  }
+  if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset) {
+    why = "bufferView " + std::to_string(view) + " lies outside its buffer's data";
+    return {};
+  }
+  return {data.begin() + static_cast<std::ptrdiff_t>(v.byteOffset), data.begin() + static_cast<std::ptrdiff_t>(v.byteOffset + v.byteLength)};
 }
+
+std::vector<std::uint8_t> read_data_uri(const std::string& uri, std::string& why) {
+  std::string fault;
+  std::optional<DataUri> data = decode_data_uri(uri, fault);
+  if (!data) {
+    why = "malformed data: URI: " + fault;
+    return {};
+  }
+  if (data->media_type != "image/png" && data->media_type != "image/jpeg") {
+    why = "an image's data: URI must be image/png or image/jpeg, not '" + data->media_type + "'";
+    return {};
+  }
+  return std::move(data->bytes);
+}
+
+// The start of a PNG (its signature, then the IHDR chunk) or a JPEG (start of image, then a marker).
+bool is_png_or_jpeg(const std::vector<std::uint8_t>& bytes) {
+  static constexpr std::uint8_t png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  static constexpr std::uint8_t header[] = {'I', 'H', 'D', 'R'};
+  const bool is_png = bytes.size() >= 16 && std::equal(std::begin(png), std::end(png), bytes.begin()) &&
+                      std::equal(std::begin(header), std::end(header), bytes.begin() + 12);
+  const bool is_jpeg = bytes.size() >= 4 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF && bytes[3] >= 0xC0 && bytes[3] != 0xFF;
+  return is_png || is_jpeg;
+}
+
+}  // namespace
 
 std::vector<Image> read_images(const tinygltf::Model& model, const ConfinedFolder& folder, const std::string& file,
                                std::vector<std::string>& warnings) {
@@ -63,16 +112,25 @@ std::vector<Image> read_images(const tinygltf::Model& model, const ConfinedFolde
     image.name = !source.name.empty() ? source.name : source.uri;
     image.pointer = "/images/" + std::to_string(i);
     std::string why;
-    if (!source.image.empty()) {
-      image.encoded.assign(source.image.begin(), source.image.end());
+    std::string where = image.pointer;
+    if (source.bufferView >= 0) {
+      where += "/bufferView";
+      image.encoded = read_view(model, source.bufferView, why);
+    } else if (is_data_uri(source.uri)) {
+      where += "/uri";
+      image.encoded = read_data_uri(source.uri, why);
     } else if (!source.uri.empty()) {
-      image.encoded = read_beside(source.uri, folder, file, image.pointer + "/uri", why);
+      where += "/uri";
+      image.encoded = read_beside(source.uri, folder, file, where, why);
     } else {
       why = "no data";
     }
     if (image.encoded.empty()) {
       if (why.empty()) why = "empty";
-      warnings.push_back(file + ": " + image.pointer + ": " + why + "; drawn without it");
+      warnings.push_back(file + ": " + where + ": " + why + "; drawn without it");
+    } else if (!is_png_or_jpeg(image.encoded)) {
+      // glTF's images are PNG or JPEG; the decoder may still read another format.
+      warnings.push_back(file + ": " + image.pointer + ": the data is neither PNG nor JPEG");
     }
     images.push_back(std::move(image));
   }

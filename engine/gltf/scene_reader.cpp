@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/gltf/accessor_reader.hpp"
+#include "engine/gltf/data_use.hpp"
 #include "engine/gltf/file_checks.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/material_reader.hpp"
@@ -175,13 +176,12 @@ std::vector<Light> read_lights(const json& root, const std::string& file) {
 
 }  // namespace
 
-Scene read_scene(const tinygltf::Model& model, const json& root, const std::string& file) {
-  check_file(model, file);
+void read_scene(const tinygltf::Model& model, const json& root, const DataUse& use, const std::string& file, Scene& out) {
+  check_file(model, use, file, out.warnings);
   for (std::size_t c = 0; c < model.cameras.size(); ++c) read_camera(model.cameras[c], c, file);
   const std::vector<Light> lights = read_lights(root, file);
   const json* json_nodes = find_path(root, {"nodes"});
 
-  Scene out;
   out.materials = read_materials(model, root, file, out.warnings);
   out.file_node_count = model.nodes.size();
   out.file_light_count = lights.size();
@@ -205,6 +205,9 @@ Scene read_scene(const tinygltf::Model& model, const json& root, const std::stri
     }
     const json* json_node = json_nodes != nullptr && json_nodes->is_array() && i < json_nodes->size() ? &(*json_nodes)[i] : nullptr;
     if (json_node != nullptr) {
+      const json* use_light = find_path(*json_node, {"extensions", "KHR_lights_punctual"});
+      if (use_light != nullptr && !(use_light->is_object() && use_light->contains("light")))
+        fail(file, np + "/extensions/KHR_lights_punctual", "must be an object with the light's index, such as {\"light\": 0}");
       if (const json* light = find_path(*json_node, {"extensions", "KHR_lights_punctual", "light"})) {
         if (!light->is_number_integer() || light->get<std::int64_t>() < 0 || light->get<std::uint64_t>() >= lights.size())
           fail(file, np + "/extensions/KHR_lights_punctual/light", "light " + light->dump() + " does not exist");
@@ -220,7 +223,6 @@ Scene read_scene(const tinygltf::Model& model, const json& root, const std::stri
     if (const json* scenes = find_path(root, {"scenes"}); scenes != nullptr && scenes->is_array() && shown < scenes->size())
       if (const json* extras = find_path((*scenes)[shown], {"extras"})) out.extras_json = extras->dump();
   }
-  return out;
 }
 
 }  // namespace sks::gltf

@@ -1,6 +1,6 @@
 #pragma once
-// Turns a loaded tinygltf model (and the same file's JSON, for what tinygltf 2.7 does not keep:
-// KHR_lights_punctual links and node extras) into the shown scene: node placement, world-space
+// Turns the file's model (model_reader.hpp, and the same file's JSON, for what the model does not
+// keep: KHR_lights_punctual links and node extras) into the shown scene: node placement, world-space
 // triangles, cameras and lights, each checked. Used by the loader only.
 
 #include <string>
@@ -8,10 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include "engine/gltf/data_use.hpp"
 #include "engine/gltf/gltf_scene.hpp"
 
 namespace sks::gltf {
 
-Scene read_scene(const tinygltf::Model& model, const nlohmann::json& root, const std::string& file);
+// Fills `out` (adding to its warnings); `use` says which data is read (data_use.hpp).
+void read_scene(const tinygltf::Model& model, const nlohmann::json& root, const DataUse& use, const std::string& file, Scene& out);
 
 }  // namespace sks::gltf

@@ -2,6 +2,8 @@
 // Small glTF files for tests: one triangle (or a quad) with its buffer in a data: URI, as JSON to
 // be broken on purpose, and the folder of the shared sample files.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -38,6 +40,13 @@ inline nlohmann::json quad_gltf(std::vector<float> positions = {0, 0, 0, 1, 0, 0
   const std::uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
   std::memcpy(bytes.data() + 48, indices, 12);
   using nlohmann::json;
+  // glTF requires a POSITION accessor's bounds; the loader checks them against the data.
+  std::vector<float> lo(3, 0.0f), hi(3, 0.0f);
+  for (std::size_t i = 0; i < 12; ++i) {
+    if (!std::isfinite(positions[i])) continue;  // left to the data check
+    lo[i % 3] = std::min(lo[i % 3], positions[i]);
+    hi[i % 3] = std::max(hi[i % 3], positions[i]);
+  }
   return json{
       {"asset", {{"version", "2.0"}}},
       {"scene", 0},
@@ -46,7 +55,7 @@ inline nlohmann::json quad_gltf(std::vector<float> positions = {0, 0, 0, 1, 0, 0
       {"cameras", {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}}},
       {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
       {"accessors",
-       {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
+       {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", lo}, {"max", hi}},
         {{"bufferView", 1}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
       {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}}, {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 12}}}},
       {"buffers", {{{"byteLength", 60}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}}},

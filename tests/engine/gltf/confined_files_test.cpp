@@ -25,18 +25,21 @@ TEST(ConfinedFiles, RefusesEverythingElse) {
   }
 }
 
-TEST(ConfinedFiles, CallbacksReadNothingOutsideTheFolder) {
-  ConfinedFolder folder;
-  folder.folder = std::filesystem::temp_directory_path();
-  const tinygltf::FsCallbacks fs = confined_callbacks(folder);
-  std::vector<unsigned char> bytes;
-  std::string err;
-  EXPECT_FALSE(fs.ReadWholeFile(&bytes, &err, "/etc/hostname", fs.user_data));
-  EXPECT_FALSE(fs.FileExists("/etc/hostname", fs.user_data));
-  EXPECT_EQ(fs.ExpandFilePath("~/$HOME", fs.user_data), "~/$HOME");
-  const ConfinedFolder none;
-  const tinygltf::FsCallbacks nothing = confined_callbacks(none);
-  EXPECT_FALSE(nothing.FileExists((folder.folder / "x").string(), nothing.user_data));
+TEST(ConfinedFiles, NamesAWindowsPathAsOne) {
+  try {
+    check_uri("C:\\Users\\me\\tex.png", "s.gltf", "/images/0/uri");
+    ADD_FAILURE() << "accepted";
+  } catch (const GltfError& e) {
+    EXPECT_STREQ(e.what(), "s.gltf: /images/0/uri: 'C:\\Users\\me\\tex.png' is an absolute Windows path; only paths relative to the file are read");
+  }
+}
+
+TEST(ConfinedFiles, NothingOutsideTheFolderLiesInside) {
+  const std::filesystem::path folder = std::filesystem::canonical(std::filesystem::temp_directory_path());
+  EXPECT_FALSE(lies_inside(folder, "/etc/hostname"));
+  EXPECT_FALSE(lies_inside(folder, (folder / ".." / "x").string()));
+  EXPECT_TRUE(lies_inside(folder, (folder / "x.bin").string()));
+  EXPECT_FALSE(lies_inside({}, (folder / "x.bin").string()));
 }
 
 }  // namespace

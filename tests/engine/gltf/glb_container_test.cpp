@@ -31,13 +31,21 @@ TEST(GlbContainer, SplitsWhatItJoins) {
   EXPECT_EQ(join_glb(parts.json, parts.after_json), bytes);
 }
 
+TEST(GlbContainer, IgnoresBytesPastTheStatedLength) {
+  std::vector<std::uint8_t> bytes = sample();
+  bytes.push_back(0);
+  const GlbParts parts = split_glb(bytes, "s.glb");
+  EXPECT_EQ(parts.ignored_after, 1u);
+  EXPECT_EQ(parts.bin.size(), 4u);
+}
+
 TEST(GlbContainer, NamesTheByteOfEachFault) {
   std::vector<std::uint8_t> bytes = sample();
   bytes[4] = 1;
   EXPECT_EQ(error_of(bytes), "s.glb: byte 4: GLB version 1, only 2 is read");
   bytes = sample();
-  bytes.push_back(0);
-  EXPECT_EQ(error_of(bytes), "s.glb: byte 8: the header says 44 bytes, the file has 45");
+  bytes.pop_back();
+  EXPECT_EQ(error_of(bytes), "s.glb: byte 8: the header says 44 bytes, the file has 43");
   bytes = sample();
   bytes[12] = 200;
   EXPECT_EQ(error_of(bytes), "s.glb: byte 12: chunk of 200 bytes runs past the end of the file");

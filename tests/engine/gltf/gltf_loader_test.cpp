@@ -57,7 +57,8 @@ TEST_F(GltfLoaderTest, NamesEachFaultWithItsPointer) {
   json doc = test::quad_gltf();
   doc["accessors"][0]["count"] = 5;
   EXPECT_EQ(error_of(doc), (dir_ / "scene.gltf").string() +
-                               ": /accessors/0: byteOffset + stride*(count-1) + element size exceeds bufferView 0 (0 + 12*4 + 12 > 48)");
+                               ": /accessors/0: byteOffset + stride*(count-1) + element size exceeds bufferView 0 (0 + 12*4 + 12 > 48); "
+                               "read as /meshes/0/primitives/0/attributes/POSITION");
 
   doc = test::quad_gltf();
   doc["bufferViews"][1]["byteLength"] = 20;
@@ -112,12 +113,12 @@ TEST_F(GltfLoaderTest, NeverReadsOutsideTheFolder) {
     doc["buffers"][0]["uri"] = uri;
     EXPECT_NE(error_of(doc).find("/buffers/0/uri: "), std::string::npos) << uri;
   }
-  // A link inside the folder that points out of it is refused when tinygltf opens it.
+  // A link inside the folder that points out of it.
   test::write_text(dir_.parent_path() / ("sks-outside-" + std::to_string(::getpid()) + ".bin"), std::string(60, '\0'));
   fs::create_symlink(dir_.parent_path() / ("sks-outside-" + std::to_string(::getpid()) + ".bin"), dir_ / "link.bin");
   json doc = test::quad_gltf();
   doc["buffers"][0]["uri"] = "link.bin";
-  EXPECT_NE(error_of(doc).find("tinygltf"), std::string::npos);
+  EXPECT_NE(error_of(doc).find("/buffers/0/uri: 'link.bin' is a link that leads outside the scene's folder"), std::string::npos);
   fs::remove(dir_.parent_path() / ("sks-outside-" + std::to_string(::getpid()) + ".bin"));
 }
 
@@ -135,10 +136,13 @@ TEST_F(GltfLoaderTest, ReadsAnExternalBufferBesideTheFile) {
   EXPECT_NE(error_of(doc).find("/buffers/0/uri: 'quad.bin' is not found beside the file"), std::string::npos);
 }
 
-TEST_F(GltfLoaderTest, SurvivesWhatMakesTinygltfThrow) {
+TEST_F(GltfLoaderTest, SurvivesMalformedUrisAndDeepNesting) {
   json doc = test::quad_gltf();
-  doc["images"] = {{{"uri", "%!QAAAQAAA5"}}};  // tinygltf issue 416: std::bad_alloc
-  EXPECT_NE(error_of(doc).find("/images/0/uri: malformed percent escape"), std::string::npos);
+  doc["images"] = {{{"uri", "%!QAAAQAAA5"}}};  // tinygltf issue 416: std::bad_alloc in tinygltf's own parser
+  test::write_text(dir_ / "scene.gltf", doc.dump());
+  const Scene scene = load_gltf(dir_ / "scene.gltf");
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_NE(scene.warnings[0].find("/images/0/uri: malformed percent escape in the URI; drawn without it"), std::string::npos) << scene.warnings[0];
   std::string deep(100, '[');
   EXPECT_NE(error_of(json::parse("{\"asset\":{\"version\":\"2.0\"},\"extras\":" + deep + std::string(100, ']') + "}")).find("nested deeper"),
             std::string::npos);
@@ -175,44 +179,44 @@ TEST(GltfSharedData, MalformedFilesAreRefusedWithTheirFault) {
   // Files that are not malformed: the SDK's valid edge cases and tinygltf's regressions.
   const std::vector<std::string> valid = {"BoxInterleaved.glb", "CubeNoBuffer.glb", "SimpleSparseAccessor.gltf", "issue-492.glb",
                                           "zero-sized-bin-chunk-issue-440.glb"};
+  // Faults only in what is drawn without (an image's buffer): opened, with a warning naming it.
+  const std::vector<std::pair<std::string, std::string>> warned = {{"invalid-buffer-index.gltf", "/images/0"}};
   for (const char* sub : {"gltf-sdk", "tinygltf"})
     for (const auto& entry : fs::recursive_directory_iterator(dir / sub)) {
       const std::string ext = entry.path().extension().string();
       if (ext != ".gltf" && ext != ".glb") continue;
-      const bool ok = std::find(valid.begin(), valid.end(), entry.path().filename().string()) != valid.end();
+      const std::string name = entry.path().filename().string();
+      const bool ok = std::find(valid.begin(), valid.end(), name) != valid.end();
+      const auto warning = std::find_if(warned.begin(), warned.end(), [&](const auto& w) { return w.first == name; });
       try {
-        load_gltf(entry.path());
-        EXPECT_TRUE(ok) << entry.path() << " loaded";
+        const Scene scene = load_gltf(entry.path());
+        EXPECT_TRUE(ok || warning != warned.end()) << entry.path() << " loaded";
+        if (warning != warned.end()) {
+          EXPECT_TRUE(std::any_of(scene.warnings.begin(), scene.warnings.end(),
+                                  [&](const std::string& w) { return w.find(warning->second) != std::string::npos; }))
+              << name;
+        }
       } catch (const GltfError& e) {
-        EXPECT_FALSE(ok) << e.what();
+        EXPECT_FALSE(ok || warning != warned.end()) << e.what();
         EXPECT_EQ(std::string(e.what()).rfind(entry.path().string() + ": ", 0), 0u) << e.what();
       }
     }
 }
 
-// The glTF-Validator's own test files, each with its report: a file whose report has an error in
-// what a presentation reads (container, JSON, buffers, accessors, meshes, nodes, cameras) must be
-// refused; faults in what is never read (animations, skins, textures, declared min/max, schema
-// niceties) may pass. Valid files load, but for the few that go beyond tinygltf 2.7 or this loader.
+// The glTF-Validator's own test files, each with its report. A valid file opens, but for those
+// that cannot be (said precisely: a URL, a buffer with no data that a mesh needs). An invalid
+// one is refused, or opens with a warning naming one of the places its report names; a fault of
+// a kind that always lies in what is read (indices, the node tree, cameras, the container) is
+// refused.
 TEST(GltfSharedData, ValidatorFilesAgreeWithTheirReports) {
   const fs::path dir = test::shared_gltf_dir() / "negative" / "gltf-validator" / "test" / "base" / "data";
   if (!fs::is_directory(dir)) GTEST_SKIP() << "no glTF-Validator files at " << dir.string();
   const std::vector<std::string> must_refuse = {
-      "ACCESSOR_INDEX_OOB", "ACCESSOR_INVALID_FLOAT", "ACCESSOR_TOO_LONG", "BUFFER_VIEW_TOO_LONG", "NODE_LOOP",
-      "NODE_PARENT_OVERRIDE", "ACCESSOR_OFFSET_ALIGNMENT", "ACCESSOR_TOTAL_OFFSET_ALIGNMENT", "ACCESSOR_SMALL_BYTESTRIDE",
-      "ACCESSOR_SPARSE_COUNT_OUT_OF_RANGE", "CAMERA_ZFAR_LEQUAL_ZNEAR", "CAMERA_XMAG_YMAG_ZERO", "INVALID_JSON",
-      "ACCESSOR_INDEX_PRIMITIVE_RESTART", "SCENE_NON_ROOT_NODE", "BUFFER_VIEW_INVALID_BYTE_STRIDE",
-      "MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", "ROTATION_NON_UNIT", "UNKNOWN_ASSET_MAJOR_VERSION", "BUFFER_MISSING_GLB_DATA",
-      "BUFFER_BYTE_LENGTH_MISMATCH"};
-  const std::vector<std::string> valid_but_refused = {
-      "accessor/unknown_type.gltf",          // tinygltf 2.7 refuses unknown accessor types
-      "mesh/valid.gltf",                     // tinygltf 2.7 refuses accessors without a buffer view
-      "buffer/data_uri.glb",                 // tinygltf 2.7 takes a GLB's data: buffer for a file name
-      "buffer/non_relative_uri.gltf",        // a URL: never followed
-      "image/valid.gltf",                    // its buffer file is not among the samples
-      "glb/extra_data.glb",                  // bytes past the GLB's stated length
-      "accessor/valid.gltf", "buffer/custom_property.gltf", "buffer/valid_placeholder.glb", "json/integer_written_as_float.gltf",
-      "root/named_objects.gltf", "root/unused_objects.gltf"};  // a .gltf buffer without a uri
+      "ACCESSOR_INDEX_OOB", "ACCESSOR_INDEX_PRIMITIVE_RESTART", "NODE_LOOP", "NODE_PARENT_OVERRIDE", "CAMERA_ZFAR_LEQUAL_ZNEAR",
+      "CAMERA_XMAG_YMAG_ZERO", "INVALID_JSON", "SCENE_NON_ROOT_NODE", "ROTATION_NON_UNIT", "UNKNOWN_ASSET_MAJOR_VERSION"};
+  const std::vector<std::pair<std::string, std::string>> valid_but_refused = {
+      {"root/named_objects.gltf", "/buffers/0: has no data"},
+      {"root/unused_objects.gltf", "/buffers/0: has no data"}};
   int files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     const std::string ext = entry.path().extension().string();
@@ -223,26 +227,31 @@ TEST(GltfSharedData, ValidatorFilesAgreeWithTheirReports) {
     const json report = json::parse(report_file, nullptr, false);
     ASSERT_FALSE(report.is_discarded()) << entry.path();
     bool required = false;
+    std::vector<std::string> places;
     for (const json& m : report["issues"]["messages"]) {
       if (m["severity"] != 0) continue;
       const std::string code = m["code"];
-      const std::string pointer = m.value("pointer", "");
-      required |= code.rfind("GLB_", 0) == 0 ||
-                  std::find(must_refuse.begin(), must_refuse.end(), code) != must_refuse.end() ||
-                  (code == "UNRESOLVED_REFERENCE" && pointer.find("targets") == std::string::npos && pointer.find("skin") == std::string::npos &&
-                   (pointer.rfind("/accessors", 0) == 0 || pointer.rfind("/bufferViews", 0) == 0 || pointer.rfind("/meshes", 0) == 0 ||
-                    pointer.rfind("/nodes", 0) == 0 || pointer.rfind("/scene", 0) == 0));
+      places.push_back(m.value("pointer", ""));
+      required |= code.rfind("GLB_", 0) == 0 || std::find(must_refuse.begin(), must_refuse.end(), code) != must_refuse.end();
     }
     const std::string name = fs::relative(entry.path(), dir).string();
-    const bool valid = report["issues"]["numErrors"] == 0;
-    const bool known = std::find(valid_but_refused.begin(), valid_but_refused.end(), name) != valid_but_refused.end();
+    const bool valid = places.empty();
+    const auto known = std::find_if(valid_but_refused.begin(), valid_but_refused.end(), [&](const auto& k) { return k.first == name; });
     try {
-      load_gltf(entry.path());
+      const Scene scene = load_gltf(entry.path());
       EXPECT_FALSE(required) << name << " loaded, but its report has an error in what is read";
-      EXPECT_FALSE(known) << name << " now loads: take it off the list";
+      EXPECT_TRUE(known == valid_but_refused.end()) << name << " now loads: take it off the list";
+      const bool placed = std::any_of(scene.warnings.begin(), scene.warnings.end(), [&](const std::string& w) {
+        return std::any_of(places.begin(), places.end(), [&](const std::string& p) { return !p.empty() && w.find(": " + p) != std::string::npos; });
+      });
+      EXPECT_TRUE(valid || placed) << name << " loaded without a warning at any of its report's places, such as " << places[0];
     } catch (const GltfError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(entry.path().string() + ": ", 0), 0u) << e.what();
-      EXPECT_TRUE(!valid || known) << "a valid file is refused: " << e.what();
+      if (known != valid_but_refused.end()) {
+        EXPECT_NE(std::string(e.what()).find(known->second), std::string::npos) << e.what();
+      } else {
+        EXPECT_FALSE(valid) << "a valid file is refused: " << e.what();
+      }
     }
   }
   EXPECT_GT(files, 250);

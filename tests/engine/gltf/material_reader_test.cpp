@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::vector<std::uint8_t> some_bytes = {0x89, 'P', 'N', 'G', 1, 2, 3, 4, 5};
+// The start of a PNG: its signature and the IHDR chunk's length and type.
+const std::vector<std::uint8_t> some_bytes = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R', 1, 2, 3};
 
 class MaterialReaderTest : public test::SceneFolderTest {
  protected:
@@ -80,6 +81,7 @@ TEST_F(MaterialReaderTest, ReadsATextureTransform) {
   json doc = test::textured_quad_gltf(some_bytes);
   json& info = doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"];
   info["extensions"]["KHR_texture_transform"] = {{"offset", {0.5, -0.25}}, {"rotation", 1.5}, {"scale", {2, 3}}};
+  doc["extensionsUsed"] = {"KHR_texture_transform"};
   const Scene scene = load(doc);
   const TextureUse& use = scene.materials[0].base_color_texture;
   EXPECT_EQ(use.offset, glm::vec2(0.5f, -0.25f));
@@ -174,11 +176,13 @@ TEST_F(MaterialReaderTest, WarnsOfWhatIsDrawnWithoutAndLoadsTheRest) {
   doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
   doc["images"].push_back({{"uri", "../outside.png"}});
   const Scene scene = load(doc);
-  ASSERT_EQ(scene.warnings.size(), 3u);
+  ASSERT_EQ(scene.warnings.size(), 4u);
   EXPECT_EQ(scene.warnings[0], file() + ": /materials/0/pbrMetallicRoughness/baseColorTexture/texCoord: only TEXCOORD_0 is drawn; "
                                         "this texture is drawn with it");
-  EXPECT_EQ(scene.warnings[1], file() + ": /images/0: 'absent.png' is not found beside the file; drawn without it");
-  EXPECT_EQ(scene.warnings[2], file() + ": /images/1: '../outside.png' is not a relative path inside the glTF's folder; drawn without it");
+  EXPECT_EQ(scene.warnings[1], file() + ": /meshes/0/primitives/0/material: its textures ask for more texture coordinate sets than "
+                                        "the primitive has");
+  EXPECT_EQ(scene.warnings[2], file() + ": /images/0/uri: 'absent.png' is not found beside the file; drawn without it");
+  EXPECT_EQ(scene.warnings[3], file() + ": /images/1/uri: '../outside.png' leaves the file's folder (..); drawn without it");
   EXPECT_TRUE(scene.images[0].encoded.empty());
   EXPECT_EQ(scene.nodes[0].mesh->indices.size(), 6u);
 }
@@ -187,9 +191,9 @@ TEST_F(MaterialReaderTest, ReadsAnImageFileBesideTheGltf) {
   json doc = test::textured_quad_gltf(some_bytes);
   doc["images"][0] = {{"uri", "tex/wall%20a.png"}};
   fs::create_directories(dir_ / "tex");
-  test::write_text(dir_ / "tex" / "wall a.png", "wall bytes");
+  test::write_text(dir_ / "tex" / "wall a.png", std::string(some_bytes.begin(), some_bytes.end()));
   const Scene scene = load(doc);
-  EXPECT_EQ(std::string(scene.images[0].encoded.begin(), scene.images[0].encoded.end()), "wall bytes");
+  EXPECT_EQ(scene.images[0].encoded, some_bytes);
   EXPECT_EQ(scene.images[0].name, "tex/wall%20a.png");
   EXPECT_TRUE(scene.warnings.empty());
 }

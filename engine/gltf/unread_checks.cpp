@@ -1,0 +1,605 @@
+#include "engine/gltf/unread_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "engine/gltf/data_checks.hpp"
+#include "engine/gltf/json_access.hpp"
+
+namespace sks::gltf {
+
+namespace {
+
+using nlohmann::json;
+using namespace json_access;
+
+class Warner {
+ public:
+  Warner(const std::string& file, std::vector<std::string>& warnings) : file_(file), warnings_(warnings) {}
+  void operator()(const std::string& pointer, const std::string& what) const {
+    warnings_.push_back(file_ + ": " + pointer + ": " + what);
+  }
+
+ private:
+  const std::string& file_;
+  std::vector<std::string>& warnings_;
+};
+
+// An index member that is present must name an existing item of `array`.
+void check_reference(const json& object, const char* key, const json& root, const char* array, const std::string& at,
+                     const Warner& warn) {
+  const json* v = member(object, key);
+  if (v == nullptr) return;
+  const std::optional<std::size_t> i = index(v);
+  if (!i || *i >= count(root, array)) warn(at + "/" + key, "refers to " + std::string(array) + " " + v->dump() + ", which does not exist");
+}
+
+void require(const json& object, const char* key, const std::string& at, const Warner& warn) {
+  if (member(object, key) == nullptr) warn(at, std::string("has no ") + key + ", which glTF requires");
+}
+
+// Every empty array outside extras: glTF's schema wants at least one item in each.
+void warn_of_empty_arrays(const json& value, const std::string& at, const Warner& warn) {
+  if (value.is_array()) {
+    if (value.empty()) warn(at, "an empty array (glTF leaves out what would be empty)");
+    for (std::size_t i = 0; i < value.size(); ++i) warn_of_empty_arrays(value[i], at + "/" + std::to_string(i), warn);
+  } else if (value.is_object()) {
+    for (const auto& [key, item] : value.items())
+      if (key != "extras") warn_of_empty_arrays(item, at + "/" + escaped(key), warn);
+  }
+}
+
+// Extensions: each an object, each declared in extensionsUsed, and what is required also used.
+void gather_extensions(const json& value, const std::string& at, std::map<std::string, std::string>& used, const Warner& warn) {
+  if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) gather_extensions(value[i], at + "/" + std::to_string(i), used, warn);
+    return;
+  }
+  if (!value.is_object()) return;
+  for (const auto& [key, item] : value.items()) {
+    if (key == "extras") continue;
+    const std::string here = at + "/" + escaped(key);
+    if (key == "extensions" && item.is_object()) {
+      for (const auto& [name, body] : item.items()) {
+        const std::string ep = here + "/" + escaped(name);
+        if (!body.is_object()) warn(ep, "an extension's value must be an object");
+        used.emplace(name, ep);
+      }
+    }
+    gather_extensions(item, here, used, warn);
+  }
+}
+
+void check_extension_lists(const json& root, const Warner& warn) {
+  std::map<std::string, std::string> used;
+  gather_extensions(root, "", used, warn);
+  std::set<std::string> declared;
+  for (const char* list : {"extensionsUsed", "extensionsRequired"}) {
+    const json* names = member(root, list);
+    if (names == nullptr || !names->is_array()) continue;
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < names->size(); ++i) {
+      const std::string name = (*names)[i].is_string() ? (*names)[i].get<std::string>() : "";
+      if (!seen.insert(name).second) warn(std::string("/") + list + "/" + std::to_string(i), "'" + name + "' is listed twice");
+      if (std::string(list) == "extensionsUsed") declared.insert(name);
+      else if (!declared.contains(name)) warn(std::string("/") + list, "'" + name + "' is required but not in extensionsUsed");
+    }
+  }
+  for (const auto& [name, where] : used)
+    if (!declared.contains(name)) warn(where, "the extension " + name + " is not declared in extensionsUsed");
+}
+
+void check_asset(const json& root, const Warner& warn) {
+  const json* asset = member(root, "asset");
+  if (asset == nullptr) return;
+  const std::string version = text(*asset, "version"), minimum = text(*asset, "minVersion");
+  if (!minimum.empty() && minimum > version) warn("/asset/minVersion", "'" + minimum + "' is later than the version '" + version + "'");
+}
+
+// Layout against what the JSON declares, for data that no mesh reads (what is read is checked
+// against the data itself, file_checks.hpp).
+void check_declared_layout(const json& root, const Warner& warn) {
+  const json* buffers = member(root, "buffers");
+  if (buffers != nullptr && buffers->is_array())
+    for (std::size_t i = 0; i < buffers->size(); ++i)
+      if (index((*buffers)[i], "byteLength") == std::size_t{0}) warn("/buffers/" + std::to_string(i) + "/byteLength", "must be at least 1");
+  const json* views = member(root, "bufferViews");
+  if (views == nullptr || !views->is_array()) return;
+  for (std::size_t i = 0; i < views->size(); ++i) {
+    const json& v = (*views)[i];
+    const std::string vp = "/bufferViews/" + std::to_string(i);
+    check_reference(v, "buffer", root, "buffers", vp, warn);
+    const std::size_t length = index(v, "byteLength").value_or(0), offset = index(v, "byteOffset").value_or(0);
+    if (length == 0) warn(vp + "/byteLength", "must be at least 1");
+    if (const auto stride = index(v, "byteStride"); stride && (*stride < 4 || *stride > 252 || *stride % 4 != 0))
+      warn(vp + "/byteStride", std::to_string(*stride) + " is not a multiple of 4 from 4 to 252");
+    else if (stride && *stride > length)
+      warn(vp + "/byteStride", std::to_string(*stride) + " is more than the view's byteLength, " + std::to_string(length));
+    const std::optional<std::size_t> buffer = index(v, "buffer");
+    if (buffer && *buffer < count(root, "buffers")) {
+      const std::size_t available = index((*buffers)[*buffer], "byteLength").value_or(0);
+      if (offset > available) warn(vp + "/byteOffset", "lies beyond buffer " + std::to_string(*buffer) + "'s byteLength");
+      else if (length > available - offset) warn(vp + "/byteLength", "runs past buffer " + std::to_string(*buffer) + "'s byteLength");
+    }
+  }
+}
+
+std::size_t component_bytes(std::size_t type) { return type == 5120 || type == 5121 ? 1 : type == 5122 || type == 5123 ? 2 : 4; }
+
+std::size_t type_components(const std::string& type) {
+  if (type == "SCALAR") return 1;
+  if (type == "VEC2") return 2;
+  if (type == "VEC3") return 3;
+  if (type == "VEC4" || type == "MAT2") return 4;
+  if (type == "MAT3") return 9;
+  if (type == "MAT4") return 16;
+  return 0;
+}
+
+void check_accessors(const json& root, const Warner& warn) {
+  const json* accessors = member(root, "accessors");
+  if (accessors == nullptr || !accessors->is_array()) return;
+  const json* views = member(root, "bufferViews");
+  for (std::size_t i = 0; i < accessors->size(); ++i) {
+    const json& a = (*accessors)[i];
+    const std::string ap = "/accessors/" + std::to_string(i);
+    const std::optional<std::size_t> view = index(a, "bufferView");
+    if (member(a, "byteOffset") != nullptr && member(a, "bufferView") == nullptr) warn(ap + "/byteOffset", "given without a bufferView");
+    check_reference(a, "bufferView", root, "bufferViews", ap, warn);
+    if (const json* sparse = member(a, "sparse")) {
+      for (const char* part : {"indices", "values"})
+        if (const json* p = member(*sparse, part)) {
+          const std::string pp = ap + "/sparse/" + part;
+          check_reference(*p, "bufferView", root, "bufferViews", pp, warn);
+          const std::optional<std::size_t> sv = index(*p, "bufferView");
+          if (sv && *sv < count(root, "bufferViews") && member((*views)[*sv], "byteStride") != nullptr)
+            warn(pp + "/bufferView", "sparse data must be packed: its bufferView has a byteStride");
+        }
+      if (const auto n = index(*sparse, "count"); n && *n > index(a, "count").value_or(0))
+        warn(ap + "/sparse/count", "more substitutions than the accessor has elements");
+    }
+    if (!view || *view >= count(root, "bufferViews")) continue;
+    const json& v = (*views)[*view];
+    const std::size_t size = component_bytes(index(a, "componentType").value_or(5126));
+    const std::size_t components = type_components(text(a, "type"));
+    const std::size_t offset = index(a, "byteOffset").value_or(0), view_offset = index(v, "byteOffset").value_or(0);
+    if (offset % size != 0) warn(ap + "/byteOffset", "not a multiple of the component size, " + std::to_string(size));
+    else if ((offset + view_offset) % size != 0) warn(ap, "its data does not start on a multiple of the component size in the buffer");
+    const std::string type = text(a, "type");
+    // Matrix columns of 1- and 2-byte components start on 4-byte boundaries (glTF 3.6.2.4).
+    if ((type == "MAT2" && size == 1) || (type == "MAT3" && size <= 2))
+      if (offset % 4 != 0) warn(ap + "/byteOffset", "matrix columns must start on 4-byte boundaries");
+    const std::size_t element = size * components, n = index(a, "count").value_or(0);
+    const std::size_t stride = index(v, "byteStride").value_or(element);
+    if (components != 0 && stride < element) warn(ap, "its elements (" + std::to_string(element) + " bytes) are longer than the bufferView's byteStride");
+    const std::size_t length = index(v, "byteLength").value_or(0);
+    if (components != 0 && n > 0 && (offset > length || stride * (n - 1) + element > length - offset))
+      warn(ap, "runs past its bufferView's byteLength");
+  }
+}
+
+bool is_semantic(const std::string& name, bool target) {
+  if (name.empty()) return false;
+  if (name[0] == '_') return true;
+  if (name == "POSITION" || name == "NORMAL" || name == "TANGENT") return true;
+  for (const char* set : {"TEXCOORD_", "COLOR_", "JOINTS_", "WEIGHTS_"}) {
+    const std::string prefix = set;
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    const bool number = !digits.empty() && std::all_of(digits.begin(), digits.end(), ::isdigit) && (digits == "0" || digits[0] != '0');
+    return number && (!target || prefix == "TEXCOORD_" || prefix == "COLOR_");
+  }
+  return false;
+}
+
+// TEXCOORD_0, TEXCOORD_1, ... with no gap; the same for COLOR_, JOINTS_ and WEIGHTS_.
+bool sets_continuous(const json& attributes) {
+  for (const char* set : {"TEXCOORD_", "COLOR_", "JOINTS_", "WEIGHTS_"}) {
+    std::size_t highest = 0, present = 0;
+    for (const auto& [name, value] : attributes.items())
+      if (name.rfind(set, 0) == 0 && is_semantic(name, false)) {
+        highest = std::max(highest, std::stoul(name.substr(std::string(set).size())) + 1);
+        ++present;
+      }
+    if (present != highest) return false;
+  }
+  return true;
+}
+
+std::size_t accessor_count(const json& root, const json* reference) {
+  const std::optional<std::size_t> i = index(reference);
+  if (!i || *i >= count(root, "accessors")) return 0;
+  return index(root["accessors"][*i], "count").value_or(0);
+}
+
+void check_primitive(const json& root, const json& p, const std::string& pp, std::size_t& targets, const Warner& warn) {
+  const json* attributes = member(p, "attributes");
+  if (attributes == nullptr || !attributes->is_object()) return;
+  for (const auto& [name, value] : attributes->items()) {
+    const std::string at = pp + "/attributes/" + escaped(name);
+    if (!is_semantic(name, false)) warn(at, "'" + name + "' is not a glTF attribute name (custom ones start with '_')");
+    if (name[0] == '_' && index(&value) && *index(&value) < count(root, "accessors") &&
+        index(root["accessors"][*index(&value)], "componentType") == std::size_t{5125})
+      warn(at, "vertex attributes may not be UNSIGNED_INT");
+  }
+  for (const auto& [name, value] : attributes->items()) {
+    const auto a = index(&value);
+    if (!a || *a >= count(root, "accessors")) continue;
+    const json& accessor = root["accessors"][*a];
+    const auto view = index(accessor, "bufferView");
+    if (!view || *view >= count(root, "bufferViews")) continue;
+    const json& v = root["bufferViews"][*view];
+    // Vertex attributes start, and stride, on 4-byte boundaries (glTF 3.6.2.4).
+    if ((index(accessor, "byteOffset").value_or(0) + index(v, "byteOffset").value_or(0)) % 4 != 0 || index(v, "byteStride").value_or(0) % 4 != 0)
+      warn(pp + "/attributes/" + escaped(name), "its data does not start on a 4-byte boundary");
+  }
+  if (!sets_continuous(*attributes)) warn(pp + "/attributes", "numbered sets (TEXCOORD_n, COLOR_n, ...) must run from 0 without gaps");
+  std::size_t joints = 0, weights = 0;
+  for (const auto& [name, value] : attributes->items()) {
+    joints += name.rfind("JOINTS_", 0) == 0 ? 1 : 0;
+    weights += name.rfind("WEIGHTS_", 0) == 0 ? 1 : 0;
+  }
+  if (joints != weights) warn(pp + "/attributes", "as many JOINTS_n as WEIGHTS_n are needed");
+  const std::size_t vertices = accessor_count(root, member(*attributes, "POSITION"));
+  const json* list = member(p, "targets");
+  targets = list != nullptr && list->is_array() ? list->size() : 0;
+  for (std::size_t t = 0; t < targets; ++t) {
+    if (!(*list)[t].is_object()) continue;
+    for (const auto& [name, value] : (*list)[t].items()) {
+      const std::string at = pp + "/targets/" + std::to_string(t) + "/" + escaped(name);
+      if (!is_semantic(name, true)) warn(at, "'" + name + "' is not an attribute a morph target may move");
+      else if (!attributes->contains(name)) warn(at, "the primitive has no " + name + " for this target to move");
+      if (!index(&value) || *index(&value) >= count(root, "accessors")) {
+        warn(at, "refers to accessor " + value.dump() + ", which does not exist");
+        continue;
+      }
+      const json& a = root["accessors"][*index(&value)];
+      if (index(a, "count").value_or(0) != vertices) warn(at, "its element count differs from POSITION's");
+      if (name == "POSITION" && (member(a, "min") == nullptr || member(a, "max") == nullptr)) warn(at, "a POSITION accessor needs min and max");
+    }
+  }
+}
+
+// The texture coordinate sets a material's textures ask for.
+std::size_t sets_needed(const json& material) {
+  std::size_t needed = 0;
+  const auto look = [&](const json* info) {
+    if (info != nullptr && info->is_object()) needed = std::max(needed, index(*info, "texCoord").value_or(0) + 1);
+  };
+  for (const char* slot : {"normalTexture", "occlusionTexture", "emissiveTexture"}) look(member(material, slot));
+  if (const json* pbr = member(material, "pbrMetallicRoughness"))
+    for (const char* slot : {"baseColorTexture", "metallicRoughnessTexture"}) look(member(*pbr, slot));
+  return needed;
+}
+
+void check_meshes(const json& root, const Warner& warn) {
+  const json* meshes = member(root, "meshes");
+  if (meshes == nullptr || !meshes->is_array()) return;
+  for (std::size_t m = 0; m < meshes->size(); ++m) {
+    const json& mesh = (*meshes)[m];
+    const std::string mp = "/meshes/" + std::to_string(m);
+    const json* primitives = member(mesh, "primitives");
+    if (primitives == nullptr || !primitives->is_array()) continue;
+    std::optional<std::size_t> targets_each;
+    for (std::size_t p = 0; p < primitives->size(); ++p) {
+      const std::string pp = mp + "/primitives/" + std::to_string(p);
+      std::size_t targets = 0;
+      check_primitive(root, (*primitives)[p], pp, targets, warn);
+      if (targets_each && *targets_each != targets) warn(pp + "/targets", "every primitive of a mesh needs as many morph targets");
+      targets_each = targets;
+      const std::optional<std::size_t> material = index((*primitives)[p], "material");
+      const json* attributes = member((*primitives)[p], "attributes");
+      if (material && *material < count(root, "materials") && attributes != nullptr) {
+        std::size_t sets = 0;
+        while (attributes->contains("TEXCOORD_" + std::to_string(sets))) ++sets;
+        if (sets < sets_needed(root["materials"][*material]))
+          warn(pp + "/material", "its textures ask for more texture coordinate sets than the primitive has");
+      }
+    }
+    if (const json* weights = member(mesh, "weights"); weights != nullptr && weights->is_array() && targets_each && weights->size() != *targets_each)
+      warn(mp + "/weights", "one weight per morph target is needed");
+  }
+}
+
+// The node tree's parents, for skins' roots (the tree itself is checked by file_checks.hpp).
+std::vector<std::optional<std::size_t>> parents(const json& root) {
+  std::vector<std::optional<std::size_t>> parent(count(root, "nodes"));
+  for (std::size_t n = 0; n < parent.size(); ++n)
+    if (const json* children = member(root["nodes"][n], "children"); children != nullptr && children->is_array())
+      for (const json& c : *children)
+        if (const auto i = index(&c); i && *i < parent.size() && !parent[*i]) parent[*i] = n;
+  return parent;
+}
+
+std::size_t tree_root(const std::vector<std::optional<std::size_t>>& parent, std::size_t n) {
+  for (std::size_t steps = 0; parent[n] && steps <= parent.size(); ++steps) n = *parent[n];
+  return n;
+}
+
+bool is_ancestor_or_self(const std::vector<std::optional<std::size_t>>& parent, std::size_t ancestor, std::size_t n) {
+  for (std::size_t steps = 0; steps <= parent.size(); ++steps) {
+    if (n == ancestor) return true;
+    if (!parent[n]) return false;
+    n = *parent[n];
+  }
+  return false;
+}
+
+// The nodes of every scene, by scene.
+std::vector<std::set<std::size_t>> scene_members(const json& root) {
+  std::vector<std::set<std::size_t>> scenes;
+  const std::size_t nodes = count(root, "nodes");
+  for (std::size_t s = 0; s < count(root, "scenes"); ++s) {
+    std::set<std::size_t> in;
+    std::vector<std::size_t> open;
+    if (const json* roots = member(root["scenes"][s], "nodes"); roots != nullptr && roots->is_array())
+      for (const json& r : *roots)
+        if (const auto i = index(&r); i && *i < nodes) open.push_back(*i);
+    while (!open.empty() && in.size() <= nodes) {
+      const std::size_t n = open.back();
+      open.pop_back();
+      if (!in.insert(n).second) continue;
+      if (const json* children = member(root["nodes"][n], "children"); children != nullptr && children->is_array())
+        for (const json& c : *children)
+          if (const auto i = index(&c); i && *i < nodes) open.push_back(*i);
+    }
+    scenes.push_back(std::move(in));
+  }
+  return scenes;
+}
+
+void check_skins(const json& root, const Warner& warn) {
+  const auto parent = parents(root);
+  const std::size_t nodes = parent.size();
+  const json* skins = member(root, "skins");
+  if (skins == nullptr || !skins->is_array()) return;
+  for (std::size_t s = 0; s < skins->size(); ++s) {
+    const json& skin = (*skins)[s];
+    const std::string sp = "/skins/" + std::to_string(s);
+    const json* joints = member(skin, "joints");
+    if (joints == nullptr || !joints->is_array()) {
+      require(skin, "joints", sp, warn);
+      continue;
+    }
+    std::vector<std::size_t> known;
+    for (std::size_t j = 0; j < joints->size(); ++j) {
+      const auto i = index(&(*joints)[j]);
+      if (!i || *i >= nodes) warn(sp + "/joints/" + std::to_string(j), "refers to node " + (*joints)[j].dump() + ", which does not exist");
+      else known.push_back(*i);
+    }
+    if (!known.empty() && (known.size() != joints->size() || std::any_of(known.begin(), known.end(), [&](std::size_t j) {
+                             return tree_root(parent, j) != tree_root(parent, known[0]);
+                           })))
+      warn(sp + "/joints", "the joints have no common root");
+    check_reference(skin, "skeleton", root, "nodes", sp, warn);
+    if (const auto skeleton = index(skin, "skeleton"); skeleton && *skeleton < nodes)
+      if (std::any_of(known.begin(), known.end(), [&](std::size_t j) { return !is_ancestor_or_self(parent, *skeleton, j); }))
+        warn(sp + "/skeleton", "is not the root of every joint");
+    check_reference(skin, "inverseBindMatrices", root, "accessors", sp, warn);
+    if (const auto ibm = index(skin, "inverseBindMatrices"); ibm && *ibm < count(root, "accessors")) {
+      const json& a = root["accessors"][*ibm];
+      if (text(a, "type") != "MAT4" || index(a, "componentType") != std::size_t{5126})
+        warn(sp + "/inverseBindMatrices", "inverse bind matrices must be MAT4 FLOAT");
+      if (index(a, "count").value_or(0) < joints->size()) warn(sp + "/inverseBindMatrices", "fewer matrices than joints");
+      if (const auto view = index(a, "bufferView"); view && *view < count(root, "bufferViews") && member(root["bufferViews"][*view], "byteStride"))
+        warn(sp + "/inverseBindMatrices", "its bufferView has a byteStride, which matrices of a skin may not");
+    }
+  }
+}
+
+bool has_matrix_trs_in(const json& node) {
+  return member(node, "matrix") != nullptr;
+}
+
+std::size_t morph_targets(const json& root, const json& node) {
+  const auto mesh = index(node, "mesh");
+  if (!mesh || *mesh >= count(root, "meshes")) return 0;
+  const json* primitives = member(root["meshes"][*mesh], "primitives");
+  if (primitives == nullptr || !primitives->is_array() || primitives->empty()) return 0;
+  const json* targets = member((*primitives)[0], "targets");
+  return targets != nullptr && targets->is_array() ? targets->size() : 0;
+}
+
+bool mesh_is_skinned(const json& root, std::size_t mesh) {
+  const json* primitives = member(root["meshes"][mesh], "primitives");
+  if (primitives == nullptr || !primitives->is_array()) return false;
+  return std::all_of(primitives->begin(), primitives->end(), [](const json& p) {
+    const json* a = member(p, "attributes");
+    return a != nullptr && a->contains("JOINTS_0") && a->contains("WEIGHTS_0");
+  });
+}
+
+// Column-major: the last row 0 0 0 1, and the columns of the upper 3x3 at right angles.
+bool is_trs(const json& matrix) {
+  double m[16];
+  for (std::size_t i = 0; i < 16; ++i) {
+    if (!matrix[i].is_number()) return true;  // the shape check names it
+    m[i] = matrix[i].get<double>();
+  }
+  if (m[3] != 0.0 || m[7] != 0.0 || m[11] != 0.0 || m[15] != 1.0) return false;
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      const double* u = m + 4 * a;
+      const double* v = m + 4 * b;
+      const double dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+      const double lengths = std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+      if (std::abs(dot) > 1e-5 * lengths) return false;
+    }
+  return true;
+}
+
+void check_nodes(const json& root, const Warner& warn) {
+  const json* nodes = member(root, "nodes");
+  if (nodes == nullptr || !nodes->is_array()) return;
+  const auto scenes = scene_members(root);
+  for (std::size_t n = 0; n < nodes->size(); ++n) {
+    const json& node = (*nodes)[n];
+    const std::string np = "/nodes/" + std::to_string(n);
+    const auto mesh = index(node, "mesh");
+    const bool has_mesh = mesh && *mesh < count(root, "meshes");
+    if (const json* weights = member(node, "weights")) {
+      if (!has_mesh) warn(np + "/weights", "weights without a mesh to morph");
+      else if (weights->is_array() && weights->size() != morph_targets(root, node)) warn(np + "/weights", "one weight per morph target is needed");
+    }
+    if (const json* matrix = member(node, "matrix"); matrix != nullptr && matrix->is_array() && matrix->size() == 16 && !is_trs(*matrix))
+      warn(np + "/matrix", "is not a translation, rotation and scale (it shears or projects); drawn as it is");
+    if (member(node, "skin") == nullptr) continue;
+    check_reference(node, "skin", root, "skins", np, warn);
+    if (!has_mesh) {
+      warn(np + "/skin", "a skin without a mesh to pose");
+    } else if (!mesh_is_skinned(root, *mesh)) {
+      warn(np, "its skin poses a mesh without JOINTS_0 and WEIGHTS_0");
+    }
+    const auto skin = index(node, "skin");
+    if (!skin || *skin >= count(root, "skins")) continue;
+    const json* joints = member(root["skins"][*skin], "joints");
+    for (const auto& scene : scenes) {
+      if (!scene.contains(n) || joints == nullptr || !joints->is_array()) continue;
+      if (std::any_of(joints->begin(), joints->end(), [&](const json& j) { return !index(&j) || !scene.contains(*index(&j)); }))
+        warn(np, "its skin's joints are not in the scene that shows it");
+    }
+  }
+}
+
+// The output's type follows the path, its count the input's (three values a key for a cubic spline).
+void check_animation_output(const json& root, const json& sampler, const std::string& cp, const std::string& path, const Warner& warn) {
+  const auto input = index(sampler, "input"), output = index(sampler, "output");
+  const std::size_t accessors = count(root, "accessors");
+  if (!input || !output || *input >= accessors || *output >= accessors) return;
+  const json& in = root["accessors"][*input];
+  const json& out = root["accessors"][*output];
+  const std::string type = text(out, "type");
+  const std::size_t component = index(out, "componentType").value_or(0);
+  const bool normalized = out.value("normalized", false);
+  const bool ok = path == "translation" || path == "scale" ? type == "VEC3" && component == 5126
+                  : path == "rotation"                     ? type == "VEC4" && (component == 5126 || (normalized && component != 5125))
+                  : path == "weights"                      ? type == "SCALAR" && (component == 5126 || (normalized && component != 5125))
+                                                           : true;
+  if (!ok) warn(cp + "/sampler", "its output's type does not suit the path '" + path + "'");
+  // Weights have one value a key for each morph target, which the count alone cannot tell.
+  const std::size_t per_key = text(sampler, "interpolation") == "CUBICSPLINE" ? 3 : 1;
+  const std::size_t keys = index(in, "count").value_or(0);
+  if (path != "weights" && index(out, "count").value_or(0) != keys * per_key)
+    warn(cp + "/sampler", "its output has " + std::to_string(index(out, "count").value_or(0)) + " values for " + std::to_string(keys) + " keys");
+}
+
+void check_animations(const json& root, const Warner& warn) {
+  const json* animations = member(root, "animations");
+  if (animations == nullptr || !animations->is_array()) return;
+  for (std::size_t a = 0; a < animations->size(); ++a) {
+    const json& animation = (*animations)[a];
+    const std::string ap = "/animations/" + std::to_string(a);
+    require(animation, "channels", ap, warn);
+    require(animation, "samplers", ap, warn);
+    const json* samplers = member(animation, "samplers");
+    const std::size_t sampler_count = samplers != nullptr && samplers->is_array() ? samplers->size() : 0;
+    for (std::size_t s = 0; s < sampler_count; ++s) {
+      const json& sampler = (*samplers)[s];
+      const std::string sp = ap + "/samplers/" + std::to_string(s);
+      require(sampler, "input", sp, warn);
+      require(sampler, "output", sp, warn);
+      check_reference(sampler, "input", root, "accessors", sp, warn);
+      check_reference(sampler, "output", root, "accessors", sp, warn);
+      const std::string interpolation = text(sampler, "interpolation");
+      for (const char* end : {"input", "output"}) {
+        const auto i = index(sampler, end);
+        if (!i || *i >= count(root, "accessors")) continue;
+        const json& accessor = root["accessors"][*i];
+        if (const auto view = index(accessor, "bufferView"); view && *view < count(root, "bufferViews") && member(root["bufferViews"][*view], "byteStride"))
+          warn(sp + "/" + end, "its bufferView has a byteStride, which animation data may not");
+        if (std::string(end) == "input") {
+          if (text(accessor, "type") != "SCALAR" || index(accessor, "componentType") != std::size_t{5126})
+            warn(sp + "/input", "key times must be SCALAR FLOAT");
+          if (member(accessor, "min") == nullptr || member(accessor, "max") == nullptr) warn(sp + "/input", "key times need min and max");
+          if (interpolation == "CUBICSPLINE" && index(accessor, "count").value_or(0) < 2) warn(sp + "/input", "a cubic spline needs 2 keys or more");
+        }
+      }
+    }
+    const json* channels = member(animation, "channels");
+    if (channels == nullptr || !channels->is_array()) continue;
+    std::map<std::pair<std::size_t, std::string>, std::string> targets;  // to the first channel's target
+    for (std::size_t c = 0; c < channels->size(); ++c) {
+      const json& channel = (*channels)[c];
+      const std::string cp = ap + "/channels/" + std::to_string(c);
+      require(channel, "sampler", cp, warn);
+      require(channel, "target", cp, warn);
+      if (const json* sampler = member(channel, "sampler"); sampler != nullptr && (!index(sampler) || *index(sampler) >= sampler_count))
+        warn(cp + "/sampler", "refers to sampler " + sampler->dump() + ", which does not exist");
+      const json* target = member(channel, "target");
+      if (target == nullptr) continue;
+      require(*target, "path", cp + "/target", warn);
+      check_reference(*target, "node", root, "nodes", cp + "/target", warn);
+      const std::string path = text(*target, "path");
+      const auto node = index(*target, "node");
+      if (!node || *node >= count(root, "nodes")) continue;
+      if (const auto [first, fresh] = targets.try_emplace({*node, path}, cp + "/target"); !fresh)
+        warn(first->second, "channel " + std::to_string(c) + " animates the same node and path");
+      const json& target_node = root["nodes"][*node];
+      if (path != "weights" && has_matrix_trs_in(target_node)) warn(cp + "/target", "animates a node placed by a matrix");
+      if (path == "weights" && morph_targets(root, target_node) == 0) warn(cp + "/target", "animates weights of a node without morph targets");
+      if (const auto s = index(channel, "sampler"); s && *s < sampler_count) check_animation_output(root, (*samplers)[*s], cp, path, warn);
+    }
+  }
+}
+
+void check_textures(const json& root, const Warner& warn) {
+  const json* textures = member(root, "textures");
+  if (textures != nullptr && textures->is_array())
+    for (std::size_t t = 0; t < textures->size(); ++t) {
+      const std::string tp = "/textures/" + std::to_string(t);
+      check_reference((*textures)[t], "sampler", root, "samplers", tp, warn);
+      check_reference((*textures)[t], "source", root, "images", tp, warn);
+    }
+  const json* materials = member(root, "materials");
+  if (materials != nullptr && materials->is_array())
+    for (std::size_t m = 0; m < materials->size(); ++m) {
+      const std::string mp = "/materials/" + std::to_string(m);
+      if (const json* occlusion = member((*materials)[m], "occlusionTexture"))
+        check_reference(*occlusion, "index", root, "textures", mp + "/occlusionTexture", warn);
+      if (const json* pbr = member((*materials)[m], "pbrMetallicRoughness"))
+        if (const json* mr = member(*pbr, "metallicRoughnessTexture"))
+          check_reference(*mr, "index", root, "textures", mp + "/pbrMetallicRoughness/metallicRoughnessTexture", warn);
+    }
+  const json* images = member(root, "images");
+  if (images != nullptr && images->is_array())
+    for (std::size_t i = 0; i < images->size(); ++i) {
+      const json& image = (*images)[i];
+      const std::string ip = "/images/" + std::to_string(i);
+      if (member(image, "bufferView") != nullptr && member(image, "mimeType") == nullptr)
+        warn(ip + "/bufferView", "an image in a bufferView needs a mimeType");
+      if ((member(image, "bufferView") != nullptr) == (member(image, "uri") != nullptr)) warn(ip, "an image needs either a uri or a bufferView");
+    }
+}
+
+void check_cameras(const json& root, const Warner& warn) {
+  const json* cameras = member(root, "cameras");
+  if (cameras == nullptr || !cameras->is_array()) return;
+  for (std::size_t c = 0; c < cameras->size(); ++c) {
+    const json& camera = (*cameras)[c];
+    const std::string type = text(camera, "type");
+    if (member(camera, type == "perspective" ? "orthographic" : "perspective") != nullptr)
+      warn("/cameras/" + std::to_string(c), "holds both a perspective and an orthographic projection; its type '" + type + "' is used");
+  }
+}
+
+}  // namespace
+
+void warn_of_unread_faults(const json& root, const tinygltf::Model& model, const std::string& file, std::vector<std::string>& warnings) {
+  const Warner warn(file, warnings);
+  warn_of_empty_arrays(root, "", warn);
+  check_extension_lists(root, warn);
+  check_asset(root, warn);
+  check_declared_layout(root, warn);
+  check_accessors(root, warn);
+  check_meshes(root, warn);
+  check_nodes(root, warn);
+  check_skins(root, warn);
+  check_animations(root, warn);
+  check_textures(root, warn);
+  check_cameras(root, warn);
+  warn_of_data_faults(root, model, file, warnings);
+}
+
+}  // namespace sks::gltf
