@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -156,6 +157,84 @@ TEST_F(GltfLoaderTest, BytesInMemoryMayNotReferToFiles) {
   const std::string external = doc.dump();
   EXPECT_THROW(load_gltf_bytes(std::span(reinterpret_cast<const std::uint8_t*>(external.data()), external.size()), "mem.gltf"),
                GltfError);
+}
+
+// A Blender 3.6 export with NaN in one mesh's normals, which are worked out again anyway.
+TEST_F(GltfLoaderTest, NanNormalsOpenWithAWarningNamingMeshAndAttribute) {
+  json doc = test::quad_gltf();
+  doc["meshes"][0]["name"] = "Circle.003";
+  std::vector<std::uint8_t> bytes(60 + 48, 0);
+  const float positions[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  const std::uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
+  const float normals[12] = {0, 0, 1, 0, 0, 1, std::nanf(""), 0, 1, 0, 0, 1};
+  std::memcpy(bytes.data(), positions, 48);
+  std::memcpy(bytes.data() + 48, indices, 12);
+  std::memcpy(bytes.data() + 60, normals, 48);
+  doc["buffers"][0] = {{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + test::base64(bytes)}};
+  doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 60}, {"byteLength", 48}});
+  doc["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}});
+  doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 2;
+  test::write_text(dir_ / "scene.gltf", doc.dump());
+  const Scene scene = load_gltf(dir_ / "scene.gltf");
+  EXPECT_EQ(scene.nodes[0].mesh->indices.size(), 6u);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_EQ(scene.warnings[0], (dir_ / "scene.gltf").string() +
+                                   ": /accessors/2: element 2 is not finite (NaN or infinity); it is /meshes/0 \"Circle.003\"/primitives/0/"
+                                   "attributes/NORMAL, which is not read (normals are worked out from the positions): opened without it");
+  // The same NaN in the positions is a fault in what is drawn.
+  doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 2;
+  doc["accessors"][2]["min"] = {0, 0, 1};
+  doc["accessors"][2]["max"] = {0, 0, 1};
+  EXPECT_EQ(error_of(doc), (dir_ / "scene.gltf").string() + ": /accessors/2: element 2 is not finite (NaN or infinity); read as "
+                                                             "/meshes/0 \"Circle.003\"/primitives/0/attributes/POSITION");
+}
+
+TEST_F(GltfLoaderTest, MatrixWithTranslationIsRefusedWhereItIs) {
+  json doc = test::quad_gltf();
+  doc["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  EXPECT_EQ(error_of(doc), (dir_ / "scene.gltf").string() + ": /nodes/0: has both a matrix and translation, rotation or scale");
+}
+
+TEST_F(GltfLoaderTest, APositionBeyondItsDeclaredBoundsIsRefused) {
+  json doc = test::quad_gltf({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0});
+  doc["accessors"][0]["max"] = {1, 0.5, 0};  // as if vertex 2 had been moved after export
+  EXPECT_EQ(error_of(doc), (dir_ / "scene.gltf").string() + ": /accessors/0/max/1: position 2 has y = 1.000000, above the declared max "
+                                                             "0.500000 (a damaged vertex?); read as /meshes/0/primitives/0/attributes/POSITION");
+  doc["accessors"][0].erase("min");
+  doc["accessors"][0].erase("max");
+  test::write_text(dir_ / "scene.gltf", doc.dump());
+  const Scene scene = load_gltf(dir_ / "scene.gltf");
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_NE(scene.warnings[0].find("/meshes/0/primitives/0/attributes/POSITION: accessor 0 has no min and max"), std::string::npos);
+}
+
+TEST_F(GltfLoaderTest, NamesARequiredExtensionItDoesNotRead) {
+  json doc = test::quad_gltf();
+  doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+  doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+  EXPECT_EQ(error_of(doc), (dir_ / "scene.gltf").string() +
+                               ": /extensionsRequired/0: the file requires the extension KHR_draco_mesh_compression, which sketchstage "
+                               "does not read (it reads KHR_lights_punctual, KHR_materials_emissive_strength and KHR_texture_transform)");
+}
+
+TEST_F(GltfLoaderTest, ALightReferenceOfTheWrongTypeIsRefused) {
+  json doc = test::quad_gltf();
+  doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}}};
+  doc["extensionsUsed"] = {"KHR_lights_punctual"};
+  doc["nodes"][1]["extensions"]["KHR_lights_punctual"] = 0;
+  EXPECT_EQ(error_of(doc), (dir_ / "scene.gltf").string() +
+                               ": /nodes/1/extensions/KHR_lights_punctual: must be an object with the light's index, such as {\"light\": 0}");
+}
+
+TEST_F(GltfLoaderTest, AFileOfAnotherKindIsNamedAsSuch) {
+  test::write_text(dir_ / "scene.glb", "glTx not really a container");
+  try {
+    load_gltf(dir_ / "scene.glb");
+    ADD_FAILURE() << "loaded";
+  } catch (const GltfError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir_ / "scene.glb").string() +
+                                         ": byte 0: neither a GLB (it does not start with 'glTF') nor glTF JSON (it does not start with '{')");
+  }
 }
 
 // ../shared/data/gltf: the Khronos samples load, the malformed files are refused with the file
