@@ -14,6 +14,7 @@
 #include "engine/gltf/glb_container.hpp"
 #include "engine/gltf/image_reader.hpp"
 #include "engine/gltf/gltf_error.hpp"
+#include "engine/gltf/json_position.hpp"
 #include "engine/gltf/json_shape.hpp"
 #include "engine/gltf/model_reader.hpp"
 #include "engine/gltf/scene_reader.hpp"
@@ -69,9 +70,18 @@ json parse_json(std::string_view text, const std::string& file, bool binary) {
       fail(file, "/asset/version", "missing, or not a glTF 2 version");
     return root;
   } catch (const json::parse_error& e) {
-    fail(file, "byte " + std::to_string(e.byte), "not valid JSON");
+    const std::string place = e.byte > 0 ? pointer_at(text, e.byte - 1) : "";
+    fail(file, "byte " + std::to_string(e.byte) + (place.empty() ? "" : " (in " + place + ")"), "not valid JSON");
+  } catch (const json::out_of_range& e) {
+    // "number overflow parsing '1e309'": find the number to name its place.
+    const std::string what = e.what();
+    const std::size_t open = what.rfind("'", what.size() - 2);
+    const std::string token = open == std::string::npos || what.back() != '\'' ? "" : what.substr(open + 1, what.size() - open - 2);
+    const std::size_t at = find_value_token(text, token);
+    if (at == std::string_view::npos) fail(file, "", "unreadable JSON: " + what);
+    fail(file, pointer_at(text, at), token + " is beyond the range of a number");
   } catch (const json::exception& e) {
-    fail(file, "", std::string("unreadable JSON: ") + e.what());  // a number beyond double range, say
+    fail(file, "", std::string("unreadable JSON: ") + e.what());
   }
 }
 

@@ -3,6 +3,7 @@ sketchstage_test(gltf_tests
     glb_container_test.cpp
     confined_files_test.cpp
     data_uri_test.cpp
+    json_position_test.cpp
     model_reader_test.cpp
     data_use_test.cpp
     buffer_loader_test.cpp

@@ -1,0 +1,83 @@
+#include "engine/gltf/json_position.hpp"
+
+#include <vector>
+
+#include "engine/gltf/json_access.hpp"
+
+namespace sks::gltf {
+
+namespace {
+
+struct Level {
+  bool array = false;
+  std::size_t index = 0;
+  std::string key;
+  bool expecting_key = false;
+};
+
+// From the opening quote at `i`, past the closing one; the raw text between them in `out`.
+std::size_t skip_string(std::string_view text, std::size_t i, std::string* out) {
+  for (++i; i < text.size() && text[i] != '"'; ++i) {
+    if (text[i] == '\\') ++i;
+    else if (out != nullptr) *out += text[i];
+  }
+  return i;
+}
+
+bool is_delimiter(char c) { return c == ',' || c == ':' || c == '[' || c == ']' || c == '{' || c == '}' || c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+}  // namespace
+
+std::string pointer_at(std::string_view text, std::size_t offset) {
+  std::vector<Level> levels;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    switch (text[i]) {
+      case '"':
+        if (!levels.empty() && !levels.back().array && levels.back().expecting_key) {
+          levels.back().key.clear();
+          i = skip_string(text, i, &levels.back().key);
+        } else {
+          i = skip_string(text, i, nullptr);
+        }
+        break;
+      case '{': levels.push_back({false, 0, "", true}); break;
+      case '[': levels.push_back({true, 0, "", false}); break;
+      case '}':
+      case ']':
+        if (!levels.empty()) levels.pop_back();
+        break;
+      case ':':
+        if (!levels.empty()) levels.back().expecting_key = false;
+        break;
+      case ',':
+        if (!levels.empty()) {
+          if (levels.back().array) ++levels.back().index;
+          else levels.back().expecting_key = true;
+        }
+        break;
+      default: break;
+    }
+  }
+  std::string pointer;
+  for (const Level& level : levels) {
+    if (!level.array && level.expecting_key) break;  // between members: the object itself
+    pointer += "/" + (level.array ? std::to_string(level.index) : json_access::escaped(level.key));
+  }
+  return pointer;
+}
+
+std::size_t find_value_token(std::string_view text, std::string_view token) {
+  if (token.empty()) return std::string_view::npos;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '"') {
+      i = skip_string(text, i, nullptr);
+      continue;
+    }
+    if (text.compare(i, token.size(), token) == 0 && (i == 0 || is_delimiter(text[i - 1])) &&
+        (i + token.size() == text.size() || is_delimiter(text[i + token.size()])))
+      return i;
+  }
+  return std::string_view::npos;
+}
+
+}  // namespace sks::gltf

@@ -1,0 +1,23 @@
+#include "engine/gltf/json_position.hpp"
+
+#include <gtest/gtest.h>
+
+namespace sks::gltf {
+namespace {
+
+TEST(JsonPosition, NamesTheValueAByteLiesIn) {
+  const std::string text = R"({"nodes": [{"name": "a,b"}, {"translation": [1, 2, 1e309]}], "x~/y": {"z": 5}})";
+  EXPECT_EQ(pointer_at(text, text.find("1e309")), "/nodes/1/translation/2");
+  EXPECT_EQ(pointer_at(text, text.find("5}")), "/x~0~1y/z");
+  EXPECT_EQ(pointer_at(text, 0), "");
+  EXPECT_EQ(pointer_at(R"({"nodes": [{"name": "x",}]})", 24), "/nodes/0") << "after a member, before the next key";
+}
+
+TEST(JsonPosition, FindsATokenOnlyWhereItStandsAlone) {
+  const std::string text = R"({"a": "1e309", "b": 11e309, "c": 1e309})";
+  EXPECT_EQ(find_value_token(text, "1e309"), text.rfind("1e309"));
+  EXPECT_EQ(find_value_token(text, "2e309"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sks::gltf
