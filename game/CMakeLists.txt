@@ -1,6 +1,7 @@
 # The presentation site: glTF scenes read into buildings, scenery, viewpoints and the sun.
 add_library(sketchstage_scene STATIC
   scene/auto_framing.cpp
+  scene/scene_notices.cpp
   scene/building_settings.cpp
   scene/extras_reader.cpp
   scene/site_settings.cpp

@@ -135,7 +135,7 @@ void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
   submit_pen_events(s, tablets, pen_events);
   std::fprintf(stderr, "input: %s\n", tablets.input_description().c_str());
   s.view.set_help(s.help);
-  if (!s.help.empty()) notices.say("H or F1: keys and gestures");
+  if (!s.help.empty() && !notices.pending()) notices.say("H or F1: keys and gestures");  // what the scene said goes first
   FixedTimestep timestep(tick_rate);
   DroppedTime dropped;
   const std::uint64_t first_us = s.window.time_us();

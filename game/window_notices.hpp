@@ -21,6 +21,11 @@ class WindowNotices {
     pending_ = std::move(text);
   }
 
+  // Shown as say() shows it, for text already written to stderr in other words.
+  void show(std::string text) { pending_ = std::move(text); }
+
+  bool pending() const { return pending_.has_value(); }
+
   // The line to show at `now_us` (the window's clock); empty when there is none.
   const std::string& line(std::uint64_t now_us) {
     if (pending_) {

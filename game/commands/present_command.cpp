@@ -15,6 +15,7 @@
 #include "game/commands/commands.hpp"
 #include "game/frame_writer.hpp"
 #include "game/presentation_session.hpp"
+#include "game/scene/scene_notices.hpp"
 #include "game/session.hpp"
 #include "game/track_playback.hpp"
 #include "systems/dispatch/operator_dispatch.hpp"
@@ -54,6 +55,7 @@ struct ScriptedPresentation {
 int run_present_script(const PresentOptions& options) {
   if (options.save_path) gltf::check_save_target(*options.save_path);
   ScriptedPresentation p(options);
+  print_scene_warnings(p.scene, options.scene_path);
   TrackPlayback playback{p.player, p.simulation, p.frames,
                          [&](const gl::Api& api) {
                            auto view = std::make_unique<render::PresentationView>(api);

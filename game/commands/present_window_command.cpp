@@ -19,6 +19,7 @@
 #include "game/commands/commands.hpp"
 #include "game/live_loop.hpp"
 #include "game/presentation_session.hpp"
+#include "game/scene/scene_notices.hpp"
 #include "game/session_recovery.hpp"
 #include "game/user_data.hpp"
 #include "game/scene/building_settings.hpp"
@@ -117,6 +118,8 @@ int run_present_window(const PresentOptions& options) {
   PresentOptions saving = options;
   saving.scene_path = p.scene_path.string();
   WindowNotices notices;
+  const std::vector<std::string> scene_said = print_scene_warnings(p.scene, p.scene_path.string());
+  if (!scene_said.empty()) notices.show(scene_said.front().substr(p.scene_path.string().size() + 2));  // the title names the file
   WindowSaves saves(save_target(saving),
                     {[&](const std::filesystem::path& to) { save_presentation_scene(presented_scene(p.scene, simulation.world()), p.scene_path, to); },
                      [&] { return presented_state(presented_scene(p.scene, simulation.world())); },

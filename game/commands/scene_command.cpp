@@ -18,6 +18,7 @@
 #include "game/anti_aliasing.hpp"
 #include "game/commands/commands.hpp"
 #include "game/scene/auto_framing.hpp"
+#include "game/scene/scene_notices.hpp"
 #include "game/scene/presentation_scene.hpp"
 #include "game/scene/scene_setup.hpp"
 #include "systems/building/building_shape_system.hpp"
@@ -128,7 +129,7 @@ std::vector<std::string> image_faults(const PresentationScene& scene, std::size_
 
 int run_scene_check(const std::string& path) {
   const PresentationScene scene = load_presentation_scene(path);
-  print_warnings(scene.warnings);
+  print_scene_warnings(scene, path);
   std::size_t decoded = 0;
   print_warnings(image_faults(scene, decoded));
   std::printf("%s: %s, %zu %s\n", path.c_str(), scene_summary(scene).c_str(), decoded, decoded == 1 ? "texture" : "textures");
@@ -139,7 +140,7 @@ int run_scene_check(const std::string& path) {
 // gives the same pixels on every machine, display or not.
 int run_scene_render(const SceneImageOptions& options) {
   PresentationScene scene = load_presentation_scene(options.scene_path);
-  print_warnings(scene.warnings);
+  print_scene_warnings(scene, options.scene_path);
   const std::uint32_t viewpoint = chosen_viewpoint(scene, options);
   ecs::World world;
   add_scene_to_world(world, scene);

@@ -98,6 +98,7 @@ PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::s
   const SceneMaterials materials(scene, file);
   out.warnings = scene.warnings;
   out.file_node_count = scene.file_node_count;
+  out.shown_node_count = scene.nodes.size();
   out.file_light_count = scene.file_light_count;
   for (const gltf::Node& node : scene.nodes) {
     const BuildingSettings settings = read_building_settings(node.extras_json, node_pointer(node.index), file);

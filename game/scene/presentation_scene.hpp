@@ -35,6 +35,7 @@ struct SceneScenery {
 
 struct PresentationScene {
   std::size_t file_node_count = 0;
+  std::size_t shown_node_count = 0;      // the nodes of the shown scene
   std::size_t file_light_count = 0;
   std::vector<SceneBuilding> buildings;  // by node index
   std::vector<SceneScenery> scenery;     // by node index
