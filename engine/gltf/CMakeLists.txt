@@ -13,6 +13,7 @@ add_library(sketchstage_gltf STATIC
   accessor_reader.cpp
   node_graph.cpp
   json_position.cpp
+  json_span.cpp
   json_shape.cpp
   file_checks.cpp
   material_reader.cpp

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
+#include <optional>
 #include <span>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +11,7 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/gltf/confined_files.hpp"
 #include "engine/gltf/glb_container.hpp"
+#include "engine/gltf/json_span.hpp"
 #include "engine/gltf/scene_files.hpp"
 #include "engine/gltf/gltf_error.hpp"
 
@@ -18,6 +21,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using ordered = nlohmann::ordered_json;
+
+void write_target(const fs::path& target, const std::vector<std::uint8_t>& bytes) {
+  try {
+    write_file_atomically(target, bytes);
+  } catch (const std::runtime_error& e) {
+    throw GltfError(e.what());
+  }
+}
 
 // The container the target's name asks for: .glb is binary, .gltf text, anything else as the source.
 bool writes_glb(const fs::path& target, bool source_is_glb) {
@@ -72,6 +83,79 @@ PlannedFile plan_bin_file(ordered& root, const fs::path& target, std::span<const
   return file;
 }
 
+bool same_json(std::string_view a, std::string_view b) {
+  try {
+    return ordered::parse(a) == ordered::parse(b);
+  } catch (const ordered::exception&) {
+    return false;
+  }
+}
+
+// The whitespace after the last line break in text[from, to), or nothing without a line break.
+std::optional<std::string> line_indent(const std::string& text, std::size_t from, std::size_t to) {
+  const std::size_t line = text.rfind('\n', to - 1);
+  if (line == std::string::npos || line < from) return std::nullopt;
+  return text.substr(line + 1, to - line - 1);
+}
+
+// `value_json` written as the members of `object` are: on one line when they are, otherwise
+// indented one step (the file's own: the members' indent less the closing brace's) a level.
+std::string styled(const std::string& text, JsonSpan object, const std::string& value_json) {
+  const std::size_t first = text.find_first_not_of(" \t\r\n", object.begin + 1);
+  const std::optional<std::string> members = line_indent(text, object.begin + 1, first);
+  const std::optional<std::string> closing = line_indent(text, object.begin + 1, object.end - 1);
+  if (!members || !closing || members->size() <= closing->size()) return ordered::parse(value_json).dump();
+  std::string out = ordered::parse(value_json).dump(static_cast<int>(members->size() - closing->size()), (*members)[0]);
+  for (std::size_t at = out.find('\n'); at != std::string::npos; at = out.find('\n', at + 1)) out.insert(at + 1, *members);
+  return out;
+}
+
+// The node's JSON text with `edit` made in its extras; unchanged when the value is already there.
+std::string with_extras_member(const std::string& node, const ExtrasEdit& edit, const std::string& file) {
+  const std::string np = "/nodes/" + std::to_string(edit.node);
+  const JsonSpan whole{0, node.size()};
+  const std::optional<JsonSpan> extras = find_member(node, whole, "extras");
+  if (!extras || node.compare(extras->begin, extras->end - extras->begin, "null") == 0)
+    return with_member(node, whole, "extras", styled(node, whole, "{\"" + edit.key + "\": " + edit.json_value + "}"));
+  if (node[extras->begin] != '{') fail(file, np + "/extras", "is not an object, so it cannot hold '" + edit.key + "'");
+  const std::optional<JsonSpan> current = find_member(node, *extras, edit.key);
+  if (current && same_json(std::string_view(node).substr(current->begin, current->end - current->begin), edit.json_value)) return node;
+  return with_member(node, *extras, edit.key, styled(node, *extras, edit.json_value));
+}
+
+// `text` with the edits made and every other byte as it was: the file's indentation, key order
+// and numbers as written survive a save, and a save that changes nothing changes no byte.
+std::string spliced(std::string_view text, const std::vector<ExtrasEdit>& edits, const std::string& file) {
+  const std::optional<JsonSpan> list = find_member(text, document_span(text), "nodes");
+  if (!list || text[list->begin] != '[') fail(file, "/nodes", "missing or not an array");
+  const std::vector<JsonSpan> nodes = array_elements(text, *list);
+  std::map<std::uint32_t, std::vector<const ExtrasEdit*>> by_node;
+  for (const ExtrasEdit& edit : edits) {
+    if (edit.node >= nodes.size()) fail(file, "/nodes/" + std::to_string(edit.node), "no such node");
+    by_node[edit.node].push_back(&edit);
+  }
+  std::string out;
+  out.reserve(text.size() + 256 * by_node.size());
+  std::size_t copied = 0;
+  for (const auto& [n, node_edits] : by_node) {
+    const JsonSpan span = nodes[n];
+    if (text[span.begin] != '{') fail(file, "/nodes/" + std::to_string(n), "not an object");
+    std::string node(text.substr(span.begin, span.end - span.begin));
+    for (const ExtrasEdit* edit : node_edits) node = with_extras_member(node, *edit, file);
+    out.append(text.substr(copied, span.begin - copied));
+    out += node;
+    copied = span.end;
+  }
+  out.append(text.substr(copied));
+  return out;
+}
+
+// A GLB's JSON chunk without the spaces that pad it to 4 bytes (join_glb pads it again).
+std::string_view unpadded(std::string_view json) {
+  while (!json.empty() && (json.back() == ' ' || json.back() == '\0')) json.remove_suffix(1);
+  return json;
+}
+
 }  // namespace
 
 void write_extras(const fs::path& source, const fs::path& target, const std::vector<ExtrasEdit>& edits) {
@@ -97,6 +181,17 @@ void write_extras(const fs::path& source, const fs::path& target, const std::vec
   }
   if (!root.is_object() || !root.contains("nodes") || !root["nodes"].is_array()) fail(file, "/nodes", "missing or not an array");
   const bool glb_out = writes_glb(target, binary);
+  if (glb_out == binary) {
+    // The same container: the edits spliced into the text as it is (the buffers' URIs with it).
+    const std::string edited = spliced(binary ? unpadded(text) : text, edits, file);
+    const std::vector<PlannedFile> beside = plan_copies(source, target, external_files(root, file));
+    std::vector<std::uint8_t> out;
+    if (binary) out = join_glb(edited, parts.after_json);
+    else out.assign(edited.begin(), edited.end());
+    write_planned(beside);
+    write_target(target, out);
+    return;
+  }
   std::vector<std::uint8_t> embedded;
   if (glb_out && !binary) embedded = take_first_buffer_file(root, source);
   // Everything that could refuse is checked before anything is written.
@@ -115,27 +210,18 @@ void write_extras(const fs::path& source, const fs::path& target, const std::vec
     extras[edit.key] = ordered::parse(edit.json_value);
   }
 
+  // Another container: the JSON is written anew (its key order kept), as the container's own
+  // buffer moves between a BIN chunk and a file beside it.
   std::vector<std::uint8_t> out;
-  if (glb_out && binary) {
-    out = join_glb(root.dump(), parts.after_json);
-  } else if (glb_out) {
+  if (glb_out) {
     const std::vector<std::uint8_t> chunk = embedded.empty() ? std::vector<std::uint8_t>{} : bin_chunk(embedded);
     out = join_glb(root.dump(), chunk);
-  } else if (binary) {
-    const std::string json_text = root.dump(2) + "\n";
-    out.assign(json_text.begin(), json_text.end());
   } else {
-    // Keep the file's look: indented if it was written on several lines.
-    const bool pretty = text.find('\n') != std::string_view::npos;
-    const std::string json_text = root.dump(pretty ? 2 : -1) + (pretty ? "\n" : "");
+    const std::string json_text = root.dump(2) + "\n";
     out.assign(json_text.begin(), json_text.end());
   }
   write_planned(beside);
-  try {
-    write_file_atomically(target, out);
-  } catch (const std::runtime_error& e) {
-    throw GltfError(e.what());
-  }
+  write_target(target, out);
 }
 
 }  // namespace sks::gltf

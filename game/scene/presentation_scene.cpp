@@ -140,9 +140,14 @@ PresentationScene load_presentation_scene(const std::filesystem::path& path) {
 
 void save_presentation_scene(const PresentationScene& scene, const std::filesystem::path& source,
                              const std::filesystem::path& target) {
+  // Only what the presenter changed is written: an untouched building keeps its node as it was,
+  // without a block of ours added to it.
   std::vector<gltf::ExtrasEdit> edits;
-  for (const SceneBuilding& b : scene.buildings)
+  for (const SceneBuilding& b : scene.buildings) {
+    const BuildingSettings loaded = read_building_settings(b.extras_json, node_pointer(b.building.node), source.string());
+    if (loaded.importance == b.building.importance && loaded.deformation == b.building.deformation) continue;
     edits.push_back({b.building.node, "sketchstage", building_settings_json(b.extras_json, b.building.importance, b.building.deformation)});
+  }
   gltf::write_extras(source, target, edits);
 }
 

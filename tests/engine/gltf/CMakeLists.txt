@@ -4,6 +4,7 @@ sketchstage_test(gltf_tests
     confined_files_test.cpp
     data_uri_test.cpp
     json_position_test.cpp
+    json_span_test.cpp
     model_reader_test.cpp
     data_use_test.cpp
     buffer_loader_test.cpp

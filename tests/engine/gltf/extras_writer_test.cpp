@@ -39,6 +39,30 @@ TEST_F(ExtrasWriterTest, SetsOnlyTheExtrasAndKeepsTheirOtherMembers) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);  // no temporary left
 }
 
+TEST_F(ExtrasWriterTest, AnEditOfWhatIsAlreadyThereChangesNoByte) {
+  json doc = test::quad_gltf();
+  doc["nodes"][0]["extras"] = {{"sketchstage", {{"importance", 9}}}};
+  const std::string text = doc.dump(3) + "\n";
+  test::write_text(dir_ / "s.gltf", text);
+  write_extras(dir_ / "s.gltf", dir_ / "t.gltf", {{0, "sketchstage", "{ \"importance\" : 9 }"}});
+  const std::vector<std::uint8_t> saved = read_whole_file(dir_ / "t.gltf");
+  EXPECT_EQ(std::string(saved.begin(), saved.end()), text);
+}
+
+TEST_F(ExtrasWriterTest, AnEditIsWrittenInTheFilesOwnIndentation) {
+  json doc = test::quad_gltf();
+  doc["nodes"][0]["extras"] = {{"sketchstage", {{"importance", 9}}}};
+  test::write_text(dir_ / "s.gltf", doc.dump(3) + "\n");
+  write_extras(dir_ / "s.gltf", dir_ / "s.gltf", {{0, "sketchstage", "{\"importance\":2,\"deformation\":{\"stretch\":1.5}}"}});
+  const std::vector<std::uint8_t> saved = read_whole_file(dir_ / "s.gltf");
+  const std::string text(saved.begin(), saved.end());
+  EXPECT_NE(text.find("\n               \"importance\": 2,\n               \"deformation\": {\n                  \"stretch\": 1.5\n"),
+            std::string::npos) << text;
+  nlohmann::ordered_json expected = doc;
+  expected["nodes"][0]["extras"]["sketchstage"] = {{"importance", 2}, {"deformation", {{"stretch", 1.5}}}};
+  EXPECT_EQ(text, expected.dump(3) + "\n") << "as if the whole file had been written so";
+}
+
 TEST_F(ExtrasWriterTest, KeepsAGlbsBinaryChunkByteForByte) {
   const std::vector<std::uint8_t> bin = {8, 0, 0, 0, 'B', 'I', 'N', 0, 1, 2, 3, 4, 5, 6, 7, 8};
   write_file_atomically(dir_ / "s.glb", join_glb(R"({"asset":{"version":"2.0"},"nodes":[{"name":"a"}]})", bin));

@@ -139,6 +139,69 @@ TEST_F(PresentationSceneTest, SavingKeepsEditsAndEverythingElse) {
   EXPECT_EQ(saved, doc);
 }
 
+// The lines of a text file.
+std::vector<std::string> lines_of(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// Three towers in a file indented as Blender writes it (4 spaces), the first with extras whose
+// keys are not in alphabetical order.
+nlohmann::ordered_json three_towers() {
+  nlohmann::ordered_json doc = test::quad_gltf();
+  doc["nodes"] = {{{"name", "tower_a"}, {"mesh", 0}, {"extras", {{"zeta", 1}, {"alpha", 2}}}},
+                  {{"name", "tower_b"}, {"mesh", 0}, {"translation", {20, 0, 0}}},
+                  {{"name", "tower_c"}, {"mesh", 0}, {"translation", {40, 0, 0}}}};
+  doc["scenes"][0]["nodes"] = {0, 1, 2};
+  return doc;
+}
+
+TEST_F(PresentationSceneTest, SavingAnUntouchedSceneChangesNoByte) {
+  test::write_text(dir_ / "s.gltf", three_towers().dump(4) + "\n");
+  const PresentationScene scene = load_presentation_scene(dir_ / "s.gltf");
+  save_presentation_scene(scene, dir_ / "s.gltf", dir_ / "t.gltf");
+  EXPECT_EQ(lines_of(dir_ / "t.gltf"), lines_of(dir_ / "s.gltf"));
+  save_presentation_scene(load_presentation_scene(dir_ / "t.gltf"), dir_ / "t.gltf", dir_ / "u.gltf");
+  EXPECT_EQ(lines_of(dir_ / "u.gltf"), lines_of(dir_ / "t.gltf"));
+}
+
+TEST_F(PresentationSceneTest, OneChangedBuildingChangesOnlyItsNodesLines) {
+  test::write_text(dir_ / "s.gltf", three_towers().dump(4) + "\n");
+  PresentationScene scene = load_presentation_scene(dir_ / "s.gltf");
+  scene.buildings[1].building.importance = 8;
+  save_presentation_scene(scene, dir_ / "s.gltf", dir_ / "t.gltf");
+  const std::vector<std::string> before = lines_of(dir_ / "s.gltf"), after = lines_of(dir_ / "t.gltf");
+  // The lines that differ: from the first that does to the last, counted from each end.
+  std::size_t head = 0, tail = 0;
+  while (head < before.size() && head < after.size() && before[head] == after[head]) ++head;
+  while (tail < before.size() - head && tail < after.size() - head && before[before.size() - 1 - tail] == after[after.size() - 1 - tail]) ++tail;
+  EXPECT_LE(before.size() - head - tail, 1u) << "only the member before the new one changes (it gains a comma)";
+  const auto tower = [&](const char* name) {
+    return std::find_if(after.begin(), after.end(), [&](const std::string& l) { return l.find(name) != std::string::npos; }) - after.begin();
+  };
+  EXPECT_GT(static_cast<std::ptrdiff_t>(head), tower("tower_b")) << "the change starts in tower_b's node";
+  EXPECT_LT(static_cast<std::ptrdiff_t>(after.size() - tail), tower("tower_c")) << "and ends before tower_c's";
+  const PresentationScene again = load_presentation_scene(dir_ / "t.gltf");
+  EXPECT_EQ(again.buildings[1].building.importance, 8);
+  EXPECT_EQ(again.buildings[0].building.importance, scene.buildings[0].building.importance);
+}
+
+TEST_F(PresentationSceneTest, AChangedBuildingKeepsItsExtrasKeysInTheirOrder) {
+  test::write_text(dir_ / "s.gltf", three_towers().dump(4) + "\n");
+  PresentationScene scene = load_presentation_scene(dir_ / "s.gltf");
+  EXPECT_LT(scene.buildings[0].extras_json.find("zeta"), scene.buildings[0].extras_json.find("alpha")) << "as the file has them";
+  scene.buildings[0].building.importance = 2;
+  save_presentation_scene(scene, dir_ / "s.gltf", dir_ / "s.gltf");
+  std::ifstream in(dir_ / "s.gltf");
+  const nlohmann::ordered_json saved = nlohmann::ordered_json::parse(in);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : saved["nodes"][0]["extras"].items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"zeta", "alpha", "sketchstage"}));
+  EXPECT_FALSE(saved["nodes"][1].contains("extras")) << "untouched buildings gain no block";
+}
+
 TEST_F(PresentationSceneTest, ASaveThatFillsTheDiskLeavesTheSceneAsItWas) {
   json doc = test::quad_gltf();
   doc["asset"]["extras"] = {{"padding", std::string(20000, 'x')}};  // a file bigger than the disk's room
