@@ -77,7 +77,11 @@ cat > "$work/scene/textured.gltf" <<SCENE
  "buffers":[{"byteLength":92,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAACAPwAAgD8AAAAAAAAAAAAAgD8AAAAAAAABAAIAAAACAAMAAAAAAAAAgD8AAIA/AACAPwAAgD8AAAAAAAAAAAAAAAA="}]}
 SCENE
 
-for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_scene; do
+# The JSON locator starts from the same scenes.
+mkdir -p "$work/json_span"
+cp "$work/scene/"*.gltf "$work/json_span/"
+
+for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_scene fuzz_json_span; do
   corpus="$work/${target#fuzz_}"
   log="$artifacts/$target.log"
   echo "fuzz: $target for ${seconds}s"

@@ -15,3 +15,8 @@ endforeach()
 add_executable(fuzz_scene fuzz_scene.cpp)
 target_link_libraries(fuzz_scene PRIVATE sketchstage_scene)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
+
+# The JSON locator a save splices with needs only the glTF library.
+add_executable(fuzz_json_span fuzz_json_span.cpp)
+target_link_libraries(fuzz_json_span PRIVATE sketchstage_gltf)
+target_link_options(fuzz_json_span PRIVATE -fsanitize=fuzzer)
