@@ -9,6 +9,7 @@ add_library(sketchstage_gltf STATIC
   data_use.cpp
   buffer_loader.cpp
   unread_checks.cpp
+  rig_checks.cpp
   data_checks.cpp
   accessor_reader.cpp
   node_graph.cpp

@@ -9,6 +9,7 @@ sketchstage_test(gltf_tests
     data_use_test.cpp
     buffer_loader_test.cpp
     unread_checks_test.cpp
+    rig_checks_test.cpp
     data_checks_test.cpp
     json_shape_test.cpp
     gltf_loader_test.cpp

@@ -41,26 +41,6 @@ TEST(UnreadChecks, EmptyArraysAndUndeclaredExtensions) {
   EXPECT_TRUE(warnings_of(doc).empty()) << "extras are the author's own";
 }
 
-TEST(UnreadChecks, AnimationsAndSkinsReferToWhatExists) {
-  json doc = test::quad_gltf();
-  doc["animations"] = {{{"channels", {{{"sampler", 2}, {"target", {{"node", 9}, {"path", "rotation"}}}}}}, {"samplers", {{{"input", 7}}}}}};
-  doc["skins"] = {{{"joints", {0, 5}}}};
-  EXPECT_TRUE(warns(doc, "s.gltf: /animations/0/channels/0/sampler: refers to sampler 2, which does not exist"));
-  EXPECT_TRUE(warns(doc, "s.gltf: /animations/0/channels/0/target/node: refers to nodes 9, which does not exist"));
-  EXPECT_TRUE(warns(doc, "s.gltf: /animations/0/samplers/0: has no output, which glTF requires"));
-  EXPECT_TRUE(warns(doc, "s.gltf: /animations/0/samplers/0/input: refers to accessors 7, which does not exist"));
-  EXPECT_TRUE(warns(doc, "s.gltf: /skins/0/joints/1: refers to node 5, which does not exist"));
-}
-
-TEST(UnreadChecks, NodesThatShearOrMorphWithoutTargets) {
-  json doc = test::quad_gltf();
-  doc["nodes"][0].erase("translation");
-  doc["nodes"][0]["matrix"] = {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-  doc["nodes"][1]["weights"] = {0.5};
-  EXPECT_TRUE(warns(doc, "s.gltf: /nodes/0/matrix: is not a translation, rotation and scale (it shears or projects); drawn as it is"));
-  EXPECT_TRUE(warns(doc, "s.gltf: /nodes/1/weights: weights without a mesh to morph"));
-}
-
 TEST(UnreadChecks, AttributeNamesAndSets) {
   json doc = test::quad_gltf();
   doc["meshes"][0]["primitives"][0]["attributes"]["UNKNOWN"] = 0;

@@ -4,21 +4,16 @@
 #include <gtest/gtest.h>
 
 #include "game/scene/auto_framing.hpp"
+#include "tests/support/test_sites.hpp"
 
 namespace sks::game {
 namespace {
-
-SceneBuilding box_building(glm::vec3 lo, glm::vec3 hi) {
-  SceneBuilding b;
-  for (int c = 0; c < 8; ++c) b.mesh.positions.push_back({c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z});
-  return b;
-}
 
 PresentationScene site() {
   PresentationScene scene;
   scene.file_node_count = 2;
   scene.shown_node_count = 2;
-  scene.buildings.push_back(box_building({0, 0, 0}, {10, 20, 10}));
+  scene.buildings.emplace_back().mesh = test::box_mesh({0, 0, 0}, {10, 20, 10});
   return scene;
 }
 
