@@ -10,6 +10,7 @@ add_executable(sketchstage_bench
   recognition_bench.cpp
   presentation_bench.cpp
   presentation_frame_bench.cpp
+  scene_load_bench.cpp
   scene_render_bench.cpp
   layout_bench.cpp
   hid_bench.cpp
