@@ -18,6 +18,7 @@ add_library(sketchstage_gltf STATIC
   json_shape.cpp
   file_checks.cpp
   material_reader.cpp
+  mesh_instancing.cpp
   image_reader.cpp
   scene_reader.cpp
   gltf_loader.cpp

@@ -1,5 +1,7 @@
 #include "engine/gltf/data_use.hpp"
 
+#include "engine/gltf/mesh_instancing.hpp"
+
 namespace sks::gltf {
 
 namespace {
@@ -80,6 +82,12 @@ DataUse find_data_use(const tinygltf::Model& model, const json& root) {
           refer(use.accessor_user, accessor, pp + "/targets/" + std::to_string(t) + "/" + name);
     }
   }
+  if (const json* nodes = member(root, "nodes"); nodes != nullptr && nodes->is_array())
+    for (std::size_t n = 0; n < nodes->size(); ++n)
+      for (const auto& [accessor, reader] : instancing_accessors((*nodes)[n], "/nodes/" + std::to_string(n))) {
+        refer(use.accessor_user, accessor, reader);
+        refer(use.accessor_reader, accessor, reader);
+      }
   refer_unread(root, use.accessor_user);
   for (std::size_t a = 0; a < model.accessors.size(); ++a)
     if (!use.accessor_reader[a].empty()) refer_views(model, static_cast<int>(a), use.accessor_reader[a], use);

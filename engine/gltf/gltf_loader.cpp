@@ -88,7 +88,8 @@ json parse_json(std::string_view text, const std::string& file, bool binary) {
 
 // What the presentation reads of the extensions a file may require; any other required one
 // refuses the file by name (Draco-compressed meshes, say, would otherwise read as garbage).
-constexpr std::string_view supported_required[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform"};
+constexpr std::string_view supported_required[] = {"EXT_mesh_gpu_instancing", "KHR_lights_punctual", "KHR_materials_emissive_strength",
+                                                   "KHR_texture_transform"};
 
 void check_required_extensions(const json& root, const std::string& file) {
   const auto required = root.find("extensionsRequired");
@@ -101,7 +102,7 @@ void check_required_extensions(const json& root, const std::string& file) {
     const std::string& text = name.get_ref<const std::string&>();
     if (std::find(std::begin(supported_required), std::end(supported_required), text) == std::end(supported_required))
       fail(file, at, "the file requires the extension " + text + ", which sketchstage does not read (it reads " +
-                         "KHR_lights_punctual, KHR_materials_emissive_strength and KHR_texture_transform)");
+                         "EXT_mesh_gpu_instancing, KHR_lights_punctual, KHR_materials_emissive_strength and KHR_texture_transform)");
   }
 }
 

@@ -88,6 +88,9 @@ struct Light {
 
 struct Node {
   std::uint32_t index = 0;  // in the file's `nodes` array
+  // EXT_mesh_gpu_instancing: 1, 2, ... for each instance of the node's mesh (each a Node of the
+  // same index, the first holding its camera, light and extras); 0 for a node drawn once.
+  std::uint32_t instance = 0;
   std::string name;
   glm::dmat4 world{1.0};    // parent transforms composed with the node's own
   std::optional<TriangleMesh> mesh;

@@ -7,6 +7,7 @@
 #include "engine/gltf/file_checks.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/material_reader.hpp"
+#include "engine/gltf/mesh_instancing.hpp"
 #include "engine/gltf/node_graph.hpp"
 
 namespace sks::gltf {
@@ -194,16 +195,31 @@ void read_scene(const tinygltf::Model& model, const json& root, const DataUse& u
     node.index = static_cast<std::uint32_t>(i);
     node.name = n.name;
     node.world = placed.world;
+    const json* json_node = json_nodes != nullptr && json_nodes->is_array() && i < json_nodes->size() ? &(*json_nodes)[i] : nullptr;
+    const std::optional<std::vector<glm::dmat4>> instances =
+        json_node != nullptr ? instance_transforms(model, *json_node, np, file) : std::nullopt;
+    std::vector<Node> more_instances;
     if (n.mesh >= 0) {
       if (static_cast<std::size_t>(n.mesh) >= model.meshes.size()) fail(file, np + "/mesh", "mesh " + std::to_string(n.mesh) + " does not exist");
-      node.mesh = read_mesh(model, n.mesh, placed.world, triangles, file);
+      if (!instances) {
+        node.mesh = read_mesh(model, n.mesh, placed.world, triangles, file);
+      } else {
+        // The mesh is drawn at each instance, not at the node itself (EXT_mesh_gpu_instancing).
+        for (std::size_t k = 0; k < instances->size(); ++k) {
+          Node& instance = k == 0 ? node : more_instances.emplace_back();
+          instance.index = node.index;
+          instance.name = node.name;
+          instance.instance = static_cast<std::uint32_t>(k + 1);
+          instance.world = placed.world * (*instances)[k];
+          instance.mesh = read_mesh(model, n.mesh, instance.world, triangles, file);
+        }
+      }
     }
     if (n.camera >= 0) {
       if (static_cast<std::size_t>(n.camera) >= model.cameras.size())
         fail(file, np + "/camera", "camera " + std::to_string(n.camera) + " does not exist");
       node.camera = read_camera(model.cameras[static_cast<std::size_t>(n.camera)], static_cast<std::size_t>(n.camera), file);
     }
-    const json* json_node = json_nodes != nullptr && json_nodes->is_array() && i < json_nodes->size() ? &(*json_nodes)[i] : nullptr;
     if (json_node != nullptr) {
       const json* use_light = find_path(*json_node, {"extensions", "KHR_lights_punctual"});
       if (use_light != nullptr && !(use_light->is_object() && use_light->contains("light")))
@@ -216,6 +232,7 @@ void read_scene(const tinygltf::Model& model, const json& root, const DataUse& u
       if (const json* extras = find_path(*json_node, {"extras"})) node.extras_json = extras->dump();
     }
     out.nodes.push_back(std::move(node));
+    for (Node& instance : more_instances) out.nodes.push_back(std::move(instance));
   }
   if (!model.scenes.empty()) {
     const std::size_t shown = model.defaultScene < 0 ? 0 : static_cast<std::size_t>(model.defaultScene);

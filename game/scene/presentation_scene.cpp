@@ -103,7 +103,10 @@ PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::s
   for (const gltf::Node& node : scene.nodes) {
     const BuildingSettings settings = read_building_settings(node.extras_json, node_pointer(node.index), file);
     if (node.mesh) {
-      const NodeRole role = settings.role ? *settings.role
+      // Instances (EXT_mesh_gpu_instancing) share one node, whose extras could hold one
+      // building's settings only: they are scenery, as the trees and lamps they are exported for.
+      const NodeRole role = node.instance > 0 ? NodeRole::scenery
+                            : settings.role   ? *settings.role
                             : settings.present || !is_scenery_name(node.name) ? NodeRole::building
                                                                               : NodeRole::scenery;
       gltf::TriangleMesh mesh = *node.mesh;

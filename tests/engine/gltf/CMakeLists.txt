@@ -6,6 +6,7 @@ sketchstage_test(gltf_tests
     json_position_test.cpp
     json_span_test.cpp
     model_reader_test.cpp
+    mesh_instancing_test.cpp
     data_use_test.cpp
     buffer_loader_test.cpp
     unread_checks_test.cpp

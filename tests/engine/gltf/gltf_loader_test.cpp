@@ -214,7 +214,8 @@ TEST_F(GltfLoaderTest, NamesARequiredExtensionItDoesNotRead) {
   doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
   EXPECT_EQ(error_of(doc), (dir_ / "scene.gltf").string() +
                                ": /extensionsRequired/0: the file requires the extension KHR_draco_mesh_compression, which sketchstage "
-                               "does not read (it reads KHR_lights_punctual, KHR_materials_emissive_strength and KHR_texture_transform)");
+                               "does not read (it reads EXT_mesh_gpu_instancing, KHR_lights_punctual, KHR_materials_emissive_strength and "
+                               "KHR_texture_transform)");
 }
 
 TEST_F(GltfLoaderTest, ALightReferenceOfTheWrongTypeIsRefused) {

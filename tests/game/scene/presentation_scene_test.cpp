@@ -1,6 +1,7 @@
 #include "game/scene/presentation_scene.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -200,6 +201,23 @@ TEST_F(PresentationSceneTest, AChangedBuildingKeepsItsExtrasKeysInTheirOrder) {
   for (const auto& [key, value] : saved["nodes"][0]["extras"].items()) keys.push_back(key);
   EXPECT_EQ(keys, (std::vector<std::string>{"zeta", "alpha", "sketchstage"}));
   EXPECT_FALSE(saved["nodes"][1].contains("extras")) << "untouched buildings gain no block";
+}
+
+TEST_F(PresentationSceneTest, InstancesOfAMeshAreScenery) {
+  json doc = test::quad_gltf();
+  const float translations[6] = {0, 0, 0, 5, 0, 0};
+  std::vector<std::uint8_t> bytes(24);
+  std::memcpy(bytes.data(), translations, 24);
+  doc["buffers"].push_back({{"byteLength", 24}, {"uri", "data:application/octet-stream;base64," + test::base64(bytes)}});
+  doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", 24}});
+  doc["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
+  doc["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"] = {{"attributes", {{"TRANSLATION", 2}}}};
+  doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+  test::write_text(dir_ / "s.gltf", doc.dump());
+  const PresentationScene scene = load_presentation_scene(dir_ / "s.gltf");
+  EXPECT_TRUE(scene.buildings.empty());
+  ASSERT_EQ(scene.scenery.size(), 2u);
+  EXPECT_EQ(scene.scenery[1].mesh.positions[0], glm::vec3(15, 0, 0));
 }
 
 TEST_F(PresentationSceneTest, ASaveThatFillsTheDiskLeavesTheSceneAsItWas) {
