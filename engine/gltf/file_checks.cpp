@@ -166,7 +166,7 @@ void check_nodes(const tinygltf::Model& model, const std::string& file) {
 void check_file(const tinygltf::Model& model, const DataUse& use, const std::string& file, std::vector<std::string>& warnings) {
   for (std::size_t i = 0; i < model.bufferViews.size(); ++i) {
     const std::string& reader = use.view_reader[i];
-    if (reader.empty() && !has_data(model, static_cast<int>(i))) continue;  // an unread buffer is not loaded
+    if (reader.empty() && !has_data(model, static_cast<int>(i))) continue;  // its buffer could not be loaded: warned of already
     checked(reader, use.view_for_image[i] ? "; images in it are drawn without" : ", which nothing reads: opened without it", warnings,
             [&] { check_buffer_view(model, static_cast<int>(i), file); });
   }

@@ -100,9 +100,11 @@ void check_required_extensions(const json& root, const std::string& file) {
     const std::string at = "/extensionsRequired/" + std::to_string(i);
     if (!name.is_string()) fail(file, at, "expected an extension name");
     const std::string& text = name.get_ref<const std::string&>();
-    if (std::find(std::begin(supported_required), std::end(supported_required), text) == std::end(supported_required))
-      fail(file, at, "the file requires the extension " + text + ", which sketchstage does not read (it reads " +
-                         "EXT_mesh_gpu_instancing, KHR_lights_punctual, KHR_materials_emissive_strength and KHR_texture_transform)");
+    if (std::find(std::begin(supported_required), std::end(supported_required), text) != std::end(supported_required)) continue;
+    std::string reads;
+    for (std::size_t k = 0; k < std::size(supported_required); ++k)
+      reads += (k == 0 ? "" : k + 1 == std::size(supported_required) ? " and " : ", ") + std::string(supported_required[k]);
+    fail(file, at, "the file requires the extension " + text + ", which sketchstage does not read (it reads " + reads + ")");
   }
 }
 
