@@ -115,10 +115,9 @@ void check_mesh(const tinygltf::Model& model, std::size_t m, const std::string& 
     for (const auto& [name, accessor] : prim.attributes) {
       const std::string ap = pp + "/attributes/" + name;
       const bool read = triangles && (name == "POSITION" || name == "TEXCOORD_0");
+      const std::size_t count = model.accessors[static_cast<std::size_t>(accessor)].count;
       checked(read ? named_pp + "/attributes/" + name : "", unread_note(named_pp + "/attributes/" + name), warnings, [&] {
-        if (model.accessors[static_cast<std::size_t>(accessor)].count != vertices)
-          fail(file, ap, "has " + std::to_string(model.accessors[static_cast<std::size_t>(accessor)].count) +
-                             " elements, POSITION has " + std::to_string(vertices));
+        if (count != vertices) fail(file, ap, "has " + std::to_string(count) + " elements, POSITION has " + std::to_string(vertices));
       });
     }
     if (prim.indices >= 0 && triangles)
