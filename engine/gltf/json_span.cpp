@@ -65,10 +65,12 @@ std::vector<Member> members(std::string_view text, JsonSpan object) {
 
 }  // namespace
 
+// A key given twice counts as its last value, as the parser takes it.
 std::optional<JsonSpan> find_member(std::string_view text, JsonSpan object, std::string_view key) {
+  std::optional<JsonSpan> found;
   for (const Member& m : members(text, object))
-    if (m.key == key) return m.value;
-  return std::nullopt;
+    if (m.key == key) found = m.value;
+  return found;
 }
 
 std::vector<JsonSpan> array_elements(std::string_view text, JsonSpan array) {
@@ -92,8 +94,8 @@ JsonSpan document_span(std::string_view text) {
 std::string with_member(std::string_view text, JsonSpan object, std::string_view member, std::string_view value_json) {
   const std::vector<Member> all = members(text, object);
   std::string out(text);
-  for (const Member& m : all)
-    if (m.key == member) return out.replace(m.value.begin, m.value.end - m.value.begin, value_json);
+  if (const std::optional<JsonSpan> current = find_member(text, object, member))
+    return out.replace(current->begin, current->end - current->begin, value_json);
   const std::string entry = "\"" + std::string(member) + "\": " + std::string(value_json);
   if (all.empty()) return out.insert(object.begin + 1, entry);
   // Indented as the first member is: the whitespace between the brace and its key.

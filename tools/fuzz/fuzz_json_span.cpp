@@ -27,8 +27,12 @@ void walk(std::string_view text, JsonSpan span, const ordered_json& value, int d
   if (value.is_object()) {
     for (const auto& [key, member] : value.items()) {
       const auto found = sks::gltf::find_member(text, span, key);
-      if (key.find_first_of("\\\"") != std::string::npos) continue;  // escaped keys are compared as written
-      require(found.has_value());
+      // Keys are compared as written: one written with escapes is not found by its plain name
+      // (a save then refuses with a message, it writes nothing wrong).
+      if (!found) {
+        require(text.find('\\') != std::string_view::npos);
+        continue;
+      }
       walk(text, *found, member, depth + 1);
     }
   } else if (value.is_array()) {

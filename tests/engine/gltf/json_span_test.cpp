@@ -22,6 +22,9 @@ TEST(JsonSpan, FindsMembersAndElementsAsWritten) {
   EXPECT_EQ(at(text, *find_member(text, *extras, "z")), "1.50");
   EXPECT_EQ(at(text, *find_member(text, doc, "n")), "null");
   EXPECT_FALSE(find_member(text, doc, "missing"));
+  const std::string twice = R"({"a": 1, "a": 2})";
+  EXPECT_EQ(at(twice, *find_member(twice, document_span(twice), "a")), "2") << "the last, as the parser takes it";
+  EXPECT_EQ(with_member(twice, document_span(twice), "a", "3"), R"({"a": 1, "a": 3})");
 }
 
 TEST(JsonSpan, SetsAMemberChangingNothingElse) {
