@@ -6,7 +6,10 @@
 #include <string>
 #include <tuple>
 
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 namespace sks {
@@ -35,5 +38,20 @@ struct Viewpoint {
                            &Viewpoint::zfar);
   }
 };
+
+// World to the space of a camera at `position` turned by `orientation` (looking down its -z).
+inline glm::mat4 view_matrix(glm::vec3 position, glm::quat orientation) {
+  return glm::inverse(glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(glm::normalize(orientation)));
+}
+
+inline glm::mat4 view_matrix(const Viewpoint& v) { return view_matrix(v.position, v.orientation); }
+
+// The camera's projection for a picture `aspect` wide to 1 high (orthographic: ymag fixed, xmag
+// following the aspect; perspective without zfar: infinite).
+inline glm::mat4 projection_matrix(const Viewpoint& v, float aspect) {
+  if (v.orthographic) return glm::ortho(-v.ymag * aspect, v.ymag * aspect, -v.ymag, v.ymag, v.znear, v.zfar > 0.0f ? v.zfar : 1e4f);
+  if (v.zfar > 0.0f) return glm::perspective(v.yfov, aspect, v.znear, v.zfar);
+  return glm::infinitePerspective(v.yfov, aspect, v.znear);
+}
 
 }  // namespace sks

@@ -23,6 +23,7 @@ add_library(sketchstage_engine STATIC
   core/portable_math.cpp
   core/civil_time.cpp
   core/vertex_normals.cpp
+  core/view_volume.cpp
   sim/verify.cpp
 )
 target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgConfig::XXHASH)

@@ -16,6 +16,14 @@ inline std::string hex64(std::uint64_t value) {
   return text;
 }
 
+// 0 to 15 for a hex digit of either case; -1 for anything else.
+inline int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
 inline std::string hex_bytes(std::span<const std::uint8_t> bytes) {
   std::string text;
   char pair[4];

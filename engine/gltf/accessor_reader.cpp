@@ -36,15 +36,15 @@ struct Run {
 Run checked_run(const tinygltf::Model& model, int view, std::size_t offset, std::size_t count, std::size_t element,
                 std::size_t alignment, bool strided, const std::string& owner, const std::string& file) {
   if (view < 0 || static_cast<std::size_t>(view) >= model.bufferViews.size())
-    fail(file, owner, "bufferView " + std::to_string(view) + " does not exist");
+    fail(file, owner + "/bufferView", "bufferView " + std::to_string(view) + " does not exist");
   const tinygltf::BufferView& v = model.bufferViews[static_cast<std::size_t>(view)];
   const std::string vp = view_pointer(view);
   if (v.buffer < 0 || static_cast<std::size_t>(v.buffer) >= model.buffers.size())
-    fail(file, vp, "buffer " + std::to_string(v.buffer) + " does not exist");
+    fail(file, vp + "/buffer", "buffer " + std::to_string(v.buffer) + " does not exist");
   const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(v.buffer)].data;
   if (data.empty()) fail(file, vp, "buffer " + std::to_string(v.buffer) + " has no data (missing or empty)");
   if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset)
-    fail(file, vp, "byteOffset + byteLength exceeds buffer " + std::to_string(v.buffer) + " (" +
+    fail(file, vp + "/byteLength", "byteOffset + byteLength exceeds buffer " + std::to_string(v.buffer) + " (" +
                        std::to_string(v.byteOffset) + " + " + std::to_string(v.byteLength) + " > " + std::to_string(data.size()) + ")");
   std::size_t step = element;
   if (strided && v.byteStride != 0) {
@@ -100,6 +100,17 @@ const tinygltf::Accessor& find_accessor(const tinygltf::Model& model, int access
 }
 
 }  // namespace
+
+bool lies_in_unloaded_buffer(const tinygltf::Model& model, const tinygltf::Accessor& a) {
+  return in_unloaded_buffer(model, a.bufferView) ||
+         (a.sparse.isSparse && (in_unloaded_buffer(model, a.sparse.indices.bufferView) || in_unloaded_buffer(model, a.sparse.values.bufferView)));
+}
+
+bool in_unloaded_buffer(const tinygltf::Model& model, int view) {
+  if (view < 0 || static_cast<std::size_t>(view) >= model.bufferViews.size()) return false;
+  const int buffer = model.bufferViews[static_cast<std::size_t>(view)].buffer;
+  return buffer >= 0 && static_cast<std::size_t>(buffer) < model.buffers.size() && model.buffers[static_cast<std::size_t>(buffer)].data.empty();
+}
 
 void check_buffer_view(const tinygltf::Model& model, int view, const std::string& file) {
   const tinygltf::BufferView& v = model.bufferViews[static_cast<std::size_t>(view)];
@@ -320,13 +331,7 @@ std::optional<AccessorValues> read_values(const tinygltf::Model& model, int acce
   const std::size_t size = component_size(a.componentType);
   const std::size_t components = component_count(a.type);
   if (size == 0 || components == 0) return std::nullopt;
-  const auto holds_data = [&](int view) {
-    if (view < 0) return true;
-    const int buffer = static_cast<std::size_t>(view) < model.bufferViews.size() ? model.bufferViews[static_cast<std::size_t>(view)].buffer : -1;
-    return buffer >= 0 && static_cast<std::size_t>(buffer) < model.buffers.size() && !model.buffers[static_cast<std::size_t>(buffer)].data.empty();
-  };
-  if (!holds_data(a.bufferView) || (a.sparse.isSparse && (!holds_data(a.sparse.indices.bufferView) || !holds_data(a.sparse.values.bufferView))))
-    return std::nullopt;
+  if (lies_in_unloaded_buffer(model, a)) return std::nullopt;
   AccessorValues out;
   out.components = components;
   out.values.assign(a.count * components, 0.0);

@@ -16,6 +16,13 @@
 
 namespace sks::gltf {
 
+// True when the buffer view and its buffer exist but the buffer holds no data (it could not be
+// loaded, or has none): what lies there cannot be read or checked against the data.
+bool in_unloaded_buffer(const tinygltf::Model& model, int view);
+
+// The same for any of an accessor's views (its own and its sparse substitutions').
+bool lies_in_unloaded_buffer(const tinygltf::Model& model, const tinygltf::Accessor& accessor);
+
 // Any buffer view: its buffer exists and holds it, its stride is allowed.
 void check_buffer_view(const tinygltf::Model& model, int view, const std::string& file);
 

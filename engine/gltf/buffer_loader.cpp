@@ -35,14 +35,9 @@ void from_data_uri(const std::string& uri, Outcome& out) {
   }
 }
 
-void from_file(const std::string& uri, const ConfinedFolder* folder, const std::string& file, Outcome& out) {
-  try {
-    check_uri(uri, file, out.where);
-  } catch (const GltfError& e) {
-    const std::string what = e.what();
-    out.why = what.substr(what.find(out.where + ": ") + out.where.size() + 2);
-    return;
-  }
+void from_file(const std::string& uri, const ConfinedFolder* folder, Outcome& out) {
+  out.why = uri_fault(uri);
+  if (!out.why.empty()) return;
   if (folder == nullptr || folder->folder.empty()) {
     out.why = "'" + uri + "': external files are not read here";
     return;
@@ -64,7 +59,7 @@ void from_file(const std::string& uri, const ConfinedFolder* folder, const std::
   }
 }
 
-Outcome load_buffer(const tinygltf::Model& model, std::size_t i, const json& b, const BufferSources& sources, const std::string& file) {
+Outcome load_buffer(const tinygltf::Model& model, std::size_t i, const json& b, const BufferSources& sources) {
   Outcome out;
   const std::string bp = "/buffers/" + std::to_string(i);
   const std::size_t length = static_cast<std::size_t>(b.value("byteLength", 0.0));
@@ -84,7 +79,7 @@ Outcome load_buffer(const tinygltf::Model& model, std::size_t i, const json& b, 
   } else if (is_data_uri(uri)) {
     from_data_uri(uri, out);
   } else {
-    from_file(uri, sources.folder, file, out);
+    from_file(uri, sources.folder, out);
   }
   if (out.why.empty() && out.bytes.size() < length) {
     out.where = bp + "/byteLength";
@@ -98,12 +93,13 @@ Outcome load_buffer(const tinygltf::Model& model, std::size_t i, const json& b, 
 
 void load_buffers(tinygltf::Model& model, const json& root, const DataUse& use, const BufferSources& sources,
                   const std::string& file, std::vector<std::string>& warnings) {
-  const json& buffers = root.contains("buffers") ? root["buffers"] : json::array();
+  if (model.buffers.empty()) return;
+  const json& buffers = root["buffers"];  // read_model made one buffer for each of its items
   for (std::size_t i = 0; i < model.buffers.size(); ++i) {
     const bool needed = !use.buffer_reader[i].empty();
     const bool wanted = needed || use.buffer_for_image[i];
     // What is not read is loaded too, for its faults to be found and warned of.
-    Outcome out = load_buffer(model, i, buffers[i], sources, file);
+    Outcome out = load_buffer(model, i, buffers[i], sources);
     if (out.why.empty()) {
       model.buffers[i].data = std::move(out.bytes);
       continue;

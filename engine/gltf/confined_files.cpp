@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/hex.hpp"
 #include "engine/gltf/gltf_error.hpp"
 
 namespace sks::gltf {
@@ -11,12 +12,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 // RFC 3986 scheme: a letter, then letters, digits, '+', '-' or '.', then ':'.
 bool has_scheme(const std::string& uri) {
@@ -67,26 +62,35 @@ std::string percent_decoded(const std::string& uri) {
   return decoded;
 }
 
-void check_uri_syntax(const std::string& uri, const std::string& file, const std::string& pointer) {
-  if (uri.rfind("data:", 0) == 0) return;
+std::string uri_syntax_fault(const std::string& uri) {
+  if (uri.rfind("data:", 0) == 0) return "";
   for (std::size_t i = 0; i < uri.size(); ++i)
     if (uri[i] == '%' && (i + 2 >= uri.size() || hex_digit(uri[i + 1]) < 0 || hex_digit(uri[i + 2]) < 0))
-      fail(file, pointer, "malformed percent escape in the URI");
+      return "malformed percent escape in the URI";
+  return "";
+}
+
+std::string uri_fault(const std::string& uri) {
+  if (uri.rfind("data:", 0) == 0) return "";
+  if (std::string syntax = uri_syntax_fault(uri); !syntax.empty()) return syntax;
+  const std::string decoded = percent_decoded(uri);
+  if (decoded.empty()) return "empty URI";
+  if (is_windows_path(decoded)) return "'" + uri + "' is an absolute Windows path; only paths relative to the file are read";
+  if (has_scheme(decoded)) return "'" + uri + "' is a URL; only paths relative to the file are read";
+  if (decoded[0] == '/' || decoded.find('\\') != std::string::npos)
+    return "'" + uri + "' is an absolute or Windows path; only paths relative to the file are read";
+  if (decoded.find('\0') != std::string::npos) return "the URI holds a NUL character";
+  for (const fs::path& part : fs::path(decoded))
+    if (part == "..") return "'" + uri + "' leaves the file's folder (..)";
+  return "";
+}
+
+void check_uri_syntax(const std::string& uri, const std::string& file, const std::string& pointer) {
+  if (const std::string fault = uri_syntax_fault(uri); !fault.empty()) fail(file, pointer, fault);
 }
 
 void check_uri(const std::string& uri, const std::string& file, const std::string& pointer) {
-  if (uri.rfind("data:", 0) == 0) return;
-  check_uri_syntax(uri, file, pointer);
-  const std::string decoded = percent_decoded(uri);
-  if (decoded.empty()) fail(file, pointer, "empty URI");
-  if (is_windows_path(decoded))
-    fail(file, pointer, "'" + uri + "' is an absolute Windows path; only paths relative to the file are read");
-  if (has_scheme(decoded)) fail(file, pointer, "'" + uri + "' is a URL; only paths relative to the file are read");
-  if (decoded[0] == '/' || decoded.find('\\') != std::string::npos)
-    fail(file, pointer, "'" + uri + "' is an absolute or Windows path; only paths relative to the file are read");
-  if (decoded.find('\0') != std::string::npos) fail(file, pointer, "the URI holds a NUL character");
-  for (const fs::path& part : fs::path(decoded))
-    if (part == "..") fail(file, pointer, "'" + uri + "' leaves the file's folder (..)");
+  if (const std::string fault = uri_fault(uri); !fault.empty()) fail(file, pointer, fault);
 }
 
 }  // namespace sks::gltf

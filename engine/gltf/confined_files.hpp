@@ -9,6 +9,9 @@
 
 namespace sks::gltf {
 
+// Why `uri` is neither a data: URI nor a safe relative path; empty when it is one of them.
+std::string uri_fault(const std::string& uri);
+
 // Throws GltfError "file: pointer: why" unless `uri` is a data: URI or a safe relative path.
 void check_uri(const std::string& uri, const std::string& file, const std::string& pointer);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <optional>
 
 #include "engine/gltf/accessor_reader.hpp"
@@ -21,26 +20,22 @@ struct Context {
   const tinygltf::Model& model;
   const std::string& file;
   std::vector<std::string>& warnings;
-  std::map<std::size_t, std::optional<AccessorValues>> cache;
 
   void warn(const std::string& pointer, const std::string& what) { warnings.push_back(file + ": " + pointer + ": " + what); }
 
   // The accessor's values, or nothing where they cannot be had (no data; a layout fault, which
   // file_checks.hpp reports) or say nothing (no buffer view: zeros that stand for data to come,
   // from an extension or a morph target, which the validator does not check either).
-  const AccessorValues* values(const json* reference) {
+  // One accessor at a time: a large file's data is not held twice.
+  std::optional<AccessorValues> values(const json* reference) const {
     const std::optional<std::size_t> i = index(reference);
-    if (!i || *i >= model.accessors.size()) return nullptr;
-    if (model.accessors[*i].bufferView < 0 && !model.accessors[*i].sparse.isSparse) return nullptr;
-    auto [it, fresh] = cache.try_emplace(*i);
-    if (fresh) {
-      try {
-        it->second = read_values(model, static_cast<int>(*i), file);
-      } catch (const GltfError&) {
-        it->second.reset();
-      }
+    if (!i || *i >= model.accessors.size()) return std::nullopt;
+    if (model.accessors[*i].bufferView < 0 && !model.accessors[*i].sparse.isSparse) return std::nullopt;
+    try {
+      return read_values(model, static_cast<int>(*i), file);
+    } catch (const GltfError&) {
+      return std::nullopt;
     }
-    return it->second ? &*it->second : nullptr;
   }
 };
 
@@ -48,9 +43,10 @@ struct Context {
 bool differs(double declared, double actual) { return std::abs(declared - actual) > 1e-6 * std::max(1.0, std::abs(actual)); }
 
 void check_bounds(Context& c, std::size_t accessor, const tinygltf::Accessor& a) {
+  if (a.minValues.empty() && a.maxValues.empty()) return;  // nothing declared to compare
   const json index_json = accessor;
-  const AccessorValues* values = c.values(&index_json);
-  if (values == nullptr || values->count() == 0) return;
+  const std::optional<AccessorValues> values = c.values(&index_json);
+  if (!values || values->count() == 0) return;
   const std::string ap = "/accessors/" + std::to_string(accessor);
   for (const char* side : {"min", "max"}) {
     const std::vector<double>& declared = std::string(side) == "min" ? a.minValues : a.maxValues;
@@ -83,10 +79,10 @@ std::optional<std::size_t> first_bad(const AccessorValues& v, Bad bad) {
 }
 
 void check_attributes(Context& c, const json& attributes, const std::string& pp) {
-  std::vector<const AccessorValues*> weights;
+  std::vector<AccessorValues> weights;
   for (const auto& [name, reference] : attributes.items()) {
-    const AccessorValues* v = c.values(&reference);
-    if (v == nullptr) continue;
+    const std::optional<AccessorValues> v = c.values(&reference);
+    if (!v) continue;
     const std::string at = pp + "/attributes/" + escaped(name);
     if (name.rfind("COLOR_", 0) == 0) {
       if (const auto e = first_bad(*v, [&](std::size_t i) {
@@ -108,14 +104,14 @@ void check_attributes(Context& c, const json& attributes, const std::string& pp)
             return false;
           }))
         c.warn(at, "weight " + std::to_string(*e) + " is negative");
-      weights.push_back(v);
+      weights.push_back(*v);
     }
   }
   if (weights.empty()) return;
-  for (std::size_t e = 0; e < weights[0]->count(); ++e) {
+  for (std::size_t e = 0; e < weights[0].count(); ++e) {
     double sum = 0.0;
-    for (const AccessorValues* w : weights)
-      for (std::size_t k = 0; e < w->count() && k < w->components; ++k) sum += w->at(e, k);
+    for (const AccessorValues& w : weights)
+      for (std::size_t k = 0; e < w.count() && k < w.components; ++k) sum += w.at(e, k);
     if (std::abs(sum - 1.0) > 2e-3) {
       c.warn(pp + "/attributes/WEIGHTS_0", "the weights of vertex " + std::to_string(e) + " sum to " + std::to_string(sum) + ", not 1");
       return;
@@ -143,8 +139,8 @@ void check_animations(Context& c) {
     const json* samplers = member((*animations)[a], "samplers");
     if (samplers == nullptr || !samplers->is_array()) continue;
     for (std::size_t s = 0; s < samplers->size(); ++s) {
-      const AccessorValues* times = c.values(member((*samplers)[s], "input"));
-      if (times == nullptr || times->components != 1) continue;
+      const std::optional<AccessorValues> times = c.values(member((*samplers)[s], "input"));
+      if (!times || times->components != 1) continue;
       if (const auto e = first_bad(*times, [&](std::size_t i) { return times->at(i, 0) < 0.0 || (i > 0 && times->at(i, 0) <= times->at(i - 1, 0)); }))
         c.warn(ap + "/samplers/" + std::to_string(s) + "/input", "key time " + std::to_string(*e) + " is negative or not after the one before");
     }
@@ -155,8 +151,8 @@ void check_animations(Context& c) {
       const json* target = member(channel, "target");
       const auto s = index(channel, "sampler");
       if (target == nullptr || text(*target, "path") != "rotation" || !s || *s >= samplers->size()) continue;
-      const AccessorValues* q = c.values(member((*samplers)[*s], "output"));
-      if (q == nullptr || q->components != 4) continue;
+      const std::optional<AccessorValues> q = c.values(member((*samplers)[*s], "output"));
+      if (!q || q->components != 4) continue;
       const bool cubic = text((*samplers)[*s], "interpolation") == "CUBICSPLINE";
       if (const auto e = first_bad(*q, [&](std::size_t i) {
             if (cubic && i % 3 != 1) return false;  // tangents need not be unit
@@ -172,8 +168,8 @@ void check_skins(Context& c) {
   const json* skins = member(c.root, "skins");
   if (skins == nullptr || !skins->is_array()) return;
   for (std::size_t s = 0; s < skins->size(); ++s) {
-    const AccessorValues* m = c.values(member((*skins)[s], "inverseBindMatrices"));
-    if (m == nullptr || m->components != 16) continue;
+    const std::optional<AccessorValues> m = c.values(member((*skins)[s], "inverseBindMatrices"));
+    if (!m || m->components != 16) continue;
     // Column-major: the last row is elements 3, 7, 11 and 15.
     if (const auto e = first_bad(*m, [&](std::size_t i) {
           return m->at(i, 3) != 0.0 || m->at(i, 7) != 0.0 || m->at(i, 11) != 0.0 || m->at(i, 15) != 1.0;
@@ -185,7 +181,7 @@ void check_skins(Context& c) {
 }  // namespace
 
 void warn_of_data_faults(const json& root, const tinygltf::Model& model, const std::string& file, std::vector<std::string>& warnings) {
-  Context c{root, model, file, warnings, {}};
+  Context c{root, model, file, warnings};
   for (std::size_t a = 0; a < model.accessors.size(); ++a) check_bounds(c, a, model.accessors[a]);
   check_meshes(c);
   check_animations(c);

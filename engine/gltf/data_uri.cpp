@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "engine/core/hex.hpp"
+
 namespace sks::gltf {
 
 namespace {
@@ -16,12 +18,6 @@ int base64_value(char c) {
   return -1;
 }
 
-int hex_value(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 bool decode_base64(const std::string& text, std::size_t from, std::vector<std::uint8_t>& out, std::string& why) {
   const std::size_t length = text.size() - from;
@@ -61,8 +57,8 @@ bool decode_percent(const std::string& text, std::size_t from, std::vector<std::
       out.push_back(static_cast<std::uint8_t>(text[i]));
       continue;
     }
-    const int hi = i + 2 < text.size() ? hex_value(text[i + 1]) : -1;
-    const int lo = hi >= 0 ? hex_value(text[i + 2]) : -1;
+    const int hi = i + 2 < text.size() ? hex_digit(text[i + 1]) : -1;
+    const int lo = hi >= 0 ? hex_digit(text[i + 2]) : -1;
     if (lo < 0) {
       why = "malformed percent escape at character " + std::to_string(i);
       return false;

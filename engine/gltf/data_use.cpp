@@ -1,5 +1,8 @@
 #include "engine/gltf/data_use.hpp"
 
+#include <limits>
+
+#include "engine/gltf/json_access.hpp"
 #include "engine/gltf/mesh_instancing.hpp"
 
 namespace sks::gltf {
@@ -7,6 +10,7 @@ namespace sks::gltf {
 namespace {
 
 using nlohmann::json;
+using namespace json_access;
 
 bool is_read_attribute(const std::string& name) { return name == "POSITION" || name == "TEXCOORD_0"; }
 
@@ -15,15 +19,9 @@ void refer(std::vector<std::string>& places, int index, const std::string& place
     places[static_cast<std::size_t>(index)] = place;
 }
 
-const json* member(const json& object, const char* key) {
-  if (!object.is_object()) return nullptr;
-  const auto it = object.find(key);
-  return it == object.end() ? nullptr : &*it;
-}
-
-int index_at(const json& object, const char* key) {
-  const json* v = member(object, key);
-  return v != nullptr && v->is_number() ? static_cast<int>(v->get<double>()) : -1;
+int accessor_at(const json& object, const char* key) {
+  const std::optional<std::size_t> i = index(object, key);
+  return i && *i < static_cast<std::size_t>(std::numeric_limits<int>::max()) ? static_cast<int>(*i) : -1;
 }
 
 // Animations and skins are not read into the model; their accessors are named for warnings.
@@ -33,12 +31,12 @@ void refer_unread(const json& root, std::vector<std::string>& users) {
       if (const json* samplers = member((*animations)[a], "samplers"); samplers != nullptr && samplers->is_array())
         for (std::size_t s = 0; s < samplers->size(); ++s) {
           const std::string sp = "/animations/" + std::to_string(a) + "/samplers/" + std::to_string(s);
-          refer(users, index_at((*samplers)[s], "input"), sp + "/input");
-          refer(users, index_at((*samplers)[s], "output"), sp + "/output");
+          refer(users, accessor_at((*samplers)[s], "input"), sp + "/input");
+          refer(users, accessor_at((*samplers)[s], "output"), sp + "/output");
         }
   if (const json* skins = member(root, "skins"); skins != nullptr && skins->is_array())
     for (std::size_t s = 0; s < skins->size(); ++s)
-      refer(users, index_at((*skins)[s], "inverseBindMatrices"), "/skins/" + std::to_string(s) + "/inverseBindMatrices");
+      refer(users, accessor_at((*skins)[s], "inverseBindMatrices"), "/skins/" + std::to_string(s) + "/inverseBindMatrices");
 }
 
 void refer_views(const tinygltf::Model& model, int accessor, const std::string& reader, DataUse& use) {

@@ -33,12 +33,6 @@ std::string unread_because(const std::string& user) {
   return "nothing refers to it";
 }
 
-bool has_data(const tinygltf::Model& model, int view) {
-  if (view < 0 || static_cast<std::size_t>(view) >= model.bufferViews.size()) return true;  // the check names it
-  const int buffer = model.bufferViews[static_cast<std::size_t>(view)].buffer;
-  return buffer < 0 || static_cast<std::size_t>(buffer) >= model.buffers.size() || !model.buffers[static_cast<std::size_t>(buffer)].data.empty();
-}
-
 // Runs `check`: a fault in what `reader` reads throws with the reader named; with no reader it
 // becomes a warning ending in `unread`, which says what is left out.
 template <class Check>
@@ -165,16 +159,14 @@ void check_nodes(const tinygltf::Model& model, const std::string& file) {
 void check_file(const tinygltf::Model& model, const DataUse& use, const std::string& file, std::vector<std::string>& warnings) {
   for (std::size_t i = 0; i < model.bufferViews.size(); ++i) {
     const std::string& reader = use.view_reader[i];
-    if (reader.empty() && !has_data(model, static_cast<int>(i))) continue;  // its buffer could not be loaded: warned of already
+    if (reader.empty() && in_unloaded_buffer(model, static_cast<int>(i))) continue;  // warned of, and unread_checks.hpp checks its layout
     checked(reader, use.view_for_image[i] ? "; images in it are drawn without" : ", which nothing reads: opened without it", warnings,
             [&] { check_buffer_view(model, static_cast<int>(i), file); });
   }
   for (std::size_t i = 0; i < model.accessors.size(); ++i) {
     const tinygltf::Accessor& a = model.accessors[i];
     const std::string& reader = use.accessor_reader[i];
-    if (reader.empty() && (!has_data(model, a.bufferView) ||
-                           (a.sparse.isSparse && (!has_data(model, a.sparse.indices.bufferView) || !has_data(model, a.sparse.values.bufferView)))))
-      continue;
+    if (reader.empty() && lies_in_unloaded_buffer(model, a)) continue;
     checked(reader, unread_note(use.accessor_user[i]), warnings, [&] { check_accessor(model, static_cast<int>(i), file); });
   }
   for (std::size_t m = 0; m < model.meshes.size(); ++m) check_mesh(model, m, file, warnings);

@@ -15,7 +15,6 @@
 #include "engine/gltf/image_reader.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/json_position.hpp"
-#include "engine/gltf/json_span.hpp"
 #include "engine/gltf/json_shape.hpp"
 #include "engine/gltf/model_reader.hpp"
 #include "engine/gltf/scene_reader.hpp"
@@ -108,28 +107,6 @@ void check_required_extensions(const json& root, const std::string& file) {
   }
 }
 
-// Extras as the file writes them (key order and numbers as written), not as the parser orders
-// them, so that a save can keep what it does not change exactly.
-void keep_extras_as_written(std::string_view text, Scene& scene) {
-  const JsonSpan doc = document_span(text);
-  if (const std::optional<JsonSpan> list = find_member(text, doc, "nodes")) {
-    const std::vector<JsonSpan> nodes = array_elements(text, *list);
-    for (Node& node : scene.nodes)
-      if (!node.extras_json.empty() && node.index < nodes.size())
-        if (const std::optional<JsonSpan> extras = find_member(text, nodes[node.index], "extras"))
-          node.extras_json = std::string(text.substr(extras->begin, extras->end - extras->begin));
-  }
-  const std::string prefix = "/scenes/";
-  if (scene.extras_json.empty() || scene.extras_pointer.rfind(prefix, 0) != 0) return;
-  const std::size_t shown = std::stoul(scene.extras_pointer.substr(prefix.size()));
-  if (const std::optional<JsonSpan> list = find_member(text, doc, "scenes")) {
-    const std::vector<JsonSpan> scenes = array_elements(text, *list);
-    if (shown < scenes.size())
-      if (const std::optional<JsonSpan> extras = find_member(text, scenes[shown], "extras"))
-        scene.extras_json = std::string(text.substr(extras->begin, extras->end - extras->begin));
-  }
-}
-
 Scene load(std::span<const std::uint8_t> bytes, const std::string& file, const ConfinedFolder& folder) {
   if (bytes.size() > max_file_bytes) fail(file, "", "larger than 1 GiB");
   const bool binary = looks_like_glb(bytes);
@@ -147,8 +124,7 @@ Scene load(std::span<const std::uint8_t> bytes, const std::string& file, const C
     tinygltf::Model model = read_model(root, file);
     const DataUse use = find_data_use(model, root);
     load_buffers(model, root, use, BufferSources{binary, parts.bin, &folder}, file, scene.warnings);
-    read_scene(model, root, use, file, scene);
-    keep_extras_as_written(text, scene);
+    read_scene(model, root, text, use, file, scene);
     warn_of_unread_faults(root, model, file, scene.warnings);
     scene.images = read_images(model, folder, file, scene.warnings);
     return scene;

@@ -18,19 +18,13 @@ namespace fs = std::filesystem;
 constexpr std::uintmax_t max_image_bytes = std::uintmax_t{256} << 20;
 
 // The bytes of the file `uri` names beside the glTF, or why there are none.
-std::vector<std::uint8_t> read_beside(const std::string& uri, const ConfinedFolder& folder, const std::string& file,
-                                      const std::string& where, std::string& why) {
+std::vector<std::uint8_t> read_beside(const std::string& uri, const ConfinedFolder& folder, std::string& why) {
   if (folder.folder.empty()) {
     why = "'" + uri + "': external files are not read here";
     return {};
   }
-  try {
-    check_uri(uri, file, where);
-  } catch (const GltfError& e) {
-    const std::string what = e.what();
-    why = what.substr(what.find(where + ": ") + where.size() + 2);
-    return {};
-  }
+  why = uri_fault(uri);
+  if (!why.empty()) return {};
   const fs::path path = folder.folder / percent_decoded(uri);
   std::error_code error;
   if (!lies_inside(folder.folder, path.string()) || !fs::is_regular_file(path, error)) {
@@ -121,7 +115,7 @@ std::vector<Image> read_images(const tinygltf::Model& model, const ConfinedFolde
       image.encoded = read_data_uri(source.uri, why);
     } else if (!source.uri.empty()) {
       where += "/uri";
-      image.encoded = read_beside(source.uri, folder, file, where, why);
+      image.encoded = read_beside(source.uri, folder, why);
     } else {
       why = "no data";
     }

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "engine/gltf/gltf_error.hpp"
+#include "engine/gltf/json_access.hpp"
 
 namespace sks::gltf {
 
@@ -89,13 +90,6 @@ constexpr Member top_level[] = {{"scene", Type::index},
                                 {"scenes", Type::objects, false, scene},
                                 {"cameras", Type::objects, false, camera}};
 
-// RFC 6901: '~' and '/' inside a member name are written ~0 and ~1.
-std::string escaped(const std::string& name) {
-  std::string out;
-  for (const char c : name) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
-  return out;
-}
-
 // A whole number from lowest to highest; 2.0 counts, as glTF allows integers written as floats.
 bool whole(const json& v, double lowest, double highest) {
   if (!v.is_number()) return false;
@@ -154,7 +148,7 @@ void check_value(const json& v, const Member& m, const std::string& pointer, con
     case Type::index_map:
       if (!v.is_object()) fail(file, pointer, "expected an object of accessor indices");
       for (const auto& [key, value] : v.items())
-        if (!is_index(value)) fail(file, pointer + "/" + escaped(key), "expected an accessor index (a whole number, 0 or more)");
+        if (!is_index(value)) fail(file, pointer + "/" + json_access::escaped(key), "expected an accessor index (a whole number, 0 or more)");
       return;
   }
 }

@@ -6,6 +6,7 @@
 #include "engine/gltf/data_use.hpp"
 #include "engine/gltf/file_checks.hpp"
 #include "engine/gltf/gltf_error.hpp"
+#include "engine/gltf/json_span.hpp"
 #include "engine/gltf/material_reader.hpp"
 #include "engine/gltf/mesh_instancing.hpp"
 #include "engine/gltf/node_graph.hpp"
@@ -175,13 +176,32 @@ std::vector<Light> read_lights(const json& root, const std::string& file) {
   return lights;
 }
 
+// Member `key` of the value at `object` as the file writes it (its key order and numbers kept,
+// for a save to keep what it does not change); empty when there is none.
+std::string as_written(std::string_view text, std::optional<JsonSpan> object, const char* key) {
+  const std::optional<JsonSpan> value = object ? find_member(text, *object, key) : std::nullopt;
+  return value ? std::string(text.substr(value->begin, value->end - value->begin)) : std::string();
+}
+
+// The items of the document's array `array`, as spans of the text.
+std::vector<JsonSpan> items_as_written(std::string_view text, const char* array) {
+  const std::optional<JsonSpan> list = find_member(text, document_span(text), array);
+  return list ? array_elements(text, *list) : std::vector<JsonSpan>{};
+}
+
+std::optional<JsonSpan> item(const std::vector<JsonSpan>& items, std::size_t i) {
+  return i < items.size() ? std::optional<JsonSpan>(items[i]) : std::nullopt;
+}
+
 }  // namespace
 
-void read_scene(const tinygltf::Model& model, const json& root, const DataUse& use, const std::string& file, Scene& out) {
+void read_scene(const tinygltf::Model& model, const json& root, std::string_view text, const DataUse& use, const std::string& file,
+                Scene& out) {
   check_file(model, use, file, out.warnings);
   for (std::size_t c = 0; c < model.cameras.size(); ++c) read_camera(model.cameras[c], c, file);
   const std::vector<Light> lights = read_lights(root, file);
   const json* json_nodes = find_path(root, {"nodes"});
+  const std::vector<JsonSpan> nodes_as_written = items_as_written(text, "nodes");
 
   out.materials = read_materials(model, root, file, out.warnings);
   out.file_node_count = model.nodes.size();
@@ -229,7 +249,7 @@ void read_scene(const tinygltf::Model& model, const json& root, const DataUse& u
           fail(file, np + "/extensions/KHR_lights_punctual/light", "light " + light->dump() + " does not exist");
         node.light = lights[light->get<std::size_t>()];
       }
-      if (const json* extras = find_path(*json_node, {"extras"})) node.extras_json = extras->dump();
+      node.extras_json = as_written(text, item(nodes_as_written, i), "extras");
     }
     out.nodes.push_back(std::move(node));
     for (Node& instance : more_instances) out.nodes.push_back(std::move(instance));
@@ -237,8 +257,7 @@ void read_scene(const tinygltf::Model& model, const json& root, const DataUse& u
   if (!model.scenes.empty()) {
     const std::size_t shown = model.defaultScene < 0 ? 0 : static_cast<std::size_t>(model.defaultScene);
     out.extras_pointer = pointer("scenes", shown) + "/extras";
-    if (const json* scenes = find_path(root, {"scenes"}); scenes != nullptr && scenes->is_array() && shown < scenes->size())
-      if (const json* extras = find_path((*scenes)[shown], {"extras"})) out.extras_json = extras->dump();
+    out.extras_json = as_written(text, item(items_as_written(text, "scenes"), shown), "extras");
   }
 }
 

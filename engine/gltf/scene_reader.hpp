@@ -4,6 +4,7 @@
 // triangles, cameras and lights, each checked. Used by the loader only.
 
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
@@ -13,7 +14,9 @@
 
 namespace sks::gltf {
 
-// Fills `out` (adding to its warnings); `use` says which data is read (data_use.hpp).
-void read_scene(const tinygltf::Model& model, const nlohmann::json& root, const DataUse& use, const std::string& file, Scene& out);
+// Fills `out` (adding to its warnings); `text` is the JSON `root` was parsed from (extras are
+// kept as it writes them); `use` says which data is read (data_use.hpp).
+void read_scene(const tinygltf::Model& model, const nlohmann::json& root, std::string_view text, const DataUse& use,
+                const std::string& file, Scene& out);
 
 }  // namespace sks::gltf

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "engine/gltf/accessor_reader.hpp"
 #include "engine/gltf/data_checks.hpp"
 #include "engine/gltf/json_access.hpp"
 #include "engine/gltf/json_warner.hpp"
@@ -75,9 +76,10 @@ void check_asset(const json& root, const Warner& warn) {
   if (!minimum.empty() && minimum > version) warn("/asset/minVersion", "'" + minimum + "' is later than the version '" + version + "'");
 }
 
-// Layout against what the JSON declares, for data that no mesh reads (what is read is checked
-// against the data itself, file_checks.hpp).
-void check_declared_layout(const json& root, const Warner& warn) {
+// The layout of views in buffers that hold no data, against what the JSON declares (views in
+// loaded buffers are checked against the data itself, file_checks.hpp); and what the JSON alone
+// says wrong of any view.
+void check_declared_layout(const json& root, const tinygltf::Model& model, const Warner& warn) {
   const json* buffers = member(root, "buffers");
   if (buffers != nullptr && buffers->is_array())
     for (std::size_t i = 0; i < buffers->size(); ++i)
@@ -87,19 +89,18 @@ void check_declared_layout(const json& root, const Warner& warn) {
   for (std::size_t i = 0; i < views->size(); ++i) {
     const json& v = (*views)[i];
     const std::string vp = "/bufferViews/" + std::to_string(i);
-    check_reference(v, "buffer", root, "buffers", vp, warn);
     const std::size_t length = index(v, "byteLength").value_or(0), offset = index(v, "byteOffset").value_or(0);
-    if (length == 0) warn(vp + "/byteLength", "must be at least 1");
-    if (const auto stride = index(v, "byteStride"); stride && (*stride < 4 || *stride > 252 || *stride % 4 != 0))
-      warn(vp + "/byteStride", std::to_string(*stride) + " is not a multiple of 4 from 4 to 252");
-    else if (stride && *stride > length)
+    const std::optional<std::size_t> stride = index(v, "byteStride");
+    if (stride && *stride > length && length > 0)
       warn(vp + "/byteStride", std::to_string(*stride) + " is more than the view's byteLength, " + std::to_string(length));
-    const std::optional<std::size_t> buffer = index(v, "buffer");
-    if (buffer && *buffer < count(root, "buffers")) {
-      const std::size_t available = index((*buffers)[*buffer], "byteLength").value_or(0);
-      if (offset > available) warn(vp + "/byteOffset", "lies beyond buffer " + std::to_string(*buffer) + "'s byteLength");
-      else if (length > available - offset) warn(vp + "/byteLength", "runs past buffer " + std::to_string(*buffer) + "'s byteLength");
-    }
+    if (!in_unloaded_buffer(model, static_cast<int>(i))) continue;
+    if (length == 0) warn(vp + "/byteLength", "must be at least 1");
+    if (stride && (*stride < 4 || *stride > 252 || *stride % 4 != 0))
+      warn(vp + "/byteStride", std::to_string(*stride) + " is not a multiple of 4 from 4 to 252");
+    const std::size_t buffer = static_cast<std::size_t>(model.bufferViews[i].buffer);
+    const std::size_t available = index((*buffers)[buffer], "byteLength").value_or(0);
+    if (offset > available) warn(vp + "/byteOffset", "lies beyond buffer " + std::to_string(buffer) + "'s byteLength");
+    else if (length > available - offset) warn(vp + "/byteLength", "runs past buffer " + std::to_string(buffer) + "'s byteLength");
   }
 }
 
@@ -115,29 +116,30 @@ std::size_t type_components(const std::string& type) {
   return 0;
 }
 
-void check_accessors(const json& root, const Warner& warn) {
+// Accessors in buffers that hold no data, against what the JSON declares (the others are
+// checked against their data, file_checks.hpp).
+void check_accessors(const json& root, const tinygltf::Model& model, const Warner& warn) {
   const json* accessors = member(root, "accessors");
   if (accessors == nullptr || !accessors->is_array()) return;
   const json* views = member(root, "bufferViews");
   for (std::size_t i = 0; i < accessors->size(); ++i) {
     const json& a = (*accessors)[i];
     const std::string ap = "/accessors/" + std::to_string(i);
-    const std::optional<std::size_t> view = index(a, "bufferView");
-    if (member(a, "byteOffset") != nullptr && member(a, "bufferView") == nullptr) warn(ap + "/byteOffset", "given without a bufferView");
-    check_reference(a, "bufferView", root, "bufferViews", ap, warn);
+    // A byteOffset of 0 is harmless, but glTF allows it only with a bufferView (others file_checks names).
+    if (index(a, "byteOffset") == std::size_t{0} && member(a, "bufferView") == nullptr) warn(ap + "/byteOffset", "given without a bufferView");
+    if (!lies_in_unloaded_buffer(model, model.accessors[i])) continue;
     if (const json* sparse = member(a, "sparse")) {
       for (const char* part : {"indices", "values"})
         if (const json* p = member(*sparse, part)) {
-          const std::string pp = ap + "/sparse/" + part;
-          check_reference(*p, "bufferView", root, "bufferViews", pp, warn);
           const std::optional<std::size_t> sv = index(*p, "bufferView");
           if (sv && *sv < count(root, "bufferViews") && member((*views)[*sv], "byteStride") != nullptr)
-            warn(pp + "/bufferView", "sparse data must be packed: its bufferView has a byteStride");
+            warn(ap + "/sparse/" + part + "/bufferView", "sparse data must be packed: its bufferView has a byteStride");
         }
       if (const auto n = index(*sparse, "count"); n && *n > index(a, "count").value_or(0))
         warn(ap + "/sparse/count", "more substitutions than the accessor has elements");
     }
-    if (!view || *view >= count(root, "bufferViews")) continue;
+    const std::optional<std::size_t> view = index(a, "bufferView");
+    if (!view || !in_unloaded_buffer(model, static_cast<int>(*view))) continue;
     const json& v = (*views)[*view];
     const std::size_t size = component_bytes(index(a, "componentType").value_or(5126));
     const std::size_t components = type_components(text(a, "type"));
@@ -327,8 +329,8 @@ void warn_of_unread_faults(const json& root, const tinygltf::Model& model, const
   warn_of_empty_arrays(root, "", warn);
   check_extension_lists(root, warn);
   check_asset(root, warn);
-  check_declared_layout(root, warn);
-  check_accessors(root, warn);
+  check_declared_layout(root, model, warn);
+  check_accessors(root, model, warn);
   check_meshes(root, warn);
   warn_of_rig_faults(root, warn);
   check_textures(root, warn);

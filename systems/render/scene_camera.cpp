@@ -13,20 +13,7 @@ namespace sks::render {
 
 namespace {
 
-glm::mat4 view_of(glm::vec3 position, glm::quat orientation) {
-  return glm::inverse(glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(glm::normalize(orientation)));
-}
-
-SceneCamera from_viewpoint(const Viewpoint& v, float aspect) {
-  SceneCamera camera{v.position, view_of(v.position, v.orientation), glm::mat4(1.0f)};
-  if (v.orthographic)
-    camera.projection = glm::ortho(-v.ymag * aspect, v.ymag * aspect, -v.ymag, v.ymag, v.znear, v.zfar > 0.0f ? v.zfar : 1e4f);
-  else if (v.zfar > 0.0f)
-    camera.projection = glm::perspective(v.yfov, aspect, v.znear, v.zfar);
-  else
-    camera.projection = glm::infinitePerspective(v.yfov, aspect, v.znear);
-  return camera;
-}
+SceneCamera from_viewpoint(const Viewpoint& v, float aspect) { return {v.position, view_matrix(v), projection_matrix(v, aspect)}; }
 
 // The viewpoint of that order, or of the lowest order when none is asked for; null if there is none.
 const Viewpoint* find_viewpoint(const ecs::World& world, std::optional<std::uint32_t> order) {
@@ -61,7 +48,7 @@ SceneCamera scene_camera(const ecs::World& world, float aspect, std::optional<st
 }
 
 SceneCamera scene_camera(const PresentationCamera& c, float aspect) {
-  return {c.position, view_of(c.position, c.orientation), glm::perspective(c.yfov, aspect, c.znear, c.zfar)};
+  return {c.position, view_matrix(c.position, c.orientation), glm::perspective(c.yfov, aspect, c.znear, c.zfar)};
 }
 
 }  // namespace sks::render

@@ -13,6 +13,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "engine/core/view_volume.hpp"
 #include "systems/render/scene_mesh_buffers.hpp"
 
 namespace sks::render {
@@ -32,10 +33,5 @@ struct SurfaceDraws {
 // `view_projection`, meshes whose bounds lie wholly outside that view are left out.
 SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::Mesh>>& meshes, glm::vec3 camera,
                            const glm::mat4* view_projection = nullptr);
-
-// False when the box is wholly beyond one plane of the view (it may still be outside when true).
-// Without `test_depth` only the side planes count: a light's window, where whatever lies between
-// the sun and the window casts into it.
-bool may_be_seen(glm::vec3 centre, glm::vec3 half_size, const glm::mat4& view_projection, bool test_depth = true);
 
 }  // namespace sks::render

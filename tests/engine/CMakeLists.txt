@@ -10,6 +10,7 @@ sketchstage_test(engine_tests
     core/portable_math_test.cpp
     core/civil_time_test.cpp
     core/vertex_normals_test.cpp
+    core/view_volume_test.cpp
     time/fixed_timestep_test.cpp
     input/quantize_test.cpp
     input/keys_test.cpp

@@ -62,6 +62,20 @@ inline nlohmann::json quad_gltf(std::vector<float> positions = {0, 0, 0, 1, 0, 0
   };
 }
 
+// quad_gltf whose tower is drawn at each of `translations` (EXT_mesh_gpu_instancing): buffer 1,
+// buffer view 2, accessor 2.
+inline nlohmann::json instanced_quad_gltf(const std::vector<float>& translations) {
+  nlohmann::json doc = quad_gltf();
+  std::vector<std::uint8_t> bytes(translations.size() * 4);
+  std::memcpy(bytes.data(), translations.data(), bytes.size());
+  doc["buffers"].push_back({{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}});
+  doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", bytes.size()}});
+  doc["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", translations.size() / 3}, {"type", "VEC3"}});
+  doc["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"] = {{"attributes", {{"TRANSLATION", 2}}}};
+  doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+  return doc;
+}
+
 // quad_gltf with texture coordinates (accessor 2, buffer view 2: the image's top-left corner at
 // the quad's top-left, (0, 1, 0)) and material 0: base colour texture 0, image 0 holding
 // `image_bytes` in a data: URI, sampler 0 (repeat).

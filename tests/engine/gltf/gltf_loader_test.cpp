@@ -63,7 +63,7 @@ TEST_F(GltfLoaderTest, NamesEachFaultWithItsPointer) {
 
   doc = test::quad_gltf();
   doc["bufferViews"][1]["byteLength"] = 20;
-  EXPECT_NE(error_of(doc).find("/bufferViews/1: byteOffset + byteLength exceeds buffer 0 (48 + 20 > 60)"), std::string::npos);
+  EXPECT_NE(error_of(doc).find("/bufferViews/1/byteLength: byteOffset + byteLength exceeds buffer 0 (48 + 20 > 60)"), std::string::npos);
 
   doc = test::quad_gltf();
   doc["bufferViews"][0]["byteStride"] = 8;

@@ -1,7 +1,5 @@
 #include "engine/gltf/mesh_instancing.hpp"
 
-#include <cstring>
-
 #include <gtest/gtest.h>
 
 #include "engine/gltf/gltf_error.hpp"
@@ -13,20 +11,7 @@ namespace {
 
 using nlohmann::json;
 
-// quad_gltf whose tower is drawn at three instances: translations (0,0,0), (5,0,0), (0,0,7)
-// in buffer 1, accessor 2.
-json instanced_quad() {
-  json doc = test::quad_gltf();
-  const float translations[9] = {0, 0, 0, 5, 0, 0, 0, 0, 7};
-  std::vector<std::uint8_t> bytes(36);
-  std::memcpy(bytes.data(), translations, 36);
-  doc["buffers"].push_back({{"byteLength", 36}, {"uri", "data:application/octet-stream;base64," + test::base64(bytes)}});
-  doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", 36}});
-  doc["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
-  doc["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"] = {{"attributes", {{"TRANSLATION", 2}}}};
-  doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
-  return doc;
-}
+json instanced_quad() { return test::instanced_quad_gltf({0, 0, 0, 5, 0, 0, 0, 0, 7}); }
 
 Scene load(const json& doc) {
   const std::string text = doc.dump();

@@ -1,7 +1,6 @@
 #include "game/scene/presentation_scene.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -204,16 +203,7 @@ TEST_F(PresentationSceneTest, AChangedBuildingKeepsItsExtrasKeysInTheirOrder) {
 }
 
 TEST_F(PresentationSceneTest, InstancesOfAMeshAreScenery) {
-  json doc = test::quad_gltf();
-  const float translations[6] = {0, 0, 0, 5, 0, 0};
-  std::vector<std::uint8_t> bytes(24);
-  std::memcpy(bytes.data(), translations, 24);
-  doc["buffers"].push_back({{"byteLength", 24}, {"uri", "data:application/octet-stream;base64," + test::base64(bytes)}});
-  doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", 24}});
-  doc["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
-  doc["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"] = {{"attributes", {{"TRANSLATION", 2}}}};
-  doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
-  test::write_text(dir_ / "s.gltf", doc.dump());
+  test::write_text(dir_ / "s.gltf", test::instanced_quad_gltf({0, 0, 0, 5, 0, 0}).dump());
   const PresentationScene scene = load_presentation_scene(dir_ / "s.gltf");
   EXPECT_TRUE(scene.buildings.empty());
   ASSERT_EQ(scene.scenery.size(), 2u);
