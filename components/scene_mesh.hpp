@@ -1,107 +1,131 @@
 #pragma once
-// The rest geometry of a building or a piece of scenery: its glTF node's triangles in world space
-// (metres, y up), counter-clockwise from the front, with per-vertex normals and texture
-// coordinates, in parts that each have a material (glTF metallic-roughness as far as the
-// presentation draws it). Images are shared, still encoded, and hashed by their content hash,
-// not byte by byte: they change the pixels, never the simulation.
+// The rest geometry of a building or a piece of scenery: a shared MeshShape placed in the world
+// (metres, y up) by its node's transform. Nodes that use one mesh share one shape, so memory and
+// uploads grow with the file's distinct geometry, not with its node count. The transform keeps
+// triangles counter-clockwise from the front: a mirroring node's shape has its winding flipped
+// when it is read (engine/gltf/gltf_scene.hpp).
 
 #include <cstdint>
+#include <limits>
 #include <memory>
-#include <string>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
-#include <glm/vec2.hpp>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
-#include <glm/vec4.hpp>
+
+#include "components/mesh_shape.hpp"
 
 namespace sks {
 
-// An image file's bytes (PNG, JPEG, ...) as the scene file held them.
-struct EncodedImage {
-  std::string name;  // for messages: "demo_site.gltf /images/0 (facade.png)"
-  std::vector<std::uint8_t> bytes;
-};
-
-struct SurfaceTexture {
-  std::shared_ptr<const EncodedImage> image;  // null: no texture
-  std::uint64_t image_hash = 0;               // content_hash of image->bytes
-  std::uint16_t wrap_s = 10497;               // GL_REPEAT, GL_CLAMP_TO_EDGE or GL_MIRRORED_REPEAT
-  std::uint16_t wrap_t = 10497;
-  // KHR_texture_transform: texture coordinates scaled, rotated (radians) and offset, in that order.
-  glm::vec2 offset{0.0f};
-  float rotation = 0.0f;
-  glm::vec2 scale{1.0f};
-
-  static constexpr auto fields() {
-    return std::make_tuple(&SurfaceTexture::image_hash, &SurfaceTexture::wrap_s, &SurfaceTexture::wrap_t, &SurfaceTexture::offset,
-                           &SurfaceTexture::rotation, &SurfaceTexture::scale);
-  }
-};
-
-enum class SurfaceAlpha : std::uint8_t { opaque, mask, blend };
-
-struct SurfaceMaterial {
-  glm::vec4 base_color{1.0f};  // linear RGBA, times base_color_texture
-  SurfaceTexture base_color_texture;
-  glm::vec3 emissive{0.0f};    // linear, times emissive_texture
-  SurfaceTexture emissive_texture;
-  SurfaceTexture normal_texture;  // tangent space (glTF's: +x along u, +y up the image), not sRGB
-  float normal_scale = 1.0f;
-  SurfaceAlpha alpha = SurfaceAlpha::opaque;
-  float alpha_cutoff = 0.5f;   // SurfaceAlpha::mask only
-  bool double_sided = false;
-
-  static constexpr auto fields() {
-    return std::make_tuple(&SurfaceMaterial::base_color, &SurfaceMaterial::base_color_texture, &SurfaceMaterial::emissive,
-                           &SurfaceMaterial::emissive_texture, &SurfaceMaterial::normal_texture, &SurfaceMaterial::normal_scale,
-                           &SurfaceMaterial::alpha, &SurfaceMaterial::alpha_cutoff, &SurfaceMaterial::double_sided);
-  }
-};
-
-// A run of the mesh's indices drawn with one material.
-struct SurfacePart {
-  std::uint32_t first_index = 0;
-  std::uint32_t index_count = 0;
-  SurfaceMaterial material;
-
-  static constexpr auto fields() {
-    return std::make_tuple(&SurfacePart::first_index, &SurfacePart::index_count, &SurfacePart::material);
-  }
-};
+// The shape of no vertices, shared by every SceneMesh not placed yet.
+inline const std::shared_ptr<const MeshShape>& no_shape() {
+  static const std::shared_ptr<const MeshShape> empty = std::make_shared<const MeshShape>();
+  return empty;
+}
 
 struct SceneMesh {
   static constexpr std::uint16_t component_id = 51;
   static constexpr const char* component_name = "SceneMesh";
 
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;      // per vertex, unit (engine/core/vertex_normals.hpp)
-  std::vector<glm::vec2> uvs;          // per vertex, or empty: no texture coordinates
-  std::vector<std::uint32_t> indices;  // three per triangle
-  std::vector<SurfacePart> parts;      // consecutive, covering `indices`; empty: one white opaque part
+  std::shared_ptr<const MeshShape> shape = no_shape();  // never null
+  glm::mat4 transform{1.0f};                            // shape space to world space
+  glm::vec3 lo{std::numeric_limits<float>::max()};      // the world-space box around the placed
+  glm::vec3 hi{std::numeric_limits<float>::lowest()};   // vertices (lo > hi: none)
+  std::uint64_t shape_hash = 0;                         // shape_hash(*shape), hashed for the shape's fields
 
-  std::size_t triangle_count() const { return indices.size() / 3; }
-  // The material of the first part (the default white one without parts).
-  const SurfaceMaterial& first_material() const {
-    static const SurfaceMaterial white;
-    return parts.empty() ? white : parts.front().material;
-  }
+  const MeshShape& geometry() const { return *shape; }
+  std::size_t triangle_count() const { return shape->triangle_count(); }
+  bool empty() const { return shape->positions.empty(); }
+  glm::vec3 world_position(std::size_t vertex) const { return glm::vec3(transform * glm::vec4(shape->positions[vertex], 1.0f)); }
 
   static constexpr auto fields() {
-    return std::make_tuple(&SceneMesh::positions, &SceneMesh::normals, &SceneMesh::uvs, &SceneMesh::indices, &SceneMesh::parts);
+    return std::make_tuple(&SceneMesh::shape_hash, &SceneMesh::transform, &SceneMesh::lo, &SceneMesh::hi);
   }
 };
 
-// An untextured opaque material of one colour (linear RGBA).
-inline SurfaceMaterial plain_material(glm::vec4 base_color) {
-  SurfaceMaterial material;
-  material.base_color = base_color;
-  return material;
+// A shape ready to be placed many times: its hash and its own box worked out once.
+struct SharedShape {
+  explicit SharedShape(std::shared_ptr<const MeshShape> shared) : shape(std::move(shared)) {
+    if (shape == nullptr) throw std::logic_error("SharedShape: no shape");
+    hash = shape_hash(*shape);
+    for (const glm::vec3& p : shape->positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  }
+  std::shared_ptr<const MeshShape> shape;
+  std::uint64_t hash = 0;
+  glm::vec3 lo{std::numeric_limits<float>::max()};
+  glm::vec3 hi{std::numeric_limits<float>::lowest()};
+};
+
+// `shared` at `transform`, with its world box worked out.
+inline SceneMesh place_shape(const SharedShape& shared, const glm::mat4& transform) {
+  SceneMesh mesh;
+  mesh.shape = shared.shape;
+  mesh.transform = transform;
+  mesh.shape_hash = shared.hash;
+  const std::size_t count = mesh.shape->positions.size();
+  const bool turns = transform[0][1] != 0.0f || transform[0][2] != 0.0f || transform[1][0] != 0.0f || transform[1][2] != 0.0f ||
+                     transform[2][0] != 0.0f || transform[2][1] != 0.0f;
+  if (turns) {
+    for (std::size_t i = 0; i < count; ++i) {
+      mesh.lo = glm::min(mesh.lo, mesh.world_position(i));
+      mesh.hi = glm::max(mesh.hi, mesh.world_position(i));
+    }
+    return mesh;
+  }
+  // Scaled and moved but not turned, each axis maps on its own: the shape's box corners bound the
+  // placed vertices as tightly as the vertices themselves do.
+  if (count == 0) return mesh;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec3 corner(c & 1 ? shared.hi.x : shared.lo.x, c & 2 ? shared.hi.y : shared.lo.y, c & 4 ? shared.hi.z : shared.lo.z);
+    const glm::vec3 placed(transform * glm::vec4(corner, 1.0f));
+    mesh.lo = glm::min(mesh.lo, placed);
+    mesh.hi = glm::max(mesh.hi, placed);
+  }
+  return mesh;
 }
 
-// One part over all of `mesh`'s indices in `material`.
-inline void paint_whole(SceneMesh& mesh, const SurfaceMaterial& material) {
-  mesh.parts = {SurfacePart{0, static_cast<std::uint32_t>(mesh.indices.size()), material}};
+inline SceneMesh place_shape(std::shared_ptr<const MeshShape> shape, const glm::mat4& transform = glm::mat4(1.0f)) {
+  return place_shape(SharedShape(std::move(shape)), transform);
+}
+
+// A shape of its own, at `transform`.
+inline SceneMesh place_shape(MeshShape shape, const glm::mat4& transform = glm::mat4(1.0f)) {
+  return place_shape(std::make_shared<const MeshShape>(std::move(shape)), transform);
+}
+
+// What turns the shape's normals into the world's: the cofactor matrix of the transform's linear
+// part (its determinant times the inverse transpose), which keeps normals at right angles to
+// their surface under any scale and, with the winding flipped for a mirroring transform, facing
+// out. Normalise after use.
+inline glm::mat3 normal_transform(const glm::mat4& transform) {
+  const glm::vec3 x(transform[0]), y(transform[1]), z(transform[2]);
+  return glm::mat3(glm::cross(y, z), glm::cross(z, x), glm::cross(x, y));
+}
+
+// The placed vertices in world space, for the few systems that need them all at once.
+inline std::vector<glm::vec3> world_positions(const SceneMesh& mesh) {
+  std::vector<glm::vec3> out(mesh.shape->positions.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = mesh.world_position(i);
+  return out;
+}
+
+inline std::vector<glm::vec3> world_normals(const SceneMesh& mesh) {
+  const glm::mat3 n = normal_transform(mesh.transform);
+  std::vector<glm::vec3> out(mesh.shape->normals.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const glm::vec3 w = n * mesh.shape->normals[i];
+    const float length = glm::length(w);
+    out[i] = length > 0.0f ? w / length : w;
+  }
+  return out;
 }
 
 }  // namespace sks

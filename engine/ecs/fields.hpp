@@ -2,7 +2,7 @@
 // Field-wise hashing of component values. A component lists its hashed members in
 // `static constexpr auto fields()` returning a tuple of member pointers; every member that changes
 // the future of the simulation must be listed. Supported member types: arithmetic, enums, Entity,
-// GLM vectors, std::string, std::vector and std::array of supported types, and nested structs
+// GLM vectors and matrices, std::string, std::vector and std::array of supported types, and nested structs
 // that list their own fields().
 
 #include <array>
@@ -16,6 +16,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine/core/state_hasher.hpp"
@@ -35,6 +36,8 @@ template <glm::length_t L, class V, glm::qualifier Q>
 SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::vec<L, V, Q>& v);
 template <class V, glm::qualifier Q>
 SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::qua<V, Q>& q);
+template <glm::length_t C, glm::length_t R, class V, glm::qualifier Q>
+SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::mat<C, R, V, Q>& m);
 template <class V>
 SKS_HASH_INLINE void hash_container(StateHasher& h, const std::vector<V>& items);
 template <class V, std::size_t N>
@@ -89,6 +92,11 @@ SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::vec<L, V, Q>& v) 
 template <class V, glm::qualifier Q>
 SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::qua<V, Q>& q) {
   for (glm::length_t i = 0; i < 4; ++i) hash_value(h, q[i]);
+}
+
+template <glm::length_t C, glm::length_t R, class V, glm::qualifier Q>
+SKS_HASH_INLINE void hash_container(StateHasher& h, const glm::mat<C, R, V, Q>& m) {
+  for (glm::length_t c = 0; c < C; ++c) hash_container(h, m[c]);
 }
 
 template <class V>

@@ -60,6 +60,8 @@ namespace sks::gl {
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)            \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                              \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                          \
+  X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)        \
+  X(PFNGLVERTEXATTRIBDIVISORPROC, VertexAttribDivisor)            \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                \
   X(PFNGLUNIFORM1FVPROC, Uniform1fv)                              \
   X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                  \

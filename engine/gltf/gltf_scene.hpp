@@ -1,11 +1,12 @@
 #pragma once
 // What the glTF loader hands over: the nodes of the shown scene in document order, each with its
-// composed world transform and, where it has them, its triangles in world space, its camera, its
+// composed world transform and, where it has them, its mesh's triangles (shared), its camera, its
 // punctual light and its `extras` as JSON text; the file's materials and its images still
 // encoded (decoding is a renderer's business); warnings about what could not be used. Plain data;
 // knows nothing of buildings.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,13 +61,16 @@ struct MeshPart {
   std::int32_t material = -1;  // into Scene::materials; -1: glTF's default material
 };
 
-// World-space triangles, counter-clockwise seen from the front (a mirroring transform has been
-// undone by flipping the winding). Metres, y up, as glTF.
+// A mesh's triangles in its own space, counter-clockwise seen from the front once placed: read
+// once for all the nodes that place it without mirroring, and once more, its winding flipped, for
+// those whose transform mirrors it. Metres, y up, as glTF.
 struct TriangleMesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec2> uvs;          // TEXCOORD_0, one per position; empty when no primitive has them
   std::vector<std::uint32_t> indices;  // three per triangle, each below positions.size()
   std::vector<MeshPart> parts;         // cover `indices` in order
+  glm::vec3 lo{0.0f};                  // the box around `positions` (lo > hi when there are none)
+  glm::vec3 hi{0.0f};
 };
 
 struct Camera {
@@ -93,7 +97,7 @@ struct Node {
   std::uint32_t instance = 0;
   std::string name;
   glm::dmat4 world{1.0};    // parent transforms composed with the node's own
-  std::optional<TriangleMesh> mesh;
+  std::shared_ptr<const TriangleMesh> mesh;  // null: no mesh; shared by the nodes that place it alike
   std::optional<Camera> camera;
   std::optional<Light> light;
   std::string extras_json;  // the node's `extras` as JSON text; empty when it has none

@@ -1,6 +1,11 @@
 #include "engine/gltf/scene_reader.hpp"
 
 #include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+
+#include <glm/common.hpp>
 
 #include "engine/gltf/accessor_reader.hpp"
 #include "engine/gltf/data_use.hpp"
@@ -17,8 +22,11 @@ namespace {
 
 using nlohmann::json;
 
-// Enough for any site; a file claiming more is refused before it can exhaust memory.
+// Enough for any site; a file claiming more is refused before it can exhaust memory: distinct
+// triangles read, mesh nodes placed (each an entity) and triangles drawn.
 constexpr std::size_t max_triangles = std::size_t{1} << 25;
+constexpr std::size_t max_mesh_nodes = std::size_t{1} << 22;
+constexpr std::size_t max_drawn_triangles = std::size_t{1} << 31;
 
 std::string pointer(const char* array, std::size_t i) { return std::string("/") + array + "/" + std::to_string(i); }
 
@@ -46,12 +54,12 @@ void add_part(TriangleMesh& mesh, std::uint32_t first_index, std::int32_t materi
   else mesh.parts.push_back({first_index, count, material});
 }
 
-TriangleMesh read_mesh(const tinygltf::Model& model, int mesh_index, const glm::dmat4& world, std::size_t& triangles,
-                       const std::string& file) {
+TriangleMesh read_mesh(const tinygltf::Model& model, int mesh_index, bool mirrored, std::size_t& triangles, const std::string& file) {
   const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(mesh_index)];
   const std::string mp = pointer("meshes", static_cast<std::size_t>(mesh_index));
-  const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
   TriangleMesh out;
+  out.lo = glm::vec3(std::numeric_limits<float>::max());
+  out.hi = glm::vec3(std::numeric_limits<float>::lowest());
   for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
     const tinygltf::Primitive& prim = mesh.primitives[p];
     const std::string pp = mp + "/primitives/" + std::to_string(p);
@@ -75,13 +83,11 @@ TriangleMesh read_mesh(const tinygltf::Model& model, int mesh_index, const glm::
     triangles += tris.size() / 3;
     if (triangles > max_triangles) fail(file, pp, "the scene has more than " + std::to_string(max_triangles) + " triangles");
     const auto base = static_cast<std::uint32_t>(out.positions.size());
-    for (std::size_t i = 0; i < local.size(); ++i) {
-      const glm::dvec4 w = world * glm::dvec4(glm::dvec3(local[i]), 1.0);
-      const glm::vec3 v(w);
-      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-        fail(file, pp + "/attributes/POSITION", "position " + std::to_string(i) + " is not finite in world space");
-      out.positions.push_back(v);
+    for (const glm::vec3& v : local) {
+      out.lo = glm::min(out.lo, v);
+      out.hi = glm::max(out.hi, v);
     }
+    out.positions.insert(out.positions.end(), local.begin(), local.end());
     // Texture coordinates are all or none for a mesh: a primitive without them gets (0, 0).
     const auto texcoord = prim.attributes.find("TEXCOORD_0");
     if (texcoord != prim.attributes.end()) {
@@ -99,6 +105,46 @@ TriangleMesh read_mesh(const tinygltf::Model& model, int mesh_index, const glm::
   if (!out.uvs.empty()) out.uvs.resize(out.positions.size(), glm::vec2(0.0f));
   return out;
 }
+
+// The meshes of the file as the scene's nodes place them, each read once per winding.
+class MeshCache {
+ public:
+  MeshCache(const tinygltf::Model& model, const std::string& file) : model_(model), file_(file) {}
+
+  // Mesh `mesh_index` placed by `world`, checked to stay finite there.
+  std::shared_ptr<const TriangleMesh> placed(int mesh_index, const glm::dmat4& world, const std::string& node_pointer) {
+    const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
+    std::shared_ptr<const TriangleMesh>& mesh = meshes_[{mesh_index, mirrored}];
+    if (mesh == nullptr) mesh = std::make_shared<const TriangleMesh>(read_mesh(model_, mesh_index, mirrored, read_triangles_, file_));
+    if (++placed_nodes_ > max_mesh_nodes)
+      fail(file_, node_pointer, "the scene places meshes at more than " + std::to_string(max_mesh_nodes) + " nodes and instances");
+    drawn_triangles_ += mesh->indices.size() / 3;
+    if (drawn_triangles_ > max_drawn_triangles)
+      fail(file_, node_pointer, "the scene draws more than " + std::to_string(max_drawn_triangles) + " triangles");
+    check_finite_in_world(*mesh, world, mesh_index, node_pointer);
+    return mesh;
+  }
+
+ private:
+  // The mesh's box corners bound every vertex's place under an affine map.
+  void check_finite_in_world(const TriangleMesh& mesh, const glm::dmat4& world, int mesh_index, const std::string& node_pointer) const {
+    if (mesh.positions.empty()) return;
+    for (int c = 0; c < 8; ++c) {
+      const glm::dvec3 corner(c & 1 ? mesh.hi.x : mesh.lo.x, c & 2 ? mesh.hi.y : mesh.lo.y, c & 4 ? mesh.hi.z : mesh.lo.z);
+      const glm::dvec3 w(world * glm::dvec4(corner, 1.0));
+      for (int k = 0; k < 3; ++k)
+        if (!(std::abs(w[k]) <= std::numeric_limits<float>::max()))
+          fail(file_, node_pointer, "places mesh " + std::to_string(mesh_index) + " where its positions are not finite");
+    }
+  }
+
+  const tinygltf::Model& model_;
+  const std::string& file_;
+  std::map<std::pair<int, bool>, std::shared_ptr<const TriangleMesh>> meshes_;
+  std::size_t read_triangles_ = 0;
+  std::size_t placed_nodes_ = 0;
+  std::size_t drawn_triangles_ = 0;
+};
 
 Camera read_camera(const tinygltf::Camera& c, std::size_t index, const std::string& file) {
   const std::string cp = pointer("cameras", index);
@@ -206,7 +252,7 @@ void read_scene(const tinygltf::Model& model, const json& root, std::string_view
   out.materials = read_materials(model, root, file, out.warnings);
   out.file_node_count = model.nodes.size();
   out.file_light_count = lights.size();
-  std::size_t triangles = 0;
+  MeshCache meshes(model, file);
   for (const PlacedNode& placed : place_scene_nodes(model, scene_roots(model, file), file)) {
     const auto i = static_cast<std::size_t>(placed.index);
     const tinygltf::Node& n = model.nodes[i];
@@ -222,7 +268,7 @@ void read_scene(const tinygltf::Model& model, const json& root, std::string_view
     if (n.mesh >= 0) {
       if (static_cast<std::size_t>(n.mesh) >= model.meshes.size()) fail(file, np + "/mesh", "mesh " + std::to_string(n.mesh) + " does not exist");
       if (!instances) {
-        node.mesh = read_mesh(model, n.mesh, placed.world, triangles, file);
+        node.mesh = meshes.placed(n.mesh, placed.world, np);
       } else {
         // The mesh is drawn at each instance, not at the node itself (EXT_mesh_gpu_instancing).
         for (std::size_t k = 0; k < instances->size(); ++k) {
@@ -231,7 +277,7 @@ void read_scene(const tinygltf::Model& model, const json& root, std::string_view
           instance.name = node.name;
           instance.instance = static_cast<std::uint32_t>(k + 1);
           instance.world = placed.world * (*instances)[k];
-          instance.mesh = read_mesh(model, n.mesh, instance.world, triangles, file);
+          instance.mesh = meshes.placed(n.mesh, instance.world, np + "/extensions/EXT_mesh_gpu_instancing");
         }
       }
     }

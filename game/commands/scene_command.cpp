@@ -114,7 +114,7 @@ std::vector<std::string> image_faults(const PresentationScene& scene, std::size_
     }
   };
   const auto check_mesh = [&](const SceneMesh& mesh) {
-    for (const SurfacePart& part : mesh.parts) {
+    for (const SurfacePart& part : mesh.geometry().parts) {
       check(part.material.base_color_texture);
       check(part.material.emissive_texture);
       check(part.material.normal_texture);

@@ -31,14 +31,19 @@ constexpr double tan_half_yfov = 0.42279321873816178;  // tan(0.4), worked out o
 constexpr double least_aspect = 4.0 / 3.0;              // wider screens only add room at the sides
 constexpr double border = 1.1;                          // a tenth to spare around the site
 
-// The vertices a framing must show: the buildings', or the scenery's where there are none.
+// What a framing must show: the corners of the buildings' boxes, or of the scenery's where there
+// are none. Boxes, not vertices: a site of many nodes that share meshes frames in a time and
+// memory that grow with its node count, not with its triangles.
 std::vector<glm::dvec3> framed_points(const PresentationScene& scene) {
   std::vector<glm::dvec3> points;
-  for (const SceneBuilding& b : scene.buildings)
-    for (const glm::vec3& p : b.mesh.positions) points.emplace_back(p);
+  const auto add_corners = [&](const SceneMesh& mesh) {
+    if (mesh.empty()) return;
+    for (int c = 0; c < 8; ++c)
+      points.emplace_back(c & 1 ? mesh.hi.x : mesh.lo.x, c & 2 ? mesh.hi.y : mesh.lo.y, c & 4 ? mesh.hi.z : mesh.lo.z);
+  };
+  for (const SceneBuilding& b : scene.buildings) add_corners(b.mesh);
   if (points.empty())
-    for (const SceneScenery& s : scene.scenery)
-      for (const glm::vec3& p : s.mesh.positions) points.emplace_back(p);
+    for (const SceneScenery& s : scene.scenery) add_corners(s.mesh);
   return points;
 }
 

@@ -4,6 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
+#include <set>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -25,15 +28,29 @@ constexpr std::array<const char*, 25> scenery_words{
 
 std::string node_pointer(std::uint32_t i) { return "/nodes/" + std::to_string(i); }
 
-SceneMesh to_mesh(gltf::TriangleMesh&& m, const SceneMaterials& materials) {
-  SceneMesh out;
-  out.positions = std::move(m.positions);
-  out.uvs = std::move(m.uvs);
-  out.indices = std::move(m.indices);
-  out.normals = vertex_normals(out.positions, out.indices);
-  out.parts = materials.parts(m.parts);
-  return out;
-}
+// One shape for each of the file's triangle meshes, however many nodes place it.
+class SceneShapes {
+ public:
+  explicit SceneShapes(const SceneMaterials& materials) : materials_(materials) {}
+
+  SceneMesh placed(const gltf::Node& node) {
+    auto found = shapes_.find(node.mesh.get());
+    if (found == shapes_.end()) {
+      MeshShape made;
+      made.positions = node.mesh->positions;
+      made.uvs = node.mesh->uvs;
+      made.indices = node.mesh->indices;
+      made.normals = vertex_normals(made.positions, made.indices);
+      made.parts = materials_.parts(node.mesh->parts);
+      found = shapes_.emplace(node.mesh.get(), SharedShape(std::make_shared<const MeshShape>(std::move(made)))).first;
+    }
+    return place_shape(found->second, glm::mat4(node.world));
+  }
+
+ private:
+  const SceneMaterials& materials_;
+  std::map<const gltf::TriangleMesh*, SharedShape> shapes_;
+};
 
 // The node's rotation without its scale; refused when it cannot be a camera's or light's frame.
 glm::dquat rotation_of(const gltf::Node& node, const std::string& file) {
@@ -93,9 +110,21 @@ std::size_t PresentationScene::triangle_count() const {
   return n;
 }
 
+std::size_t PresentationScene::shape_triangle_count() const {
+  std::set<const MeshShape*> counted;
+  std::size_t n = 0;
+  const auto count = [&](const SceneMesh& mesh) {
+    if (counted.insert(mesh.shape.get()).second) n += mesh.triangle_count();
+  };
+  for (const SceneBuilding& b : buildings) count(b.mesh);
+  for (const SceneScenery& s : scenery) count(s.mesh);
+  return n;
+}
+
 PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::string& file) {
   PresentationScene out;
   const SceneMaterials materials(scene, file);
+  SceneShapes shapes(materials);
   out.warnings = scene.warnings;
   out.file_node_count = scene.file_node_count;
   out.shown_node_count = scene.nodes.size();
@@ -109,18 +138,17 @@ PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::s
                             : settings.role   ? *settings.role
                             : settings.present || !is_scenery_name(node.name) ? NodeRole::building
                                                                               : NodeRole::scenery;
-      gltf::TriangleMesh mesh = *node.mesh;
       if (role == NodeRole::building) {
         SceneBuilding b;
         b.building.node = node.index;
         b.building.name = node.name;
         b.building.importance = settings.importance;
         b.building.deformation = settings.deformation;
-        b.mesh = to_mesh(std::move(mesh), materials);
+        b.mesh = shapes.placed(node);
         b.extras_json = node.extras_json;
         out.buildings.push_back(std::move(b));
       } else {
-        out.scenery.push_back(SceneScenery{Scenery{node.index, node.name}, to_mesh(std::move(mesh), materials)});
+        out.scenery.push_back(SceneScenery{Scenery{node.index, node.name}, shapes.placed(node)});
       }
     }
     if (node.camera) out.viewpoints.push_back(to_viewpoint(node, static_cast<std::uint32_t>(out.viewpoints.size()), file));
@@ -180,6 +208,16 @@ std::string site_text(const PresentationScene& scene) {
   return text;
 }
 
+// " (1200 in 4 shapes)" when nodes share meshes, or nothing.
+std::string shapes_text(const PresentationScene& scene) {
+  const std::size_t read = scene.shape_triangle_count();
+  if (read == scene.triangle_count()) return "";
+  std::set<const MeshShape*> shapes;
+  for (const SceneBuilding& b : scene.buildings) shapes.insert(b.mesh.shape.get());
+  for (const SceneScenery& s : scene.scenery) shapes.insert(s.mesh.shape.get());
+  return " (" + std::to_string(read) + " in " + std::to_string(shapes.size()) + (shapes.size() == 1 ? " shape)" : " shapes)");
+}
+
 }  // namespace
 
 std::string scene_summary(const PresentationScene& scene) {
@@ -187,7 +225,7 @@ std::string scene_summary(const PresentationScene& scene) {
   return count(scene.file_node_count, "node", "nodes") + ", " + count(scene.buildings.size(), "building", "buildings") + ", " +
          std::to_string(scene.scenery.size()) + " scenery, " + cameras(scene) + ", " +
          count(scene.file_light_count, "light", "lights") + (scene.sun.from_file ? " (sun from the file)" : " (default sun)") + ", " +
-         count(scene.triangle_count(), "triangle", "triangles") + site_text(scene);
+         count(scene.triangle_count(), "triangle", "triangles") + shapes_text(scene) + site_text(scene);
 }
 
 }  // namespace sks::game

@@ -44,7 +44,8 @@ struct PresentationScene {
   std::optional<SiteLocation> site;      // where on Earth, when the scene says
   std::vector<std::string> warnings;     // what the file asks for that is drawn without (gltf::Scene::warnings)
 
-  std::size_t triangle_count() const;
+  std::size_t triangle_count() const;         // drawn: each node's mesh where it is placed
+  std::size_t shape_triangle_count() const;   // read: each shared shape once
 };
 
 // True when a mesh node without a `role` is scenery by its name: a word of it (split at anything
@@ -61,7 +62,8 @@ PresentationScene load_presentation_scene(const std::filesystem::path& path);
 void save_presentation_scene(const PresentationScene& scene, const std::filesystem::path& source,
                              const std::filesystem::path& target);
 
-// "27 nodes, 16 buildings, 9 scenery, 3 cameras, 1 light (the sun), 23456 triangles"
+// "27 nodes, 16 buildings, 9 scenery, 3 cameras, 1 light (the sun), 23456 triangles", and
+// "(1200 in 4 shapes)" after the triangles when nodes share meshes.
 std::string scene_summary(const PresentationScene& scene);
 
 }  // namespace sks::game

@@ -18,14 +18,7 @@ struct Box {
   glm::vec3 hi{-std::numeric_limits<float>::max()};
 };
 
-Box bounds(const SceneMesh& mesh) {
-  Box b;
-  for (const glm::vec3& p : mesh.positions) {
-    b.lo = glm::min(b.lo, p);
-    b.hi = glm::max(b.hi, p);
-  }
-  return b;
-}
+Box bounds(const SceneMesh& mesh) { return mesh.empty() ? Box{} : Box{mesh.lo, mesh.hi}; }
 
 // At the camera's own aspect ratio, or a 16:9 picture where the file gives none.
 glm::mat4 view_projection(const Viewpoint& v) {

@@ -14,12 +14,21 @@ namespace sks::systems {
 
 namespace {
 
-void rebuild(ecs::World& world, ecs::Entity e, const BuildingDeformation& shown) {
+bool at_rest(const BuildingDeformation& d) { return d == BuildingDeformation{}; }
+
+// A building at rest is drawn as its shared shape; only a deformed one holds geometry of its own.
+void reshape(ecs::World& world, ecs::Entity e, const BuildingDeformation& shown) {
+  if (at_rest(shown)) {
+    world.remove<DeformedMesh>(e);
+    return;
+  }
   const SceneMesh& rest = world.read<SceneMesh>(e);
-  const building::SkeletonDeformation deformation(building::fit_building_frame(rest.positions), shown);
+  const std::vector<glm::vec3> positions = world_positions(rest);
+  const std::vector<glm::vec3> normals = world_normals(rest);
+  const building::SkeletonDeformation deformation(building::fit_building_frame(positions), shown);
   DeformedMesh* mesh = world.find<DeformedMesh>(e);
   if (mesh == nullptr) mesh = &world.emplace<DeformedMesh>(e);
-  building::deform_mesh(deformation, rest.positions, rest.normals, mesh->positions, mesh->normals);
+  building::deform_mesh(deformation, positions, normals, mesh->positions, mesh->normals);
   ++mesh->revision;
 }
 
@@ -34,13 +43,13 @@ void shape_buildings(ecs::World& world) {
     if (shown == nullptr) {
       // A building appears as its file left it: no animation from the rest shape.
       world.emplace<ShownDeformation>(e, ShownDeformation{target});
-      rebuild(world, e, target);
+      reshape(world, e, target);
       continue;
     }
-    if (shown->deformation == target && world.has<DeformedMesh>(e)) continue;
+    if (shown->deformation == target && world.has<DeformedMesh>(e) != at_rest(target)) continue;
     const BuildingDeformation next = building::ease_toward(shown->deformation, target);
     world.find<ShownDeformation>(e)->deformation = next;
-    rebuild(world, e, next);
+    reshape(world, e, next);
   }
 }
 

@@ -35,11 +35,12 @@ glm::vec3 site_centre(const ecs::World& world) {
   const ecs::Pool<SceneMesh>* pool = world.find_pool<SceneMesh>();
   if (pool == nullptr) return glm::vec3(0.0f);
   glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
-  for (std::uint32_t i = 0; i < pool->size(); ++i)
-    for (const glm::vec3& p : pool->read_at(i).positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
+  for (std::uint32_t i = 0; i < pool->size(); ++i) {
+    const SceneMesh& mesh = pool->read_at(i);
+    if (mesh.empty()) continue;
+    lo = glm::min(lo, mesh.lo);
+    hi = glm::max(hi, mesh.hi);
+  }
   if (!(lo.x <= hi.x)) return glm::vec3(0.0f);
   return {0.5f * (lo.x + hi.x), lo.y, 0.5f * (lo.z + hi.z)};
 }

@@ -60,9 +60,9 @@ BuildingOnScreen on_screen(const ecs::World& world, ecs::Entity e, const present
   BuildingOnScreen b;
   const DeformedMesh* shown = world.find_read<DeformedMesh>(e);
   const SceneMesh* rest = world.find_read<SceneMesh>(e);
-  const std::vector<glm::vec3>* positions = shown != nullptr ? &shown->positions : rest != nullptr ? &rest->positions : nullptr;
-  if (positions == nullptr) return b;
-  for (const glm::vec3& p : *positions)
+  if (shown == nullptr && rest == nullptr) return b;
+  const std::vector<glm::vec3> positions = shown != nullptr ? shown->positions : world_positions(*rest);
+  for (const glm::vec3& p : positions)
     if (const auto s = projection.project(glm::dvec3(p))) {
       b.low = glm::min(b.low, s->pixel);
       b.high = glm::max(b.high, s->pixel);

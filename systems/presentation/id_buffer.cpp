@@ -60,11 +60,19 @@ IdBuffer::IdBuffer(const ecs::World& world, int scale, bool keep_coverage) : sca
   // Which building last covered each pixel: counts each building's pixels once, without clearing.
   std::vector<std::uint32_t> stamp(ids_.size(), no_building);
   std::vector<Projected> points;
+  std::vector<glm::vec3> rest_positions;
+  std::span<const glm::vec3> positions;
   for (const ecs::Entity e : entities) {
     const SceneMesh* mesh = world.find_read<SceneMesh>(e);
     if (mesh == nullptr) continue;
     const DeformedMesh* shown = world.find_read<DeformedMesh>(e);
-    const std::vector<glm::vec3>& positions = shown != nullptr && shown->positions.size() == mesh->positions.size() ? shown->positions : mesh->positions;
+    const MeshShape& shape = mesh->geometry();
+    if (shown == nullptr || shown->positions.size() != shape.positions.size()) {
+      rest_positions = world_positions(*mesh);
+      positions = rest_positions;
+    } else {
+      positions = shown->positions;
+    }
     points.clear();
     for (const glm::vec3& p : positions) {
       const std::optional<ScreenPoint> s = projection.project(glm::dvec3(p));
@@ -73,8 +81,8 @@ IdBuffer::IdBuffer(const ecs::World& world, int scale, bool keep_coverage) : sca
     const std::uint32_t id = static_cast<std::uint32_t>(buildings_.size());
     BuildingRaster raster{e, 0, 0};
     if (keep_coverage) coverage_starts_.push_back(coverage_.size());
-    for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3)
-      rasterise(points[mesh->indices[t]], points[mesh->indices[t + 1]], points[mesh->indices[t + 2]], width_, height_,
+    for (std::size_t t = 0; t + 2 < shape.indices.size(); t += 3)
+      rasterise(points[shape.indices[t]], points[shape.indices[t + 1]], points[shape.indices[t + 2]], width_, height_,
                 [&](int x, int y, double depth) {
                   const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
                   if (stamp[i] != id) {

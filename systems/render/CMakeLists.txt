@@ -19,6 +19,7 @@ add_library(sketchstage_render STATIC
   surface_draws.cpp
   lit_programs.cpp
   scene_mesh_buffers.cpp
+  instanced_draws.cpp
   mesh_edges.cpp
   edge_line_buffers.cpp
   scene_renderer.cpp

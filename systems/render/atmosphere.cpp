@@ -35,18 +35,14 @@ FarGround far_ground(const ecs::World& world, const SiteBounds& bounds) {
   float widest = 0.0f;
   for (std::uint32_t pos = 0; pool != nullptr && pos < pool->size(); ++pos) {
     const SceneMesh& mesh = pool->read_at(pos);
-    if (mesh.positions.empty()) continue;
-    glm::vec3 lo = mesh.positions.front(), hi = lo;
-    for (const glm::vec3& p : mesh.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
+    if (mesh.empty()) continue;
+    const glm::vec3 lo = mesh.lo, hi = mesh.hi;
     const float area = (hi.x - lo.x) * (hi.z - lo.z);
     if (hi.y - lo.y >= flat_mesh_height || !(area > widest)) continue;
     widest = area;
     ground.height = hi.y;
-    ground.colour = glm::vec3(mesh.first_material().base_color);
-    ground.texture = mesh.first_material().base_color_texture;
+    ground.colour = glm::vec3(mesh.geometry().first_material().base_color);
+    ground.texture = mesh.geometry().first_material().base_color_texture;
     ground.mesh = pool->entities()[pos];
   }
   return ground;

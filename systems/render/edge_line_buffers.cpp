@@ -32,7 +32,7 @@ void EdgeLineBuffers::update(const ecs::World& world, ecs::Entity skipped) {
     } else {
       lines = std::make_unique<Lines>(api_);
       const SceneMesh& mesh = pool->read_at(pos);
-      lines->edges = mesh_edges(mesh.positions, mesh.indices);
+      lines->edges = mesh_edges(mesh.geometry().positions, mesh.geometry().indices);
       lines->revision = UINT32_MAX;  // uploaded below
     }
     const DeformedMesh* deformed = world.find_read<DeformedMesh>(entity);
@@ -48,6 +48,10 @@ void EdgeLineBuffers::update(const ecs::World& world, ecs::Entity skipped) {
 void EdgeLineBuffers::upload(const ecs::World& world, ecs::Entity entity, Lines& lines) {
   const SceneMesh& mesh = world.read<SceneMesh>(entity);
   const ShownGeometry shown = shown_geometry(world, entity, mesh);
+  // Lines are drawn in world space: a shared shape's corners are placed here.
+  const std::vector<glm::vec3> placed = shown.deformed != nullptr ? std::vector<glm::vec3>{} : world_positions(mesh);
+  const std::span<const glm::vec3> positions = shown.deformed != nullptr ? shown.positions : std::span<const glm::vec3>(placed);
+  const std::vector<std::uint32_t>& mesh_indices = mesh.geometry().indices;
   lines.deformed = shown.deformed != nullptr;
   lines.revision = lines.deformed ? shown.deformed->revision : 0;
   staging_.clear();
@@ -55,10 +59,10 @@ void EdgeLineBuffers::upload(const ecs::World& world, ecs::Entity entity, Lines&
   std::vector<std::uint32_t> indices;
   indices.reserve(lines.edges.size() * 6);
   for (const MeshEdge& e : lines.edges) {
-    const glm::vec3 a = shown.positions[e.a];
-    const glm::vec3 b = shown.positions[e.b];
-    const glm::vec3 n1 = face_normal(shown.positions, mesh.indices, e.face_a);
-    const glm::vec3 n2 = face_normal(shown.positions, mesh.indices, e.face_b);
+    const glm::vec3 a = positions[e.a];
+    const glm::vec3 b = positions[e.b];
+    const glm::vec3 n1 = face_normal(positions, mesh_indices, e.face_a);
+    const glm::vec3 n2 = face_normal(positions, mesh_indices, e.face_b);
     const float smooth = e.kind == EdgeKind::smooth ? 1.0f : 0.0f;
     const auto base = static_cast<std::uint32_t>(staging_.size() / floats_per_vertex);
     for (int end = 0; end < 2; ++end)

@@ -45,12 +45,6 @@ void set_uv_transform(const gl::Api& api, GLint location, const SurfaceTexture& 
   api.UniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(translation * rotation * scale));
 }
 
-void draw_part(const gl::Api& api, const PartDraw& draw) {
-  api.BindVertexArray(draw.mesh->array.id());
-  const std::uintptr_t offset = std::uintptr_t{draw.part->first_index} * sizeof(std::uint32_t);
-  api.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(draw.part->index_count), GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset));
-}
-
 }  // namespace
 
 SceneRenderer::SceneRenderer(int shadow_map_size) : SceneRenderer(gl::current(), shadow_map_size) {}
@@ -97,6 +91,7 @@ SceneRenderer::SceneRenderer(const gl::Api& api, int shadow_map_size)
       sky_triangle_(api),
       shadow_map_(api, shadow_map_size, shadow_cascade_count),
       meshes_(api),
+      instances_(api),
       edges_(api),
       hud_(api) {
   gl::check_error(api_, "SceneRenderer set-up");
@@ -191,9 +186,12 @@ void SceneRenderer::draw_shadow_layer(int layer, const LightFrustum& frustum, co
 
 void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const LightFrustum& frustum,
                                       const ShadowUniforms* cutout) {
-  for (const PartDraw& draw : draws) {
-    if (!may_be_seen(draw.mesh->centre, draw.mesh->half_size, frustum.view_projection, false)) continue;
-    const SurfaceMaterial& m = draw.part->material;
+  std::vector<PartDraw> seen;
+  for (const PartDraw& draw : draws)
+    if (may_be_seen(draw.mesh->centre, draw.mesh->half_size, frustum.view_projection, false)) seen.push_back(draw);
+  instances_.upload(seen);
+  for (const DrawRun& run : draw_runs(seen)) {
+    const SurfaceMaterial& m = seen[run.first].part->material;
     // Cut-outs and glass are thin sheets (leaf cards, panes) with no back to cast from.
     if (m.double_sided || cutout != nullptr) api_.Disable(GL_CULL_FACE);
     else api_.Enable(GL_CULL_FACE);
@@ -207,7 +205,7 @@ void SceneRenderer::draw_shadow_parts(const std::vector<PartDraw>& draws, const 
       // A see-through surface casts where it is more solid than not.
       api_.Uniform1f(cutout->alpha_cutoff, m.alpha == SurfaceAlpha::mask ? m.alpha_cutoff : 0.5f);
     }
-    draw_part(api_, draw);
+    instances_.draw(seen, run);
   }
 }
 
@@ -325,12 +323,15 @@ const LitUniforms& SceneRenderer::use_lit_variant(const LitVariant& variant, con
 
 void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<PartDraw>& draws, const FrameLight& frame,
                                    bool blend) {
-  for (const PartDraw& draw : draws) {
-    const SurfaceMaterial& m = draw.part->material;
+  std::vector<float> highlights(draws.size());
+  for (std::size_t i = 0; i < draws.size(); ++i) highlights[i] = highlight(world, draws[i].mesh->entity);
+  instances_.upload(draws);
+  for (const DrawRun& run : draw_runs(draws, highlights)) {
+    const SurfaceMaterial& m = draws[run.first].part->material;
     const GLuint base = textures_.texture(m.base_color_texture);
     const GLuint emissive = textures_.texture(m.emissive_texture);
     const GLuint normals = textures_.texture(m.normal_texture);
-    const float highlighted = highlight(world, draw.mesh->entity);
+    const float highlighted = highlights[run.first];
     LitVariant variant;
     variant.alpha_test = m.alpha == SurfaceAlpha::mask;
     variant.base_texture = base != 0;
@@ -357,8 +358,9 @@ void SceneRenderer::draw_lit_parts(const ecs::World& world, const std::vector<Pa
     api_.Uniform1i(u.double_sided, m.double_sided ? 1 : 0);
     api_.Uniform1i(u.blend, blend ? 1 : 0);
     api_.Uniform1f(u.highlight, highlighted);
-    draw_part(api_, draw);
-    ++stats_.draws;
+    instances_.draw(draws, run);
+    stats_.draws += run.count;
+    ++stats_.draw_calls;
   }
   api_.ActiveTexture(GL_TEXTURE0);
 }

@@ -32,6 +32,7 @@
 #include "systems/render/scene_mesh_buffers.hpp"
 #include "systems/render/shadow_cascades.hpp"
 #include "systems/render/shadow_map.hpp"
+#include "systems/render/instanced_draws.hpp"
 #include "systems/render/surface_draws.hpp"
 #include "systems/render/texture_library.hpp"
 
@@ -53,6 +54,7 @@ struct SceneFrameStats {
   int shadow_layers = 0;     // shadow cascades rendered for this frame
   bool shadow_pass() const { return shadow_layers > 0; }
   std::size_t draws = 0;     // surface parts drawn in the lit pass (one per material of each mesh)
+  std::size_t draw_calls = 0;  // the lit pass's GL draws: the copies of a shape's part drawn at once make one
   DrawingStyle style = DrawingStyle::shaded;  // as drawn
   std::size_t line_draws = 0;  // meshes whose edges were drawn (outlined and sketch styles)
 };
@@ -139,6 +141,7 @@ class SceneRenderer {
   gfx::VertexArray sky_triangle_;  // empty: the sky's vertices come from gl_VertexID
   ShadowMap shadow_map_;
   SceneMeshBuffers meshes_;
+  InstanceStream instances_;
   EdgeLineBuffers edges_;
   HudLine hud_;
   SiteBounds bounds_;

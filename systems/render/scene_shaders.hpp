@@ -14,11 +14,12 @@ namespace sks::render::shaders {
 inline constexpr const char* shadow_vertex = R"glsl(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 2) in vec2 a_uv;
+layout(location = 3) in mat4 a_model;  // per instance: the shape's place in the world
 uniform mat4 u_light;
 out vec2 v_uv;
 void main() {
   v_uv = a_uv;
-  gl_Position = u_light * vec4(a_position, 1.0);
+  gl_Position = u_light * (a_model * vec4(a_position, 1.0));
 }
 )glsl";
 
@@ -112,6 +113,7 @@ inline constexpr const char* lit_vertex = R"glsl(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
+layout(location = 3) in mat4 a_model;  // per instance: the shape's place in the world
 uniform mat4 u_view_projection;
 uniform mat4 u_light[3];          // each shadow cascade's, nearest first
 uniform float u_shadow_texel[3];  // metres per texel in each
@@ -124,18 +126,24 @@ out vec3 v_shadow0;               // the receiver in each cascade: x, y, depth i
 out vec3 v_shadow1;
 out vec3 v_shadow2;
 void main() {
-  v_world = a_position;
-  v_normal = a_normal;
+  // Normals go by the cofactors of the model's linear part (its determinant times the inverse
+  // transpose): at right angles to their surface under any scale, and facing out under a
+  // mirroring one, whose shape had its winding flipped (components/scene_mesh.hpp).
+  mat3 m = mat3(a_model);
+  vec3 world = (a_model * vec4(a_position, 1.0)).xyz;
+  vec3 normal = normalize(mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1])) * a_normal);
+  v_world = world;
+  v_normal = normal;
   v_uv = a_uv;
   // The sun's projection is orthographic, so the shadow coordinates interpolate exactly; a
   // two-sided surface is offset toward the side the sun lights.
-  vec3 n = a_normal;
+  vec3 n = normal;
   if (u_double_sided != 0 && dot(n, u_to_sun) < 0.0) n = -n;
   vec3 offset = n * (1.5 * (1.0 - max(dot(n, u_to_sun), 0.0)) + 0.5);
-  v_shadow0 = (u_light[0] * vec4(a_position + offset * u_shadow_texel[0], 1.0)).xyz * 0.5 + 0.5;
-  v_shadow1 = (u_light[1] * vec4(a_position + offset * u_shadow_texel[1], 1.0)).xyz * 0.5 + 0.5;
-  v_shadow2 = (u_light[2] * vec4(a_position + offset * u_shadow_texel[2], 1.0)).xyz * 0.5 + 0.5;
-  gl_Position = u_view_projection * vec4(a_position, 1.0);
+  v_shadow0 = (u_light[0] * vec4(world + offset * u_shadow_texel[0], 1.0)).xyz * 0.5 + 0.5;
+  v_shadow1 = (u_light[1] * vec4(world + offset * u_shadow_texel[1], 1.0)).xyz * 0.5 + 0.5;
+  v_shadow2 = (u_light[2] * vec4(world + offset * u_shadow_texel[2], 1.0)).xyz * 0.5 + 0.5;
+  gl_Position = u_view_projection * vec4(world, 1.0);
 }
 )glsl";
 

@@ -1,24 +1,34 @@
 #include "systems/render/shown_geometry.hpp"
 
-#include <glm/common.hpp>
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include <glm/common.hpp>
 
 namespace sks::render {
 
 ShownGeometry shown_geometry(const ecs::World& world, ecs::Entity entity, const SceneMesh& mesh) {
-  if (mesh.normals.size() != mesh.positions.size())
+  const MeshShape& shape = mesh.geometry();
+  if (shape.normals.size() != shape.positions.size())
     throw std::logic_error("SceneMesh of entity " + std::to_string(entity.index) + ": " +
-                           std::to_string(mesh.normals.size()) + " normals for " +
-                           std::to_string(mesh.positions.size()) + " positions");
+                           std::to_string(shape.normals.size()) + " normals for " +
+                           std::to_string(shape.positions.size()) + " positions");
   const DeformedMesh* deformed = world.find_read<DeformedMesh>(entity);
-  if (deformed == nullptr) return {mesh.positions, mesh.normals, nullptr};
-  if (deformed->positions.size() != mesh.positions.size() || deformed->normals.size() != mesh.positions.size())
+  if (deformed == nullptr) return {shape.positions, shape.normals, mesh.transform, nullptr, mesh.lo, mesh.hi};
+  if (deformed->positions.size() != shape.positions.size() || deformed->normals.size() != shape.positions.size())
     throw std::logic_error("DeformedMesh of entity " + std::to_string(entity.index) + ": " +
                            std::to_string(deformed->positions.size()) + " positions and " +
                            std::to_string(deformed->normals.size()) + " normals for a SceneMesh of " +
-                           std::to_string(mesh.positions.size()) + " vertices");
-  return {deformed->positions, deformed->normals, deformed};
+                           std::to_string(shape.positions.size()) + " vertices");
+  ShownGeometry shown{deformed->positions, deformed->normals, glm::mat4(1.0f), deformed};
+  shown.lo = glm::vec3(std::numeric_limits<float>::max());
+  shown.hi = glm::vec3(std::numeric_limits<float>::lowest());
+  for (const glm::vec3& p : deformed->positions) {
+    shown.lo = glm::min(shown.lo, p);
+    shown.hi = glm::max(shown.hi, p);
+  }
+  return shown;
 }
 
 SiteBounds site_bounds(const ecs::World& world) {
@@ -27,13 +37,9 @@ SiteBounds site_bounds(const ecs::World& world) {
   if (pool == nullptr) return bounds;
   const std::vector<ecs::Entity>& owners = pool->entities();
   for (std::uint32_t pos = 0; pos < owners.size(); ++pos) {
-    const std::span<const glm::vec3> positions = shown_geometry(world, owners[pos], pool->read_at(pos)).positions;
-    if (positions.empty()) continue;
-    glm::vec3 lo = positions.front(), hi = positions.front();
-    for (const glm::vec3& p : positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
+    const ShownGeometry shown = shown_geometry(world, owners[pos], pool->read_at(pos));
+    if (shown.positions.empty()) continue;
+    const glm::vec3 lo = shown.lo, hi = shown.hi;
     bounds.min = bounds.empty ? lo : glm::min(bounds.min, lo);
     bounds.max = bounds.empty ? hi : glm::max(bounds.max, hi);
     bounds.empty = false;

@@ -1,10 +1,11 @@
 #pragma once
 // What the scene renderer draws for a mesh entity, and the box around all of it: a building's
-// DeformedMesh where it has one (same vertex order as its SceneMesh, whose indices apply), its
-// SceneMesh's rest positions and normals otherwise.
+// DeformedMesh where it has one (world space, same vertex order as its SceneMesh's shape, whose
+// indices apply), its SceneMesh's shared shape placed by its transform otherwise.
 
 #include <span>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "components/deformed_mesh.hpp"
@@ -14,9 +15,12 @@
 namespace sks::render {
 
 struct ShownGeometry {
-  std::span<const glm::vec3> positions;
+  std::span<const glm::vec3> positions;  // in the space `transform` takes to the world
   std::span<const glm::vec3> normals;
+  glm::mat4 transform{1.0f};               // the SceneMesh's; identity for a DeformedMesh
   const DeformedMesh* deformed = nullptr;  // null: the rest geometry
+  glm::vec3 lo{0.0f};                      // the world box around it (lo > hi: no vertices)
+  glm::vec3 hi{0.0f};
 };
 
 // Throws std::logic_error when a DeformedMesh does not match its SceneMesh's vertex count, or a

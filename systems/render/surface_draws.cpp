@@ -1,6 +1,8 @@
 #include "systems/render/surface_draws.hpp"
 
 #include <algorithm>
+#include <map>
+#include <utility>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -22,12 +24,29 @@ float distance_to_bounds(const Mesh& mesh, glm::vec3 camera) {
   return glm::length(outside);
 }
 
+// Each shape's part where its nearest copy first comes, its copies near to far after it.
+void copies_together(std::vector<PartDraw>::iterator begin, std::vector<PartDraw>::iterator end) {
+  std::map<std::pair<const SceneMeshBuffers::Geometry*, const SurfacePart*>, std::size_t> first_seen;
+  std::vector<std::size_t> group(static_cast<std::size_t>(end - begin));
+  for (auto it = begin; it != end; ++it)
+    group[static_cast<std::size_t>(it - begin)] = first_seen.try_emplace({&it->mesh->drawn(), it->part}, first_seen.size()).first->second;
+  std::vector<std::size_t> order(group.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return group[a] < group[b]; });
+  std::vector<PartDraw> sorted;
+  sorted.reserve(order.size());
+  for (const std::size_t i : order) sorted.push_back(begin[static_cast<std::ptrdiff_t>(i)]);
+  std::copy(sorted.begin(), sorted.end(), begin);
+}
+
 void near_to_far_then_ground_cover(std::vector<PartDraw>& draws, glm::vec3 camera) {
   std::stable_sort(draws.begin(), draws.end(), [&](const PartDraw& a, const PartDraw& b) {
     const bool a_cover = is_ground_cover(*a.mesh), b_cover = is_ground_cover(*b.mesh);
     if (a_cover || b_cover) return !a_cover && b_cover;
     return distance_to_bounds(*a.mesh, camera) < distance_to_bounds(*b.mesh, camera);
   });
+  const auto cover = std::find_if(draws.begin(), draws.end(), [](const PartDraw& d) { return is_ground_cover(*d.mesh); });
+  copies_together(draws.begin(), cover);
 }
 
 }  // namespace
@@ -37,7 +56,7 @@ SurfaceDraws surface_draws(const std::vector<std::unique_ptr<SceneMeshBuffers::M
   SurfaceDraws draws;
   for (const auto& mesh : meshes) {
     if (view_projection != nullptr && !may_be_seen(mesh->centre, mesh->half_size, *view_projection)) continue;
-    for (const SurfacePart& part : mesh->parts) {
+    for (const SurfacePart& part : mesh->parts()) {
       if (part.index_count == 0) continue;
       const PartDraw draw{mesh.get(), &part};
       switch (part.material.alpha) {

@@ -3,9 +3,11 @@
 // test, so the early depth test culls what is hidden), then cut-outs (MASK: alpha-tested), then
 // see-through ones (BLEND) from the farthest to the nearest, over everything else. Opaque and
 // cut-out parts go from the nearest to the farthest, so that what is hidden is culled before it
-// is shaded, and flat ground cover (lawns, courts, water: thin and wide) after the rest in the
-// scene's own order, since it covers much of the picture and hides little of it, and its
-// coplanar layers must keep the order they were made in.
+// is shaded, the copies of one shape's part together (from where the nearest of them is, so that
+// they make one instanced draw: systems/render/instanced_draws.hpp), and flat ground cover
+// (lawns, courts, water: thin and wide) after the rest in the scene's own order, since it covers
+// much of the picture and hides little of it, and its coplanar layers must keep the order they
+// were made in.
 
 #include <memory>
 #include <vector>

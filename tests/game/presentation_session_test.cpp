@@ -12,6 +12,7 @@
 #include "components/deformed_mesh.hpp"
 #include "components/gesture.hpp"
 #include "components/presentation_camera.hpp"
+#include "components/shown_deformation.hpp"
 #include "components/presentation_mode.hpp"
 #include "components/site_clock.hpp"
 #include "components/sun.hpp"
@@ -48,7 +49,8 @@ TEST(PresentationSession, TheSiteIsShownAsTheFileLeftItFromTheFirstViewpoint) {
   std::size_t buildings = 0;
   world.view<const Building>().each([&](ecs::Entity e, const Building&) {
     ++buildings;
-    EXPECT_TRUE(world.has<DeformedMesh>(e));
+    EXPECT_FALSE(world.has<DeformedMesh>(e)) << "drawn as the shape it shares, not a copy of its own";
+    EXPECT_TRUE(world.has<ShownDeformation>(e));
   });
   EXPECT_EQ(buildings, 16u);
   const PresentationCamera* camera = world.read_singleton<PresentationCamera>();

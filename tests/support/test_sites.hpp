@@ -16,8 +16,8 @@
 namespace sks::test {
 
 // A box from `lo` to `hi` as a closed mesh (outward faces, counter-clockwise from outside).
-inline SceneMesh box_mesh(glm::vec3 lo, glm::vec3 hi) {
-  SceneMesh m;
+inline MeshShape box_shape(glm::vec3 lo, glm::vec3 hi) {
+  MeshShape m;
   const auto corner = [&](int c) { return glm::vec3{c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z}; };
   // Each face's corners counter-clockwise seen from outside.
   const int faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
@@ -33,8 +33,8 @@ inline SceneMesh box_mesh(glm::vec3 lo, glm::vec3 hi) {
 // A flat square `half` metres each side of (0, y, 0), facing the sky (or the ground when
 // `facing_down`), with texture coordinates that put the image's top-left at its north-west
 // corner (-x, -z): seen from straight_down, the image appears as it is stored.
-inline SceneMesh square_mesh(float half, float y = 0.0f, bool facing_down = false) {
-  SceneMesh m;
+inline MeshShape square_shape(float half, float y = 0.0f, bool facing_down = false) {
+  MeshShape m;
   m.positions = {{-half, y, -half}, {-half, y, half}, {half, y, half}, {half, y, -half}};
   m.uvs = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
   m.indices = facing_down ? std::vector<std::uint32_t>{0, 2, 1, 0, 3, 2} : std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3};
@@ -42,11 +42,23 @@ inline SceneMesh square_mesh(float half, float y = 0.0f, bool facing_down = fals
   return m;
 }
 
+// The same, placed where they are.
+inline SceneMesh box_mesh(glm::vec3 lo, glm::vec3 hi) { return place_shape(box_shape(lo, hi)); }
+inline SceneMesh square_mesh(float half, float y = 0.0f, bool facing_down = false) {
+  return place_shape(square_shape(half, y, facing_down));
+}
+
+// `shape` in one material, placed where it is.
+inline SceneMesh painted(MeshShape shape, const SurfaceMaterial& material) {
+  paint_whole(shape, material);
+  return place_shape(std::move(shape));
+}
+
 // A flat square of ground, `half` metres each side of the origin, facing the sky.
 inline game::SceneScenery ground_square(float half, glm::vec4 colour = glm::vec4(1.0f)) {
-  SceneMesh ground = square_mesh(half);
+  MeshShape ground = square_shape(half);
   paint_whole(ground, plain_material(colour));
-  return game::SceneScenery{Scenery{0, "ground"}, ground};
+  return game::SceneScenery{Scenery{0, "ground"}, place_shape(std::move(ground))};
 }
 
 // An orthographic view straight down from 100 m, `half` metres each side of the picture's

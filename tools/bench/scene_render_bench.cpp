@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
 #include <string>
 
 #include "engine/platform/headless_context.hpp"
@@ -23,13 +25,20 @@ constexpr int height = 720;
 
 // The site's parts without their textures and emission, to price the materials.
 void strip_textures(game::PresentationScene& scene) {
-  const auto strip = [](SceneMesh& mesh) {
-    for (SurfacePart& part : mesh.parts) {
-      part.material.base_color_texture = {};
-      part.material.emissive_texture = {};
-      part.material.normal_texture = {};
-      part.material.emissive = glm::vec3(0.0f);
+  std::map<const MeshShape*, std::shared_ptr<const MeshShape>> stripped;
+  const auto strip = [&](SceneMesh& mesh) {
+    std::shared_ptr<const MeshShape>& plain = stripped[mesh.shape.get()];
+    if (plain == nullptr) {
+      MeshShape shape = mesh.geometry();
+      for (SurfacePart& part : shape.parts) {
+        part.material.base_color_texture = {};
+        part.material.emissive_texture = {};
+        part.material.normal_texture = {};
+        part.material.emissive = glm::vec3(0.0f);
+      }
+      plain = std::make_shared<const MeshShape>(std::move(shape));
     }
+    mesh = place_shape(plain, mesh.transform);
   };
   for (game::SceneBuilding& b : scene.buildings) strip(b.mesh);
   for (game::SceneScenery& s : scene.scenery) strip(s.mesh);

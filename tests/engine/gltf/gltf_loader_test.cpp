@@ -33,13 +33,14 @@ class GltfLoaderTest : public test::SceneFolderTest {
   }
 };
 
-TEST_F(GltfLoaderTest, ReadsTheQuadInWorldSpace) {
+TEST_F(GltfLoaderTest, ReadsTheQuadAndWhereItsNodePlacesIt) {
   test::write_text(dir_ / "scene.gltf", test::quad_gltf().dump());
   const Scene scene = load_gltf(dir_ / "scene.gltf");
   ASSERT_EQ(scene.nodes.size(), 2u);
   ASSERT_TRUE(scene.nodes[0].mesh);
   EXPECT_EQ(scene.nodes[0].mesh->indices.size(), 6u);
-  EXPECT_EQ(scene.nodes[0].mesh->positions[1], glm::vec3(11, 0, 0));  // the node's translation applied
+  EXPECT_EQ(scene.nodes[0].mesh->positions[1], glm::vec3(1, 0, 0));
+  EXPECT_EQ(glm::dvec3(scene.nodes[0].world * glm::dvec4(1, 0, 0, 1)), glm::dvec3(11, 0, 0));  // the node's translation
   EXPECT_TRUE(scene.nodes[1].camera);
 }
 
@@ -50,8 +51,29 @@ TEST_F(GltfLoaderTest, ComposesTheHierarchyAndFlipsMirroredWinding) {
   test::write_text(dir_ / "scene.gltf", doc.dump());
   const Scene scene = load_gltf(dir_ / "scene.gltf");
   const TriangleMesh& mesh = *scene.nodes[0].mesh;
-  EXPECT_EQ(mesh.positions[1], glm::vec3(-11, 5, 0));
-  EXPECT_EQ(mesh.indices[1], 2u);  // 0 1 2 became 0 2 1, so the face still points out
+  EXPECT_EQ(glm::dvec3(scene.nodes[0].world * glm::dvec4(glm::dvec3(mesh.positions[1]), 1.0)), glm::dvec3(-11, 5, 0));
+  EXPECT_EQ(mesh.indices[1], 2u);  // 0 1 2 became 0 2 1, so the face still points out once placed
+}
+
+TEST_F(GltfLoaderTest, NodesThatShareAMeshShareItsTrianglesOncePerWinding) {
+  json doc = test::quad_gltf();
+  doc["nodes"].push_back({{"name", "copy"}, {"mesh", 0}, {"translation", {50, 0, 0}}});
+  doc["nodes"].push_back({{"name", "mirror"}, {"mesh", 0}, {"scale", {-1, 1, 1}}});
+  doc["scenes"][0]["nodes"] = {0, 1, 2, 3};
+  test::write_text(dir_ / "scene.gltf", doc.dump());
+  const Scene scene = load_gltf(dir_ / "scene.gltf");
+  ASSERT_EQ(scene.nodes.size(), 4u);
+  EXPECT_EQ(scene.nodes[0].mesh, scene.nodes[2].mesh) << "read once for both";
+  ASSERT_NE(scene.nodes[3].mesh, nullptr);
+  EXPECT_NE(scene.nodes[0].mesh, scene.nodes[3].mesh) << "the mirrored node's winding is flipped";
+  EXPECT_EQ(scene.nodes[3].mesh->indices[1], scene.nodes[0].mesh->indices[2]);
+}
+
+TEST_F(GltfLoaderTest, ANodeThatPlacesAMeshPastFloatRangeIsRefused) {
+  json doc = test::quad_gltf();
+  doc["nodes"][0]["scale"] = {1e38, 1, 1};
+  doc["nodes"][0]["translation"] = {3e38, 0, 0};
+  EXPECT_NE(error_of(doc).find("/nodes/0: places mesh 0 where its positions are not finite"), std::string::npos) << error_of(doc);
 }
 
 TEST_F(GltfLoaderTest, NamesEachFaultWithItsPointer) {

@@ -25,7 +25,8 @@ TEST(MeshInstancing, DrawsTheMeshAtEachInstanceInsideTheNode) {
   for (const Node& node : scene.nodes)
     if (node.mesh) {
       EXPECT_EQ(node.index, 0u);
-      firsts.push_back(node.mesh->positions[0]);
+      EXPECT_EQ(node.mesh, scene.nodes[0].mesh) << "one mesh read for every instance";
+      firsts.emplace_back(node.world * glm::dvec4(glm::dvec3(node.mesh->positions[0]), 1.0));
     }
   // The node's own translation (10, 0, 0), then each instance's.
   EXPECT_EQ(firsts, (std::vector<glm::vec3>{{10, 0, 0}, {15, 0, 0}, {10, 0, 7}}));

@@ -15,7 +15,9 @@ namespace {
 // A box-shaped building from `lo` to `hi` (its eight corners are all a framing sees).
 SceneBuilding box_building(glm::vec3 lo, glm::vec3 hi) {
   SceneBuilding b;
-  for (int c = 0; c < 8; ++c) b.mesh.positions.push_back({c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z});
+  MeshShape shape;
+  for (int c = 0; c < 8; ++c) shape.positions.push_back({c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z});
+  b.mesh = place_shape(std::move(shape));
   return b;
 }
 
@@ -32,7 +34,7 @@ Framing framing_of(const Viewpoint& v, const PresentationScene& scene, float asp
   const glm::mat4 projection = glm::perspective(v.yfov, aspect, v.znear, 1e5f);
   Framing f;
   for (const SceneBuilding& b : scene.buildings)
-    for (const glm::vec3& p : b.mesh.positions) {
+    for (const glm::vec3& p : world_positions(b.mesh)) {
       const glm::vec4 clip = projection * view * glm::vec4(p, 1.0f);
       if (!(clip.w > v.znear)) f.all_in_front = false;
       f.x = std::max(f.x, std::abs(clip.x / clip.w));

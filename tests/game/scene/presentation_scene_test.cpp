@@ -47,7 +47,7 @@ TEST_F(PresentationSceneTest, ClassifiesNodes) {
   EXPECT_EQ(scene.viewpoints[1].position, glm::vec3(0, 2, 9));
   EXPECT_FALSE(scene.sun.from_file);
   EXPECT_EQ(scene.triangle_count(), 8u);
-  EXPECT_EQ(scene_summary(scene), "6 nodes, 2 buildings, 2 scenery, 2 cameras, 0 lights (default sun), 8 triangles");
+  EXPECT_EQ(scene_summary(scene), "6 nodes, 2 buildings, 2 scenery, 2 cameras, 0 lights (default sun), 8 triangles (2 in 1 shape)");
 }
 
 TEST_F(PresentationSceneTest, AFileWithoutCamerasGetsFramedViewpoints) {
@@ -131,7 +131,7 @@ TEST_F(PresentationSceneTest, SavingKeepsEditsAndEverythingElse) {
   const PresentationScene again = load_presentation_scene(dir_ / "s.gltf");
   EXPECT_EQ(again.buildings[0].building.importance, 9);
   EXPECT_EQ(again.buildings[0].building.deformation, scene.buildings[0].building.deformation);
-  EXPECT_EQ(again.buildings[0].mesh.positions, scene.buildings[0].mesh.positions);
+  EXPECT_EQ(world_positions(again.buildings[0].mesh), world_positions(scene.buildings[0].mesh));
   std::ifstream in(dir_ / "s.gltf");
   json saved = json::parse(in);
   EXPECT_EQ(saved["nodes"][0]["extras"]["blender_id"], "abc");
@@ -207,7 +207,8 @@ TEST_F(PresentationSceneTest, InstancesOfAMeshAreScenery) {
   const PresentationScene scene = load_presentation_scene(dir_ / "s.gltf");
   EXPECT_TRUE(scene.buildings.empty());
   ASSERT_EQ(scene.scenery.size(), 2u);
-  EXPECT_EQ(scene.scenery[1].mesh.positions[0], glm::vec3(15, 0, 0));
+  EXPECT_EQ(scene.scenery[1].mesh.world_position(0), glm::vec3(15, 0, 0));
+  EXPECT_EQ(scene.scenery[0].mesh.shape, scene.scenery[1].mesh.shape) << "the instances share one shape";
 }
 
 TEST_F(PresentationSceneTest, ASaveThatFillsTheDiskLeavesTheSceneAsItWas) {

@@ -13,8 +13,10 @@ PresentationScene two_buildings() {
     SceneBuilding b;
     b.building.node = i;
     b.building.importance = static_cast<std::uint8_t>(3 + i);
-    b.mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-    b.mesh.indices = {0, 1, 2};
+    MeshShape shape;
+    shape.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    shape.indices = {0, 1, 2};
+    b.mesh = place_shape(std::move(shape));
     scene.buildings.push_back(b);
   }
   scene.scenery.push_back({Scenery{2, "ground"}, SceneMesh{}});

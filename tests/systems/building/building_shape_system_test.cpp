@@ -19,10 +19,10 @@ ecs::Entity add_tower(ecs::World& world, const BuildingDeformation& deformation)
   b.name = "tower";
   b.deformation = deformation;
   world.emplace<Building>(e, b);
-  SceneMesh mesh;
-  mesh.positions = building::test::box_rings(8.0f, 8.0f, 40.0f, 10);
-  mesh.normals.assign(mesh.positions.size(), glm::vec3(1, 0, 0));
-  world.emplace<SceneMesh>(e, mesh);
+  MeshShape shape;
+  shape.positions = building::test::box_rings(8.0f, 8.0f, 40.0f, 10);
+  shape.normals.assign(shape.positions.size(), glm::vec3(1, 0, 0));
+  world.emplace<SceneMesh>(e, place_shape(std::move(shape)));
   return e;
 }
 

@@ -36,9 +36,9 @@ TEST(IdBuffer, PicksThroughTheDeformedGeometry) {
   const glm::dvec2 above = p.project({0, 30, -60})->pixel;
   EXPECT_FALSE(IdBuffer(world).building_at(above).has_value());
   DeformedMesh tall;
-  tall.positions = world.read<SceneMesh>(e).positions;
+  tall.positions = world_positions(world.read<SceneMesh>(e));
   for (glm::vec3& v : tall.positions) v.y *= 2.0f;  // stretched to 40 m
-  tall.normals = world.read<SceneMesh>(e).normals;
+  tall.normals = world_normals(world.read<SceneMesh>(e));
   world.emplace<DeformedMesh>(e, tall);
   EXPECT_EQ(IdBuffer(world).building_at(above), e);
 }

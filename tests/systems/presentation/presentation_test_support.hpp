@@ -13,7 +13,7 @@ namespace sks::presentation::test {
 
 // A closed box building standing on y = 0, centred at (x, z).
 inline ecs::Entity add_box(ecs::World& world, double x, double z, float width, float depth, float height, std::uint8_t importance = 5) {
-  SceneMesh mesh;
+  MeshShape mesh;
   for (const float y : {0.0f, height})
     for (const float sz : {-0.5f, 0.5f})
       for (const float sx : {-0.5f, 0.5f}) mesh.positions.push_back({static_cast<float>(x) + sx * width, y, static_cast<float>(z) + sz * depth});
@@ -24,7 +24,7 @@ inline ecs::Entity add_box(ecs::World& world, double x, double z, float width, f
   Building b;
   b.importance = importance;
   world.emplace<Building>(e, b);
-  world.emplace<SceneMesh>(e, mesh);
+  world.emplace<SceneMesh>(e, place_shape(std::move(mesh)));
   return e;
 }
 

@@ -14,7 +14,7 @@ int count(const std::vector<MeshEdge>& edges, EdgeKind kind) {
 }
 
 TEST(MeshEdges, AFlatShadedBoxHasItsTwelveCreases) {
-  const SceneMesh box = test::box_mesh({0, 0, 0}, {2, 3, 4});  // a vertex per face corner
+  const MeshShape box = test::box_shape({0, 0, 0}, {2, 3, 4});  // a vertex per face corner
   const std::vector<MeshEdge> edges = mesh_edges(box.positions, box.indices);
   EXPECT_EQ(edges.size(), 12u) << "the faces' diagonals lie in their planes and are left out";
   EXPECT_EQ(count(edges, EdgeKind::crease), 12);
@@ -22,7 +22,7 @@ TEST(MeshEdges, AFlatShadedBoxHasItsTwelveCreases) {
 }
 
 TEST(MeshEdges, AnOpenSquareHasFourBoundaries) {
-  const SceneMesh square = test::square_mesh(5.0f);
+  const MeshShape square = test::square_shape(5.0f);
   const std::vector<MeshEdge> edges = mesh_edges(square.positions, square.indices);
   EXPECT_EQ(edges.size(), 4u);
   EXPECT_EQ(count(edges, EdgeKind::boundary), 4);
@@ -54,7 +54,7 @@ TEST(MeshEdges, AFacetedCylinderHasSmoothSidesAndCreasedRims) {
 }
 
 TEST(MeshEdges, TheSameMeshGivesTheSameEdges) {
-  const SceneMesh box = test::box_mesh({0, 0, 0}, {2, 3, 4});
+  const MeshShape box = test::box_shape({0, 0, 0}, {2, 3, 4});
   const std::vector<MeshEdge> a = mesh_edges(box.positions, box.indices);
   const std::vector<MeshEdge> b = mesh_edges(box.positions, box.indices);
   ASSERT_EQ(a.size(), b.size());

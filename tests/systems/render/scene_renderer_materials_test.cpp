@@ -57,11 +57,10 @@ SurfaceTexture texture_of(std::vector<std::uint8_t> bytes, const std::string& na
   return texture;
 }
 
-game::SceneBuilding building_of(SceneMesh mesh, const SurfaceMaterial& material) {
+game::SceneBuilding building_of(MeshShape mesh, const SurfaceMaterial& material) {
   game::SceneBuilding b;
   b.building.name = "piece";
-  paint_whole(mesh, material);
-  b.mesh = std::move(mesh);
+  b.mesh = test::painted(std::move(mesh), material);
   return b;
 }
 
@@ -104,7 +103,7 @@ TEST_F(MaterialRendering, ATextureShowsWhereItsCoordinatesPutIt) {
   SurfaceMaterial material;
   material.base_color_texture = texture_of(quadrant_png(colours));
   game::PresentationScene site = green_ground();
-  site.buildings.push_back(building_of(test::square_mesh(10.0f, 1.0f), material));
+  site.buildings.push_back(building_of(test::square_shape(10.0f, 1.0f), material));
   const gfx::Rgba8Image image = render(site);
   const std::uint8_t* north_west = at(image, -5, -5);
   const std::uint8_t* north_east = at(image, 5, -5);
@@ -126,14 +125,14 @@ TEST_F(MaterialRendering, ATextureTransformMovesTheImage) {
   material.base_color_texture = texture_of(quadrant_png(colours));
   material.base_color_texture.offset = {0.5f, 0.0f};
   game::PresentationScene site = green_ground();
-  site.buildings.push_back(building_of(test::square_mesh(10.0f, 1.0f), material));
+  site.buildings.push_back(building_of(test::square_shape(10.0f, 1.0f), material));
   const gfx::Rgba8Image shifted = render(site);
   EXPECT_GT(at(shifted, -5, -5)[1], 2 * at(shifted, -5, -5)[0]) << "the image's top-right (green) at the quad's top-left";
   EXPECT_GT(at(shifted, 5, -5)[0], 2 * at(shifted, 5, -5)[1]) << "and its top-left (red) at the quad's top-right";
 
   material.base_color_texture.offset = {0.0f, 0.0f};
   material.base_color_texture.rotation = 1.5707963f;
-  site.buildings[0] = building_of(test::square_mesh(10.0f, 1.0f), material);
+  site.buildings[0] = building_of(test::square_shape(10.0f, 1.0f), material);
   const gfx::Rgba8Image turned = render(site);
   EXPECT_GT(at(turned, -5, -5)[1], 2 * at(turned, -5, -5)[0]) << "(0.25, 0.25) samples (0.75, 0.25): green";
   EXPECT_GT(std::min({at(turned, 5, -5)[0], at(turned, 5, -5)[1], at(turned, 5, -5)[2]}), 150) << "(0.75, 0.25) samples (0.75, 0.75): white";
@@ -147,8 +146,8 @@ TEST_F(MaterialRendering, OneImageIsDecodedOnceForEveryMaterialThatUsesIt) {
   a.base_color_texture = shared;
   SurfaceMaterial b = a;
   b.base_color = {0.5f, 0.5f, 0.5f, 1.0f};
-  site.buildings.push_back(building_of(test::box_mesh({-15, 0, -15}, {-5, 4, -5}), a));
-  site.buildings.push_back(building_of(test::box_mesh({5, 0, 5}, {15, 4, 15}), b));
+  site.buildings.push_back(building_of(test::box_shape({-15, 0, -15}, {-5, 4, -5}), a));
+  site.buildings.push_back(building_of(test::box_shape({5, 0, 5}, {15, 4, 15}), b));
   render(site);
   EXPECT_EQ(decodes_, 1u);
 }
@@ -157,8 +156,8 @@ TEST_F(MaterialRendering, AnImageThatCannotBeDecodedIsDrawnWithoutAndSaidOnce) {
   SurfaceMaterial material = plain_material({0.8f, 0.2f, 0.2f, 1.0f});
   material.base_color_texture = texture_of({'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'a', 'g', 'e'}, "site.gltf /images/0 (wall.png)");
   game::PresentationScene site = green_ground();
-  site.buildings.push_back(building_of(test::box_mesh({-15, 0, -15}, {-5, 4, -5}), material));
-  site.buildings.push_back(building_of(test::box_mesh({5, 0, 5}, {15, 4, 15}), material));
+  site.buildings.push_back(building_of(test::box_shape({-15, 0, -15}, {-5, 4, -5}), material));
+  site.buildings.push_back(building_of(test::box_shape({5, 0, 5}, {15, 4, 15}), material));
   const gfx::Rgba8Image image = render(site);
   ASSERT_EQ(warnings_.size(), 1u);
   EXPECT_NE(warnings_[0].find("site.gltf /images/0 (wall.png): not an image format this program reads"), std::string::npos) << warnings_[0];
@@ -172,7 +171,7 @@ TEST_F(MaterialRendering, ACutOutShowsTheGroundThroughItsHolesAndCastsOnlyWhereS
   leaf.base_color_texture = texture_of(quadrant_png(colours));
   leaf.alpha = SurfaceAlpha::mask;
   game::PresentationScene site = green_ground();
-  site.buildings.push_back(building_of(test::square_mesh(8.0f, 3.0f), leaf));
+  site.buildings.push_back(building_of(test::square_shape(8.0f, 3.0f), leaf));
   // The sun 45 degrees up in the west: the solid half's shadow falls 3 m east, under the hole.
   site.sun.direction = glm::normalize(glm::vec3(1.0f, -1.0f, 0.0f));
   const gfx::Rgba8Image lit = render(site, false);
@@ -187,11 +186,11 @@ TEST_F(MaterialRendering, GlassBlendsWithWhatIsBehindItAndTheFrameStaysOpaque) {
   SurfaceMaterial glass = plain_material({0.0f, 0.0f, 1.0f, 0.5f});
   glass.alpha = SurfaceAlpha::blend;
   game::PresentationScene site = green_ground();
-  site.buildings.push_back(building_of(test::square_mesh(8.0f, 3.0f), glass));
+  site.buildings.push_back(building_of(test::square_shape(8.0f, 3.0f), glass));
   const gfx::Rgba8Image image = render(site);
   SurfaceMaterial solid = plain_material({0.0f, 0.0f, 1.0f, 1.0f});
   game::PresentationScene opaque_site = green_ground();
-  opaque_site.buildings.push_back(building_of(test::square_mesh(8.0f, 3.0f), solid));
+  opaque_site.buildings.push_back(building_of(test::square_shape(8.0f, 3.0f), solid));
   const gfx::Rgba8Image opaque = render(opaque_site);
   const gfx::Rgba8Image ground = render(green_ground());
   const std::uint8_t* seen = at(image, 0, 0);
@@ -206,7 +205,7 @@ TEST_F(MaterialRendering, AnEmissiveSurfaceGlowsAtNight) {
   site.sun.direction = glm::normalize(glm::vec3(0.0f, 1.0f, 0.2f));  // below the horizon
   SurfaceMaterial lamp = plain_material({0.0f, 0.0f, 0.0f, 1.0f});
   lamp.emissive = {1.0f, 0.5f, 0.0f};
-  site.buildings.push_back(building_of(test::box_mesh({-5, 0, -5}, {5, 3, 5}), lamp));
+  site.buildings.push_back(building_of(test::box_shape({-5, 0, -5}, {5, 3, 5}), lamp));
   const gfx::Rgba8Image image = render(site);
   const std::uint8_t* roof = at(image, 0, 0);
   EXPECT_GT(roof[0], 200);
@@ -220,9 +219,9 @@ TEST_F(MaterialRendering, ASurfaceFacingAwayShowsOnlyWhenDoubleSided) {
   SurfaceMaterial both_sides = one_side;
   both_sides.double_sided = true;
   game::PresentationScene site = green_ground();
-  site.buildings.push_back(building_of(test::square_mesh(8.0f, 3.0f, true), one_side));
+  site.buildings.push_back(building_of(test::square_shape(8.0f, 3.0f, true), one_side));
   const gfx::Rgba8Image culled = render(site);
-  site.buildings[0] = building_of(test::square_mesh(8.0f, 3.0f, true), both_sides);
+  site.buildings[0] = building_of(test::square_shape(8.0f, 3.0f, true), both_sides);
   const gfx::Rgba8Image shown = render(site);
   EXPECT_GT(at(culled, 0, 0)[1], at(culled, 0, 0)[0] + 60) << "a back face is not drawn";
   EXPECT_GT(at(shown, 0, 0)[0], at(shown, 0, 0)[1] + 60) << "a double-sided back face is";
@@ -243,7 +242,7 @@ TEST_F(MaterialRendering, ANormalMapTurnsTheSurfaceTowardOrAwayFromTheSun) {
       const std::uint8_t colours[4][4] = {{c[0], c[1], c[2], c[3]}, {c[0], c[1], c[2], c[3]}, {c[0], c[1], c[2], c[3]}, {c[0], c[1], c[2], c[3]}};
       paint.normal_texture = texture_of(quadrant_png(colours));
     }
-    site.buildings.push_back(building_of(test::square_mesh(10.0f, 1.0f), paint));
+    site.buildings.push_back(building_of(test::square_shape(10.0f, 1.0f), paint));
     return static_cast<int>(at(render(site), 0, 0)[0]);
   };
   const glm::vec3 east_sun{1.0f, 0.8f, 0.0f};

@@ -38,8 +38,7 @@ game::PresentationScene site(int rows) {
   scene.scenery.push_back(test::ground_square(half, {0.6f, 0.6f, 0.58f, 1.0f}));
   game::SceneBuilding post;
   post.building.name = "post";
-  post.mesh = test::box_mesh(post_lo, post_hi);
-  paint_whole(post.mesh, plain_material({0.8f, 0.8f, 0.8f, 1.0f}));
+  post.mesh = test::painted(test::box_shape(post_lo, post_hi), plain_material({0.8f, 0.8f, 0.8f, 1.0f}));
   scene.buildings.push_back(post);
   for (int i = 0; i < rows; ++i)
     for (int j = 0; j < rows; ++j) {
@@ -48,8 +47,8 @@ game::PresentationScene site(int rows) {
       if (std::abs(x) < 100.0f && std::abs(z) < 100.0f) continue;
       game::SceneBuilding tower;
       tower.building.name = "tower";
-      tower.mesh = test::box_mesh({x - 10, 0, z - 10}, {x + 10, 20.0f + static_cast<float>((i * 7 + j * 3) % 5) * 10.0f, z + 10});
-      paint_whole(tower.mesh, plain_material({0.7f, 0.7f, 0.7f, 1.0f}));
+      const float top = 20.0f + static_cast<float>((i * 7 + j * 3) % 5) * 10.0f;
+      tower.mesh = test::painted(test::box_shape({x - 10, 0, z - 10}, {x + 10, top, z + 10}), plain_material({0.7f, 0.7f, 0.7f, 1.0f}));
       scene.buildings.push_back(tower);
     }
   Viewpoint view;

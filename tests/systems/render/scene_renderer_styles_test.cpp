@@ -28,14 +28,13 @@ game::PresentationScene boxes(bool with_front_box, bool with_back_box = true) {
   site.scenery.push_back(test::ground_square(80.0f, {0.7f, 0.7f, 0.68f, 1.0f}));
   game::SceneBuilding back;
   back.building.name = "back";
-  back.mesh = test::box_mesh({-5, 0, -5}, {5, 12, 5});
-  paint_whole(back.mesh, plain_material({0.8f, 0.8f, 0.8f, 1.0f}));
+  back.mesh = test::painted(test::box_shape({-5, 0, -5}, {5, 12, 5}), plain_material({0.8f, 0.8f, 0.8f, 1.0f}));
   if (with_back_box) site.buildings.push_back(back);
   if (with_front_box) {
     game::SceneBuilding front = back;
     front.building.name = "front";
-    front.mesh = test::box_mesh({11, 0, 17}, {17, 30, 23});  // on the line of sight
-    paint_whole(front.mesh, plain_material({0.8f, 0.05f, 0.05f, 1.0f}));
+    // On the line of sight.
+    front.mesh = test::painted(test::box_shape({11, 0, 17}, {17, 30, 23}), plain_material({0.8f, 0.05f, 0.05f, 1.0f}));
     site.buildings.push_back(front);
   }
   Viewpoint view;

@@ -117,8 +117,8 @@ game::PresentationScene* DemoSiteRendering::scene_ = nullptr;
 TEST_F(DemoSiteRendering, ShowsTheSiteUnderTheSky) {
   const gfx::Rgba8Image image = render();
   std::size_t parts = 0;  // one draw per material of each mesh
-  for (const game::SceneBuilding& b : scene_->buildings) parts += b.mesh.parts.size();
-  for (const game::SceneScenery& s : scene_->scenery) parts += s.mesh.parts.size();
+  for (const game::SceneBuilding& b : scene_->buildings) parts += b.mesh.geometry().parts.size();
+  for (const game::SceneScenery& s : scene_->scenery) parts += s.mesh.geometry().parts.size();
   EXPECT_GT(parts, scene_->buildings.size() + scene_->scenery.size());
   EXPECT_EQ(renderer_.last_frame().draws, parts);
   EXPECT_TRUE(renderer_.last_frame().shadow_pass());
@@ -142,12 +142,7 @@ TEST_F(DemoSiteRendering, TowersCastShadowsOntoTheGround) {
   int seen = 0;
   int darkened = 0;
   for (const game::SceneBuilding& b : scene_->buildings) {
-    glm::vec3 lo = b.mesh.positions[0];
-    glm::vec3 hi = lo;
-    for (const glm::vec3& p : b.mesh.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
+    const glm::vec3 lo = b.mesh.lo, hi = b.mesh.hi;
     const glm::vec3 mid{0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y), 0.5f * (lo.z + hi.z)};
     const glm::vec3 on_ground = mid - d * ((mid.y - lo.y) / d.y);
     const ScreenPoint s = project(world_, on_ground, width_, height_, overview);
@@ -188,7 +183,7 @@ TEST_F(DemoSiteRendering, TheSelectedBuildingAndOnlyItChanges) {
   // Only where the building is: everything outside its projected box is as it was.
   const game::SceneBuilding& b = scene_->buildings[0];
   int min_x = width_, min_y = height_, max_x = -1, max_y = -1;
-  for (const glm::vec3& p : b.mesh.positions) {
+  for (const glm::vec3& p : world_positions(b.mesh)) {
     const ScreenPoint s = project(world_, p, width_, height_);
     min_x = std::min(min_x, s.x);
     min_y = std::min(min_y, s.y);
@@ -213,9 +208,8 @@ TEST_F(DemoSiteRendering, ADeformedBuildingChangesItsSilhouetteAndIsUploadedOnce
   const std::size_t uploads = renderer_.upload_count();
   const ecs::Entity tower = building(0);
   const SceneMesh& mesh = world_.read<SceneMesh>(tower);
-  float base = mesh.positions[0].y;
-  for (const glm::vec3& p : mesh.positions) base = std::min(base, p.y);
-  DeformedMesh deformed{mesh.positions, mesh.normals, 1};
+  const float base = mesh.lo.y;
+  DeformedMesh deformed{world_positions(mesh), world_normals(mesh), 1};
   for (glm::vec3& p : deformed.positions) p.y = base + (p.y - base) * 1.6f;  // stretched up
   world_.emplace<DeformedMesh>(tower, deformed);
   const gfx::Rgba8Image stretched = render();
@@ -228,7 +222,7 @@ TEST_F(DemoSiteRendering, ADeformedBuildingChangesItsSilhouetteAndIsUploadedOnce
   EXPECT_FALSE(renderer_.last_frame().shadow_pass()) << "nor is the shadow map rendered again";
   EXPECT_EQ(different_pixels(stretched, again), 0);
 
-  world_.get<DeformedMesh>(tower) = DeformedMesh{mesh.positions, mesh.normals, 2};
+  world_.get<DeformedMesh>(tower) = DeformedMesh{world_positions(mesh), world_normals(mesh), 2};
   const gfx::Rgba8Image back = render();
   EXPECT_EQ(renderer_.upload_count(), uploads + 2);
   EXPECT_EQ(different_pixels(rest, back), 0) << "the rest shape again, the rest picture again";
@@ -389,11 +383,9 @@ TEST(Multisampling, BlendsTheEdgePixelsOfABuilding) {
   game::PresentationScene site;
   site.scenery.push_back(ground_square(60.0f, {0.25f, 0.45f, 0.20f, 1.0f}));
   game::SceneBuilding box;
-  box.mesh = box_mesh({-10, 0, -10}, {10, 8, 10});
-  paint_whole(box.mesh, plain_material({0.60f, 0.25f, 0.20f, 1.0f}));
-  const glm::quat turn = glm::angleAxis(0.5236f, glm::vec3(0, 1, 0));
-  for (glm::vec3& p : box.mesh.positions) p = turn * p;
-  for (glm::vec3& n : box.mesh.normals) n = turn * n;
+  MeshShape shape = test::box_shape({-10, 0, -10}, {10, 8, 10});
+  paint_whole(shape, plain_material({0.60f, 0.25f, 0.20f, 1.0f}));
+  box.mesh = place_shape(std::move(shape), glm::mat4_cast(glm::angleAxis(0.5236f, glm::vec3(0, 1, 0))));
   site.buildings.push_back(box);
   site.viewpoints = {straight_down(25.0f)};
   const auto mixed_pixels = [&](int samples) {

@@ -8,11 +8,11 @@ namespace sks::render {
 namespace {
 
 SceneMesh triangle(float x) {
-  SceneMesh mesh;
+  MeshShape mesh;
   mesh.positions = {{x, 0, 0}, {x + 1, 0, 0}, {x, 1, 0}};
   mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
   mesh.indices = {0, 1, 2};
-  return mesh;
+  return place_shape(std::move(mesh));
 }
 
 TEST(ShownGeometry, TheDeformedMeshWhereThereIsOne) {
@@ -20,7 +20,7 @@ TEST(ShownGeometry, TheDeformedMeshWhereThereIsOne) {
   const ecs::Entity a = world.create();
   world.emplace<SceneMesh>(a, triangle(0));
   EXPECT_EQ(shown_geometry(world, a, world.read<SceneMesh>(a)).deformed, nullptr);
-  world.emplace<DeformedMesh>(a, DeformedMesh{{{0, 0, 0}, {1, 0, 0}, {0, 7, 0}}, triangle(0).normals, 3});
+  world.emplace<DeformedMesh>(a, DeformedMesh{{{0, 0, 0}, {1, 0, 0}, {0, 7, 0}}, triangle(0).geometry().normals, 3});
   const ShownGeometry shown = shown_geometry(world, a, world.read<SceneMesh>(a));
   ASSERT_NE(shown.deformed, nullptr);
   EXPECT_EQ(shown.positions[2], glm::vec3(0, 7, 0));
@@ -44,16 +44,16 @@ TEST(SiteBounds, SpanTheShownGeometryOfEveryMesh) {
   EXPECT_FALSE(bounds.empty);
   EXPECT_EQ(bounds.min, glm::vec3(-5, 0, 0));
   EXPECT_EQ(bounds.max, glm::vec3(1, 1, 0));
-  world.emplace<DeformedMesh>(a, DeformedMesh{{{0, 0, 0}, {1, 0, 0}, {0, 9, 0}}, triangle(0).normals, 1});
+  world.emplace<DeformedMesh>(a, DeformedMesh{{{0, 0, 0}, {1, 0, 0}, {0, 9, 0}}, triangle(0).geometry().normals, 1});
   EXPECT_EQ(site_bounds(world).max, glm::vec3(1, 9, 0)) << "a stretched building raises the box";
 }
 
 TEST(SiteBounds, FlatMeshesAreInTheBoxButNotAmongTheCasters) {
   ecs::World world;
-  SceneMesh ground;
+  MeshShape ground;
   ground.positions = {{-100, 0, -100}, {100, 0, -100}, {100, 0.1f, 100}};
   ground.normals.assign(3, {0, 1, 0});
-  world.emplace<SceneMesh>(world.create(), ground);
+  world.emplace<SceneMesh>(world.create(), place_shape(std::move(ground)));
   SiteBounds bounds = site_bounds(world);
   EXPECT_FALSE(bounds.empty);
   EXPECT_TRUE(bounds.no_casters);

@@ -10,7 +10,7 @@ namespace sks::render {
 namespace {
 
 SceneMesh triangle_at(float x, std::vector<SurfaceAlpha> alphas) {
-  SceneMesh mesh;
+  MeshShape mesh;
   for (std::size_t i = 0; i < alphas.size(); ++i) {
     const auto base = static_cast<std::uint32_t>(mesh.positions.size());
     mesh.positions.insert(mesh.positions.end(), {{x, 0, 0}, {x + 1, 0, 0}, {x, 1, 0}});
@@ -20,7 +20,7 @@ SceneMesh triangle_at(float x, std::vector<SurfaceAlpha> alphas) {
     material.alpha = alphas[i];
     mesh.parts.push_back({static_cast<std::uint32_t>(3 * i), 3, material});
   }
-  return mesh;
+  return place_shape(std::move(mesh));
 }
 
 TEST(SurfaceDraws, OpaqueThenCutOutsThenGlassFromFarToNear) {
@@ -43,12 +43,12 @@ TEST(SurfaceDraws, OpaqueThenCutOutsThenGlassFromFarToNear) {
 }
 
 SceneMesh box(glm::vec3 lo, glm::vec3 hi) {
-  SceneMesh mesh;
+  MeshShape mesh;
   mesh.positions = {lo, {hi.x, lo.y, lo.z}, {lo.x, hi.y, hi.z}, hi};
   mesh.normals.assign(4, glm::vec3(0, 1, 0));
   mesh.indices = {0, 1, 2, 1, 3, 2};
   mesh.parts.push_back({0, 6, SurfaceMaterial{}});
-  return mesh;
+  return place_shape(std::move(mesh));
 }
 
 TEST(SurfaceDraws, OpaquePartsGoNearToFarAndFlatGroundCoverLastInItsOwnOrder) {
@@ -98,9 +98,9 @@ TEST(SurfaceDraws, AMeshWithoutPartsIsOneOpaquePart) {
   platform::HeadlessContext context({16, 16});
   SceneMeshBuffers buffers(context.gl());
   ecs::World world;
-  SceneMesh mesh = triangle_at(0, {SurfaceAlpha::opaque});
+  MeshShape mesh = triangle_at(0, {SurfaceAlpha::opaque}).geometry();
   mesh.parts.clear();
-  world.emplace<SceneMesh>(world.create(), mesh);
+  world.emplace<SceneMesh>(world.create(), place_shape(std::move(mesh)));
   buffers.update(world);
   const SurfaceDraws draws = surface_draws(buffers.meshes(), glm::vec3(0.0f));
   ASSERT_EQ(draws.opaque.size(), 1u);
@@ -112,10 +112,30 @@ TEST(SurfaceDraws, APartPastTheIndicesIsRefused) {
   platform::HeadlessContext context({16, 16});
   SceneMeshBuffers buffers(context.gl());
   ecs::World world;
-  SceneMesh mesh = triangle_at(0, {SurfaceAlpha::opaque});
+  MeshShape mesh = triangle_at(0, {SurfaceAlpha::opaque}).geometry();
   mesh.parts[0].index_count = 6;
-  world.emplace<SceneMesh>(world.create(), mesh);
+  world.emplace<SceneMesh>(world.create(), place_shape(std::move(mesh)));
   EXPECT_THROW(buffers.update(world), std::logic_error);
+}
+
+TEST(SurfaceDraws, CopiesOfAShapeGoTogetherFromWhereTheNearestIs) {
+  platform::HeadlessContext context({16, 16});
+  SceneMeshBuffers buffers(context.gl());
+  ecs::World world;
+  const SharedShape tree(box({0, 0, 0}, {2, 6, 2}).shape);
+  const auto tree_at = [&](float x) { return place_shape(tree, glm::translate(glm::mat4(1.0f), glm::vec3(x, 0, 0))); };
+  world.emplace<SceneMesh>(world.create(), tree_at(40));                  // 0
+  world.emplace<SceneMesh>(world.create(), box({20, 0, 0}, {22, 9, 2}));  // 1: a tower between the trees
+  world.emplace<SceneMesh>(world.create(), tree_at(10));                  // 2
+  world.emplace<SceneMesh>(world.create(), tree_at(60));                  // 3
+  buffers.update(world);
+  const SurfaceDraws draws = surface_draws(buffers.meshes(), glm::vec3(0.0f));
+  ASSERT_EQ(draws.opaque.size(), 4u);
+  const auto& m = buffers.meshes();
+  EXPECT_EQ(draws.opaque[0].mesh, m[2].get()) << "the nearest tree";
+  EXPECT_EQ(draws.opaque[1].mesh, m[0].get()) << "the other trees after it, near to far";
+  EXPECT_EQ(draws.opaque[2].mesh, m[3].get());
+  EXPECT_EQ(draws.opaque[3].mesh, m[1].get()) << "the tower, nearer than two of the trees, after them";
 }
 
 }  // namespace

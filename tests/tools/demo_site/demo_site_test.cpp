@@ -41,7 +41,7 @@ TEST(DemoSite, BuildingsHaveRingsToBendAlong) {
   const game::PresentationScene scene = game::load_presentation_scene(shipped);
   for (const game::SceneBuilding& b : scene.buildings) {
     std::vector<float> heights;
-    for (const glm::vec3& p : b.mesh.positions) heights.push_back(p.y);
+    for (const glm::vec3& p : world_positions(b.mesh)) heights.push_back(p.y);
     std::sort(heights.begin(), heights.end());
     heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
     EXPECT_GE(heights.size(), 25u) << b.building.name;  // 24 bands: 25 distinct heights
