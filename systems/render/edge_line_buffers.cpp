@@ -1,6 +1,6 @@
 #include "systems/render/edge_line_buffers.hpp"
 
-#include "components/scene_mesh.hpp"
+#include "components/deformed_mesh.hpp"
 #include "systems/render/shown_geometry.hpp"
 
 namespace sks::render {
@@ -21,44 +21,49 @@ void attribute(const gl::Api& api, GLuint location, int size, int offset) {
 void EdgeLineBuffers::update(const ecs::World& world, ecs::Entity skipped) {
   shown_.clear();
   const ecs::Pool<SceneMesh>* pool = world.find_pool<SceneMesh>();
-  std::map<ecs::Entity, std::unique_ptr<Lines>> kept;
+  std::map<ecs::Entity, Entry> kept;
   for (std::uint32_t pos = 0; pool != nullptr && pos < pool->size(); ++pos) {
     const ecs::Entity entity = pool->entities()[pos];
     if (entity == skipped) continue;
-    auto found = lines_.find(entity);
-    std::unique_ptr<Lines> lines;
-    if (found != lines_.end()) {
-      lines = std::move(found->second);
-    } else {
-      lines = std::make_unique<Lines>(api_);
-      const SceneMesh& mesh = pool->read_at(pos);
-      lines->edges = mesh_edges(mesh.geometry().positions, mesh.geometry().indices);
-      lines->revision = UINT32_MAX;  // uploaded below
-    }
+    const SceneMesh& mesh = pool->read_at(pos);
+    const auto found = entries_.find(entity);
+    Entry entry;
+    if (found != entries_.end()) entry = std::move(found->second);
+    else entry.shape = shape_lines(mesh);
     const DeformedMesh* deformed = world.find_read<DeformedMesh>(entity);
-    if (lines->revision == UINT32_MAX || (deformed != nullptr) != lines->deformed ||
-        (deformed != nullptr && deformed->revision != lines->revision))
-      upload(world, entity, *lines);
-    shown_.push_back(lines.get());
-    kept.emplace(entity, std::move(lines));
+    if (deformed == nullptr) {
+      entry.own.reset();
+    } else if (entry.own == nullptr || deformed->revision != entry.revision) {
+      const ShownGeometry shown = shown_geometry(world, entity, mesh);
+      if (entry.own == nullptr) entry.own = std::make_unique<Lines>(api_);
+      upload(*entry.own, entry.shape->edges, shown.positions, mesh.geometry().indices, true);
+      entry.revision = deformed->revision;
+    }
+    shown_.push_back(entry.own != nullptr ? Drawn{entry.own.get(), glm::mat4(1.0f)} : Drawn{&entry.shape->lines, mesh.transform});
+    kept.emplace(entity, std::move(entry));
   }
-  lines_ = std::move(kept);
+  entries_ = std::move(kept);
+  std::erase_if(shapes_, [](const auto& e) { return e.second.expired(); });
 }
 
-void EdgeLineBuffers::upload(const ecs::World& world, ecs::Entity entity, Lines& lines) {
-  const SceneMesh& mesh = world.read<SceneMesh>(entity);
-  const ShownGeometry shown = shown_geometry(world, entity, mesh);
-  // Lines are drawn in world space: a shared shape's corners are placed here.
-  const std::vector<glm::vec3> placed = shown.deformed != nullptr ? std::vector<glm::vec3>{} : world_positions(mesh);
-  const std::span<const glm::vec3> positions = shown.deformed != nullptr ? shown.positions : std::span<const glm::vec3>(placed);
-  const std::vector<std::uint32_t>& mesh_indices = mesh.geometry().indices;
-  lines.deformed = shown.deformed != nullptr;
-  lines.revision = lines.deformed ? shown.deformed->revision : 0;
+std::shared_ptr<const EdgeLineBuffers::ShapeLines> EdgeLineBuffers::shape_lines(const SceneMesh& mesh) {
+  const MeshShape& source = mesh.geometry();
+  if (std::shared_ptr<const ShapeLines> made = shapes_[&source].lock()) return made;
+  auto made = std::make_shared<ShapeLines>(api_);
+  made->source = mesh.shape;
+  made->edges = mesh_edges(source.positions, source.indices);
+  upload(made->lines, made->edges, source.positions, source.indices, false);
+  shapes_[&source] = made;
+  return made;
+}
+
+void EdgeLineBuffers::upload(Lines& lines, const std::vector<MeshEdge>& edges, std::span<const glm::vec3> positions,
+                             const std::vector<std::uint32_t>& mesh_indices, bool dynamic) {
   staging_.clear();
-  staging_.reserve(lines.edges.size() * 4 * floats_per_vertex);
+  staging_.reserve(edges.size() * 4 * floats_per_vertex);
   std::vector<std::uint32_t> indices;
-  indices.reserve(lines.edges.size() * 6);
-  for (const MeshEdge& e : lines.edges) {
+  indices.reserve(edges.size() * 6);
+  for (const MeshEdge& e : edges) {
     const glm::vec3 a = positions[e.a];
     const glm::vec3 b = positions[e.b];
     const glm::vec3 n1 = face_normal(positions, mesh_indices, e.face_a);
@@ -78,7 +83,7 @@ void EdgeLineBuffers::upload(const ecs::World& world, ecs::Entity entity, Lines&
   api_.BindVertexArray(lines.array.id());
   api_.BindBuffer(GL_ARRAY_BUFFER, lines.vertices.id());
   api_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(staging_.size() * sizeof(float)), staging_.data(),
-                  lines.deformed ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+                  dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
   attribute(api_, 0, 3, 0);
   attribute(api_, 1, 3, 3);
   attribute(api_, 2, 3, 6);
@@ -90,6 +95,7 @@ void EdgeLineBuffers::upload(const ecs::World& world, ecs::Entity entity, Lines&
   api_.BindBuffer(GL_ARRAY_BUFFER, 0);
   api_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
   lines.index_count = static_cast<GLsizei>(indices.size());
+  ++upload_count_;
 }
 
 }  // namespace sks::render

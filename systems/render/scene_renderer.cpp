@@ -58,7 +58,8 @@ SceneRenderer::ShadowUniforms::ShadowUniforms(const gfx::ShaderProgram& p)
       alpha_cutoff(p.uniform("u_alpha_cutoff")) {}
 
 SceneRenderer::EdgeUniforms::EdgeUniforms(const gfx::ShaderProgram& p)
-    : view_projection(p.uniform("u_view_projection")),
+    : model(p.uniform("u_model")),
+      view_projection(p.uniform("u_view_projection")),
       camera(p.uniform("u_camera")),
       orthographic(p.uniform("u_orthographic")),
       forward(p.uniform("u_forward")),
@@ -422,10 +423,11 @@ void SceneRenderer::draw_edges(const ecs::World& world, const FrameLight& frame,
     api_.Uniform1f(edge_.extension, sketch ? (stroke == 0 ? 6.0f : 3.0f) * scale : 0.0f);
     api_.Uniform1f(edge_.wobble, sketch ? 1.3f * scale : 0.0f);
     api_.Uniform1f(edge_.phase, stroke == 0 ? 0.0f : 2.1f);
-    for (const EdgeLineBuffers::Lines* lines : edges_.lines()) {
-      if (lines->index_count == 0) continue;
-      api_.BindVertexArray(lines->array.id());
-      api_.DrawElements(GL_TRIANGLES, lines->index_count, GL_UNSIGNED_INT, nullptr);
+    for (const EdgeLineBuffers::Drawn& drawn : edges_.lines()) {
+      if (drawn.lines->index_count == 0) continue;
+      set(api_, edge_.model, drawn.model);
+      api_.BindVertexArray(drawn.lines->array.id());
+      api_.DrawElements(GL_TRIANGLES, drawn.lines->index_count, GL_UNSIGNED_INT, nullptr);
       if (stroke == 0) ++stats_.line_draws;
     }
   }

@@ -105,7 +105,7 @@ class SceneRenderer {
   };
   struct EdgeUniforms {
     explicit EdgeUniforms(const gfx::ShaderProgram& program);
-    GLint view_projection, camera, orthographic, forward, viewport, width, silhouette_width, extension, wobble, phase, colour;
+    GLint model, view_projection, camera, orthographic, forward, viewport, width, silhouette_width, extension, wobble, phase, colour;
   };
 
   // Uploads what changed; true when the shadow maps must be rendered again.
