@@ -32,6 +32,7 @@ function(sketchstage_window_test target)
                        ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 endfunction()
 
+add_subdirectory(components)
 add_subdirectory(engine)
 add_subdirectory(systems)
 add_subdirectory(game)

@@ -1,7 +1,7 @@
 // Loading sites larger than the demo site: its mesh nodes tiled N times on a grid (the copies
 // refer to the same meshes, as a file that reuses them does), read, checked and made into a
 // presentation, everything before the first frame but the GL upload. Reports the tiles, nodes,
-// triangles and the process's peak memory.
+// triangles and the process's peak memory (the largest site run so far sets it).
 
 #include <benchmark/benchmark.h>
 
@@ -65,7 +65,8 @@ void BM_LoadTiledDemoSite(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(triangles);
   state.counters["peak_MiB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
-BENCHMARK(BM_LoadTiledDemoSite)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
+// 1934 tiles: 46,416 mesh nodes over 24 meshes, the size of a large reused-mesh export.
+BENCHMARK(BM_LoadTiledDemoSite)->Arg(10)->Arg(100)->Arg(1934)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace sks::bench

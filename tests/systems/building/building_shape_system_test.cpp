@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "components/building.hpp"
 #include "components/deformed_mesh.hpp"
 #include "components/scene_mesh.hpp"
@@ -59,6 +61,32 @@ TEST(BuildingShapeSystem, ANewTargetAnimatesAndThenTheMeshRests) {
   for (int i = 0; i < 5; ++i) shape_buildings(world);
   EXPECT_EQ(world.read<DeformedMesh>(e).revision, revision) << "at rest nothing is rebuilt";
   EXPECT_EQ(world.state_hash().combined, hash);
+}
+
+TEST(BuildingShapeSystem, UndeformedItHoldsNoGeometryOfItsOwn) {
+  ecs::World world;
+  const ecs::Entity e = add_tower(world, {});
+  shape_buildings(world);
+  EXPECT_FALSE(world.has<DeformedMesh>(e)) << "drawn as its shared shape";
+  world.find<Building>(e)->deformation.stretch = 1.5;
+  shape_buildings(world);
+  EXPECT_TRUE(world.has<DeformedMesh>(e));
+  world.find<Building>(e)->deformation = {};
+  for (int i = 0; i < 200 && world.has<DeformedMesh>(e); ++i) shape_buildings(world);
+  EXPECT_FALSE(world.has<DeformedMesh>(e)) << "back at rest, its copy is dropped";
+}
+
+TEST(BuildingShapeSystem, APlacedShapeIsDeformedWhereItStands) {
+  ecs::World world;
+  BuildingDeformation d;
+  d.stretch = 2.0;
+  const ecs::Entity e = add_tower(world, d);
+  SceneMesh& mesh = world.get<SceneMesh>(e);
+  mesh = place_shape(mesh.shape, glm::translate(glm::mat4(1.0f), glm::vec3(100, 3, 0)));
+  shape_buildings(world);
+  const DeformedMesh& deformed = world.read<DeformedMesh>(e);
+  EXPECT_FLOAT_EQ(deformed.positions.back().y, 83.0f) << "stretched from its base, 3 m up";
+  EXPECT_GT(deformed.positions.back().x, 90.0f);
 }
 
 TEST(BuildingShapeSystem, TheSameEditsGiveTheSameState) {

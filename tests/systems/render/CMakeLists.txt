@@ -15,6 +15,7 @@ sketchstage_test(render_tests
     surface_draws_test.cpp
     lit_programs_test.cpp
     mesh_edges_test.cpp
+    edge_line_buffers_test.cpp
     camera_blend_test.cpp
   LIBS sketchstage_render sketchstage_platform
   PROPERTIES LABELS render)

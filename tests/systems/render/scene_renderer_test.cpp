@@ -415,6 +415,55 @@ TEST(Multisampling, BlendsTheEdgePixelsOfABuilding) {
   EXPECT_GT(multi, 120) << "four samples blend the edges";
 }
 
+// A grove of one tree shape placed 25 times is drawn in one instanced draw (and the ground in
+// another), and looks as the same trees do when each has geometry of its own.
+TEST(Instancing, CopiesOfAShapeLookAsSeparateMeshesDoInOneDraw) {
+  const SurfaceMaterial bark = plain_material({0.35f, 0.55f, 0.30f, 1.0f});
+  const SharedShape tree(std::make_shared<const MeshShape>([&] {
+    MeshShape shape = test::box_shape({-1, 0, -1}, {1, 6, 1});
+    paint_whole(shape, bark);
+    return shape;
+  }()));
+  const auto grove = [&](bool shared) {
+    game::PresentationScene site;
+    site.scenery.push_back(ground_square(40.0f, {0.6f, 0.6f, 0.55f, 1.0f}));
+    for (int i = 0; i < 25; ++i) {
+      const glm::vec3 at(-24.0f + 12.0f * static_cast<float>(i % 5), 0.0f, -24.0f + 12.0f * static_cast<float>(i / 5));
+      game::SceneScenery copy{Scenery{static_cast<std::uint32_t>(i + 1), "tree"}, {}};
+      copy.mesh = shared ? place_shape(tree, glm::translate(glm::mat4(1.0f), at))
+                         : test::painted(test::box_shape(at + glm::vec3(-1, 0, -1), at + glm::vec3(1, 6, 1)), bark);
+      site.scenery.push_back(copy);
+    }
+    Viewpoint v = straight_down(30.0f);
+    v.orientation = glm::angleAxis(-1.1f, glm::vec3(1, 0, 0));  // looking down at a slant, so that the trees' sides show
+    v.position = {0, 60, 30};
+    site.viewpoints = {v};
+    return site;
+  };
+  const auto render = [&](const game::PresentationScene& site, SceneFrameStats& stats) {
+    platform::HeadlessContext context({160, 160});
+    ecs::World world;
+    game::add_scene_to_world(world, site);
+    Sun& sun = world.singleton<Sun>();
+    sun.direction = glm::normalize(glm::vec3(0.5f, -1.0f, 0.3f));
+    SceneRenderer renderer(context.gl(), 1024);
+    renderer.render(world, 160, 160, options(true, 0u));
+    stats = renderer.last_frame();
+    return context.read_pixels();
+  };
+  SceneFrameStats shared_stats, separate_stats;
+  const gfx::Rgba8Image shared = render(grove(true), shared_stats);
+  const gfx::Rgba8Image separate = render(grove(false), separate_stats);
+  EXPECT_EQ(shared_stats.draws, 26u);
+  EXPECT_EQ(separate_stats.draws, 26u);
+  EXPECT_EQ(separate_stats.draw_calls, 26u);
+  EXPECT_EQ(shared_stats.draw_calls, 2u) << "the ground, then every tree at once";
+  EXPECT_LE(different_pixels(shared, separate, 2), 160 * 160 / 500) << "the same picture, but for rounding";
+  game::PresentationScene bare = grove(true);
+  bare.scenery.resize(1);
+  EXPECT_GT(different_pixels(shared, render(bare, shared_stats), 8), 160 * 160 / 20) << "and the trees are in it";
+}
+
 // Golden images (tests/systems/render/golden): small, compared with a tolerance so that another
 // llvmpipe build may differ by rounding. SKETCHSTAGE_UPDATE_GOLDEN=1 writes them anew.
 class DemoSiteGolden : public DemoSiteRendering, public ::testing::WithParamInterface<std::uint32_t> {};
