@@ -1,3 +1,14 @@
+# The tablet device table is data (assets/tablets/devices.txt), built into the program so that
+# reading a tablet needs no file beside it; the build is configured again when the table changes.
+set(device_table_file ${CMAKE_SOURCE_DIR}/assets/tablets/devices.txt)
+file(READ ${device_table_file} SKETCHSTAGE_DEVICE_TABLE)
+string(FIND "${SKETCHSTAGE_DEVICE_TABLE}" ")device_table\"" device_table_delimiter)
+if(NOT device_table_delimiter EQUAL -1)
+  message(FATAL_ERROR "${device_table_file} may not hold the text )device_table\"")
+endif()
+configure_file(hid/shipped_device_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/hid/shipped_device_table.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${device_table_file})
+
 # The core: ECS, time, input, journal. No GL, no window: tests and replay verification link only this.
 add_library(sketchstage_engine STATIC
   ecs/world.cpp
@@ -9,7 +20,8 @@ add_library(sketchstage_engine STATIC
   hid/descriptor.cpp
   hid/pen_layout.cpp
   hid/pen_decoder.cpp
-  hid/quirks.cpp
+  hid/device_table.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/hid/shipped_device_table.cpp
   hid/uclogic.cpp
   hid/tablet_area.cpp
   hid/pressure_curve.cpp
@@ -24,6 +36,7 @@ add_library(sketchstage_engine STATIC
   core/civil_time.cpp
   core/vertex_normals.cpp
   core/view_volume.cpp
+  core/quoted_text.cpp
   sim/verify.cpp
 )
 target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgConfig::XXHASH)

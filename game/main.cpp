@@ -236,9 +236,13 @@ int main(int argc, char** argv) {
   hid_capture_cmd->add_option("--seconds", hid_capture.seconds, "How long to capture (Ctrl+C stops early)")
       ->capture_default_str()->check(CLI::Range(0.001, 86400.0));
   HidDecodeOptions hid_decode;
-  auto* hid_decode_cmd = hid_cmd->add_subcommand("decode", "One line per input report of a hid-recorder capture; pen reports decoded");
+  auto* hid_decode_cmd = hid_cmd->add_subcommand(
+      "decode", "One line per input report of a hid-recorder capture; pen reports decoded, the others said why not. "
+                "Exit 3 when some were skipped as faulty (too short, an unknown report ID)");
   hid_decode_cmd->add_option("file", hid_decode.input_path, "Capture (.hid, hid-recorder text)")->required()->check(existing_file);
   hid_decode_cmd->add_flag("--json", hid_decode.json, "One JSON object per line; the summary goes to stderr");
+  hid_decode_cmd->add_option("--firmware", hid_decode.firmware,
+                             "The tablet's firmware string (string descriptor 201 on Huion), which a capture does not hold: picks the device table row that needs it");
   auto* scene_cmd = app.add_subcommand("scene", "Presentation scenes (glTF)");
   scene_cmd->require_subcommand(1);
   std::string scene_path;

@@ -12,7 +12,7 @@ cmake --build --preset gcc-release --target sketchstage > /dev/null
 work=build/fuzz-corpus
 artifacts=build/fuzz-artifacts
 mkdir -p "$work/script" "$work/journal" "$work/contour_document" "$work/gesture_set" "$work/labelled_strokes" "$work/scene" \
-  "$work/hid_descriptor" "$work/hid_recording" "$work/capture_track" "$artifacts"
+  "$work/hid_descriptor" "$work/hid_recording" "$work/capture_track" "$work/device_table" "$artifacts"
 cp tools/fuzz/corpus/contour_document/* "$work/contour_document/"
 # Stroke seeds: three made-up gestures, two strokes each; the gesture-set seed is trained from
 # them, so it always matches the current format.
@@ -46,8 +46,9 @@ if [ -d ../shared/data/hid/devices ]; then
     head -n 300 "$f" > "$work/hid_recording/$(basename "$f")"
   done
 fi
-# Capture tracks start from the same captures.
+# Capture tracks start from the same captures; the device table from the shipped one.
 cp "$work/hid_recording/"* "$work/capture_track/"
+cp assets/tablets/devices.txt "$work/device_table/"
 
 # Scene seeds: a one-quad scene with its buffer in a data: URI (the fuzzer reads no files), with a
 # camera, a sun, sketchstage extras and a site with a time to study; and the shipped demo site's
@@ -81,7 +82,7 @@ SCENE
 mkdir -p "$work/json_span"
 cp "$work/scene/"*.gltf "$work/json_span/"
 
-for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_scene fuzz_json_span; do
+for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_device_table fuzz_scene fuzz_json_span; do
   corpus="$work/${target#fuzz_}"
   log="$artifacts/$target.log"
   echo "fuzz: $target for ${seconds}s"

@@ -50,10 +50,10 @@ const char* to_string(ReportStatus status) {
   return "?";
 }
 
-PenDecoder::PenDecoder(const ReportLayout& layout, const DeviceIdentity& device)
-    : pens_(find_pens(layout)), quirk_(find_quirk(device.vendor, device.product, device.firmware)) {
+PenDecoder::PenDecoder(const ReportLayout& layout, const DeviceIdentity& device, const DeviceTable& table)
+    : pens_(find_pens(layout)), row_(table.find(device.vendor, device.product, device.firmware)) {
   uclogic_v2_ = is_uclogic_v2_layout(pens_);
-  if (quirk_ != nullptr && quirk_->proximity_timeout_us != 0) timeout_us_ = quirk_->proximity_timeout_us;
+  if (row_ != nullptr && row_->proximity_timeout_us != 0) timeout_us_ = row_->proximity_timeout_us;
 }
 
 ReportStatus PenDecoder::decode(std::span<const std::uint8_t> report, std::uint64_t time_us, PenSample& sample) {
@@ -74,33 +74,41 @@ ReportStatus PenDecoder::decode(std::span<const std::uint8_t> report, std::uint6
   s.report_id = id;
   s.x_raw = read(pen->x, report).value_or(0);
   s.y_raw = read(pen->y, report).value_or(0);
-  const std::int64_t x_max = quirk_ && quirk_->x_max ? quirk_->x_max : pen->x.logical_max;
-  const std::int64_t y_max = quirk_ && quirk_->y_max ? quirk_->y_max : pen->y.logical_max;
+  const std::int64_t x_max = row_ && row_->x_max ? row_->x_max : pen->x.logical_max;
+  const std::int64_t y_max = row_ && row_->y_max ? row_->y_max : pen->y.logical_max;
   s.x = normalise(s.x_raw, pen->x.logical_min, x_max);
   s.y = normalise(s.y_raw, pen->y.logical_min, y_max);
-  if (quirk_ != nullptr) {
-    if (quirk_->fixes & quirk_fix::swap_xy) std::swap(s.x, s.y);
-    if (quirk_->fixes & quirk_fix::flip_x) s.x = 1.0 - s.x;
-    if (quirk_->fixes & quirk_fix::flip_y) s.y = 1.0 - s.y;
+  if (row_ != nullptr) {
+    if (row_->fixes & row_fix::swap_xy) std::swap(s.x, s.y);
+    if (row_->fixes & row_fix::flip_x) s.x = 1.0 - s.x;
+    if (row_->fixes & row_fix::flip_y) s.y = 1.0 - s.y;
   }
   if (pen->pressure.present()) {
     s.pressure_raw = read(pen->pressure, report).value_or(0);
-    const std::int64_t p_max = quirk_ && quirk_->pressure_max ? quirk_->pressure_max : pen->pressure.logical_max;
+    const std::int64_t p_max = row_ && row_->pressure_max ? row_->pressure_max : pen->pressure.logical_max;
     s.pressure = normalise(s.pressure_raw, pen->pressure.logical_min, p_max);
   }
   s.has_tilt = pen->tilt_x.present() || pen->tilt_y.present();
   if (pen->tilt_x.present()) s.tilt_x = tilt_degrees(pen->tilt_x, read(pen->tilt_x, report).value_or(0));
   if (pen->tilt_y.present()) s.tilt_y = tilt_degrees(pen->tilt_y, read(pen->tilt_y, report).value_or(0));
-  if (quirk_ != nullptr && (quirk_->fixes & quirk_fix::flip_tilt_y)) s.tilt_y = -s.tilt_y;
+  if (row_ != nullptr && (row_->fixes & row_fix::flip_tilt_y)) s.tilt_y = -s.tilt_y;
 
-  const bool eraser_touch = bit(pen->eraser, report);
+  const bool eraser_bit = bit(pen->eraser, report);
+  const bool invert_bit = bit(pen->invert, report);
+  const bool eraser_is_barrel2 = row_ != nullptr && row_->eraser_is_barrel2;
+  const bool invert_is_barrel2 = row_ != nullptr && row_->invert_is_barrel2;
+  const bool eraser_end = eraser_bit && !eraser_is_barrel2;
+  // The Eraser bit at zero pressure touches nothing: firmware that reports a hovering button
+  // press through it would otherwise draw (or erase) in the air.
+  const bool pressed = !pen->pressure.present() || s.pressure_raw > pen->pressure.logical_min;
+  const bool eraser_touch = eraser_end && pressed;
   if (pen->tip.present())
     s.tip = bit(pen->tip, report) || eraser_touch;
   else
     s.tip = eraser_touch || (pen->pressure.present() && s.pressure_raw > pen->pressure.logical_min);
-  s.eraser = eraser_touch || bit(pen->invert, report);
+  s.eraser = eraser_end || (invert_bit && !invert_is_barrel2);
   s.barrel = bit(pen->barrel, report);
-  s.barrel2 = bit(pen->barrel2, report);
+  s.barrel2 = bit(pen->barrel2, report) || (eraser_bit && eraser_is_barrel2) || (invert_bit && invert_is_barrel2);
   // Without an In Range usage the pen is in range while it reports; expire() ends the stay.
   s.in_range = pen->in_range.present() ? (bit(pen->in_range, report) || s.tip) : true;
   if (!s.in_range) s.tip = false;

@@ -1,8 +1,9 @@
 #pragma once
-// Raw input reports to PenSamples for one device: its pen layout, its quirk row, the UC-Logic v2
+// Raw input reports to PenSamples for one device: its pen layout, its device table row, the UC-Logic v2
 // rewrite when the descriptor is that mode's, and a proximity timeout for devices that never say
 // they left. Switches follow the kernel's reading: the tip is Tip Switch or Eraser (the eraser end
-// touching), the eraser tool is Eraser or Invert, In Range holds while touching.
+// touching, with pressure), the eraser tool is Eraser or Invert, In Range holds while touching;
+// the device's row may make Invert or Eraser its second barrel button.
 
 #include <cstdint>
 #include <optional>
@@ -11,7 +12,7 @@
 
 #include "engine/hid/pen_layout.hpp"
 #include "engine/hid/pen_sample.hpp"
-#include "engine/hid/quirks.hpp"
+#include "engine/hid/device_table.hpp"
 #include "engine/hid/report_layout.hpp"
 
 namespace sks::hid {
@@ -37,10 +38,11 @@ inline constexpr std::uint32_t default_proximity_timeout_us = 100000;
 
 class PenDecoder {
  public:
-  explicit PenDecoder(const ReportLayout& layout, const DeviceIdentity& device = {});
+  explicit PenDecoder(const ReportLayout& layout, const DeviceIdentity& device = {},
+                      const DeviceTable& table = shipped_device_table());
 
   const PenLayout& pens() const { return pens_; }
-  const Quirk* quirk() const { return quirk_; }
+  const DeviceRow* row() const { return row_; }  // null: the descriptor is taken as it is
   bool uclogic_v2() const { return uclogic_v2_; }
   bool has_pen() const { return !pens_.reports.empty(); }
   std::uint32_t proximity_timeout_us() const { return timeout_us_; }
@@ -54,7 +56,7 @@ class PenDecoder {
 
  private:
   PenLayout pens_;
-  const Quirk* quirk_ = nullptr;
+  const DeviceRow* row_ = nullptr;
   bool uclogic_v2_ = false;
   std::uint32_t timeout_us_ = default_proximity_timeout_us;
   bool in_range_ = false;

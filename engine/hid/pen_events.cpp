@@ -36,6 +36,7 @@ InputEvent PenEventMapper::event(EventKind kind, const PenSample& s, double pres
   if (kind != EventKind::pen_leave) e.pen_flags |= input::pen_flag::in_range;
   if (touching) e.pen_flags |= input::pen_flag::tip;
   if (s.barrel && kind != EventKind::pen_leave) e.pen_flags |= input::pen_flag::barrel;
+  if (s.barrel2 && kind != EventKind::pen_leave) e.pen_flags |= input::pen_flag::barrel2;
   if (eraser_) e.pen_flags |= input::pen_flag::eraser;
   e.time_us = s.time_us;
   return e;

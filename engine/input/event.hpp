@@ -36,6 +36,7 @@ inline constexpr std::uint8_t tip = 1u << 0;
 inline constexpr std::uint8_t barrel = 1u << 1;
 inline constexpr std::uint8_t eraser = 1u << 2;
 inline constexpr std::uint8_t in_range = 1u << 3;
+inline constexpr std::uint8_t barrel2 = 1u << 4;  // the second barrel button, its own button, never the eraser
 }  // namespace pen_flag
 
 namespace key_mod {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/quoted_text.hpp"
 #include "engine/input/keys.hpp"
 #include "engine/input/quantize.hpp"
 
@@ -18,27 +19,6 @@ namespace {
 
 constexpr double max_coordinate = 1.0e6;
 constexpr std::uint32_t max_tick = 1u << 31;
-
-// A word of the script as a message shows it: in quotes, bytes other than printable ASCII as \xNN
-// (script words are ASCII), a long one cut, so that a binary file given as a script still gets a
-// short, one-line message.
-std::string quoted(std::string_view token) {
-  constexpr std::size_t longest = 40;
-  std::string out = "'";
-  for (std::size_t i = 0; i < token.size() && i < longest; ++i) {
-    const auto byte = static_cast<unsigned char>(token[i]);
-    if (byte < 0x20 || byte >= 0x7f) {
-      constexpr char digits[] = "0123456789abcdef";
-      out += "\\x";
-      out += digits[byte >> 4];
-      out += digits[byte & 15];
-    } else {
-      out += token[i];
-    }
-  }
-  if (token.size() > longest) out += "...";
-  return out + "'";
-}
 
 // 1 for 1.0, 1e+06 for 1000000: a range as a person writes it.
 std::string shortest(double value) {
@@ -130,6 +110,7 @@ class LineParser {
     e.y = quantize_position(read_number("y in pixels", -max_coordinate, max_coordinate));
     if (e.kind == EventKind::pen_down) stroke_eraser_ = false;
     bool barrel = false;
+    bool barrel2 = false;
     bool eraser = false;
     while (next_ < tokens_.size()) {
       const std::string_view option = tokens_[next_++];
@@ -139,14 +120,16 @@ class LineParser {
         pen_tilt_y_ = read_number("tilt y in degrees", -90.0, 90.0);
       } else if (option == "time") e.time_us = read_time();
       else if (option == "barrel") barrel = true;
+      else if (option == "barrel2") barrel2 = true;
       else if (option == "eraser") eraser = true;
-      else fail("unknown pen option " + quoted(option) + " (pressure, tilt, time, barrel, eraser)");
+      else fail("unknown pen option " + quoted(option) + " (pressure, tilt, time, barrel, barrel2, eraser)");
     }
     if (eraser && e.kind == EventKind::pen_down) stroke_eraser_ = true;
     const bool touching = e.kind == EventKind::pen_down || e.kind == EventKind::pen_move;
     e.pen_flags = pen_flag::in_range;
     if (touching) e.pen_flags |= pen_flag::tip;
     if (barrel) e.pen_flags |= pen_flag::barrel;
+    if (barrel2) e.pen_flags |= pen_flag::barrel2;
     if (eraser || (stroke_eraser_ && e.kind != EventKind::pen_hover)) e.pen_flags |= pen_flag::eraser;
     e.pressure = touching ? quantize_pressure(pen_pressure_) : 0;
     e.tilt_x = quantize_tilt(pen_tilt_x_);

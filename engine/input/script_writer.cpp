@@ -61,6 +61,7 @@ std::string pen_line(const InputEvent& e) {
   if (e.kind == EventKind::pen_down || e.kind == EventKind::pen_move) line += " pressure " + number(static_cast<double>(e.pressure) / pressure_scale);
   line += " tilt " + number(static_cast<double>(e.tilt_x) / tilt_scale) + " " + number(static_cast<double>(e.tilt_y) / tilt_scale);
   if ((e.pen_flags & pen_flag::barrel) != 0) line += " barrel";
+  if ((e.pen_flags & pen_flag::barrel2) != 0) line += " barrel2";
   if ((e.pen_flags & pen_flag::eraser) != 0) line += " eraser";
   return line;
 }

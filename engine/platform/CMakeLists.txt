@@ -19,6 +19,7 @@ target_link_libraries(sketchstage_platform
 # reads, and what sysfs adds (report descriptors). Parsing stays in engine/hid, which knows no hidapi.
 add_library(sketchstage_hid_transport STATIC
   hidraw_sysfs.cpp
+  usb_strings.cpp
   hid_device_watch.cpp
   hidapi_enumerator.cpp
   hid_reader.cpp

@@ -9,7 +9,7 @@
 #include "engine/core/hex.hpp"
 #include "engine/hid/descriptor.hpp"
 #include "engine/hid/pen_decoder.hpp"
-#include "engine/hid/quirks.hpp"
+#include "engine/hid/uclogic.hpp"
 #include "engine/platform/hid_reader.hpp"
 #include "engine/platform/hidraw_sysfs.hpp"
 
@@ -31,6 +31,7 @@ OpenedDevice open_hidraw_device(const HidDeviceInfo& device, const HostClock& cl
   opened.descriptor = read_report_descriptor(default_sysfs_root, *number);
   const std::optional<HidUevent> uevent = read_hid_uevent(default_sysfs_root, *number);
   opened.name = uevent && !uevent->name.empty() ? uevent->name : device.manufacturer + " " + device.product_name;
+  if (const std::optional<std::filesystem::path> node = usb_device_node(default_sysfs_root, *number)) opened.read_string = usbfs_string_reader(*node);
   // Read and stamped by a thread of its own, so that slow frames do not bunch the reports' times.
   opened.reports = std::make_unique<ThreadedReportSource>(std::make_unique<HidReader>(device.path, clock));
   return opened;
@@ -60,9 +61,16 @@ void LiveTablets::add(const HidDeviceInfo& device) {
     // Only a device whose descriptor has a pen is opened: keyboards and pads are left alone.
     OpenedDevice opened = opener_(device, clock_);
     if (!opened.name.empty()) name = opened.name;
-    hid::PenDecoder decoder(hid::parse_descriptor(opened.descriptor), {device.vendor, device.product, {}});
+    const hid::DeviceIdentity identity{device.vendor, device.product, read_firmware(opened, device, name)};
+    hid::PenDecoder decoder(hid::parse_descriptor(opened.descriptor), identity);
+    // A tablet switched by reading a string sends what that string's parameters describe, pen
+    // included where its own descriptor hides the pen in a vendor blob, on its first interface
+    // (hid-uclogic switches interface 0 only; the others fall silent).
+    if (decoder.row() != nullptr && decoder.row()->mode_switch == hid::ModeSwitch::string_descriptor && device.interface_number == 0)
+      if (const std::optional<std::vector<std::uint8_t>> switched = switch_by_string(opened, *decoder.row(), name))
+        decoder = hid::PenDecoder(hid::parse_descriptor(*switched), identity);
     if (!decoder.has_pen()) return;
-    switch_mode(*opened.reports, decoder.quirk(), name);
+    switch_mode(*opened.reports, decoder.row(), name);
     hid::PenEventMapper mapper(settings_, hid::tablet_shape(decoder.pens()));
     tablets_.push_back(std::make_unique<Tablet>(Tablet{device, name, std::move(opened.reports), std::move(decoder), std::move(mapper)}));
     messages_.push_back("pen tablet " + name + " (" + device.path + ") is the pen now");
@@ -72,19 +80,57 @@ void LiveTablets::add(const HidDeviceInfo& device) {
   }
 }
 
-// The quirk table's mode switch, sent as the tablet opens: the report that unlocks its full mode.
-void LiveTablets::switch_mode(ReportSource& reports, const hid::Quirk* quirk, const std::string& name) {
-  if (quirk == nullptr || quirk->mode_switch == hid::ModeSwitch::none) return;
-  if (quirk->mode_switch == hid::ModeSwitch::string_descriptor) {
-    // hidapi's hidraw back end cannot read string descriptors: the tablet stays in its default mode.
-    messages_.push_back("pen tablet " + name + ": its full mode needs string descriptor " + std::to_string(quirk->mode_bytes[0]) +
-                        ", which hidraw cannot read; it is read in its default mode");
-    return;
+// The firmware string the device's rows look for (a Huion's string 201), or empty: a row that
+// needs one matches only when it was read.
+std::string LiveTablets::read_firmware(const OpenedDevice& opened, const HidDeviceInfo& device, const std::string& name) {
+  const hid::DeviceTable& table = hid::shipped_device_table();
+  for (const std::uint8_t index : table.firmware_strings(device.vendor, device.product)) {
+    if (!opened.read_string) return "";  // not on USB: no string to read, no row that needs one
+    const StringDescriptorRead read = opened.read_string(index);
+    const std::optional<std::string> text = read.error.empty() ? string_descriptor_text(read.bytes) : std::nullopt;
+    if (!text) {
+      messages_.push_back("pen tablet " + name + ": firmware string " + std::to_string(index) + " not read: " +
+                          (read.error.empty() ? "the device sent no string descriptor" : read.error));
+      continue;
+    }
+    const hid::DeviceRow* row = table.find(device.vendor, device.product, *text);
+    if (row != nullptr && row->firmware_string == index) return *text;
   }
-  const bool feature = quirk->mode_switch == hid::ModeSwitch::feature_report;
-  const std::string what = std::string(feature ? "feature" : "output") + " report " + hex_bytes(quirk->mode_bytes);
-  if (reports.send(feature ? ReportSource::OutgoingReport::feature : ReportSource::OutgoingReport::output, quirk->mode_bytes))
-    messages_.push_back("pen tablet " + name + ": sent " + what + " (" + std::string(quirk->why) + ")");
+  return "";
+}
+
+// Reading the row's string descriptor switches the tablet; its bytes are the parameters of the
+// layout it now sends, made into the descriptor the decoder reads (as Linux's hid-uclogic does).
+std::optional<std::vector<std::uint8_t>> LiveTablets::switch_by_string(const OpenedDevice& opened, const hid::DeviceRow& row,
+                                                                      const std::string& name) {
+  const std::string index = std::to_string(row.mode_bytes.at(0));
+  const std::string fallback = "; it is read in its default mode";
+  if (!opened.read_string) {
+    messages_.push_back("pen tablet " + name + ": its full mode needs string descriptor " + index + ", which cannot be read off USB" + fallback);
+    return std::nullopt;
+  }
+  const StringDescriptorRead read = opened.read_string(row.mode_bytes[0]);
+  if (!read.error.empty()) {
+    messages_.push_back("pen tablet " + name + ": string descriptor " + index + " not read: " + read.error + fallback);
+    return std::nullopt;
+  }
+  const std::optional<hid::UclogicV2Params> params = hid::parse_uclogic_v2_string(read.bytes);
+  if (!params) {
+    messages_.push_back("pen tablet " + name + ": string descriptor " + index + " holds no UC-Logic v2 parameters" + fallback);
+    return std::nullopt;
+  }
+  messages_.push_back("pen tablet " + name + ": read string descriptor " + index + ", full mode: X 0.." + std::to_string(params->x_max) +
+                      ", Y 0.." + std::to_string(params->y_max) + ", pressure 0.." + std::to_string(params->pressure_max) + " (" + row.why + ")");
+  return hid::uclogic_v2_descriptor(*params);
+}
+
+// The device table's report mode switch, sent as the tablet opens: the report that unlocks its full mode.
+void LiveTablets::switch_mode(ReportSource& reports, const hid::DeviceRow* row, const std::string& name) {
+  if (row == nullptr || row->mode_switch == hid::ModeSwitch::none || row->mode_switch == hid::ModeSwitch::string_descriptor) return;
+  const bool feature = row->mode_switch == hid::ModeSwitch::feature_report;
+  const std::string what = std::string(feature ? "feature" : "output") + " report " + hex_bytes(row->mode_bytes);
+  if (reports.send(feature ? ReportSource::OutgoingReport::feature : ReportSource::OutgoingReport::output, row->mode_bytes))
+    messages_.push_back("pen tablet " + name + ": sent " + what + " (" + std::string(row->why) + ")");
   else
     messages_.push_back("pen tablet " + name + ": " + what + " not taken: " + reports.error());
 }

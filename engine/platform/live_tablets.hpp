@@ -1,8 +1,10 @@
 #pragma once
 // Pen tablets read live in a session window: every HID device with a pen (rescanned about once a
-// second, so a tablet can come and go), sent its quirk row's mode switch when it opens, read
-// without blocking, its reports decoded (quirks included) and mapped onto the canvas as the same pen events a capture or a script gives. The
-// mouse stays the pen whenever no tablet pen is in range.
+// second, so a tablet can come and go), its firmware string read where its device table rows need
+// one, sent its row's mode switch when it opens (a report, or a string descriptor read whose
+// parameters give the layout it then sends), read without blocking, its reports decoded (device
+// table fixes included) and mapped onto the canvas as the same pen events a capture or a script
+// gives. The mouse stays the pen whenever no tablet pen is in range.
 //
 // The kernel's own driver still moves the system pointer from the tablet, so while a tablet pen
 // is in range the window's mouse events are the same strokes again: pen_in_range() tells the
@@ -14,13 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "engine/hid/device_table.hpp"
 #include "engine/hid/pen_events.hpp"
-#include "engine/hid/quirks.hpp"
 #include "engine/input/event.hpp"
 #include "engine/platform/hid_device_watch.hpp"
 #include "engine/platform/hid_enumerator.hpp"
 #include "engine/platform/host_clock.hpp"
 #include "engine/platform/report_source.hpp"
+#include "engine/platform/usb_strings.hpp"
 
 namespace sks::platform {
 
@@ -30,6 +33,7 @@ struct OpenedDevice {
   std::string name;
   std::vector<std::uint8_t> descriptor;
   std::unique_ptr<ReportSource> reports;
+  StringDescriptorReader read_string;  // empty where the device's strings cannot be read (not on USB)
 };
 using DeviceOpener = std::function<OpenedDevice(const HidDeviceInfo& device, const HostClock& clock)>;
 
@@ -60,7 +64,9 @@ class LiveTablets {
  private:
   struct Tablet;
   void add(const HidDeviceInfo& device);
-  void switch_mode(ReportSource& reports, const hid::Quirk* quirk, const std::string& name);
+  std::string read_firmware(const OpenedDevice& opened, const HidDeviceInfo& device, const std::string& name);
+  std::optional<std::vector<std::uint8_t>> switch_by_string(const OpenedDevice& opened, const hid::DeviceRow& row, const std::string& name);
+  void switch_mode(ReportSource& reports, const hid::DeviceRow* row, const std::string& name);
   void remove(const std::string& path, const std::string& why, std::uint64_t now_us, std::vector<input::InputEvent>& out);
   void read(Tablet& tablet, std::uint64_t now_us, std::vector<input::InputEvent>& out);
 

@@ -142,6 +142,7 @@ struct SceneImageOptions {
 struct HidDecodeOptions {
   std::string input_path;  // a hid-recorder capture
   bool json = false;
+  std::string firmware;    // the device's firmware string, which a capture does not hold
 };
 
 int run_draw(const DrawOptions& options);
@@ -159,6 +160,9 @@ int run_present_recovered_headless(const PresentOptions& options);
 int run_gestures_draw(const GesturesDrawOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);
+// Exit 0 when every report is a pen report or another collection's (pad, mouse, keyboard),
+// hid_decode_skipped_reports when some were skipped as faulty (too short, an unknown ID, empty).
+inline constexpr int hid_decode_skipped_reports = 3;
 int run_hid_decode(const HidDecodeOptions& options);
 int run_hid_list();
 int run_hid_capture(const HidCaptureOptions& options);

@@ -48,7 +48,11 @@ std::string pen_status(const HidDeviceInfo& d) {
     const hid::PenDecoder decoder(hid::parse_descriptor(platform::read_report_descriptor(platform::default_sysfs_root, *n)),
                                   {d.vendor, d.product, {}});
     if (!decoder.has_pen()) return "no pen";
-    return decoder.uclogic_v2() ? "pen (UC-Logic v2 mode)" : "pen";
+    std::string status = decoder.uclogic_v2() ? "pen (UC-Logic v2 mode)" : "pen";
+    // The row that fixes this device, and why it is needed: a tablet that misbehaves without one says so here.
+    if (const hid::DeviceRow* row = decoder.row()) status += "; device table row " + row->match_text() + ": " + row->why;
+    else status += "; no device table row (the descriptor is taken as it is)";
+    return status;
   } catch (const std::exception& e) {
     return std::string("descriptor unreadable: ") + e.what();
   }

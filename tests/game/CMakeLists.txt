@@ -185,9 +185,19 @@ file(WRITE ${cli_dir}/pen.hid "N: made-up tablet\nI: 3 1234 5678\nR: ${pen_descr
 file(WRITE ${cli_dir}/bad_pen.hid "N: made-up tablet\nR: ${pen_descriptor}\nE: 000001.500000 8 09 01 ff\n")
 add_test(NAME cli_hid_decode_json COMMAND ${cli} hid decode ${cli_dir}/pen.hid --json)
 set_tests_properties(cli_hid_decode_json PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\{\"t\":1\\.500000,\"pen\":true,\"report_id\":9,\"x\":0\\.499985,\"y\":1\\.000000,\"pressure\":0\\.499511,\"tip\":true,\"barrel\":false,\"barrel2\":false,\"eraser\":false,\"in_range\":true\\}\n\\{\"t\":1\\.504000,\"pen\":false\\}")
+  "\\{\"t\":1\\.500000,\"pen\":true,\"report_id\":9,\"x\":0\\.499985,\"y\":1\\.000000,\"pressure\":0\\.499511,\"tip\":true,\"barrel\":false,\"barrel2\":false,\"eraser\":false,\"in_range\":true\\}\n\\{\"t\":1\\.504000,\"pen\":false,\"why\":\"unknown id\",\"bytes\":2,\"report_id\":5\\}")
 add_test(NAME cli_hid_decode_text COMMAND ${cli} hid decode ${cli_dir}/pen.hid)
-set_tests_properties(cli_hid_decode_text PROPERTIES PASS_REGULAR_EXPRESSION "decoded 2 reports, 1 pen reports \\(pen found\\)")
+set_tests_properties(cli_hid_decode_text PROPERTIES PASS_REGULAR_EXPRESSION
+  "1\\.504000 unknown report ID \\(2 bytes, id 5\\)\npen\\.hid: 2 reports: 1 pen, 1 with an unknown report ID; pen found\n$")
+# A report skipped as faulty makes the exit status 3; a capture of pen reports only, 0.
+add_test(NAME cli_hid_decode_skipped_exit COMMAND ${cli} hid decode ${cli_dir}/pen.hid)
+set_tests_properties(cli_hid_decode_skipped_exit PROPERTIES WILL_FAIL TRUE)
+file(WRITE ${cli_dir}/pen_only.hid "N: made-up tablet\nI: 3 256c 006d\nR: ${pen_descriptor}\nE: 000001.500000 8 09 01 ff 3f ff 7f ff 01\n")
+add_test(NAME cli_hid_decode_clean_exit COMMAND ${cli} hid decode ${cli_dir}/pen_only.hid)
+# A Huion's row needs its firmware string, which a capture does not hold: --firmware gives it.
+add_test(NAME cli_hid_decode_firmware COMMAND ${cli} hid decode ${cli_dir}/pen_only.hid --json --firmware HUION_T194_190307)
+set_tests_properties(cli_hid_decode_firmware PROPERTIES PASS_REGULAR_EXPRESSION
+  "pen_only\\.hid: 1 report: 1 pen; pen found; device table row 256c:\\* firmware HUION_\\* \\(Huion")
 add_test(NAME cli_hid_decode_names_the_bad_line COMMAND ${cli} hid decode ${cli_dir}/bad_pen.hid)
 set_tests_properties(cli_hid_decode_names_the_bad_line PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_hid_decode_message COMMAND ${cli} hid decode ${cli_dir}/bad_pen.hid)
@@ -221,7 +231,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices)
   add_test(NAME cli_hid_decode_hs610_vendor_mode
            COMMAND ${cli} hid decode ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices/uclogic_v2_Huion_HS610_if0.hid --json)
   set_tests_properties(cli_hid_decode_hs610_vendor_mode PROPERTIES PASS_REGULAR_EXPRESSION
-    "^\\{\"t\":31\\.575968,\"pen\":true,\"report_id\":8,\"x\":0\\.420453,\"y\":0\\.453165,.*\"tilt_x\":-42\\.00,\"tilt_y\":-18\\.00\\}.*decoded 9155 reports, 9155 pen reports \\(pen found, UC-Logic v2 mode\\)")
+    "^\\{\"t\":31\\.575968,\"pen\":true,\"report_id\":8,\"x\":0\\.420453,\"y\":0\\.453165,.*\"tilt_x\":-42\\.00,\"tilt_y\":-18\\.00\\}.*uclogic_v2_Huion_HS610_if0\\.hid: 9155 reports: 9155 pen; pen found, UC-Logic v2 mode")
 endif()
 
 # A scripted presentation of the demo site: recorded, verified, its deformations saved and opened again.

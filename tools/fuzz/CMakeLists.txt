@@ -7,7 +7,7 @@ foreach(target fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set f
 endforeach()
 
 # The HID parsers need only the engine.
-foreach(target fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track)
+foreach(target fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_device_table)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE sketchstage_engine)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

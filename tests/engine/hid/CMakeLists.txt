@@ -6,7 +6,7 @@ sketchstage_test(hid_tests
     field_value_test.cpp
     pen_layout_test.cpp
     pen_decoder_test.cpp
-    quirks_test.cpp
+    device_table_test.cpp
     uclogic_test.cpp
     tablet_area_test.cpp
     pressure_curve_test.cpp

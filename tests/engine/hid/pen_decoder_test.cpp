@@ -48,13 +48,38 @@ TEST(HidPenDecoder, EraserInvertAndInRangeFollowTheKernel) {
   const PenSample hover = decode(d, hover_eraser);
   EXPECT_TRUE(hover.eraser);
   EXPECT_FALSE(hover.tip);
-  const PenSample erasing = decode(d, {0x02, 0x18, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});  // Eraser, In Range dropped
+  const PenSample erasing = decode(d, {0x02, 0x08, 0, 0, 0, 0, 0x00, 0x04, 0, 0, 0, 0});  // Eraser with pressure, In Range dropped
   EXPECT_TRUE(erasing.eraser);
   EXPECT_TRUE(erasing.tip) << "the eraser end touching";
   EXPECT_TRUE(erasing.in_range) << "touching implies in range (GXTP drops In Range on contact)";
   const PenSample out = decode(d, {0x02, 0x02, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
   EXPECT_FALSE(out.in_range);
   EXPECT_TRUE(out.barrel);
+}
+
+TEST(HidPenDecoder, AHoveringPressThroughTheEraserBitIsNeverATip) {
+  PenDecoder d(parse_descriptor(digitizer_pen));
+  const PenSample hover = decode(d, {0x02, 0x18, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});  // Eraser + In Range, zero pressure
+  EXPECT_FALSE(hover.tip);
+  EXPECT_TRUE(hover.in_range);
+  EXPECT_TRUE(hover.eraser) << "without a row, the eraser end hovering";
+}
+
+TEST(HidPenDecoder, ARowMakesInvertOrEraserTheSecondBarrelButton) {
+  const DeviceTable table = DeviceTable::parse(
+      "[1234:0001]\nname: invert pen\nsource: s\nwhy: w\ninvert bit: barrel2\n"
+      "[1234:0002]\nname: eraser pen\nsource: s\nwhy: w\neraser bit: barrel2\n",
+      "t.txt");
+  PenDecoder invert_pen(parse_descriptor(digitizer_pen), {0x1234, 0x0001, {}}, table);
+  const PenSample pressed = decode(invert_pen, {0x02, 0x14, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});  // Invert + In Range
+  EXPECT_FALSE(pressed.eraser);
+  EXPECT_TRUE(pressed.barrel2);
+  EXPECT_FALSE(pressed.barrel) << "each button keeps its own identity";
+  PenDecoder eraser_pen(parse_descriptor(digitizer_pen), {0x1234, 0x0002, {}}, table);
+  const PenSample drawing = decode(eraser_pen, {0x02, 0x19, 0, 0, 0, 0, 0x00, 0x04, 0, 0, 0, 0});  // Tip + Eraser + In Range
+  EXPECT_TRUE(drawing.tip);
+  EXPECT_FALSE(drawing.eraser) << "drawing with the second button held, not erasing";
+  EXPECT_TRUE(drawing.barrel2);
 }
 
 TEST(HidPenDecoder, ValuesPastTheDeclaredRangeAreClamped) {
@@ -98,11 +123,11 @@ TEST(HidPenDecoder, OtherShortAndUnknownReports) {
   EXPECT_EQ(d.decode(Bytes{0x09, 0x01, 0, 0, 0, 0, 0, 0, 0xaa, 0xbb}, 0, s), ReportStatus::pen) << "extra bytes are ignored";
 }
 
-TEST(HidPenDecoder, AQuirkRowGivesTheRealPressureRange) {
+TEST(HidPenDecoder, ADeviceTableRowGivesTheRealPressureRange) {
   // The XP-Pen G430 declares pressure 0..1023 and sends up to 2047 (../shared/notes/hid.md §4.5).
   PenDecoder plain(parse_descriptor(mouse_pen));
   PenDecoder g430(parse_descriptor(mouse_pen), {0x28bd, 0x0075, {}});
-  ASSERT_NE(g430.quirk(), nullptr);
+  ASSERT_NE(g430.row(), nullptr);
   const Bytes report = {0x09, 0x01, 0, 0, 0, 0, 0xff, 0x03};
   EXPECT_EQ(decode(plain, report).pressure, 1.0);
   EXPECT_NEAR(decode(g430, report).pressure, 1023.0 / 2047.0, 1e-12);

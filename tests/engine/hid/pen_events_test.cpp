@@ -75,6 +75,12 @@ TEST(HidPenEvents, TiltAndBarrelAreCarried) {
   EXPECT_EQ(out[0].tilt_x, 4200);
   EXPECT_EQ(out[0].tilt_y, -1850);
   EXPECT_EQ(out[0].pen_flags, flag::tip | flag::in_range | flag::barrel);
+  s.barrel = false;
+  s.barrel2 = true;
+  s.time_us = 2;
+  m.map(s, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].pen_flags, flag::tip | flag::in_range | flag::barrel2) << "the second button is its own";
 }
 
 TEST(HidPenEvents, TheEraserEndIsItsOwnTool) {

@@ -57,6 +57,13 @@ TEST(HidRecording, ErrorsNameTheFileTheLineAndTheFault) {
   EXPECT_EQ(error_of("R: 0\nE: -1.000000 0\n"), "t.hid:2: timestamp '-1.000000' is not SECONDS.MICROS");
 }
 
+TEST(HidRecording, BytesThatWouldCutAMessageAreShownAsHex) {
+  using namespace std::string_literals;
+  EXPECT_EQ(error_of("R: 1 0\0\n"s), "t.hid:1: '0\\x00' is not a hex byte") << "a NUL ends no message";
+  EXPECT_EQ(error_of("R: 0\nE: 1.0000\x1b" "0 0\n"s), "t.hid:2: timestamp '1.0000\\x1b0' is not SECONDS.MICROS");
+  EXPECT_EQ(error_of("\x01: 1\n"s), "t.hid:1: unknown line type '\\x01:'");
+}
+
 TEST(HidRecording, FormatRoundTrips) {
   Recording r;
   r.name = "Pen";

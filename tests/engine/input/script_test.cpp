@@ -67,7 +67,7 @@ TEST(Script, OtherDevicesAndOptions) {
       "at 2 pen down 10 10 eraser time 33.5  # trailing comment\n"
       "at 3 pen move 12 10\n"
       "at 4 pen up 12 10\n"
-      "at 5 pen hover 1 1 barrel\n"
+      "at 5 pen hover 1 1 barrel barrel2\n"
       "at 6 pen leave\n"
       "at 7 mouse up 1 2 right ctrl alt\n"
       "at 8 key up\n"
@@ -80,7 +80,7 @@ TEST(Script, OtherDevicesAndOptions) {
   EXPECT_EQ(track.events[2].time_us, 33500u);
   EXPECT_TRUE(track.events[3].pen_flags & pen_flag::eraser) << "the eraser holds for the whole stroke";
   EXPECT_TRUE(track.events[4].pen_flags & pen_flag::eraser);
-  EXPECT_EQ(track.events[5].pen_flags, pen_flag::in_range | pen_flag::barrel);
+  EXPECT_EQ(track.events[5].pen_flags, pen_flag::in_range | pen_flag::barrel | pen_flag::barrel2);
   EXPECT_EQ(track.events[6].kind, EventKind::pen_leave);
   EXPECT_EQ(track.events[7].mods, key_mod::ctrl | key_mod::alt);
   EXPECT_EQ(track.events[8].key, key::up) << "`key up` alone presses the up arrow";

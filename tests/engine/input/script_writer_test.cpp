@@ -37,7 +37,7 @@ InputTrack live_like_track() {
   move.time_us = 50'121;  // two samples of one tick, 0.1 ms apart
   move.x += 3 * 256;
   move.pressure = 65'535;
-  move.pen_flags |= pen_flag::barrel;
+  move.pen_flags |= pen_flag::barrel | pen_flag::barrel2;
   t.events.push_back(move);
   InputEvent up = move;
   up.kind = EventKind::pen_up;

@@ -17,6 +17,7 @@ sketchstage_window_test(window_tests platform window)
 sketchstage_test(hid_transport_tests
   SOURCES
     hidraw_sysfs_test.cpp
+    usb_strings_test.cpp
     hid_device_watch_test.cpp
     hid_reader_test.cpp
     live_tablets_test.cpp

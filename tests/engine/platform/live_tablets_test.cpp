@@ -78,17 +78,18 @@ class LiveTabletsTest : public ::testing::Test {
   TimedReports* reports = nullptr;  // owned by the tablets once opened
   std::vector<std::uint8_t> descriptor = test::mouse_pen;
   std::string refusal;  // when set, opening throws this
+  StringDescriptorReader strings;  // the device's string descriptors; empty: not on USB
+  std::vector<TimedReport> arriving = {pen_report(100000, 16384, 16384, 0), pen_report(105000, 16384, 16384, 512),
+                                       pen_report(110000, 20000, 16384, 600), pen_report(115000, 20000, 16384, 0)};
 
   std::unique_ptr<LiveTablets> make() {
     return std::make_unique<LiveTablets>(
         enumerator,
         [this](const HidDeviceInfo&, const HostClock&) {
           if (!refusal.empty()) throw std::runtime_error(refusal);
-          auto source = std::make_unique<TimedReports>(
-              now, std::vector<TimedReport>{pen_report(100000, 16384, 16384, 0), pen_report(105000, 16384, 16384, 512),
-                                            pen_report(110000, 20000, 16384, 600), pen_report(115000, 20000, 16384, 0)});
+          auto source = std::make_unique<TimedReports>(now, arriving);
           reports = source.get();
-          return OpenedDevice{"Huion Kamvas 13", descriptor, std::move(source)};
+          return OpenedDevice{"Huion Kamvas 13", descriptor, std::move(source), strings};
         },
         [this] { return now; });
   }
@@ -99,6 +100,59 @@ class LiveTabletsTest : public ::testing::Test {
     return out;
   }
 };
+
+// A string descriptor as a USB device sends it: bLength, type 3, UTF-16LE.
+std::vector<std::uint8_t> usb_string(const std::string& text) {
+  std::vector<std::uint8_t> out = {static_cast<std::uint8_t>(2 + 2 * text.size()), 3};
+  for (const char c : text) out.insert(out.end(), {static_cast<std::uint8_t>(c), 0});
+  return out;
+}
+
+// A Huion whose firmware string (201) picks its device table row, and whose string 200 switches
+// it to the UC-Logic v2 mode: its descriptor hides the pen in a vendor blob, the switched
+// layout has it (the HS610's parameters: X 0..50800, Y 0..31750, pressure 0..8191).
+TEST_F(LiveTabletsTest, AHuionIsSwitchedByReadingItsStringDescriptors) {
+  descriptor = {0x06, 0x00, 0xff, 0x09, 0x01, 0xa1, 0x01, 0x85, 0x08, 0x75, 0x58, 0x95, 0x01, 0x09, 0x01, 0x81, 0x02, 0xc0};
+  std::vector<int> read;
+  strings = [&](std::uint8_t index) {
+    read.push_back(index);
+    if (index == 201) return StringDescriptorRead{usb_string("HUION_T194_190307"), ""};
+    if (index == 200) return StringDescriptorRead{{0x13, 0x03, 0x70, 0xc6, 0x00, 0x06, 0x7c, 0x00, 0xff, 0x1f, 0xd8, 0x13, 0x03, 0x0d}, ""};
+    return StringDescriptorRead{{}, "no such string"};
+  };
+  // Tip touching at X 0x234567 >> ... : the v2 report, its X and Y high bytes trailing the pressure.
+  arriving = {{100000, {0x08, 0x81, 0x45, 0x23, 0x89, 0x67, 0xff, 0x0f, 0x00, 0x00, 0x0a, 0xec}}};
+  HidDeviceInfo huion = tablet_device();
+  huion.interface_number = 0;
+  enumerator.present = {huion};
+  const std::unique_ptr<LiveTablets> tablets = make();
+  std::vector<input::InputEvent> events;
+  tablets->poll(events);
+  EXPECT_EQ(read, (std::vector<int>{201, 200}));
+  const std::vector<std::string> messages = tablets->take_messages();
+  ASSERT_EQ(messages.size(), 2u);
+  EXPECT_EQ(messages[0].rfind("pen tablet Huion Kamvas 13: read string descriptor 200, full mode: X 0..50800, Y 0..31750, pressure 0..8191", 0), 0u)
+      << messages[0];
+  EXPECT_EQ(messages[1], "pen tablet Huion Kamvas 13 (/dev/hidraw4) is the pen now");
+  now += 100000;
+  tablets->poll(events);
+  ASSERT_FALSE(events.empty()) << "the switched tablet's reports are pen reports";
+  EXPECT_EQ(events.back().kind, EventKind::pen_down);
+}
+
+TEST_F(LiveTabletsTest, AHuionWhoseStringsCannotBeReadStaysInItsDefaultMode) {
+  strings = [](std::uint8_t index) { return StringDescriptorRead{{}, "/dev/bus/usb/001/004: string descriptor " + std::to_string(index) + ": Permission denied"}; };
+  HidDeviceInfo huion = tablet_device();
+  huion.interface_number = 0;
+  enumerator.present = {huion};
+  const std::unique_ptr<LiveTablets> tablets = make();
+  std::vector<input::InputEvent> events;
+  tablets->poll(events);
+  EXPECT_EQ(tablets->take_messages(),
+            (std::vector<std::string>{"pen tablet Huion Kamvas 13: firmware string 201 not read: /dev/bus/usb/001/004: string descriptor 201: Permission denied",
+                                      "pen tablet Huion Kamvas 13 (/dev/hidraw4) is the pen now"}))
+      << "without its firmware its row is not used, and its default descriptor's pen is read";
+}
 
 TEST_F(LiveTabletsTest, ATabletPluggedInBecomesThePenAndItsReportsPenEvents) {
   const std::unique_ptr<LiveTablets> tablets = make();

@@ -1,0 +1,251 @@
+#include "engine/hid/device_table.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+
+#include "engine/core/quoted_text.hpp"
+#include "engine/hid/hid_error.hpp"
+
+namespace sks::hid {
+
+namespace {
+
+constexpr std::size_t max_mode_bytes = 64;
+constexpr std::int64_t max_logical = (std::int64_t{1} << 31) - 1;
+constexpr const char* known_keys =
+    "name, source, why, firmware, firmware string, fixes, x max, y max, pressure max, mode switch, mode layout, "
+    "proximity timeout ms, invert bit, eraser bit";
+
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> words(std::string_view s) {
+  std::vector<std::string_view> out;
+  while (!(s = trimmed(s)).empty()) {
+    const std::size_t end = std::min(s.find_first_of(" \t"), s.size());
+    out.push_back(s.substr(0, end));
+    s.remove_prefix(end);
+  }
+  return out;
+}
+
+class TableReader {
+ public:
+  explicit TableReader(const std::string& name) : name_(name) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw HidError(name_ + ":" + std::to_string(line_) + ": " + what); }
+
+  void read(std::string_view text, std::vector<DeviceRow>& rows) {
+    while (!text.empty()) {
+      ++line_;
+      const std::size_t end = std::min(text.find('\n'), text.size());
+      const std::string_view line = text.substr(0, end);
+      text.remove_prefix(std::min(end + 1, text.size()));
+      for (const char c : line)
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') fail("a control byte in " + quoted(line));
+      const std::string_view content = trimmed(line);
+      if (content.empty() || content.front() == '#') continue;
+      if (content.front() == '[') {
+        finish(rows);
+        begin(content);
+      } else {
+        entry(content);
+      }
+    }
+    finish(rows);
+  }
+
+ private:
+  void begin(std::string_view header) {
+    if (header.back() != ']') fail("a row starts with [VENDOR:PRODUCT], such as [28bd:0075] or [256c:*]; not " + quoted(header));
+    const std::string_view inside = header.substr(1, header.size() - 2);
+    const std::size_t colon = inside.find(':');
+    if (colon == std::string_view::npos) fail("expected [VENDOR:PRODUCT], not " + quoted(header));
+    row_ = DeviceRow{};
+    row_.line = line_;
+    row_.vendor = hex_id(inside.substr(0, colon), "vendor");
+    const std::string_view product = inside.substr(colon + 1);
+    if (product == "*") row_.any_product = true;
+    else row_.product = hex_id(product, "product");
+    seen_.clear();
+    open_ = true;
+  }
+
+  std::uint16_t hex_id(std::string_view text, const char* what) const {
+    std::uint32_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value, 16);
+    if (text.size() != 4 || ec != std::errc() || end != text.data() + text.size())
+      fail(std::string("the ") + what + " id " + quoted(text) + " is not four hex digits");
+    return static_cast<std::uint16_t>(value);
+  }
+
+  void entry(std::string_view content) {
+    if (!open_) fail("a key before the first [VENDOR:PRODUCT] row");
+    const std::size_t colon = content.find(':');
+    if (colon == std::string_view::npos) fail("expected KEY: VALUE, not " + quoted(content));
+    const std::string key(trimmed(content.substr(0, colon)));
+    const std::string_view value = trimmed(content.substr(colon + 1));
+    if (std::find(seen_.begin(), seen_.end(), key) != seen_.end()) fail(quoted(key) + " is given twice in this row");
+    seen_.push_back(key);
+    if (value.empty()) fail(quoted(key) + " has no value");
+    if (key == "name") row_.name = value;
+    else if (key == "source") row_.source = value;
+    else if (key == "why") row_.why = value;
+    else if (key == "firmware") row_.firmware_prefix = firmware_prefix(value);
+    else if (key == "firmware string") row_.firmware_string = static_cast<std::uint8_t>(number(value, key, 1, 255));
+    else if (key == "fixes") row_.fixes = fixes(value);
+    else if (key == "x max") row_.x_max = number(value, key, 1, max_logical);
+    else if (key == "y max") row_.y_max = number(value, key, 1, max_logical);
+    else if (key == "pressure max") row_.pressure_max = number(value, key, 1, max_logical);
+    else if (key == "proximity timeout ms") row_.proximity_timeout_us = static_cast<std::uint32_t>(number(value, key, 1, 10000) * 1000);
+    else if (key == "mode switch") mode_switch(value);
+    else if (key == "mode layout") mode_layout(value);
+    else if (key == "invert bit") row_.invert_is_barrel2 = is_barrel2(value, "invert");
+    else if (key == "eraser bit") row_.eraser_is_barrel2 = is_barrel2(value, "eraser");
+    else fail("unknown key " + quoted(key) + " (" + known_keys + ")");
+  }
+
+  // `barrel2`, or the bit's own meaning (`invert`, `eraser`): what the pen's firmware uses it for.
+  bool is_barrel2(std::string_view value, const char* own) const {
+    if (value != "barrel2" && value != own) fail(std::string(own) + " bit is " + own + " or barrel2; not " + quoted(value));
+    return value == "barrel2";
+  }
+
+  std::string firmware_prefix(std::string_view value) const {
+    if (value.back() != '*') fail("firmware is a prefix ending in *, such as HUION_*; not " + quoted(value));
+    return std::string(value.substr(0, value.size() - 1));
+  }
+
+  std::uint32_t fixes(std::string_view value) const {
+    std::uint32_t out = 0;
+    for (const std::string_view w : words(value)) {
+      const std::uint32_t fix = w == "swap_xy" ? row_fix::swap_xy
+                                : w == "flip_x" ? row_fix::flip_x
+                                : w == "flip_y" ? row_fix::flip_y
+                                : w == "flip_tilt_y" ? row_fix::flip_tilt_y
+                                                     : 0;
+      if (fix == 0) fail("unknown fix " + quoted(w) + " (swap_xy, flip_x, flip_y, flip_tilt_y)");
+      if (out & fix) fail("the fix " + quoted(w) + " is given twice");
+      out |= fix;
+    }
+    return out;
+  }
+
+  std::int64_t number(std::string_view value, const std::string& key, std::int64_t least, std::int64_t most) const {
+    std::int64_t n = 0;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+    if (ec != std::errc() || end != value.data() + value.size() || n < least || n > most)
+      fail(quoted(key) + " is " + quoted(value) + "; it takes a whole number from " + std::to_string(least) + " to " + std::to_string(most));
+    return n;
+  }
+
+  void mode_switch(std::string_view value) {
+    const std::vector<std::string_view> w = words(value);
+    const std::string_view kind = w.front();
+    if (kind == "string") {
+      if (w.size() != 2) fail("mode switch: string takes one string descriptor index, such as 'string 200'");
+      row_.mode_switch = ModeSwitch::string_descriptor;
+      row_.mode_bytes = {static_cast<std::uint8_t>(number(w[1], "mode switch: string", 1, 255))};
+      return;
+    }
+    if (kind != "feature" && kind != "output") fail("mode switch is feature, output or string; not " + quoted(kind));
+    if (w.size() < 2 || w.size() > max_mode_bytes + 1)
+      fail("mode switch: " + std::string(kind) + " takes 1 to " + std::to_string(max_mode_bytes) + " hex bytes, the report ID first");
+    row_.mode_switch = kind == "feature" ? ModeSwitch::feature_report : ModeSwitch::output_report;
+    row_.mode_bytes.clear();
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      std::uint32_t byte = 0;
+      const auto [end, ec] = std::from_chars(w[i].data(), w[i].data() + w[i].size(), byte, 16);
+      if (w[i].size() != 2 || ec != std::errc() || end != w[i].data() + w[i].size()) fail("mode switch: " + quoted(w[i]) + " is not a hex byte");
+      row_.mode_bytes.push_back(static_cast<std::uint8_t>(byte));
+    }
+  }
+
+  void mode_layout(std::string_view value) {
+    if (value == "uclogic v2") row_.mode_layout = ModeLayout::uclogic_v2;
+    else if (value != "descriptor") fail("mode layout is descriptor or uclogic v2; not " + quoted(value));
+  }
+
+  void finish(std::vector<DeviceRow>& rows) {
+    if (!open_) return;
+    open_ = false;
+    const auto missing = [&](const std::string& value, const char* key) {
+      if (value.empty()) throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() + " has no " + key);
+    };
+    missing(row_.name, "name");
+    missing(row_.source, "source (where its facts came from)");
+    missing(row_.why, "why (what goes wrong without it)");
+    if ((row_.mode_switch == ModeSwitch::string_descriptor) != (row_.mode_layout == ModeLayout::uclogic_v2))
+      throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() +
+                     " has a string descriptor mode switch without mode layout: uclogic v2, or that layout without the switch "
+                     "(its parameters come from that string)");
+    if (row_.firmware_prefix.empty() != (row_.firmware_string == 0))
+      throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() +
+                     " has firmware and firmware string together or not at all (the prefix, and the string descriptor that holds it)");
+    for (const DeviceRow& r : rows)
+      if (r.vendor == row_.vendor && r.any_product == row_.any_product && r.product == row_.product &&
+          r.firmware_prefix == row_.firmware_prefix)
+        throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() +
+                       " matches the same devices as the row at line " + std::to_string(r.line));
+    rows.push_back(std::move(row_));
+  }
+
+  const std::string& name_;
+  std::size_t line_ = 0;
+  DeviceRow row_;
+  bool open_ = false;
+  std::vector<std::string> seen_;
+};
+
+}  // namespace
+
+std::string DeviceRow::match_text() const {
+  char id[16];
+  std::snprintf(id, sizeof id, "%04x:", vendor);
+  std::string text = id;
+  if (any_product) {
+    text += "*";
+  } else {
+    std::snprintf(id, sizeof id, "%04x", product);
+    text += id;
+  }
+  if (!firmware_prefix.empty()) text += " firmware " + firmware_prefix + "*";
+  return text;
+}
+
+DeviceTable DeviceTable::parse(std::string_view text, const std::string& name) {
+  DeviceTable table;
+  TableReader(name).read(text, table.rows_);
+  return table;
+}
+
+const DeviceRow* DeviceTable::find(std::uint16_t vendor, std::uint16_t product, std::string_view firmware) const {
+  const DeviceRow* best = nullptr;
+  const auto more_specific = [](const DeviceRow& a, const DeviceRow& b) {
+    if (a.any_product != b.any_product) return !a.any_product;
+    return a.firmware_prefix.size() > b.firmware_prefix.size();
+  };
+  for (const DeviceRow& row : rows_)
+    if (row.matches(vendor, product, firmware) && (best == nullptr || more_specific(row, *best))) best = &row;
+  return best;
+}
+
+std::vector<std::uint8_t> DeviceTable::firmware_strings(std::uint16_t vendor, std::uint16_t product) const {
+  std::vector<std::uint8_t> indices;
+  for (const DeviceRow& row : rows_)
+    if (row.firmware_string != 0 && row.matches(vendor, product, row.firmware_prefix) &&
+        std::find(indices.begin(), indices.end(), row.firmware_string) == indices.end())
+      indices.push_back(row.firmware_string);
+  return indices;
+}
+
+const DeviceTable& shipped_device_table() {
+  static const DeviceTable table = DeviceTable::parse(shipped_device_table_text(), "assets/tablets/devices.txt");
+  return table;
+}
+
+}  // namespace sks::hid
