@@ -80,6 +80,8 @@ std::vector<std::uint8_t> read_whole_file(const std::filesystem::path& path) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) throw file_error(path, "cannot open", errno);
   std::vector<std::uint8_t> bytes;
+  const std::uintmax_t size = std::filesystem::file_size(path, ignored);
+  if (size != static_cast<std::uintmax_t>(-1) && size < (std::uintmax_t{1} << 32)) bytes.reserve(static_cast<std::size_t>(size));
   std::uint8_t buffer[1 << 16];
   for (;;) {
     const std::size_t n = std::fread(buffer, 1, sizeof buffer, file);

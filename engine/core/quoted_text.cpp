@@ -2,7 +2,7 @@
 
 namespace sks {
 
-std::string quoted(std::string_view word, std::size_t longest) {
+std::string quote_word(std::string_view word, std::size_t longest) {
   constexpr char digits[] = "0123456789abcdef";
   std::string out = "'";
   for (std::size_t i = 0; i < word.size() && i < longest; ++i) {

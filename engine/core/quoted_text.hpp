@@ -9,6 +9,6 @@
 
 namespace sks {
 
-std::string quoted(std::string_view word, std::size_t longest = 40);
+std::string quote_word(std::string_view word, std::size_t longest = 40);
 
 }  // namespace sks

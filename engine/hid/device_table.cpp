@@ -46,7 +46,7 @@ class TableReader {
       const std::string_view line = text.substr(0, end);
       text.remove_prefix(std::min(end + 1, text.size()));
       for (const char c : line)
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') fail("a control byte in " + quoted(line));
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') fail("a control byte in " + quote_word(line));
       const std::string_view content = trimmed(line);
       if (content.empty() || content.front() == '#') continue;
       if (content.front() == '[') {
@@ -61,10 +61,10 @@ class TableReader {
 
  private:
   void begin(std::string_view header) {
-    if (header.back() != ']') fail("a row starts with [VENDOR:PRODUCT], such as [28bd:0075] or [256c:*]; not " + quoted(header));
+    if (header.back() != ']') fail("a row starts with [VENDOR:PRODUCT], such as [28bd:0075] or [256c:*]; not " + quote_word(header));
     const std::string_view inside = header.substr(1, header.size() - 2);
     const std::size_t colon = inside.find(':');
-    if (colon == std::string_view::npos) fail("expected [VENDOR:PRODUCT], not " + quoted(header));
+    if (colon == std::string_view::npos) fail("expected [VENDOR:PRODUCT], not " + quote_word(header));
     row_ = DeviceRow{};
     row_.line = line_;
     row_.vendor = hex_id(inside.substr(0, colon), "vendor");
@@ -79,19 +79,19 @@ class TableReader {
     std::uint32_t value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value, 16);
     if (text.size() != 4 || ec != std::errc() || end != text.data() + text.size())
-      fail(std::string("the ") + what + " id " + quoted(text) + " is not four hex digits");
+      fail(std::string("the ") + what + " id " + quote_word(text) + " is not four hex digits");
     return static_cast<std::uint16_t>(value);
   }
 
   void entry(std::string_view content) {
     if (!open_) fail("a key before the first [VENDOR:PRODUCT] row");
     const std::size_t colon = content.find(':');
-    if (colon == std::string_view::npos) fail("expected KEY: VALUE, not " + quoted(content));
+    if (colon == std::string_view::npos) fail("expected KEY: VALUE, not " + quote_word(content));
     const std::string key(trimmed(content.substr(0, colon)));
     const std::string_view value = trimmed(content.substr(colon + 1));
-    if (std::find(seen_.begin(), seen_.end(), key) != seen_.end()) fail(quoted(key) + " is given twice in this row");
+    if (std::find(seen_.begin(), seen_.end(), key) != seen_.end()) fail(quote_word(key) + " is given twice in this row");
     seen_.push_back(key);
-    if (value.empty()) fail(quoted(key) + " has no value");
+    if (value.empty()) fail(quote_word(key) + " has no value");
     if (key == "name") row_.name = value;
     else if (key == "source") row_.source = value;
     else if (key == "why") row_.why = value;
@@ -106,17 +106,17 @@ class TableReader {
     else if (key == "mode layout") mode_layout(value);
     else if (key == "invert bit") row_.invert_is_barrel2 = is_barrel2(value, "invert");
     else if (key == "eraser bit") row_.eraser_is_barrel2 = is_barrel2(value, "eraser");
-    else fail("unknown key " + quoted(key) + " (" + known_keys + ")");
+    else fail("unknown key " + quote_word(key) + " (" + known_keys + ")");
   }
 
   // `barrel2`, or the bit's own meaning (`invert`, `eraser`): what the pen's firmware uses it for.
   bool is_barrel2(std::string_view value, const char* own) const {
-    if (value != "barrel2" && value != own) fail(std::string(own) + " bit is " + own + " or barrel2; not " + quoted(value));
+    if (value != "barrel2" && value != own) fail(std::string(own) + " bit is " + own + " or barrel2; not " + quote_word(value));
     return value == "barrel2";
   }
 
   std::string firmware_prefix(std::string_view value) const {
-    if (value.back() != '*') fail("firmware is a prefix ending in *, such as HUION_*; not " + quoted(value));
+    if (value.back() != '*') fail("firmware is a prefix ending in *, such as HUION_*; not " + quote_word(value));
     return std::string(value.substr(0, value.size() - 1));
   }
 
@@ -128,8 +128,8 @@ class TableReader {
                                 : w == "flip_y" ? row_fix::flip_y
                                 : w == "flip_tilt_y" ? row_fix::flip_tilt_y
                                                      : 0;
-      if (fix == 0) fail("unknown fix " + quoted(w) + " (swap_xy, flip_x, flip_y, flip_tilt_y)");
-      if (out & fix) fail("the fix " + quoted(w) + " is given twice");
+      if (fix == 0) fail("unknown fix " + quote_word(w) + " (swap_xy, flip_x, flip_y, flip_tilt_y)");
+      if (out & fix) fail("the fix " + quote_word(w) + " is given twice");
       out |= fix;
     }
     return out;
@@ -139,7 +139,7 @@ class TableReader {
     std::int64_t n = 0;
     const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
     if (ec != std::errc() || end != value.data() + value.size() || n < least || n > most)
-      fail(quoted(key) + " is " + quoted(value) + "; it takes a whole number from " + std::to_string(least) + " to " + std::to_string(most));
+      fail(quote_word(key) + " is " + quote_word(value) + "; it takes a whole number from " + std::to_string(least) + " to " + std::to_string(most));
     return n;
   }
 
@@ -152,7 +152,7 @@ class TableReader {
       row_.mode_bytes = {static_cast<std::uint8_t>(number(w[1], "mode switch: string", 1, 255))};
       return;
     }
-    if (kind != "feature" && kind != "output") fail("mode switch is feature, output or string; not " + quoted(kind));
+    if (kind != "feature" && kind != "output") fail("mode switch is feature, output or string; not " + quote_word(kind));
     if (w.size() < 2 || w.size() > max_mode_bytes + 1)
       fail("mode switch: " + std::string(kind) + " takes 1 to " + std::to_string(max_mode_bytes) + " hex bytes, the report ID first");
     row_.mode_switch = kind == "feature" ? ModeSwitch::feature_report : ModeSwitch::output_report;
@@ -160,14 +160,14 @@ class TableReader {
     for (std::size_t i = 1; i < w.size(); ++i) {
       std::uint32_t byte = 0;
       const auto [end, ec] = std::from_chars(w[i].data(), w[i].data() + w[i].size(), byte, 16);
-      if (w[i].size() != 2 || ec != std::errc() || end != w[i].data() + w[i].size()) fail("mode switch: " + quoted(w[i]) + " is not a hex byte");
+      if (w[i].size() != 2 || ec != std::errc() || end != w[i].data() + w[i].size()) fail("mode switch: " + quote_word(w[i]) + " is not a hex byte");
       row_.mode_bytes.push_back(static_cast<std::uint8_t>(byte));
     }
   }
 
   void mode_layout(std::string_view value) {
     if (value == "uclogic v2") row_.mode_layout = ModeLayout::uclogic_v2;
-    else if (value != "descriptor") fail("mode layout is descriptor or uclogic v2; not " + quoted(value));
+    else if (value != "descriptor") fail("mode layout is descriptor or uclogic v2; not " + quote_word(value));
   }
 
   void finish(std::vector<DeviceRow>& rows) {

@@ -1,5 +1,6 @@
 #include "engine/hid/recording.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cinttypes>
 #include <cstdio>
@@ -43,7 +44,7 @@ class LineReader {
     std::uint64_t value = 0;
     const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value, base);
     if (ec != std::errc() || end != w.data() + w.size() || value > max)
-      fail(quoted(w) + " is not " + what);
+      fail(quote_word(w) + " is not " + what);
     return value;
   }
 
@@ -81,13 +82,13 @@ std::uint64_t parse_time(LineReader& reader) {
   const std::string_view w = reader.word("a timestamp");
   const std::size_t dot = w.find('.');
   if (dot == std::string_view::npos || w.size() - dot - 1 != 6 || dot == 0 || dot > 12)
-    reader.fail("timestamp " + quoted(w) + " is not SECONDS.MICROS (six digits after the point)");
+    reader.fail("timestamp " + quote_word(w) + " is not SECONDS.MICROS (six digits after the point)");
   std::uint64_t seconds = 0;
   std::uint64_t micros = 0;
   const auto a = std::from_chars(w.data(), w.data() + dot, seconds);
   const auto b = std::from_chars(w.data() + dot + 1, w.data() + w.size(), micros);
   if (a.ec != std::errc() || a.ptr != w.data() + dot || b.ec != std::errc() || b.ptr != w.data() + w.size())
-    reader.fail("timestamp " + quoted(w) + " is not SECONDS.MICROS");
+    reader.fail("timestamp " + quote_word(w) + " is not SECONDS.MICROS");
   return seconds * 1000000u + micros;
 }
 
@@ -104,6 +105,8 @@ std::string_view next_line(std::string_view text, std::size_t& pos) {
 
 Recording parse_recording(std::string_view text, std::string_view source_name) {
   Recording recording;
+  // A capture is nearly all reports: room for one a line, so that a long one is not copied as it grows.
+  recording.reports.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   bool have_descriptor = false;
   std::size_t number = 0;
   std::size_t pos = 0;
@@ -124,7 +127,7 @@ Recording parse_recording(std::string_view text, std::string_view source_name) {
         recording.bus = static_cast<std::uint16_t>(body.number("a hex bus number", 16, 0xffff));
         recording.vendor = static_cast<std::uint16_t>(body.number("a hex vendor id", 16, 0xffff));
         recording.product = static_cast<std::uint16_t>(body.number("a hex product id", 16, 0xffff));
-        if (!body.at_end()) body.fail("unexpected " + quoted(body.rest()) + " after the product id");
+        if (!body.at_end()) body.fail("unexpected " + quote_word(body.rest()) + " after the product id");
         break;
       case 'R': {
         if (have_descriptor) body.fail("a second report descriptor (one device per file)");
@@ -148,7 +151,7 @@ Recording parse_recording(std::string_view text, std::string_view source_name) {
       case 'D':
         break;
       default:
-        reader.fail("unknown line type " + quoted(std::string(1, kind) + ":"));
+        reader.fail("unknown line type " + quote_word(std::string(1, kind) + ":"));
     }
   }
   if (!have_descriptor) throw HidError(std::string(source_name) + ": no report descriptor (R: line)");

@@ -62,7 +62,7 @@ class LineParser {
     } else {
       parse_device(device, tick, track);
     }
-    if (next_ < tokens_.size()) fail("unexpected " + quoted(tokens_[next_]));
+    if (next_ < tokens_.size()) fail("unexpected " + quote_word(tokens_[next_]));
     if (!ended_) track.tick_count = std::max(track.tick_count, tick + 1);
   }
 
@@ -89,7 +89,7 @@ class LineParser {
       parse_window(e);
       track.events.push_back(e);
     } else {
-      fail("unknown device " + quoted(device) + " (pen, mouse, scroll, key, window or end)");
+      fail("unknown device " + quote_word(device) + " (pen, mouse, scroll, key, window or end)");
     }
   }
 
@@ -100,7 +100,7 @@ class LineParser {
     else if (action == "up") e.kind = EventKind::pen_up;
     else if (action == "hover") e.kind = EventKind::pen_hover;
     else if (action == "leave") e.kind = EventKind::pen_leave;
-    else fail("unknown pen action " + quoted(action) + " (down, move, up, hover or leave)");
+    else fail("unknown pen action " + quote_word(action) + " (down, move, up, hover or leave)");
     if (e.kind == EventKind::pen_leave) {
       stroke_eraser_ = false;
       read_time_option(e, "pen leave");
@@ -122,7 +122,7 @@ class LineParser {
       else if (option == "barrel") barrel = true;
       else if (option == "barrel2") barrel2 = true;
       else if (option == "eraser") eraser = true;
-      else fail("unknown pen option " + quoted(option) + " (pressure, tilt, time, barrel, barrel2, eraser)");
+      else fail("unknown pen option " + quote_word(option) + " (pressure, tilt, time, barrel, barrel2, eraser)");
     }
     if (eraser && e.kind == EventKind::pen_down) stroke_eraser_ = true;
     const bool touching = e.kind == EventKind::pen_down || e.kind == EventKind::pen_move;
@@ -142,7 +142,7 @@ class LineParser {
     if (action == "down") e.kind = EventKind::mouse_down;
     else if (action == "up") e.kind = EventKind::mouse_up;
     else if (action == "move") e.kind = EventKind::mouse_move;
-    else fail("unknown mouse action " + quoted(action) + " (down, up or move)");
+    else fail("unknown mouse action " + quote_word(action) + " (down, up or move)");
     e.x = quantize_position(read_number("x in pixels", -max_coordinate, max_coordinate));
     e.y = quantize_position(read_number("y in pixels", -max_coordinate, max_coordinate));
     while (next_ < tokens_.size()) {
@@ -152,7 +152,7 @@ class LineParser {
       else if (option == "middle") e.button = static_cast<std::uint8_t>(MouseButton::middle);
       else if (const auto mod = modifier(option)) e.mods |= *mod;
       else if (option == "time") e.time_us = read_time();
-      else fail("unknown mouse option " + quoted(option) + " (left, right, middle, ctrl, shift, alt, super, time)");
+      else fail("unknown mouse option " + quote_word(option) + " (left, right, middle, ctrl, shift, alt, super, time)");
     }
   }
 
@@ -165,7 +165,7 @@ class LineParser {
       first = tokens_[next_++];
     }
     const auto code = key_from_name(first);
-    if (!code) fail("unknown key " + quoted(first));
+    if (!code) fail("unknown key " + quote_word(first));
     e.key = *code;
     while (next_ < tokens_.size()) {
       const std::string_view option = tokens_[next_++];
@@ -174,7 +174,7 @@ class LineParser {
         continue;
       }
       const auto mod = modifier(option);
-      if (!mod) fail("unknown key option " + quoted(option) + " (ctrl, shift, alt, super, time)");
+      if (!mod) fail("unknown key option " + quote_word(option) + " (ctrl, shift, alt, super, time)");
       e.mods |= *mod;
     }
     if (!press) {
@@ -196,7 +196,7 @@ class LineParser {
     } else if (action == "focus") e.kind = EventKind::window_focus;
     else if (action == "blur") e.kind = EventKind::window_blur;
     else if (action == "close") e.kind = EventKind::window_close;
-    else fail("unknown window action " + quoted(action) + " (resize, focus, blur or close)");
+    else fail("unknown window action " + quote_word(action) + " (resize, focus, blur or close)");
     read_time_option(e, "window");
   }
 
@@ -207,7 +207,7 @@ class LineParser {
   void read_time_option(InputEvent& e, const char* device) {
     if (next_ >= tokens_.size()) return;
     const std::string_view option = tokens_[next_++];
-    if (option != "time") fail("unknown " + std::string(device) + " option " + quoted(option) + " (time)");
+    if (option != "time") fail("unknown " + std::string(device) + " option " + quote_word(option) + " (time)");
     e.time_us = read_time();
   }
 
@@ -229,8 +229,8 @@ class LineParser {
   }
 
   void expect_word(std::string_view word) {
-    const std::string_view got = read_word(quoted(word));
-    if (got != word) fail("expected " + quoted(word) + ", found " + quoted(got));
+    const std::string_view got = read_word(quote_word(word));
+    if (got != word) fail("expected " + quote_word(word) + ", found " + quote_word(got));
   }
 
   std::uint32_t read_tick() {
@@ -238,7 +238,7 @@ class LineParser {
     std::uint64_t value = 0;
     const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (error != std::errc() || end != token.data() + token.size() || value > max_tick)
-      fail(quoted(token) + " is not a tick number (0 to " + std::to_string(max_tick) + ")");
+      fail(quote_word(token) + " is not a tick number (0 to " + std::to_string(max_tick) + ")");
     return static_cast<std::uint32_t>(value);
   }
 
@@ -247,9 +247,9 @@ class LineParser {
     double value = 0.0;
     const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(value))
-      fail(quoted(token) + " is not a number (" + what + ")");
+      fail(quote_word(token) + " is not a number (" + what + ")");
     if (value < lo || value > hi)
-      fail(quoted(token) + " is outside " + shortest(lo) + " to " + shortest(hi) + " (" + what + ")");
+      fail(quote_word(token) + " is outside " + shortest(lo) + " to " + shortest(hi) + " (" + what + ")");
     return value;
   }
 

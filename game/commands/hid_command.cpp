@@ -1,8 +1,10 @@
-#include <algorithm>
 #include <array>
-#include <cinttypes>
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "engine/hid/capture_track.hpp"
 #include "engine/hid/pen_decoder.hpp"
@@ -21,31 +23,76 @@ void flush(std::string& out) {
   out.clear();
 }
 
-void append(std::string& out, const char* format, auto... values) {
-  char line[384];
-  const int n = std::snprintf(line, sizeof line, format, values...);
-  out.append(line, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof line) - 1)));
+// Numbers as printf's %u and %.Nf write them (std::to_chars is exact as printf is), without a
+// format string to interpret for every field of every line.
+void put(std::string& out, std::string_view text) { out.append(text); }
+
+void put(std::string& out, std::uint64_t value) {
+  char digits[24];
+  out.append(digits, std::to_chars(digits, digits + sizeof digits, value).ptr);
 }
 
-// Times are seconds with microsecond precision, as the capture stores them.
-#define SKS_SECONDS "%" PRIu64 ".%06" PRIu64
+void put_fixed(std::string& out, double value, int decimals) {
+  char digits[64];
+  const std::to_chars_result r = std::to_chars(digits, digits + sizeof digits, value, std::chars_format::fixed, decimals);
+  out.append(digits, r.ec == std::errc() ? r.ptr : digits);
+}
+
+// Seconds with microsecond precision, as the capture stores them.
+void put_seconds(std::string& out, std::uint64_t us) {
+  put(out, us / 1000000u);
+  char micros[8] = {'.', '0', '0', '0', '0', '0', '0', '0'};
+  for (std::uint64_t rest = us % 1000000u, i = 6; i > 0; rest /= 10, --i) micros[i] = static_cast<char>('0' + rest % 10);
+  out.append(micros, 7);
+}
 
 void append_json(std::string& out, const hid::PenSample& s) {
-  append(out, "{\"t\":" SKS_SECONDS ",\"pen\":true,\"report_id\":%u,\"x\":%.6f,\"y\":%.6f,\"pressure\":%.6f,\"tip\":%s,\"barrel\":%s,"
-              "\"barrel2\":%s,\"eraser\":%s,\"in_range\":%s",
-         s.time_us / 1000000u, s.time_us % 1000000u, s.report_id, s.x, s.y, s.pressure, boolean(s.tip), boolean(s.barrel), boolean(s.barrel2),
-         boolean(s.eraser), boolean(s.in_range));
-  if (s.has_tilt) append(out, ",\"tilt_x\":%.2f,\"tilt_y\":%.2f", s.tilt_x, s.tilt_y);
-  out += "}\n";
+  put(out, "{\"t\":");
+  put_seconds(out, s.time_us);
+  put(out, ",\"pen\":true,\"report_id\":");
+  put(out, std::uint64_t{s.report_id});
+  put(out, ",\"x\":");
+  put_fixed(out, s.x, 6);
+  put(out, ",\"y\":");
+  put_fixed(out, s.y, 6);
+  put(out, ",\"pressure\":");
+  put_fixed(out, s.pressure, 6);
+  for (const auto& [name, on] : {std::pair{",\"tip\":", s.tip}, std::pair{",\"barrel\":", s.barrel}, std::pair{",\"barrel2\":", s.barrel2},
+                                 std::pair{",\"eraser\":", s.eraser}, std::pair{",\"in_range\":", s.in_range}}) {
+    put(out, name);
+    put(out, boolean(on));
+  }
+  if (s.has_tilt) {
+    put(out, ",\"tilt_x\":");
+    put_fixed(out, s.tilt_x, 2);
+    put(out, ",\"tilt_y\":");
+    put_fixed(out, s.tilt_y, 2);
+  }
+  put(out, "}\n");
 }
 
 void append_text(std::string& out, const hid::PenSample& s) {
-  append(out, SKS_SECONDS " pen id %u x %.6f y %.6f pressure %.6f%s%s%s%s%s", s.time_us / 1000000u, s.time_us % 1000000u, s.report_id,
-         s.x, s.y, s.pressure,
-         s.in_range ? " in-range" : " out", s.tip ? " tip" : "", s.barrel ? " barrel" : "", s.barrel2 ? " barrel2" : "",
-         s.eraser ? " eraser" : "");
-  if (s.has_tilt) append(out, " tilt %.2f %.2f", s.tilt_x, s.tilt_y);
-  out += "\n";
+  put_seconds(out, s.time_us);
+  put(out, " pen id ");
+  put(out, std::uint64_t{s.report_id});
+  put(out, " x ");
+  put_fixed(out, s.x, 6);
+  put(out, " y ");
+  put_fixed(out, s.y, 6);
+  put(out, " pressure ");
+  put_fixed(out, s.pressure, 6);
+  put(out, s.in_range ? " in-range" : " out");
+  if (s.tip) put(out, " tip");
+  if (s.barrel) put(out, " barrel");
+  if (s.barrel2) put(out, " barrel2");
+  if (s.eraser) put(out, " eraser");
+  if (s.has_tilt) {
+    put(out, " tilt ");
+    put_fixed(out, s.tilt_x, 2);
+    put(out, " ");
+    put_fixed(out, s.tilt_y, 2);
+  }
+  put(out, "\n");
 }
 
 // Why a report gave no pen sample, in a word for --json and in counts.
@@ -61,17 +108,31 @@ const char* skip_reason(const hid::RecordedReport& report, hid::ReportStatus sta
 }
 
 void append_json_skip(std::string& out, const hid::RecordedReport& report, hid::ReportStatus status) {
-  append(out, "{\"t\":" SKS_SECONDS ",\"pen\":false,\"why\":\"%s\",\"bytes\":%zu", report.time_us / 1000000u,
-         report.time_us % 1000000u, skip_reason(report, status), report.bytes.size());
-  if (!report.bytes.empty()) append(out, ",\"report_id\":%u", report.bytes[0]);
-  out += "}\n";
+  put(out, "{\"t\":");
+  put_seconds(out, report.time_us);
+  put(out, ",\"pen\":false,\"why\":\"");
+  put(out, skip_reason(report, status));
+  put(out, "\",\"bytes\":");
+  put(out, std::uint64_t{report.bytes.size()});
+  if (!report.bytes.empty()) {
+    put(out, ",\"report_id\":");
+    put(out, std::uint64_t{report.bytes[0]});
+  }
+  put(out, "}\n");
 }
 
 void append_text_skip(std::string& out, const hid::RecordedReport& report, hid::ReportStatus status) {
-  append(out, SKS_SECONDS " %s (%zu bytes", report.time_us / 1000000u, report.time_us % 1000000u, hid::to_string(status),
-         report.bytes.size());
-  if (!report.bytes.empty()) append(out, ", id %u", report.bytes[0]);
-  out += ")\n";
+  put_seconds(out, report.time_us);
+  put(out, " ");
+  put(out, hid::to_string(status));
+  put(out, " (");
+  put(out, std::uint64_t{report.bytes.size()});
+  put(out, " bytes");
+  if (!report.bytes.empty()) {
+    put(out, ", id ");
+    put(out, std::uint64_t{report.bytes[0]});
+  }
+  put(out, ")\n");
 }
 
 // How many reports of each kind a decode met.
