@@ -6,6 +6,7 @@
 // knows nothing of buildings.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -69,8 +70,8 @@ struct TriangleMesh {
   std::vector<glm::vec2> uvs;          // TEXCOORD_0, one per position; empty when no primitive has them
   std::vector<std::uint32_t> indices;  // three per triangle, each below positions.size()
   std::vector<MeshPart> parts;         // cover `indices` in order
-  glm::vec3 lo{0.0f};                  // the box around `positions` (lo > hi when there are none)
-  glm::vec3 hi{0.0f};
+  glm::vec3 lo{std::numeric_limits<float>::max()};     // the box around `positions`
+  glm::vec3 hi{std::numeric_limits<float>::lowest()};  // (lo > hi when there are none)
 };
 
 struct Camera {

@@ -58,8 +58,6 @@ TriangleMesh read_mesh(const tinygltf::Model& model, int mesh_index, bool mirror
   const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(mesh_index)];
   const std::string mp = pointer("meshes", static_cast<std::size_t>(mesh_index));
   TriangleMesh out;
-  out.lo = glm::vec3(std::numeric_limits<float>::max());
-  out.hi = glm::vec3(std::numeric_limits<float>::lowest());
   for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
     const tinygltf::Primitive& prim = mesh.primitives[p];
     const std::string pp = mp + "/primitives/" + std::to_string(p);

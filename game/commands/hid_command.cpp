@@ -136,12 +136,12 @@ void append_text_skip(std::string& out, const hid::RecordedReport& report, hid::
 }
 
 // How many reports of each kind a decode met.
-class SkipCounts {
+class ReportCounts {
  public:
   void add(hid::ReportStatus status) { ++counts_[static_cast<std::size_t>(status)]; }
   std::size_t faulty() const { return count(hid::ReportStatus::unknown_id) + count(hid::ReportStatus::too_short); }
 
-  // "1200 reports: 1100 pen, 90 not pen, 10 short"
+  // "1200 reports: 1100 pen, 90 not pen (pad, mouse or keyboard), 10 too short"
   std::string summary() const {
     std::size_t total = 0;
     for (const std::size_t n : counts_) total += n;
@@ -160,7 +160,7 @@ class SkipCounts {
   std::array<std::size_t, 4> counts_{};
 };
 
-// "pen found, UC-Logic v2 mode; row 256c:* firmware HUION_* (Huion (UC-Logic v2 firmware))"
+// "pen found, UC-Logic v2 mode; device table row 256c:* firmware HUION_* (NAME: WHY)"
 std::string device_text(const hid::PenDecoder& decoder) {
   std::string text = decoder.has_pen() ? (decoder.uclogic_v2() ? "pen found, UC-Logic v2 mode" : "pen found") : "no pen found";
   if (const hid::DeviceRow* row = decoder.row()) text += "; device table row " + row->match_text() + " (" + row->name + ": " + row->why + ")";
@@ -173,7 +173,7 @@ int run_hid_decode(const HidDecodeOptions& options) {
   const hid::Recording recording = hid::load_recording(options.input_path);
   const hid::ReportLayout layout = hid::parse_recorded_descriptor(recording, options.input_path);
   hid::PenDecoder decoder(layout, {recording.vendor, recording.product, options.firmware});
-  SkipCounts counts;
+  ReportCounts counts;
   std::string out;
   for (const hid::RecordedReport& report : recording.reports) {
     hid::PenSample sample;

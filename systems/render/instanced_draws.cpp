@@ -47,7 +47,6 @@ void InstanceStream::draw(std::span<const PartDraw> draws, DrawRun run) {
   const std::uintptr_t offset = std::uintptr_t{first.part->first_index} * sizeof(std::uint32_t);
   api_.DrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(first.part->index_count), GL_UNSIGNED_INT,
                              reinterpret_cast<const void*>(offset), static_cast<GLsizei>(run.count));
-  if (run.count > 1) ++instanced_draw_count_;
 }
 
 }  // namespace sks::render

@@ -33,13 +33,10 @@ class InstanceStream {
   // Run `run` of the uploaded draws, each instance where its draw's mesh is.
   void draw(std::span<const PartDraw> draws, DrawRun run);
 
-  std::size_t instanced_draw_count() const { return instanced_draw_count_; }
-
  private:
   const gl::Api& api_;
   gfx::Buffer buffer_;
   std::vector<float> staging_;
-  std::size_t instanced_draw_count_ = 0;  // runs of more than one, for tests and stats
 };
 
 }  // namespace sks::render
