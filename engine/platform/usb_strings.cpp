@@ -11,6 +11,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "engine/platform/wide_text.hpp"
+
 namespace sks::platform {
 
 namespace {
@@ -26,24 +28,6 @@ std::optional<unsigned> read_number(const std::filesystem::path& path) {
   unsigned n = 0;
   if (!(in >> n) || n == 0 || n > 999) return std::nullopt;
   return n;
-}
-
-void append_utf8(std::string& out, std::uint32_t c) {
-  if (c < 0x80) {
-    out += static_cast<char>(c);
-  } else if (c < 0x800) {
-    out += static_cast<char>(0xc0 | (c >> 6));
-    out += static_cast<char>(0x80 | (c & 0x3f));
-  } else if (c < 0x10000) {
-    out += static_cast<char>(0xe0 | (c >> 12));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3f));
-    out += static_cast<char>(0x80 | (c & 0x3f));
-  } else {
-    out += static_cast<char>(0xf0 | (c >> 18));
-    out += static_cast<char>(0x80 | ((c >> 12) & 0x3f));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3f));
-    out += static_cast<char>(0x80 | (c & 0x3f));
-  }
 }
 
 }  // namespace

@@ -108,6 +108,13 @@ std::vector<std::uint8_t> usb_string(const std::string& text) {
   return out;
 }
 
+// The tablet on its first USB interface, where a Huion's pen is.
+HidDeviceInfo huion_pen_interface() {
+  HidDeviceInfo d = tablet_device();
+  d.interface_number = 0;
+  return d;
+}
+
 // A Huion whose firmware string (201) picks its device table row, and whose string 200 switches
 // it to the UC-Logic v2 mode: its descriptor hides the pen in a vendor blob, the switched
 // layout has it (the HS610's parameters: X 0..50800, Y 0..31750, pressure 0..8191).
@@ -120,11 +127,9 @@ TEST_F(LiveTabletsTest, AHuionIsSwitchedByReadingItsStringDescriptors) {
     if (index == 200) return StringDescriptorRead{{0x13, 0x03, 0x70, 0xc6, 0x00, 0x06, 0x7c, 0x00, 0xff, 0x1f, 0xd8, 0x13, 0x03, 0x0d}, ""};
     return StringDescriptorRead{{}, "no such string"};
   };
-  // Tip touching at X 0x234567 >> ... : the v2 report, its X and Y high bytes trailing the pressure.
+  // The tip touching: a v2 report, its X and Y high bytes after the pressure.
   arriving = {{100000, {0x08, 0x81, 0x45, 0x23, 0x89, 0x67, 0xff, 0x0f, 0x00, 0x00, 0x0a, 0xec}}};
-  HidDeviceInfo huion = tablet_device();
-  huion.interface_number = 0;
-  enumerator.present = {huion};
+  enumerator.present = {huion_pen_interface()};
   const std::unique_ptr<LiveTablets> tablets = make();
   std::vector<input::InputEvent> events;
   tablets->poll(events);
@@ -142,9 +147,7 @@ TEST_F(LiveTabletsTest, AHuionIsSwitchedByReadingItsStringDescriptors) {
 
 TEST_F(LiveTabletsTest, AHuionWhoseStringsCannotBeReadStaysInItsDefaultMode) {
   strings = [](std::uint8_t index) { return StringDescriptorRead{{}, "/dev/bus/usb/001/004: string descriptor " + std::to_string(index) + ": Permission denied"}; };
-  HidDeviceInfo huion = tablet_device();
-  huion.interface_number = 0;
-  enumerator.present = {huion};
+  enumerator.present = {huion_pen_interface()};
   const std::unique_ptr<LiveTablets> tablets = make();
   std::vector<input::InputEvent> events;
   tablets->poll(events);
