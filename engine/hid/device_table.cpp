@@ -38,6 +38,10 @@ class TableReader {
   explicit TableReader(const std::string& name) : name_(name) {}
 
   [[noreturn]] void fail(const std::string& what) const { throw HidError(name_ + ":" + std::to_string(line_) + ": " + what); }
+  // A fault of the row as a whole, named at its first line.
+  [[noreturn]] void fail_row(const std::string& what) const {
+    throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() + " " + what);
+  }
 
   void read(std::string_view text, std::vector<DeviceRow>& rows) {
     while (!text.empty()) {
@@ -174,23 +178,20 @@ class TableReader {
     if (!open_) return;
     open_ = false;
     const auto missing = [&](const std::string& value, const char* key) {
-      if (value.empty()) throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() + " has no " + key);
+      if (value.empty()) fail_row(std::string("has no ") + key);
     };
     missing(row_.name, "name");
     missing(row_.source, "source (where its facts came from)");
     missing(row_.why, "why (what goes wrong without it)");
     if ((row_.mode_switch == ModeSwitch::string_descriptor) != (row_.mode_layout == ModeLayout::uclogic_v2))
-      throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() +
-                     " has a string descriptor mode switch without mode layout: uclogic v2, or that layout without the switch "
-                     "(its parameters come from that string)");
+      fail_row("has a string descriptor mode switch without mode layout: uclogic v2, or that layout without the switch "
+               "(its parameters come from that string)");
     if (row_.firmware_prefix.empty() != (row_.firmware_string == 0))
-      throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() +
-                     " has firmware and firmware string together or not at all (the prefix, and the string descriptor that holds it)");
+      fail_row("has firmware and firmware string together or not at all (the prefix, and the string descriptor that holds it)");
     for (const DeviceRow& r : rows)
       if (r.vendor == row_.vendor && r.any_product == row_.any_product && r.product == row_.product &&
           r.firmware_prefix == row_.firmware_prefix)
-        throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() +
-                       " matches the same devices as the row at line " + std::to_string(r.line));
+        fail_row("matches the same devices as the row at line " + std::to_string(r.line));
     rows.push_back(std::move(row_));
   }
 

@@ -161,7 +161,7 @@ int run_gestures_draw(const GesturesDrawOptions& options);
 int run_gestures_classify(const GesturesClassifyOptions& options);
 int run_gestures_eval(const GesturesEvalOptions& options);
 // Exit 0 when every report is a pen report or another collection's (pad, mouse, keyboard),
-// hid_decode_skipped_reports when some were skipped as faulty (too short, an unknown ID, empty).
+// hid_decode_skipped_reports when some were skipped as faulty (too short or empty, an unknown ID).
 inline constexpr int hid_decode_skipped_reports = 3;
 int run_hid_decode(const HidDecodeOptions& options);
 int run_hid_list();

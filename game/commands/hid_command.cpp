@@ -95,9 +95,8 @@ void append_text(std::string& out, const hid::PenSample& s) {
   put(out, "\n");
 }
 
-// Why a report gave no pen sample, in a word for --json and in counts.
-const char* skip_reason(const hid::RecordedReport& report, hid::ReportStatus status) {
-  if (report.bytes.empty()) return "empty";
+// Why a report gave no pen sample, in a word for --json: the decoder's reason (an empty report is short).
+const char* skip_reason(hid::ReportStatus status) {
   switch (status) {
     case hid::ReportStatus::not_pen: return "not pen";
     case hid::ReportStatus::unknown_id: return "unknown id";
@@ -111,7 +110,7 @@ void append_json_skip(std::string& out, const hid::RecordedReport& report, hid::
   put(out, "{\"t\":");
   put_seconds(out, report.time_us);
   put(out, ",\"pen\":false,\"why\":\"");
-  put(out, skip_reason(report, status));
+  put(out, skip_reason(status));
   put(out, "\",\"bytes\":");
   put(out, std::uint64_t{report.bytes.size()});
   if (!report.bytes.empty()) {

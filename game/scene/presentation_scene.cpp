@@ -110,17 +110,6 @@ std::size_t PresentationScene::triangle_count() const {
   return n;
 }
 
-std::size_t PresentationScene::shape_triangle_count() const {
-  std::set<const MeshShape*> counted;
-  std::size_t n = 0;
-  const auto count = [&](const SceneMesh& mesh) {
-    if (counted.insert(mesh.shape.get()).second) n += mesh.triangle_count();
-  };
-  for (const SceneBuilding& b : buildings) count(b.mesh);
-  for (const SceneScenery& s : scenery) count(s.mesh);
-  return n;
-}
-
 PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::string& file) {
   PresentationScene out;
   const SceneMaterials materials(scene, file);
@@ -210,11 +199,14 @@ std::string site_text(const PresentationScene& scene) {
 
 // " (1200 in 4 shapes)" when nodes share meshes, or nothing.
 std::string shapes_text(const PresentationScene& scene) {
-  const std::size_t read = scene.shape_triangle_count();
-  if (read == scene.triangle_count()) return "";
   std::set<const MeshShape*> shapes;
-  for (const SceneBuilding& b : scene.buildings) shapes.insert(b.mesh.shape.get());
-  for (const SceneScenery& s : scene.scenery) shapes.insert(s.mesh.shape.get());
+  std::size_t read = 0;  // each shape's triangles once
+  const auto count = [&](const SceneMesh& mesh) {
+    if (shapes.insert(mesh.shape.get()).second) read += mesh.triangle_count();
+  };
+  for (const SceneBuilding& b : scene.buildings) count(b.mesh);
+  for (const SceneScenery& s : scene.scenery) count(s.mesh);
+  if (read == scene.triangle_count()) return "";
   return " (" + std::to_string(read) + " in " + std::to_string(shapes.size()) + (shapes.size() == 1 ? " shape)" : " shapes)");
 }
 

@@ -44,8 +44,7 @@ struct PresentationScene {
   std::optional<SiteLocation> site;      // where on Earth, when the scene says
   std::vector<std::string> warnings;     // what the file asks for that is drawn without (gltf::Scene::warnings)
 
-  std::size_t triangle_count() const;         // drawn: each node's mesh where it is placed
-  std::size_t shape_triangle_count() const;   // read: each shared shape once
+  std::size_t triangle_count() const;  // drawn: each node's mesh where it is placed
 };
 
 // True when a mesh node without a `role` is scenery by its name: a word of it (split at anything
