@@ -21,6 +21,7 @@ add_library(sketchstage_engine STATIC
   hid/pen_layout.cpp
   hid/pen_decoder.cpp
   hid/device_table.cpp
+  hid/vendor_layout.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/hid/shipped_device_table.cpp
   hid/uclogic.cpp
   hid/tablet_area.cpp

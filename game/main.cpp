@@ -243,6 +243,9 @@ int main(int argc, char** argv) {
   hid_decode_cmd->add_flag("--json", hid_decode.json, "One JSON object per line; the summary goes to stderr");
   hid_decode_cmd->add_option("--firmware", hid_decode.firmware,
                              "The tablet's firmware string (string descriptor 201 on Huion), which a capture does not hold: picks the device table row that needs it");
+  hid_decode_cmd->add_option("--device-table", hid_decode.device_table_path,
+                             "A device table (the format of assets/tablets/devices.txt) to read instead of the one built in: try a row before it ships")
+      ->check(existing_file);
   auto* scene_cmd = app.add_subcommand("scene", "Presentation scenes (glTF)");
   scene_cmd->require_subcommand(1);
   std::string scene_path;

@@ -14,7 +14,7 @@ namespace {
 constexpr std::size_t max_mode_bytes = 64;
 constexpr std::int64_t max_logical = (std::int64_t{1} << 31) - 1;
 constexpr const char* known_keys =
-    "name, source, why, firmware, firmware string, fixes, x max, y max, pressure max, mode switch, mode layout, "
+    "name, source, why, firmware, firmware string, fixes, x max, y max, pressure max, size mm, mode switch, mode layout, "
     "proximity timeout ms, invert bit, eraser bit";
 
 std::string_view trimmed(std::string_view s) {
@@ -43,7 +43,7 @@ class TableReader {
     throw HidError(name_ + ":" + std::to_string(row_.line) + ": the row " + row_.match_text() + " " + what);
   }
 
-  void read(std::string_view text, std::vector<DeviceRow>& rows) {
+  void read(std::string_view text, std::vector<DeviceRow>& rows, std::vector<VendorLayout>& layouts) {
     while (!text.empty()) {
       ++line_;
       const std::size_t end = std::min(text.find('\n'), text.size());
@@ -54,19 +54,30 @@ class TableReader {
       const std::string_view content = trimmed(line);
       if (content.empty() || content.front() == '#') continue;
       if (content.front() == '[') {
-        finish(rows);
+        finish(rows, layouts);
         begin(content);
       } else {
         entry(content);
       }
     }
-    finish(rows);
+    finish(rows, layouts);
+    resolve_layouts(rows, layouts);
   }
 
  private:
   void begin(std::string_view header) {
-    if (header.back() != ']') fail("a row starts with [VENDOR:PRODUCT], such as [28bd:0075] or [256c:*]; not " + quote_word(header));
+    if (header.back() != ']')
+      fail("a row starts with [VENDOR:PRODUCT], such as [28bd:0075] or [256c:*], a layout with [layout NAME]; not " + quote_word(header));
     const std::string_view inside = header.substr(1, header.size() - 2);
+    seen_.clear();
+    if (inside.starts_with("layout ")) {
+      layout_ = VendorLayout{};
+      layout_.name = trimmed(inside.substr(7));
+      layout_.line = line_;
+      if (layout_.name.empty()) fail("a layout needs a name: [layout NAME]");
+      open_ = section::layout;
+      return;
+    }
     const std::size_t colon = inside.find(':');
     if (colon == std::string_view::npos) fail("expected [VENDOR:PRODUCT], not " + quote_word(header));
     row_ = DeviceRow{};
@@ -75,8 +86,7 @@ class TableReader {
     const std::string_view product = inside.substr(colon + 1);
     if (product == "*") row_.any_product = true;
     else row_.product = hex_id(product, "product");
-    seen_.clear();
-    open_ = true;
+    open_ = section::row;
   }
 
   std::uint16_t hex_id(std::string_view text, const char* what) const {
@@ -88,7 +98,7 @@ class TableReader {
   }
 
   void entry(std::string_view content) {
-    if (!open_) fail("a key before the first [VENDOR:PRODUCT] row");
+    if (open_ == section::none) fail("a key before the first [VENDOR:PRODUCT] row");
     const std::size_t colon = content.find(':');
     if (colon == std::string_view::npos) fail("expected KEY: VALUE, not " + quote_word(content));
     const std::string key(trimmed(content.substr(0, colon)));
@@ -96,6 +106,10 @@ class TableReader {
     if (std::find(seen_.begin(), seen_.end(), key) != seen_.end()) fail(quote_word(key) + " is given twice in this row");
     seen_.push_back(key);
     if (value.empty()) fail(quote_word(key) + " has no value");
+    if (open_ == section::layout) {
+      if (const std::string fault = set_vendor_layout_key(layout_, key, value); !fault.empty()) fail(quote_word(key) + " " + fault);
+      return;
+    }
     if (key == "name") row_.name = value;
     else if (key == "source") row_.source = value;
     else if (key == "why") row_.why = value;
@@ -105,6 +119,7 @@ class TableReader {
     else if (key == "x max") row_.x_max = number(value, key, 1, max_logical);
     else if (key == "y max") row_.y_max = number(value, key, 1, max_logical);
     else if (key == "pressure max") row_.pressure_max = number(value, key, 1, max_logical);
+    else if (key == "size mm") size_mm(value);
     else if (key == "proximity timeout ms") row_.proximity_timeout_us = static_cast<std::uint32_t>(number(value, key, 1, 10000) * 1000);
     else if (key == "mode switch") mode_switch(value);
     else if (key == "mode layout") mode_layout(value);
@@ -169,37 +184,86 @@ class TableReader {
     }
   }
 
-  void mode_layout(std::string_view value) {
-    if (value == "uclogic v2") row_.mode_layout = ModeLayout::uclogic_v2;
-    else if (value != "descriptor") fail("mode layout is descriptor or uclogic v2; not " + quote_word(value));
+  // WIDTH x HEIGHT, as decimals.
+  void size_mm(std::string_view value) {
+    const std::vector<std::string_view> w = words(value);
+    const auto mm = [&](std::string_view text, double& out) {
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+      return ec == std::errc() && end == text.data() + text.size() && out > 0.0 && out < 10000.0;
+    };
+    if (w.size() != 3 || w[1] != "x" || !mm(w[0], row_.width_mm) || !mm(w[2], row_.height_mm))
+      fail("size mm is WIDTH x HEIGHT in mm, each above 0 and under 10000, such as 152.4 x 95.25; not " + quote_word(value));
   }
 
-  void finish(std::vector<DeviceRow>& rows) {
-    if (!open_) return;
-    open_ = false;
+  // descriptor, uclogic v2, or the name of a [layout NAME] section, found once the table is read.
+  void mode_layout(std::string_view value) {
+    if (value == "uclogic v2") row_.mode_layout = ModeLayout::uclogic_v2;
+    else if (value != "descriptor") {
+      row_.mode_layout = ModeLayout::vendor;
+      layout_name_ = value;
+    }
+  }
+
+  void finish(std::vector<DeviceRow>& rows, std::vector<VendorLayout>& layouts) {
+    const section open = open_;
+    open_ = section::none;
+    if (open == section::layout) {
+      if (const std::string fault = vendor_layout_fault(layout_); !fault.empty())
+        throw HidError(name_ + ":" + std::to_string(layout_.line) + ": the layout " + quote_word(layout_.name) + " " + fault);
+      for (const VendorLayout& l : layouts)
+        if (l.name == layout_.name)
+          throw HidError(name_ + ":" + std::to_string(layout_.line) + ": a second layout " + quote_word(layout_.name) + " (the first at line " +
+                         std::to_string(l.line) + ")");
+      layouts.push_back(std::move(layout_));
+      return;
+    }
+    if (open != section::row) return;
     const auto missing = [&](const std::string& value, const char* key) {
       if (value.empty()) fail_row(std::string("has no ") + key);
     };
     missing(row_.name, "name");
     missing(row_.source, "source (where its facts came from)");
     missing(row_.why, "why (what goes wrong without it)");
-    if ((row_.mode_switch == ModeSwitch::string_descriptor) != (row_.mode_layout == ModeLayout::uclogic_v2))
-      fail_row("has a string descriptor mode switch without mode layout: uclogic v2, or that layout without the switch "
-               "(its parameters come from that string)");
+    if (row_.mode_layout == ModeLayout::uclogic_v2 && row_.mode_switch != ModeSwitch::string_descriptor)
+      fail_row("has mode layout: uclogic v2 without its mode switch: string 200 (the layout's parameters come from that string)");
+    if (row_.mode_switch == ModeSwitch::string_descriptor && row_.mode_layout == ModeLayout::descriptor)
+      fail_row("has a string descriptor mode switch without the mode layout it gives (uclogic v2 or a vendor layout)");
+    if (row_.mode_layout == ModeLayout::vendor && (row_.x_max == 0 || row_.y_max == 0 || row_.pressure_max == 0))
+      fail_row("has the vendor layout " + quote_word(layout_name_) + " without x max, y max and pressure max (no descriptor gives them)");
     if (row_.firmware_prefix.empty() != (row_.firmware_string == 0))
       fail_row("has firmware and firmware string together or not at all (the prefix, and the string descriptor that holds it)");
     for (const DeviceRow& r : rows)
       if (r.vendor == row_.vendor && r.any_product == row_.any_product && r.product == row_.product &&
           r.firmware_prefix == row_.firmware_prefix)
         fail_row("matches the same devices as the row at line " + std::to_string(r.line));
+    if (row_.mode_layout == ModeLayout::vendor) pending_layouts_.push_back({rows.size(), layout_name_});
     rows.push_back(std::move(row_));
+  }
+
+  // A row may name a layout given further down the table.
+  void resolve_layouts(std::vector<DeviceRow>& rows, const std::vector<VendorLayout>& layouts) const {
+    for (const auto& [index, name] : pending_layouts_) {
+      DeviceRow& row = rows[index];
+      const auto found = std::find_if(layouts.begin(), layouts.end(), [&](const VendorLayout& l) { return l.name == name; });
+      if (found == layouts.end()) {
+        std::string known = "descriptor, uclogic v2";
+        for (const VendorLayout& l : layouts) known += ", " + l.name;
+        throw HidError(name_ + ":" + std::to_string(row.line) + ": the row " + row.match_text() + " has the mode layout " + quote_word(name) +
+                       ", which the table does not lay out (" + known + ")");
+      }
+      row.vendor_layout = static_cast<std::size_t>(found - layouts.begin());
+    }
   }
 
   const std::string& name_;
   std::size_t line_ = 0;
+  enum class section : std::uint8_t { none, row, layout };
   DeviceRow row_;
-  bool open_ = false;
+  VendorLayout layout_;
+  std::string layout_name_;
+  section open_ = section::none;
   std::vector<std::string> seen_;
+  std::vector<std::pair<std::size_t, std::string>> pending_layouts_;
 };
 
 }  // namespace
@@ -220,7 +284,7 @@ std::string DeviceRow::match_text() const {
 
 DeviceTable DeviceTable::parse(std::string_view text, const std::string& name) {
   DeviceTable table;
-  TableReader(name).read(text, table.rows_);
+  TableReader(name).read(text, table.rows_, table.layouts_);
   return table;
 }
 

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/hid/vendor_layout.hpp"
+
 namespace sks::hid {
 
 namespace row_fix {
@@ -25,8 +27,10 @@ inline constexpr std::uint32_t flip_tilt_y = 1u << 3;
 enum class ModeSwitch : std::uint8_t { none, feature_report, output_report, string_descriptor };
 
 // The reports a tablet sends once switched, where its descriptor no longer says: UC-Logic v2
-// (engine/hid/uclogic.hpp), whose parameters the switching string descriptor returns.
-enum class ModeLayout : std::uint8_t { descriptor, uclogic_v2 };
+// (engine/hid/uclogic.hpp), whose parameters the switching string descriptor returns, or a
+// vendor layout of the table.
+enum class ModeLayout : std::uint8_t { descriptor, uclogic_v2, vendor };
+
 
 struct DeviceRow {
   std::uint16_t vendor = 0;
@@ -42,9 +46,13 @@ struct DeviceRow {
   std::int64_t x_max = 0;
   std::int64_t y_max = 0;
   std::int64_t pressure_max = 0;
+  // The active area in mm (0: unknown), where the mode layout has no descriptor to say.
+  double width_mm = 0.0;
+  double height_mm = 0.0;
   ModeSwitch mode_switch = ModeSwitch::none;
   std::vector<std::uint8_t> mode_bytes;  // the report to send, or {index} of the string to read
   ModeLayout mode_layout = ModeLayout::descriptor;
+  std::size_t vendor_layout = 0;  // ModeLayout::vendor: the index in DeviceTable::layouts()
   std::uint32_t proximity_timeout_us = 0;  // 0: the default
   // Firmware that sends a second barrel button through Invert or Eraser, on a pen with no eraser
   // end: the bit is that button (`invert bit: barrel2`, `eraser bit: barrel2`).
@@ -67,6 +75,7 @@ class DeviceTable {
   static DeviceTable parse(std::string_view text, const std::string& name);
 
   std::span<const DeviceRow> rows() const { return rows_; }
+  std::span<const VendorLayout> layouts() const { return layouts_; }
   // The most specific row that matches, or nullptr.
   const DeviceRow* find(std::uint16_t vendor, std::uint16_t product, std::string_view firmware) const;
   // The string descriptors that hold the firmware strings this device's rows look for, in order.
@@ -74,6 +83,7 @@ class DeviceTable {
 
  private:
   std::vector<DeviceRow> rows_;
+  std::vector<VendorLayout> layouts_;
 };
 
 // assets/tablets/devices.txt as this program was built with it.

@@ -1,9 +1,11 @@
 #include "engine/hid/pen_decoder.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
 
+#include "engine/hid/descriptor.hpp"
 #include "engine/hid/field_value.hpp"
 #include "engine/hid/uclogic.hpp"
 
@@ -15,8 +17,30 @@ std::optional<std::int64_t> read(const PenValue& v, std::span<const std::uint8_t
   if (!v.present()) return std::nullopt;
   const std::optional<std::uint32_t> raw = read_bits(report, v.bit_offset, v.bit_size);
   if (!raw) return std::nullopt;
-  if (v.is_signed && ((*raw >> (v.bit_size - 1)) & 1u)) return static_cast<std::int64_t>(*raw) - (std::int64_t{1} << v.bit_size);
-  return static_cast<std::int64_t>(*raw);
+  std::int64_t value = static_cast<std::int64_t>(*raw);
+  if (v.is_signed && ((*raw >> (v.bit_size - 1)) & 1u)) value -= std::int64_t{1} << v.bit_size;
+  if (v.high_bit_size > 0)
+    if (const std::optional<std::uint32_t> high = read_bits(report, v.high_bit_offset, v.high_bit_size))
+      value |= static_cast<std::int64_t>(*high) << v.bit_size;
+  return v.negated ? -value : value;
+}
+
+bool any_holds(const std::vector<ByteTest>& tests, std::span<const std::uint8_t> report) {
+  for (const ByteTest& t : tests)
+    if (t.holds(report[t.byte])) return true;
+  return false;
+}
+
+bool all_hold(const std::vector<ByteTest>& tests, std::span<const std::uint8_t> report) {
+  for (const ByteTest& t : tests)
+    if (!t.holds(report[t.byte])) return false;
+  return true;
+}
+
+// The descriptor declares the input report `id` (0: reports without IDs) and found no pen in it: a
+// vendor mode's report hidden in a vendor blob (often declared shorter than the mode sends it).
+bool declares_without_pen(const ReportLayout& layout, const PenLayout& pens, bool with_id, std::uint8_t id) {
+  return layout.uses_report_ids == with_id && pens.find(id) == nullptr && layout.find(ReportKind::input, with_id ? id : 0) != nullptr;
 }
 
 bool bit(const PenValue& v, std::span<const std::uint8_t> report) {
@@ -52,8 +76,32 @@ const char* to_string(ReportStatus status) {
 
 PenDecoder::PenDecoder(const ReportLayout& layout, const DeviceIdentity& device, const DeviceTable& table)
     : pens_(find_pens(layout)), row_(table.find(device.vendor, device.product, device.firmware)) {
+  if (row_ != nullptr) use_mode_layout(layout, table, device.switched);
   uclogic_v2_ = is_uclogic_v2_layout(pens_);
   if (row_ != nullptr && row_->proximity_timeout_us != 0) timeout_us_ = row_->proximity_timeout_us;
+}
+
+void PenDecoder::use_mode_layout(const ReportLayout& layout, const DeviceTable& table, bool switched) {
+  if (row_->mode_layout == ModeLayout::vendor) {
+    const VendorLayout& vendor = table.layouts()[row_->vendor_layout];
+    if (!switched && !declares_without_pen(layout, pens_, vendor.has_report_id, vendor.pen.report_id)) return;
+    pens_.uses_report_ids = vendor.has_report_id;
+    pens_.reports = {vendor_pen_report(vendor, row_->x_max, row_->y_max, row_->pressure_max)};
+    vendor_layout_ = &vendor;
+    return;
+  }
+  // UC-Logic v2 without its string's parameters (a capture): the row's maxima and size give them.
+  if (row_->mode_layout != ModeLayout::uclogic_v2 || row_->x_max == 0 || row_->y_max == 0 || row_->pressure_max == 0 ||
+      row_->width_mm <= 0.0 || !declares_without_pen(layout, pens_, true, 8))
+    return;
+  UclogicV2Params params;
+  params.x_max = static_cast<std::uint32_t>(row_->x_max);
+  params.y_max = static_cast<std::uint32_t>(row_->y_max);
+  params.pressure_max = static_cast<std::uint16_t>(std::min<std::int64_t>(row_->pressure_max, 0xffff));
+  params.resolution_lpi = static_cast<std::uint16_t>(std::clamp(std::lround(static_cast<double>(row_->x_max) * 25.4 / row_->width_mm), 1l, 0xffffl));
+  const std::bitset<256> declared = pens_.input_ids;
+  pens_ = find_pens(parse_descriptor(uclogic_v2_descriptor(params)));
+  pens_.input_ids |= declared;
 }
 
 ReportStatus PenDecoder::decode(std::span<const std::uint8_t> report, std::uint64_t time_us, PenSample& sample) {
@@ -68,16 +116,22 @@ ReportStatus PenDecoder::decode(std::span<const std::uint8_t> report, std::uint6
     report = rewritten;
   }
   if (report.size() < pen->byte_length) return ReportStatus::too_short;
+  if (!all_hold(pen->pen_when, report) || any_holds(pen->not_pen_when, report)) return ReportStatus::not_pen;
 
   PenSample s;
   s.time_us = time_us;
   s.report_id = id;
   s.x_raw = read(pen->x, report).value_or(0);
   s.y_raw = read(pen->y, report).value_or(0);
-  const std::int64_t x_max = row_ && row_->x_max ? row_->x_max : pen->x.logical_max;
-  const std::int64_t y_max = row_ && row_->y_max ? row_->y_max : pen->y.logical_max;
+  // A row's maxima mend its descriptor's; those of a row with a mode layout are that mode's, and
+  // are in the layout already where it is used.
+  const DeviceRow* mends = row_ != nullptr && row_->mode_layout == ModeLayout::descriptor ? row_ : nullptr;
+  const std::int64_t x_max = mends && mends->x_max ? mends->x_max : pen->x.logical_max;
+  const std::int64_t y_max = mends && mends->y_max ? mends->y_max : pen->y.logical_max;
   s.x = normalise(s.x_raw, pen->x.logical_min, x_max);
   s.y = normalise(s.y_raw, pen->y.logical_min, y_max);
+  range_faults_.x += s.x_raw < pen->x.logical_min || s.x_raw > x_max;
+  range_faults_.y += s.y_raw < pen->y.logical_min || s.y_raw > y_max;
   if (row_ != nullptr) {
     if (row_->fixes & row_fix::swap_xy) std::swap(s.x, s.y);
     if (row_->fixes & row_fix::flip_x) s.x = 1.0 - s.x;
@@ -85,8 +139,9 @@ ReportStatus PenDecoder::decode(std::span<const std::uint8_t> report, std::uint6
   }
   if (pen->pressure.present()) {
     s.pressure_raw = read(pen->pressure, report).value_or(0);
-    const std::int64_t p_max = row_ && row_->pressure_max ? row_->pressure_max : pen->pressure.logical_max;
+    const std::int64_t p_max = mends && mends->pressure_max ? mends->pressure_max : pen->pressure.logical_max;
     s.pressure = normalise(s.pressure_raw, pen->pressure.logical_min, p_max);
+    range_faults_.pressure += s.pressure_raw < pen->pressure.logical_min || s.pressure_raw > p_max;
   }
   s.has_tilt = pen->tilt_x.present() || pen->tilt_y.present();
   if (pen->tilt_x.present()) s.tilt_x = tilt_degrees(pen->tilt_x, read(pen->tilt_x, report).value_or(0));
@@ -111,6 +166,7 @@ ReportStatus PenDecoder::decode(std::span<const std::uint8_t> report, std::uint6
   s.barrel2 = bit(pen->barrel2, report) || (eraser_bit && eraser_is_barrel2) || (invert_bit && invert_is_barrel2);
   // Without an In Range usage the pen is in range while it reports; expire() ends the stay.
   s.in_range = pen->in_range.present() ? (bit(pen->in_range, report) || s.tip) : true;
+  if (any_holds(pen->out_of_range_when, report)) s.in_range = false;
   if (!s.in_range) s.tip = false;
 
   in_range_ = s.in_range;

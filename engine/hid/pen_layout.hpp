@@ -25,8 +25,22 @@ struct PenValue {
   // X and Y only: the physical extent in mm when the unit is cm or inch, else 0 (the tablet's
   // aspect then comes from the logical range).
   double length_mm = 0.0;
+  // A vendor layout's value split in two (XP-Pen and UC-Logic send the high byte of X and Y after
+  // the pressure): these bits sit above the first bit_size, read only where the report holds them.
+  std::uint32_t high_bit_offset = 0;
+  std::uint32_t high_bit_size = 0;
+  bool negated = false;  // a vendor layout's axis that the device reports upside down
 
   bool present() const { return bit_size > 0; }
+};
+
+// A test on one byte of a report, by which a vendor layout tells its pen reports from its pad's.
+struct ByteTest {
+  std::uint32_t byte = 0;
+  std::uint8_t mask = 0xff;
+  std::uint8_t value = 0;
+
+  bool holds(std::uint8_t b) const { return (b & mask) == value; }
 };
 
 struct PenReport {
@@ -35,6 +49,9 @@ struct PenReport {
   bool as_mouse = false;          // the pen disguised as an absolute mouse
   PenValue x, y, pressure, tilt_x, tilt_y;
   PenValue tip, barrel, barrel2, eraser, invert, in_range;
+  // Vendor layouts only (a descriptor says none of this): a report is the pen's only when every
+  // pen_when test holds and no not_pen_when test does; out_of_range_when says the pen left.
+  std::vector<ByteTest> pen_when, not_pen_when, out_of_range_when;
 };
 
 struct PenLayout {

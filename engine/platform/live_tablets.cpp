@@ -61,16 +61,26 @@ void LiveTablets::add(const HidDeviceInfo& device) {
     // Only a device whose descriptor has a pen is opened: keyboards and pads are left alone.
     OpenedDevice opened = opener_(device, clock_);
     if (!opened.name.empty()) name = opened.name;
-    const hid::DeviceIdentity identity{device.vendor, device.product, read_firmware(opened, device, name)};
-    hid::PenDecoder decoder(hid::parse_descriptor(opened.descriptor), identity);
-    // A tablet switched by reading a string sends what that string's parameters describe, pen
-    // included where its own descriptor hides the pen in a vendor blob, on its first interface
-    // (hid-uclogic switches interface 0 only; the others fall silent).
-    if (decoder.row() != nullptr && decoder.row()->mode_switch == hid::ModeSwitch::string_descriptor && device.interface_number == 0)
-      if (const std::optional<std::vector<std::uint8_t>> switched = switch_by_string(opened, *decoder.row(), name))
-        decoder = hid::PenDecoder(hid::parse_descriptor(*switched), identity);
+    hid::DeviceIdentity identity{device.vendor, device.product, read_firmware(opened, device, name)};
+    const hid::ReportLayout layout = hid::parse_descriptor(opened.descriptor);
+    hid::PenDecoder decoder(layout, identity);
+    // A tablet switched by reading a string sends what that string's parameters describe (UC-Logic
+    // v2) or its row's vendor layout, pen included where its own descriptor hides the pen in a
+    // vendor blob, on its first interface (hid-uclogic switches interface 0 only; the others fall silent).
+    if (decoder.row() != nullptr && decoder.row()->mode_switch == hid::ModeSwitch::string_descriptor && device.interface_number == 0) {
+      if (decoder.row()->mode_layout == hid::ModeLayout::uclogic_v2) {
+        if (const std::optional<std::vector<std::uint8_t>> switched = switch_by_string(opened, *decoder.row(), name))
+          decoder = hid::PenDecoder(hid::parse_descriptor(*switched), identity);
+      } else if (read_switch_string(opened, *decoder.row(), name)) {
+        identity.switched = true;
+        decoder = hid::PenDecoder(layout, identity);
+      }
+    }
     if (!decoder.has_pen()) return;
-    switch_mode(*opened.reports, decoder.row(), name);
+    if (switch_mode(*opened.reports, decoder.row(), name) && decoder.row()->mode_layout == hid::ModeLayout::vendor) {
+      identity.switched = true;
+      decoder = hid::PenDecoder(layout, identity);
+    }
     hid::PenEventMapper mapper(settings_, hid::tablet_shape(decoder.pens()));
     tablets_.push_back(std::make_unique<Tablet>(Tablet{device, name, std::move(opened.reports), std::move(decoder), std::move(mapper)}));
     messages_.push_back("pen tablet " + name + " (" + device.path + ") is the pen now");
@@ -91,6 +101,8 @@ std::string LiveTablets::read_firmware(const OpenedDevice& opened, const HidDevi
     if (!text) {
       messages_.push_back("pen tablet " + name + ": firmware string " + std::to_string(index) + " not read: " +
                           (read.error.empty() ? "the device sent no string descriptor" : read.error));
+      // A refused read (no permission, no device node) refuses the others as well: said once.
+      if (!read.error.empty()) return "";
       continue;
     }
     const hid::DeviceRow* row = table.find(device.vendor, device.product, *text);
@@ -124,15 +136,31 @@ std::optional<std::vector<std::uint8_t>> LiveTablets::switch_by_string(const Ope
   return hid::uclogic_v2_descriptor(*params);
 }
 
-// The device table's report mode switch, sent as the tablet opens: the report that unlocks its full mode.
-void LiveTablets::switch_mode(ReportSource& reports, const hid::DeviceRow* row, const std::string& name) {
-  if (row == nullptr || row->mode_switch == hid::ModeSwitch::none || row->mode_switch == hid::ModeSwitch::string_descriptor) return;
+// Reading the row's string descriptor switches a tablet whose vendor layout the row gives; what
+// the string holds is not needed.
+bool LiveTablets::read_switch_string(const OpenedDevice& opened, const hid::DeviceRow& row, const std::string& name) {
+  const std::string index = std::to_string(row.mode_bytes.at(0));
+  const StringDescriptorRead read = opened.read_string ? opened.read_string(row.mode_bytes[0]) : StringDescriptorRead{{}, "not on USB"};
+  if (!read.error.empty()) {
+    messages_.push_back("pen tablet " + name + ": string descriptor " + index + " not read: " + read.error + "; it is read in its default mode");
+    return false;
+  }
+  messages_.push_back("pen tablet " + name + ": read string descriptor " + index + " (" + row.why + ")");
+  return true;
+}
+
+// The device table's report mode switch, sent as the tablet opens: the report that unlocks its
+// full mode. True when the device took it.
+bool LiveTablets::switch_mode(ReportSource& reports, const hid::DeviceRow* row, const std::string& name) {
+  if (row == nullptr || row->mode_switch == hid::ModeSwitch::none || row->mode_switch == hid::ModeSwitch::string_descriptor) return false;
   const bool feature = row->mode_switch == hid::ModeSwitch::feature_report;
   const std::string what = std::string(feature ? "feature" : "output") + " report " + hex_bytes(row->mode_bytes);
-  if (reports.send(feature ? ReportSource::OutgoingReport::feature : ReportSource::OutgoingReport::output, row->mode_bytes))
-    messages_.push_back("pen tablet " + name + ": sent " + what + " (" + std::string(row->why) + ")");
-  else
+  if (!reports.send(feature ? ReportSource::OutgoingReport::feature : ReportSource::OutgoingReport::output, row->mode_bytes)) {
     messages_.push_back("pen tablet " + name + ": " + what + " not taken: " + reports.error());
+    return false;
+  }
+  messages_.push_back("pen tablet " + name + ": sent " + what + " (" + std::string(row->why) + ")");
+  return true;
 }
 
 void LiveTablets::remove(const std::string& path, const std::string& why, std::uint64_t now_us, std::vector<input::InputEvent>& out) {

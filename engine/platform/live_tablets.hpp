@@ -66,7 +66,8 @@ class LiveTablets {
   void add(const HidDeviceInfo& device);
   std::string read_firmware(const OpenedDevice& opened, const HidDeviceInfo& device, const std::string& name);
   std::optional<std::vector<std::uint8_t>> switch_by_string(const OpenedDevice& opened, const hid::DeviceRow& row, const std::string& name);
-  void switch_mode(ReportSource& reports, const hid::DeviceRow* row, const std::string& name);
+  bool read_switch_string(const OpenedDevice& opened, const hid::DeviceRow& row, const std::string& name);
+  bool switch_mode(ReportSource& reports, const hid::DeviceRow* row, const std::string& name);
   void remove(const std::string& path, const std::string& why, std::uint64_t now_us, std::vector<input::InputEvent>& out);
   void read(Tablet& tablet, std::uint64_t now_us, std::vector<input::InputEvent>& out);
 

@@ -143,6 +143,7 @@ struct HidDecodeOptions {
   std::string input_path;  // a hid-recorder capture
   bool json = false;
   std::string firmware;    // the device's firmware string, which a capture does not hold
+  std::string device_table_path;  // a device table to read instead of the shipped one (empty: shipped)
 };
 
 int run_draw(const DrawOptions& options);

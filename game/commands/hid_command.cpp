@@ -2,10 +2,12 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 
+#include "engine/core/atomic_file.hpp"
 #include "engine/hid/capture_track.hpp"
 #include "engine/hid/pen_decoder.hpp"
 #include "engine/hid/recording.hpp"
@@ -161,9 +163,21 @@ class ReportCounts {
 
 // "pen found, UC-Logic v2 mode; device table row 256c:* firmware HUION_* (NAME: WHY)"
 std::string device_text(const hid::PenDecoder& decoder) {
-  std::string text = decoder.has_pen() ? (decoder.uclogic_v2() ? "pen found, UC-Logic v2 mode" : "pen found") : "no pen found";
+  std::string text = !decoder.has_pen()                   ? "no pen found"
+                     : decoder.uclogic_v2()              ? "pen found, UC-Logic v2 mode"
+                     : decoder.vendor_layout() != nullptr ? "pen found, vendor layout " + decoder.vendor_layout()->name
+                                                          : "pen found";
   if (const hid::DeviceRow* row = decoder.row()) text += "; device table row " + row->match_text() + " (" + row->name + ": " + row->why + ")";
+  const hid::RangeFaults& past = decoder.range_faults();
+  if (past.total() > 0)
+    text += "; values past the range read (clamped): X " + std::to_string(past.x) + ", Y " + std::to_string(past.y) + ", pressure " +
+            std::to_string(past.pressure);
   return text;
+}
+
+hid::DeviceTable read_device_table(const std::string& path) {
+  const std::vector<std::uint8_t> bytes = read_whole_file(path);
+  return hid::DeviceTable::parse(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
 }
 
 }  // namespace
@@ -171,7 +185,10 @@ std::string device_text(const hid::PenDecoder& decoder) {
 int run_hid_decode(const HidDecodeOptions& options) {
   const hid::Recording recording = hid::load_recording(options.input_path);
   const hid::ReportLayout layout = hid::parse_recorded_descriptor(recording, options.input_path);
-  hid::PenDecoder decoder(layout, {recording.vendor, recording.product, options.firmware});
+  std::optional<hid::DeviceTable> own_table;
+  if (!options.device_table_path.empty()) own_table = read_device_table(options.device_table_path);
+  const hid::DeviceTable& table = own_table ? *own_table : hid::shipped_device_table();
+  hid::PenDecoder decoder(layout, {recording.vendor, recording.product, options.firmware}, table);
   ReportCounts counts;
   std::string out;
   for (const hid::RecordedReport& report : recording.reports) {

@@ -87,5 +87,14 @@ void BM_HidDecodeHuionHs610Capture(benchmark::State& state) {
 }
 BENCHMARK(BM_HidDecodeHuionHs610Capture)->Unit(benchmark::kMicrosecond);
 
+// The device table is parsed on the first use of a tablet (hid decode, hid list, a session window):
+// what that costs a command that starts.
+void BM_DeviceTableParse(benchmark::State& state) {
+  const std::string_view text = hid::shipped_device_table_text();
+  for (auto _ : state) benchmark::DoNotOptimize(hid::DeviceTable::parse(text, "devices.txt").rows().size());
+  state.counters["rows"] = static_cast<double>(hid::DeviceTable::parse(text, "devices.txt").rows().size());
+}
+BENCHMARK(BM_DeviceTableParse)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace sks::bench

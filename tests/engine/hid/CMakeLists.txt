@@ -7,6 +7,7 @@ sketchstage_test(hid_tests
     pen_layout_test.cpp
     pen_decoder_test.cpp
     device_table_test.cpp
+    vendor_layout_test.cpp
     uclogic_test.cpp
     tablet_area_test.cpp
     pressure_curve_test.cpp

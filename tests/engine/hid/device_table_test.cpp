@@ -39,7 +39,8 @@ TEST(DeviceTable, RowsMatchOnVendorProductAndFirmware) {
   EXPECT_EQ(g430_row->pressure_max, 2047);
   EXPECT_EQ(table.find(0x28bd, 0x0076, ""), nullptr);
   EXPECT_EQ(table.find(0x256c, 0x006d, ""), nullptr) << "the Huion row needs the firmware string";
-  const DeviceRow* huion = table.find(0x256c, 0x006d, "HUION_T194_190307");
+  // A Huion firmware no source names gets the family's row, whose parameters come from string 200.
+  const DeviceRow* huion = table.find(0x256c, 0x006d, "HUION_T999_190307");
   ASSERT_NE(huion, nullptr);
   EXPECT_EQ(huion->mode_switch, ModeSwitch::string_descriptor);
   EXPECT_EQ(huion->mode_bytes, std::vector<std::uint8_t>{200});
@@ -47,10 +48,36 @@ TEST(DeviceTable, RowsMatchOnVendorProductAndFirmware) {
   EXPECT_EQ(huion->mode_layout, ModeLayout::uclogic_v2);
   EXPECT_EQ(huion->firmware_string, 201);
   EXPECT_EQ(huion->match_text(), "256c:* firmware HUION_*");
-  const DeviceRow* deco = table.find(0x28bd, 0x0905, "");
+  // The HS610's firmware (OpenTabletDriver's Huion/HS610.json) gets its own row, with its maxima.
+  const DeviceRow* hs610 = table.find(0x256c, 0x006d, "HUION_T194_190307");
+  ASSERT_NE(hs610, nullptr);
+  EXPECT_EQ(hs610->match_text(), "256c:006d firmware HUION_T194_*");
+  EXPECT_EQ(hs610->mode_layout, ModeLayout::uclogic_v2);
+  EXPECT_EQ(hs610->x_max, 50800);
+  EXPECT_EQ(hs610->y_max, 31750);
+  EXPECT_EQ(hs610->pressure_max, 8191);
+  EXPECT_EQ(hs610->width_mm, 254.0);
+  EXPECT_EQ(hs610->height_mm, 158.75);
+  const DeviceRow* deco = table.find(0x28bd, 0x0905, "UG901_BPU1002_200924");
   ASSERT_NE(deco, nullptr);
   EXPECT_EQ(deco->mode_switch, ModeSwitch::output_report);
   EXPECT_EQ(deco->mode_bytes, (std::vector<std::uint8_t>{0x02, 0xb0, 0x04}));
+  EXPECT_EQ(deco->mode_layout, ModeLayout::vendor);
+  EXPECT_EQ(table.layouts()[deco->vendor_layout].name, "xp-pen");
+}
+
+// Every row's source names where its facts came from; the imported ones name their file.
+TEST(DeviceTable, TheShippedTableHoldsEveryImportedTablet) {
+  const DeviceTable& table = shipped_device_table();
+  std::size_t imported = 0, switched = 0;
+  for (const DeviceRow& row : table.rows()) {
+    EXPECT_FALSE(row.source.empty());
+    if (!row.source.starts_with("OpenTabletDriver ada667ba Configurations/")) continue;
+    ++imported;
+    switched += row.mode_layout != ModeLayout::descriptor;
+  }
+  EXPECT_GE(imported, 400u);
+  EXPECT_GE(switched, 200u);
 }
 
 TEST(DeviceTable, TheMostSpecificRowWins) {
@@ -80,10 +107,10 @@ TEST(DeviceTable, ABadRowIsNamedWithItsLine) {
   EXPECT_EQ(error_of("name: x\n"), "t.txt:1: a key before the first [VENDOR:PRODUCT] row");
   EXPECT_EQ(error_of("[28bd:75]\n"), "t.txt:1: the product id '75' is not four hex digits");
   EXPECT_EQ(error_of("[28bd-0075]\n"), "t.txt:1: expected [VENDOR:PRODUCT], not '[28bd-0075]'");
-  EXPECT_EQ(error_of("[28bd:0075\n"), "t.txt:1: a row starts with [VENDOR:PRODUCT], such as [28bd:0075] or [256c:*]; not '[28bd:0075'");
+  EXPECT_EQ(error_of("[28bd:0075\n"), "t.txt:1: a row starts with [VENDOR:PRODUCT], such as [28bd:0075] or [256c:*], a layout with [layout NAME]; not '[28bd:0075'");
   EXPECT_EQ(error_of(g430 + "presure max: 3\n"),
             "t.txt:6: unknown key 'presure max' (name, source, why, firmware, firmware string, fixes, x max, y max, pressure max, "
-            "mode switch, mode layout, proximity timeout ms, invert bit, eraser bit)");
+            "size mm, mode switch, mode layout, proximity timeout ms, invert bit, eraser bit)");
   EXPECT_EQ(error_of(g430 + "pressure max: 4\n"), "t.txt:6: 'pressure max' is given twice in this row");
   EXPECT_EQ(error_of("[28bd:0075]\nname: n\nsource: s\nwhy: w\nx max: 0\n"),
             "t.txt:5: 'x max' is '0'; it takes a whole number from 1 to 2147483647");
@@ -91,8 +118,10 @@ TEST(DeviceTable, ABadRowIsNamedWithItsLine) {
             "t.txt:5: unknown fix 'flip_z' (swap_xy, flip_x, flip_y, flip_tilt_y)");
   EXPECT_EQ(error_of("[28bd:0075]\nname: n\nsource: s\nwhy: w\nmode switch: feature 2\n"), "t.txt:5: mode switch: '2' is not a hex byte");
   EXPECT_EQ(error_of("[256c:*]\nname: n\nsource: s\nwhy: w\nmode switch: string 200\n"),
-            "t.txt:1: the row 256c:* has a string descriptor mode switch without mode layout: uclogic v2, or that layout without the "
-            "switch (its parameters come from that string)");
+            "t.txt:1: the row 256c:* has a string descriptor mode switch without the mode layout it gives (uclogic v2 or a vendor layout)");
+  EXPECT_EQ(error_of("[256c:*]\nname: n\nsource: s\nwhy: w\nmode layout: uclogic v2\n"),
+            "t.txt:1: the row 256c:* has mode layout: uclogic v2 without its mode switch: string 200 (the layout's parameters come "
+            "from that string)");
   EXPECT_EQ(error_of("[28bd:0075]\nname: n\nsource: s\nwhy: w\nmode switch: string 0\n"),
             "t.txt:5: 'mode switch: string' is '0'; it takes a whole number from 1 to 255");
   EXPECT_EQ(error_of("[28bd:0075]\nname: n\nsource: s\nwhy: w\nmode switch: usb 02\n"),
@@ -109,6 +138,48 @@ TEST(DeviceTable, ABadRowIsNamedWithItsLine) {
   EXPECT_EQ(error_of(g430 + "name:\n"), "t.txt:6: 'name' is given twice in this row");
   using namespace std::string_literals;
   EXPECT_EQ(error_of("[28bd:0075]\nname: a\0b\n"s), "t.txt:2: a control byte in 'name: a\\x00b'");
+}
+
+
+const std::string pen_layout =
+    "[layout pad8]\nsource: s\nreport id: 08\nlength: 8\nnot pen when: byte 1 & 40 = 40\nx: 2:16\ny: 4:16\npressure: 6:16\n";
+const std::string pad8_row = "[256c:0099]\nname: n\nsource: s\nwhy: w\nmode layout: pad8\nx max: 100\ny max: 50\npressure max: 1023\n";
+
+TEST(DeviceTable, ARowNamesAVendorLayoutGivenAnywhereInTheTable) {
+  const DeviceTable table = DeviceTable::parse(pad8_row + "size mm: 152.4 x 95.25\n" + pen_layout, "t.txt");
+  ASSERT_EQ(table.layouts().size(), 1u);
+  const DeviceRow& row = table.rows()[0];
+  EXPECT_EQ(row.mode_layout, ModeLayout::vendor);
+  EXPECT_EQ(table.layouts()[row.vendor_layout].name, "pad8");
+  EXPECT_EQ(row.width_mm, 152.4);
+  EXPECT_EQ(row.height_mm, 95.25);
+  EXPECT_EQ(table.layouts()[0].line, 10u);
+}
+
+TEST(DeviceTable, ABadLayoutOrLayoutNameIsNamedWithItsLine) {
+  EXPECT_EQ(error_of(pad8_row), "t.txt:1: the row 256c:0099 has the mode layout 'pad8', which the table does not lay out (descriptor, uclogic v2)");
+  EXPECT_EQ(error_of("[256c:0099]\nname: n\nsource: s\nwhy: w\nmode layout: pad8\n" + pen_layout),
+            "t.txt:1: the row 256c:0099 has the vendor layout 'pad8' without x max, y max and pressure max (no descriptor gives them)");
+  EXPECT_EQ(error_of(pen_layout + pen_layout), "t.txt:9: a second layout 'pad8' (the first at line 1)");
+  EXPECT_EQ(error_of("[layout ]\n"), "t.txt:1: a layout needs a name: [layout NAME]");
+  EXPECT_EQ(error_of("[layout l]\nsource: s\nlength: 8\nx: 2:16\n"), "t.txt:1: the layout 'l' has no x or no y");
+  EXPECT_EQ(error_of("[layout l]\nsource: s\nlength: 4\nx: 2:16\ny: 4:16\n"), "t.txt:1: the layout 'l' reads past its length of 4 bytes");
+  EXPECT_EQ(error_of("[layout l]\nlength: 8\nx: 2:16\ny: 4:16\n"), "t.txt:1: the layout 'l' has no source (where its facts came from)");
+  EXPECT_EQ(error_of("[layout l]\nx: 2\n"),
+            "t.txt:2: 'x' is BYTE:BITS, a second BYTE:BITS for its high bits, then signed or negated if so, such as 2:16 10:8; not '2'");
+  EXPECT_EQ(error_of("[layout l]\nx: 2:16 8:8 signed\n"), "t.txt:2: 'x' cannot be signed and split: '2:16 8:8 signed'");
+  EXPECT_EQ(error_of("[layout l]\nx: 2:32 8:8\n"), "t.txt:2: 'x' takes at most 32 bits in all; not '2:32 8:8'");
+  EXPECT_EQ(error_of("[layout l]\ntip: 1.8\n"), "t.txt:2: 'tip' is BYTE.BIT, such as 1.0; not '1.8'");
+  EXPECT_EQ(error_of("[layout l]\nreport id: 8\n"), "t.txt:2: 'report id' is a hex byte such as 08, or none; not '8'");
+  EXPECT_EQ(error_of("[layout l]\nlength: 65\n"), "t.txt:2: 'length' is the report's bytes, its ID included, from 2 to 64; not '65'");
+  EXPECT_EQ(error_of("[layout l]\npen when: byte 1 is 40\n"),
+            "t.txt:2: 'pen when' takes tests such as 'byte 1 = c0' or 'byte 1 & 40 = 40', apart by commas; not 'byte 1 is 40'");
+  EXPECT_EQ(error_of("[layout l]\npen when: byte 1 & 40 = 41\n"), "t.txt:2: 'pen when' tests 'byte 1 & 40 = 41', which no byte passes");
+  EXPECT_EQ(error_of("[layout l]\nsource: s\nlength: 8\nx: 2:16\ny: 4:16\nnot pen when: byte 9 = 00\n"),
+            "t.txt:1: the layout 'l' tests byte 9, past its length of 8 bytes");
+  EXPECT_EQ(error_of("[layout l]\nname: n\n"), "t.txt:2: 'name' is not a layout key (" + std::string(vendor_layout_keys) + ")");
+  EXPECT_EQ(error_of(g430 + "size mm: 10 by 20\n"),
+            "t.txt:6: size mm is WIDTH x HEIGHT in mm, each above 0 and under 10000, such as 152.4 x 95.25; not '10 by 20'");
 }
 
 }  // namespace

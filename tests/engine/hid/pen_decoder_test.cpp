@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "engine/hid/descriptor.hpp"
@@ -220,6 +223,67 @@ TEST_F(KnownTablets, HuionHs610InItsFullResolutionMode) {
   EXPECT_EQ(s.tilt_x, -42.0);
   EXPECT_EQ(s.tilt_y, -18.0);
   EXPECT_TRUE(s.in_range);
+}
+
+}  // namespace
+}  // namespace sks::hid
+
+namespace sks::hid {
+namespace {
+
+// Whether a corpus capture decodes right: no report skipped as faulty, no value past the range
+// it is read in (the sign of a lying maximum), and a pen wherever the capture's dumps are the
+// pen's (its "# dump: .../pen_*" sections). A capture holds no firmware string; `firmware` gives
+// the one a source names for the model.
+bool decodes_right(const std::filesystem::path& path, const DeviceTable& table, const std::string& firmware = {}) {
+  const Recording r = load_recording(path.string());
+  PenDecoder d(parse_descriptor(r.descriptor), {r.vendor, r.product, firmware}, table);
+  std::size_t pen_dump_reports = 0, faulty = 0, pens = 0;
+  for (const RecordedReport& report : r.reports) {
+    PenSample s;
+    const ReportStatus status = d.decode(report.bytes, report.time_us, s);
+    faulty += status == ReportStatus::too_short || status == ReportStatus::unknown_id;
+    pens += status == ReportStatus::pen;
+  }
+  std::ifstream in(path);
+  bool in_pen_dump = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("# dump: ")) in_pen_dump = line.find("/pen_") != std::string::npos || line.find("/hid-stylus") != std::string::npos;
+    pen_dump_reports += in_pen_dump && line.starts_with("E: ");
+  }
+  return faulty == 0 && d.range_faults().total() == 0 && (pen_dump_reports == 0 || pens > 0);
+}
+
+TEST(HidPenDecoder, TheShareOfCorpusCapturesThatDecodeRight) {
+  const auto files = test::hid_corpus_files();
+  if (files.empty()) GTEST_SKIP() << "no HID corpus at " << test::hid_corpus_dir().string();
+  const DeviceTable no_rows = DeviceTable::parse("", "none");
+  // Firmware strings as OpenTabletDriver's Huion/HS610.json and Huion/New 1060 Plus.json match them.
+  const std::map<std::string, std::string> firmware = {{"digimend_Huion_HS610_if0.hid", "HUION_T194_000000"},
+                                                       {"digimend_Huion_New_1060_Plus_if0.hid", "HUION_T174_000000"}};
+  std::size_t captures = 0, by_descriptor = 0, by_table = 0, by_table_and_firmware = 0;
+  std::vector<std::string> wrong;
+  for (const auto& file : files) {
+    if (load_recording(file.string()).reports.empty()) continue;
+    ++captures;
+    const std::string name = file.filename().string();
+    by_descriptor += decodes_right(file, no_rows);
+    by_table += decodes_right(file, shipped_device_table());
+    const auto named = firmware.find(name);
+    const bool right = decodes_right(file, shipped_device_table(), named == firmware.end() ? "" : named->second);
+    by_table_and_firmware += right;
+    if (!right) wrong.push_back(name);
+  }
+  std::printf("hid corpus: %zu captures with reports decode right: %zu by their descriptors alone, %zu with the device table, "
+              "%zu given the firmware strings a capture lacks\n",
+              captures, by_descriptor, by_table, by_table_and_firmware);
+  for (const std::string& name : wrong) std::printf("  not right: %s\n", name.c_str());
+  EXPECT_EQ(captures, 34u);
+  // Alone, the descriptors fail the XP-Pen G430's pressure and both Huion vendor-mode captures.
+  EXPECT_EQ(by_descriptor, 30u);
+  EXPECT_EQ(by_table, 31u);
+  // The Huion W58 sends pressure 2048 against its descriptor's 2047; no source states its range.
+  EXPECT_EQ(wrong, std::vector<std::string>{"digimend_Huion_W58_if1.hid"});
 }
 
 }  // namespace
