@@ -1,11 +1,9 @@
 # The tablet device table is data (assets/tablets/devices.txt), built into the program so that
 # reading a tablet needs no file beside it; the build is configured again when the table changes.
+# As bytes, not a string literal: the table is longer than the 64 KiB a literal may portably be.
 set(device_table_file ${CMAKE_SOURCE_DIR}/assets/tablets/devices.txt)
-file(READ ${device_table_file} SKETCHSTAGE_DEVICE_TABLE)
-string(FIND "${SKETCHSTAGE_DEVICE_TABLE}" ")device_table\"" device_table_delimiter)
-if(NOT device_table_delimiter EQUAL -1)
-  message(FATAL_ERROR "${device_table_file} may not hold the text )device_table\"")
-endif()
+file(READ ${device_table_file} device_table_hex HEX)
+string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," SKETCHSTAGE_DEVICE_TABLE_BYTES "${device_table_hex}")
 configure_file(hid/shipped_device_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/hid/shipped_device_table.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${device_table_file})
 

@@ -242,8 +242,9 @@ class TableReader {
 
   // A row may name a layout given further down the table.
   void resolve_layouts(std::vector<DeviceRow>& rows, const std::vector<VendorLayout>& layouts) const {
-    for (const auto& [index, name] : pending_layouts_) {
-      DeviceRow& row = rows[index];
+    for (const auto& pending : pending_layouts_) {
+      const std::string& name = pending.second;
+      DeviceRow& row = rows[pending.first];
       const auto found = std::find_if(layouts.begin(), layouts.end(), [&](const VendorLayout& l) { return l.name == name; });
       if (found == layouts.end()) {
         std::string known = "descriptor, uclogic v2";
