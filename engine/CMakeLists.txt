@@ -30,6 +30,7 @@ add_library(sketchstage_engine STATIC
   journal/journal_reader.cpp
   journal/journal_codec.cpp
   core/atomic_file.cpp
+  core/mapped_file.cpp
   core/content_hash.cpp
   core/portable_math.cpp
   core/civil_time.cpp

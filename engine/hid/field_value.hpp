@@ -3,7 +3,9 @@
 // sign-extended when the field's logical minimum is negative (as hid-core's snto32 does). Elements
 // wider than 32 bits (vendor blobs) are not values; they read as their low 32 bits.
 
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <span>
 
@@ -20,6 +22,14 @@ inline std::optional<std::uint32_t> read_bits(std::span<const std::uint8_t> byte
   std::uint64_t acc = 0;
   const std::size_t first = static_cast<std::size_t>(bit_offset / 8);
   const std::uint32_t shift = static_cast<std::uint32_t>(bit_offset % 8);
+  // Eight bytes at once where the report holds them (the shift and width fit in 40 bits).
+  if constexpr (std::endian::native == std::endian::little) {
+    if (first + 8 <= bytes.size()) {
+      std::memcpy(&acc, bytes.data() + first, 8);
+      acc >>= shift;
+      return static_cast<std::uint32_t>(width == 32 ? acc & 0xffffffffu : acc & ((1ull << width) - 1));
+    }
+  }
   const std::size_t last = static_cast<std::size_t>((bit_offset + width - 1) / 8);
   for (std::size_t i = last + 1; i-- > first;) acc = (acc << 8) | bytes[i];
   acc >>= shift;

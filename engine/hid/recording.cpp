@@ -17,6 +17,13 @@ namespace {
 constexpr std::size_t max_descriptor_bytes = 4096;
 constexpr std::size_t max_report_bytes = 16384;
 
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
 class LineReader {
  public:
   LineReader(std::string_view line, std::string_view source, std::size_t number)
@@ -48,17 +55,29 @@ class LineReader {
     return value;
   }
 
-  // `count` hex bytes, then nothing else on the line.
-  std::vector<std::uint8_t> bytes(std::uint64_t count) {
-    std::vector<std::uint8_t> out;
-    out.reserve(count);
+  // `count` hex bytes into `out`, then nothing else on the line.
+  void bytes(std::uint64_t count, std::vector<std::uint8_t>& out) {
+    out.resize(count);
+    std::size_t read = 0;
     while (!at_end()) {
-      if (out.size() == count) fail("more bytes than the stated length " + std::to_string(count));
-      out.push_back(static_cast<std::uint8_t>(number("a hex byte", 16, 0xff)));
+      if (read == count) fail("more bytes than the stated length " + std::to_string(count));
+      out[read++] = hex_pair();
     }
-    if (out.size() != count)
-      fail("the stated length is " + std::to_string(count) + " bytes but " + std::to_string(out.size()) + " follow");
-    return out;
+    if (read != count) fail("the stated length is " + std::to_string(count) + " bytes but " + std::to_string(read) + " follow");
+  }
+
+  // Two hex digits and a blank or the end (nearly every byte of a capture); anything else is
+  // read as a word, to be refused with its text.
+  std::uint8_t hex_pair() {
+    if (pos_ + 2 <= line_.size() && (pos_ + 2 == line_.size() || line_[pos_ + 2] == ' ' || line_[pos_ + 2] == '\t')) {
+      const int high = hex_digit(line_[pos_]);
+      const int low = hex_digit(line_[pos_ + 1]);
+      if (high >= 0 && low >= 0) {
+        pos_ += 2;
+        return static_cast<std::uint8_t>(high << 4 | low);
+      }
+    }
+    return static_cast<std::uint8_t>(number("a hex byte", 16, 0xff));
   }
 
   std::string_view rest() {
@@ -103,58 +122,78 @@ std::string_view next_line(std::string_view text, std::size_t& pos) {
 
 }  // namespace
 
-Recording parse_recording(std::string_view text, std::string_view source_name) {
-  Recording recording;
-  // A capture is nearly all reports: room for one a line, so that a long one is not copied as it grows.
-  recording.reports.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
-  bool have_descriptor = false;
-  std::size_t number = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::string_view line = next_line(text, pos);
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty() || line[0] == '#') continue;
-    LineReader reader(line, source_name, number);
-    if (line.size() < 2 || line[1] != ':') reader.fail("expected a line starting 'N:', 'I:', 'R:', 'E:' or '#'");
-    const char kind = line[0];
-    LineReader body(line.substr(2), source_name, number);
-    switch (kind) {
-      case 'N':
-        recording.name = std::string(body.rest());
-        break;
-      case 'I':
-        recording.bus = static_cast<std::uint16_t>(body.number("a hex bus number", 16, 0xffff));
-        recording.vendor = static_cast<std::uint16_t>(body.number("a hex vendor id", 16, 0xffff));
-        recording.product = static_cast<std::uint16_t>(body.number("a hex product id", 16, 0xffff));
-        if (!body.at_end()) body.fail("unexpected " + quote_word(body.rest()) + " after the product id");
-        break;
-      case 'R': {
-        if (have_descriptor) body.fail("a second report descriptor (one device per file)");
-        const std::uint64_t length = body.number("a descriptor length", 10, max_descriptor_bytes);
-        recording.descriptor = body.bytes(length);
-        recording.descriptor_line = number;
-        have_descriptor = true;
-        break;
-      }
-      case 'E': {
-        if (!have_descriptor) body.fail("a report before the report descriptor (R: line)");
-        RecordedReport report;
-        report.time_us = parse_time(body);
-        const std::uint64_t length = body.number("a report length", 10, max_report_bytes);
-        report.bytes = body.bytes(length);
-        report.line = number;
-        recording.reports.push_back(std::move(report));
-        break;
-      }
-      case 'P':
-      case 'D':
-        break;
-      default:
-        reader.fail("unknown line type " + quote_word(std::string(1, kind) + ":"));
-    }
+RecordingReader::RecordingReader(std::string_view text, std::string_view source_name) : text_(text), source_(source_name) {
+  while (pos_ < text_.size() && !pending_) pending_ = read_line(&first_);
+  if (!have_descriptor_) throw HidError(std::string(source_) + ": no report descriptor (R: line)");
+}
+
+bool RecordingReader::next(Report& report) {
+  if (pending_) {
+    pending_ = false;
+    report = first_;
+    return true;
   }
-  if (!have_descriptor) throw HidError(std::string(source_name) + ": no report descriptor (R: line)");
+  while (pos_ < text_.size())
+    if (read_line(&report)) return true;
+  return false;
+}
+
+// One line of the text; true when it was a report (E: line), then in `report`.
+bool RecordingReader::read_line(Report* report) {
+  std::string_view line = next_line(text_, pos_);
+  ++line_;
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  if (line.empty() || line[0] == '#') return false;
+  LineReader reader(line, source_, line_);
+  if (line.size() < 2 || line[1] != ':') reader.fail("expected a line starting 'N:', 'I:', 'R:', 'E:' or '#'");
+  const char kind = line[0];
+  LineReader body(line.substr(2), source_, line_);
+  switch (kind) {
+    case 'N':
+      header_.name = std::string(body.rest());
+      return false;
+    case 'I':
+      header_.bus = static_cast<std::uint16_t>(body.number("a hex bus number", 16, 0xffff));
+      header_.vendor = static_cast<std::uint16_t>(body.number("a hex vendor id", 16, 0xffff));
+      header_.product = static_cast<std::uint16_t>(body.number("a hex product id", 16, 0xffff));
+      if (!body.at_end()) body.fail("unexpected " + quote_word(body.rest()) + " after the product id");
+      return false;
+    case 'R': {
+      if (have_descriptor_) body.fail("a second report descriptor (one device per file)");
+      const std::uint64_t length = body.number("a descriptor length", 10, max_descriptor_bytes);
+      body.bytes(length, header_.descriptor);
+      header_.descriptor_line = line_;
+      have_descriptor_ = true;
+      return false;
+    }
+    case 'E': {
+      if (!have_descriptor_) body.fail("a report before the report descriptor (R: line)");
+      report->time_us = parse_time(body);
+      const std::uint64_t length = body.number("a report length", 10, max_report_bytes);
+      // The first report's bytes stay apart: the header is read past it before anyone asks.
+      std::vector<std::uint8_t>& into = report == &first_ ? first_bytes_ : bytes_;
+      body.bytes(length, into);
+      report->bytes = into;
+      report->line = line_;
+      return true;
+    }
+    case 'P':
+    case 'D':
+      return false;
+    default:
+      reader.fail("unknown line type " + quote_word(std::string(1, kind) + ":"));
+  }
+}
+
+Recording parse_recording(std::string_view text, std::string_view source_name) {
+  RecordingReader reader(text, source_name);
+  std::vector<RecordedReport> reports;
+  // A capture is nearly all reports: room for one a line, so that a long one is not copied as it grows.
+  reports.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  RecordingReader::Report report;
+  while (reader.next(report)) reports.push_back({report.time_us, {report.bytes.begin(), report.bytes.end()}, report.line});
+  Recording recording = reader.header();
+  recording.reports = std::move(reports);
   return recording;
 }
 

@@ -6,6 +6,7 @@
 // (P: physical path, D: device index) are accepted and skipped.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,40 @@ struct Recording {
   std::vector<std::uint8_t> descriptor;
   std::size_t descriptor_line = 0;  // the R: line, for messages; 0 when not read from a file
   std::vector<RecordedReport> reports;
+};
+
+// A capture read one report at a time, so that a large one is decoded without holding its reports:
+// the header (N:, I:, R:) is read as it opens, then next() gives each E: line's report in turn.
+// Faults are thrown as parse_recording throws them, when the line that holds them is reached.
+class RecordingReader {
+ public:
+  struct Report {
+    std::uint64_t time_us = 0;
+    std::span<const std::uint8_t> bytes;  // valid until the next call of next()
+    std::size_t line = 0;
+  };
+
+  RecordingReader(std::string_view text, std::string_view source_name);
+
+  // Name, ids and descriptor (no reports); N: and I: lines after the first report still count.
+  const Recording& header() const { return header_; }
+  // False once the text is read to its end.
+  bool next(Report& report);
+
+ private:
+  bool read_line(Report* report);
+
+  std::string_view text_;
+  std::string_view source_;
+  std::size_t pos_ = 0;
+  std::size_t line_ = 0;
+  bool have_descriptor_ = false;
+  Recording header_;
+  std::vector<std::uint8_t> bytes_;
+  std::vector<std::uint8_t> first_bytes_;
+  // The first E: line, read while looking for the end of the header.
+  bool pending_ = false;
+  Report first_;
 };
 
 // Throws HidError "SOURCE:LINE: what is wrong" for any malformed line, a missing R: line, a second

@@ -2,12 +2,15 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/mapped_file.hpp"
 #include "engine/hid/capture_track.hpp"
 #include "engine/hid/pen_decoder.hpp"
 #include "engine/hid/recording.hpp"
@@ -17,84 +20,108 @@ namespace sks::game {
 
 namespace {
 
-const char* boolean(bool b) { return b ? "true" : "false"; }
+// Lines are made in one block and printed when it is full: a capture of a million reports is held
+// up neither by a write per line nor by a growing string's checks for every field.
+class Output {
+ public:
+  Output() : buffer_(block + max_line) {}
+  ~Output() { flush(); }
+  Output(const Output&) = delete;
+  Output& operator=(const Output&) = delete;
 
-// Printed in large blocks: a capture of a million reports is not held up by a write per line.
-void flush(std::string& out) {
-  std::fwrite(out.data(), 1, out.size(), stdout);
-  out.clear();
-}
+  // A literal: its length known here, the copy inlined.
+  template <std::size_t N>
+  void put(const char (&text)[N]) {
+    std::memcpy(buffer_.data() + size_, text, N - 1);
+    size_ += N - 1;
+  }
+  void put(std::string_view text) {
+    std::memcpy(buffer_.data() + size_, text.data(), text.size());
+    size_ += text.size();
+  }
+  // Numbers as printf's %u and %.Nf write them (std::to_chars is exact as printf is), without a
+  // format string to interpret for every field of every line.
+  void put(std::uint64_t value) { size_ = static_cast<std::size_t>(std::to_chars(at(), end(), value).ptr - buffer_.data()); }
+  void put_fixed(double value, int decimals) {
+    const std::to_chars_result r = std::to_chars(at(), end(), value, std::chars_format::fixed, decimals);
+    if (r.ec == std::errc()) size_ = static_cast<std::size_t>(r.ptr - buffer_.data());
+  }
+  // Seconds with microsecond precision, as the capture stores them.
+  void put_seconds(std::uint64_t us) {
+    put(us / 1000000u);
+    char micros[7] = {'.', '0', '0', '0', '0', '0', '0'};
+    for (std::uint64_t rest = us % 1000000u, i = 6; i > 0; rest /= 10, --i) micros[i] = static_cast<char>('0' + rest % 10);
+    put(std::string_view(micros, 7));
+  }
+  // After each line: a line is far shorter than max_line, so the next always fits.
+  void end_line() {
+    if (size_ >= block) flush();
+  }
+  void flush() {
+    std::fwrite(buffer_.data(), 1, size_, stdout);
+    size_ = 0;
+  }
 
-// Numbers as printf's %u and %.Nf write them (std::to_chars is exact as printf is), without a
-// format string to interpret for every field of every line.
-void put(std::string& out, std::string_view text) { out.append(text); }
+ private:
+  static constexpr std::size_t block = 1 << 16;
+  static constexpr std::size_t max_line = 4096;
+  char* at() { return buffer_.data() + size_; }
+  char* end() { return buffer_.data() + buffer_.size(); }
 
-void put(std::string& out, std::uint64_t value) {
-  char digits[24];
-  out.append(digits, std::to_chars(digits, digits + sizeof digits, value).ptr);
-}
+  std::vector<char> buffer_;
+  std::size_t size_ = 0;
+};
 
-void put_fixed(std::string& out, double value, int decimals) {
-  char digits[64];
-  const std::to_chars_result r = std::to_chars(digits, digits + sizeof digits, value, std::chars_format::fixed, decimals);
-  out.append(digits, r.ec == std::errc() ? r.ptr : digits);
-}
 
-// Seconds with microsecond precision, as the capture stores them.
-void put_seconds(std::string& out, std::uint64_t us) {
-  put(out, us / 1000000u);
-  char micros[8] = {'.', '0', '0', '0', '0', '0', '0', '0'};
-  for (std::uint64_t rest = us % 1000000u, i = 6; i > 0; rest /= 10, --i) micros[i] = static_cast<char>('0' + rest % 10);
-  out.append(micros, 7);
-}
-
-void append_json(std::string& out, const hid::PenSample& s) {
-  put(out, "{\"t\":");
-  put_seconds(out, s.time_us);
-  put(out, ",\"pen\":true,\"report_id\":");
-  put(out, std::uint64_t{s.report_id});
-  put(out, ",\"x\":");
-  put_fixed(out, s.x, 6);
-  put(out, ",\"y\":");
-  put_fixed(out, s.y, 6);
-  put(out, ",\"pressure\":");
-  put_fixed(out, s.pressure, 6);
+void append_json(Output& out, const hid::PenSample& s) {
+  out.put("{\"t\":");
+  out.put_seconds(s.time_us);
+  out.put(",\"pen\":true,\"report_id\":");
+  out.put(std::uint64_t{s.report_id});
+  out.put(",\"x\":");
+  out.put_fixed(s.x, 6);
+  out.put(",\"y\":");
+  out.put_fixed(s.y, 6);
+  out.put(",\"pressure\":");
+  out.put_fixed(s.pressure, 6);
   for (const auto& [name, on] : {std::pair{",\"tip\":", s.tip}, std::pair{",\"barrel\":", s.barrel}, std::pair{",\"barrel2\":", s.barrel2},
                                  std::pair{",\"eraser\":", s.eraser}, std::pair{",\"in_range\":", s.in_range}}) {
-    put(out, name);
-    put(out, boolean(on));
+    out.put(name);
+    on ? out.put("true") : out.put("false");
   }
   if (s.has_tilt) {
-    put(out, ",\"tilt_x\":");
-    put_fixed(out, s.tilt_x, 2);
-    put(out, ",\"tilt_y\":");
-    put_fixed(out, s.tilt_y, 2);
+    out.put(",\"tilt_x\":");
+    out.put_fixed(s.tilt_x, 2);
+    out.put(",\"tilt_y\":");
+    out.put_fixed(s.tilt_y, 2);
   }
-  put(out, "}\n");
+  out.put("}\n");
+  out.end_line();
 }
 
-void append_text(std::string& out, const hid::PenSample& s) {
-  put_seconds(out, s.time_us);
-  put(out, " pen id ");
-  put(out, std::uint64_t{s.report_id});
-  put(out, " x ");
-  put_fixed(out, s.x, 6);
-  put(out, " y ");
-  put_fixed(out, s.y, 6);
-  put(out, " pressure ");
-  put_fixed(out, s.pressure, 6);
-  put(out, s.in_range ? " in-range" : " out");
-  if (s.tip) put(out, " tip");
-  if (s.barrel) put(out, " barrel");
-  if (s.barrel2) put(out, " barrel2");
-  if (s.eraser) put(out, " eraser");
+void append_text(Output& out, const hid::PenSample& s) {
+  out.put_seconds(s.time_us);
+  out.put(" pen id ");
+  out.put(std::uint64_t{s.report_id});
+  out.put(" x ");
+  out.put_fixed(s.x, 6);
+  out.put(" y ");
+  out.put_fixed(s.y, 6);
+  out.put(" pressure ");
+  out.put_fixed(s.pressure, 6);
+  out.put(s.in_range ? " in-range" : " out");
+  if (s.tip) out.put(" tip");
+  if (s.barrel) out.put(" barrel");
+  if (s.barrel2) out.put(" barrel2");
+  if (s.eraser) out.put(" eraser");
   if (s.has_tilt) {
-    put(out, " tilt ");
-    put_fixed(out, s.tilt_x, 2);
-    put(out, " ");
-    put_fixed(out, s.tilt_y, 2);
+    out.put(" tilt ");
+    out.put_fixed(s.tilt_x, 2);
+    out.put(" ");
+    out.put_fixed(s.tilt_y, 2);
   }
-  put(out, "\n");
+  out.put("\n");
+  out.end_line();
 }
 
 // Why a report gave no pen sample, in a word for --json: the decoder's reason (an empty report is short).
@@ -108,32 +135,34 @@ const char* skip_reason(hid::ReportStatus status) {
   return "pen";
 }
 
-void append_json_skip(std::string& out, const hid::RecordedReport& report, hid::ReportStatus status) {
-  put(out, "{\"t\":");
-  put_seconds(out, report.time_us);
-  put(out, ",\"pen\":false,\"why\":\"");
-  put(out, skip_reason(status));
-  put(out, "\",\"bytes\":");
-  put(out, std::uint64_t{report.bytes.size()});
+void append_json_skip(Output& out, const hid::RecordingReader::Report& report, hid::ReportStatus status) {
+  out.put("{\"t\":");
+  out.put_seconds(report.time_us);
+  out.put(",\"pen\":false,\"why\":\"");
+  out.put(skip_reason(status));
+  out.put("\",\"bytes\":");
+  out.put(std::uint64_t{report.bytes.size()});
   if (!report.bytes.empty()) {
-    put(out, ",\"report_id\":");
-    put(out, std::uint64_t{report.bytes[0]});
+    out.put(",\"report_id\":");
+    out.put(std::uint64_t{report.bytes[0]});
   }
-  put(out, "}\n");
+  out.put("}\n");
+  out.end_line();
 }
 
-void append_text_skip(std::string& out, const hid::RecordedReport& report, hid::ReportStatus status) {
-  put_seconds(out, report.time_us);
-  put(out, " ");
-  put(out, hid::to_string(status));
-  put(out, " (");
-  put(out, std::uint64_t{report.bytes.size()});
-  put(out, " bytes");
+void append_text_skip(Output& out, const hid::RecordingReader::Report& report, hid::ReportStatus status) {
+  out.put_seconds(report.time_us);
+  out.put(" ");
+  out.put(hid::to_string(status));
+  out.put(" (");
+  out.put(std::uint64_t{report.bytes.size()});
+  out.put(" bytes");
   if (!report.bytes.empty()) {
-    put(out, ", id ");
-    put(out, std::uint64_t{report.bytes[0]});
+    out.put(", id ");
+    out.put(std::uint64_t{report.bytes[0]});
   }
-  put(out, ")\n");
+  out.put(")\n");
+  out.end_line();
 }
 
 // How many reports of each kind a decode met.
@@ -183,23 +212,26 @@ hid::DeviceTable read_device_table(const std::string& path) {
 }  // namespace
 
 int run_hid_decode(const HidDecodeOptions& options) {
-  const hid::Recording recording = hid::load_recording(options.input_path);
+  // Read a report at a time: a capture of millions of reports is never held as reports.
+  const MappedFile file(options.input_path);
+  hid::RecordingReader reader(file.text(), options.input_path);
+  const hid::Recording& recording = reader.header();
   const hid::ReportLayout layout = hid::parse_recorded_descriptor(recording, options.input_path);
   std::optional<hid::DeviceTable> own_table;
   if (!options.device_table_path.empty()) own_table = read_device_table(options.device_table_path);
   const hid::DeviceTable& table = own_table ? *own_table : hid::shipped_device_table();
   hid::PenDecoder decoder(layout, {recording.vendor, recording.product, options.firmware}, table);
   ReportCounts counts;
-  std::string out;
-  for (const hid::RecordedReport& report : recording.reports) {
+  Output out;
+  hid::RecordingReader::Report report;
+  while (reader.next(report)) {
     hid::PenSample sample;
     const hid::ReportStatus status = decoder.decode(report.bytes, report.time_us, sample);
     counts.add(status);
     if (status == hid::ReportStatus::pen) options.json ? append_json(out, sample) : append_text(out, sample);
     else options.json ? append_json_skip(out, report, status) : append_text_skip(out, report, status);
-    if (out.size() > 1 << 16) flush(out);
   }
-  flush(out);
+  out.flush();
   std::fprintf(options.json ? stderr : stdout, "%s: %s; %s\n", options.input_path.c_str(), counts.summary().c_str(),
                device_text(decoder).c_str());
   return counts.faulty() > 0 ? hid_decode_skipped_reports : 0;

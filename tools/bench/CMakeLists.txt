@@ -14,8 +14,11 @@ add_executable(sketchstage_bench
   scene_render_bench.cpp
   layout_bench.cpp
   hid_bench.cpp
+  startup_bench.cpp
 )
 target_link_libraries(sketchstage_bench PRIVATE sketchstage_game benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(sketchstage_bench PRIVATE SKETCHSTAGE_PROGRAM_PATH="$<TARGET_FILE:sketchstage>")
+add_dependencies(sketchstage_bench sketchstage)
 
 # Frame times as a presenter sees them, on whichever GL: tools/bench/gpu_frames.sh runs it on a GPU.
 add_executable(sketchstage_frame_times frame_times.cpp)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -63,6 +64,34 @@ void expect_error_naming(const std::function<void()>& action, const std::string&
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find(name), std::string::npos) << error.what();
   }
+}
+
+bool open_image_io_mapped() {
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);)
+    if (line.find("libOpenImageIO") != std::string::npos) return true;
+  return false;
+}
+
+// OpenImageIO (and the 260 libraries it brings) is loaded with the first image, not at start:
+// commands that read no image start without it.
+TEST_F(ImageIo, OpenImageIoIsLoadedWithTheFirstImage) {
+  if (open_image_io_mapped()) GTEST_SKIP() << "an earlier case of this process read an image (ctest runs each case alone)";
+  const fs::path path = folder_ / "first.png";
+  write_png(path, 7, 5, gradient_rgba8(7, 5));
+  EXPECT_TRUE(open_image_io_mapped());
+  EXPECT_EQ(read_image_rgba8(path).width, 7);
+}
+
+TEST_F(ImageIo, ACodecThatDoesNotLoadIsPassedOverForTheNextPlace) {
+  if (open_image_io_mapped()) GTEST_SKIP() << "an earlier case of this process loaded the codec (ctest runs each case alone)";
+  ::setenv("SKETCHSTAGE_IMAGE_CODEC", (folder_ / "no_codec.so").c_str(), 1);
+  std::ofstream(folder_ / "no_codec.so") << "not a shared object";
+  const fs::path path = folder_ / "refused.png";
+  // The build's own module is found after the named one fails to load.
+  write_png(path, 7, 5, gradient_rgba8(7, 5));
+  ::unsetenv("SKETCHSTAGE_IMAGE_CODEC");
+  EXPECT_TRUE(fs::exists(path));
 }
 
 TEST_F(ImageIo, PngRoundTripsExactly) {

@@ -57,6 +57,40 @@ TEST(HidRecording, ErrorsNameTheFileTheLineAndTheFault) {
   EXPECT_EQ(error_of("R: 0\nE: -1.000000 0\n"), "t.hid:2: timestamp '-1.000000' is not SECONDS.MICROS");
 }
 
+// The reader hands out one report at a time, as parse_recording holds them all.
+TEST(HidRecordingReader, GivesTheReportsOneAtATime) {
+  const std::string text = "N: pen\nI: 3 256c 006e\nR: 2 05 0d\n# a dump\nE: 000000.000100 2 09 0A\nE: 000000.000200 1 ff\n";
+  RecordingReader reader(text, "t.hid");
+  EXPECT_EQ(reader.header().name, "pen");
+  EXPECT_EQ(reader.header().vendor, 0x256c);
+  EXPECT_EQ(reader.header().descriptor, (std::vector<std::uint8_t>{0x05, 0x0d}));
+  EXPECT_TRUE(reader.header().reports.empty());
+  RecordingReader::Report report;
+  ASSERT_TRUE(reader.next(report));
+  EXPECT_EQ(report.time_us, 100u);
+  EXPECT_EQ(std::vector<std::uint8_t>(report.bytes.begin(), report.bytes.end()), (std::vector<std::uint8_t>{0x09, 0x0a}));
+  EXPECT_EQ(report.line, 5u);
+  ASSERT_TRUE(reader.next(report));
+  EXPECT_EQ(report.time_us, 200u);
+  EXPECT_EQ(std::vector<std::uint8_t>(report.bytes.begin(), report.bytes.end()), std::vector<std::uint8_t>{0xff});
+  EXPECT_FALSE(reader.next(report));
+  EXPECT_FALSE(reader.next(report));
+}
+
+TEST(HidRecordingReader, AFaultIsThrownWhenItsLineIsReached) {
+  RecordingReader reader("R: 0\nE: 000000.000001 1 01\nE: 000000.000002 1 0g\n", "t.hid");
+  RecordingReader::Report report;
+  ASSERT_TRUE(reader.next(report));
+  EXPECT_EQ(report.bytes[0], 1);
+  try {
+    reader.next(report);
+    FAIL() << "the bad byte was not refused";
+  } catch (const HidError& e) {
+    EXPECT_STREQ(e.what(), "t.hid:3: '0g' is not a hex byte");
+  }
+  EXPECT_THROW(RecordingReader("N: no descriptor\n", "t.hid"), HidError);
+}
+
 TEST(HidRecording, BytesThatWouldCutAMessageAreShownAsHex) {
   using namespace std::string_literals;
   EXPECT_EQ(error_of("R: 1 0\0\n"s), "t.hid:1: '0\\x00' is not a hex byte") << "a NUL ends no message";
