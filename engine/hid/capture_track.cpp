@@ -28,7 +28,7 @@ ReportLayout parse_recorded_descriptor(const Recording& recording, const std::st
 input::InputTrack capture_track(const Recording& recording, const PenMappingSettings& settings, std::uint32_t tick_rate,
                                 const std::string& source, CaptureTrackSummary* summary) {
   const ReportLayout layout = parse_recorded_descriptor(recording, source);
-  PenDecoder decoder(layout, {recording.vendor, recording.product, {}});
+  PenDecoder decoder(layout, {recording.vendor, recording.product, {}, recording.descriptor.size()});
   if (!decoder.has_pen()) throw HidError(descriptor_place(recording, source) + ": no pen in the report descriptor");
   PenEventMapper mapper(settings, tablet_shape(decoder.pens()));
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "engine/core/quoted_text.hpp"
+#include "engine/hid/descriptor.hpp"
 #include "engine/hid/hid_error.hpp"
 
 namespace sks::hid {
@@ -12,10 +13,11 @@ namespace sks::hid {
 namespace {
 
 constexpr std::size_t max_mode_bytes = 64;
+constexpr std::int64_t max_descriptor_bytes = 4096;  // the kernel's HID_MAX_DESCRIPTOR_SIZE
 constexpr std::int64_t max_logical = (std::int64_t{1} << 31) - 1;
 constexpr const char* known_keys =
-    "name, source, why, firmware, firmware string, fixes, x max, y max, pressure max, size mm, mode switch, mode layout, "
-    "proximity timeout ms, invert bit, eraser bit";
+    "name, source, why, firmware, firmware string, descriptor length, descriptor, fixes, x max, y max, pressure max, size mm, "
+    "mode switch, mode layout, proximity timeout ms, invert bit, eraser bit";
 
 std::string_view trimmed(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -115,6 +117,8 @@ class TableReader {
     else if (key == "why") row_.why = value;
     else if (key == "firmware") row_.firmware_prefix = firmware_prefix(value);
     else if (key == "firmware string") row_.firmware_string = static_cast<std::uint8_t>(number(value, key, 1, 255));
+    else if (key == "descriptor length") row_.descriptor_length = static_cast<std::size_t>(number(value, key, 1, max_descriptor_bytes));
+    else if (key == "descriptor") replacement_descriptor(value);
     else if (key == "fixes") row_.fixes = fixes(value);
     else if (key == "x max") row_.x_max = number(value, key, 1, max_logical);
     else if (key == "y max") row_.y_max = number(value, key, 1, max_logical);
@@ -176,12 +180,27 @@ class TableReader {
       fail("mode switch: " + std::string(kind) + " takes 1 to " + std::to_string(max_mode_bytes) + " hex bytes, the report ID first");
     row_.mode_switch = kind == "feature" ? ModeSwitch::feature_report : ModeSwitch::output_report;
     row_.mode_bytes.clear();
-    for (std::size_t i = 1; i < w.size(); ++i) {
-      std::uint32_t byte = 0;
-      const auto [end, ec] = std::from_chars(w[i].data(), w[i].data() + w[i].size(), byte, 16);
-      if (w[i].size() != 2 || ec != std::errc() || end != w[i].data() + w[i].size()) fail("mode switch: " + quote_word(w[i]) + " is not a hex byte");
-      row_.mode_bytes.push_back(static_cast<std::uint8_t>(byte));
+    for (std::size_t i = 1; i < w.size(); ++i) row_.mode_bytes.push_back(hex_byte(w[i], "mode switch"));
+  }
+
+  // Hex bytes that parse as a report descriptor.
+  void replacement_descriptor(std::string_view value) {
+    const std::vector<std::string_view> w = words(value);
+    if (w.size() > static_cast<std::size_t>(max_descriptor_bytes)) fail("descriptor: more than " + std::to_string(max_descriptor_bytes) + " bytes");
+    row_.descriptor.clear();
+    for (const std::string_view b : w) row_.descriptor.push_back(hex_byte(b, "descriptor"));
+    try {
+      parse_descriptor(row_.descriptor);
+    } catch (const HidError& e) {
+      fail(std::string("descriptor: ") + e.what());
     }
+  }
+
+  std::uint8_t hex_byte(std::string_view text, const char* key) const {
+    std::uint32_t byte = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), byte, 16);
+    if (text.size() != 2 || ec != std::errc() || end != text.data() + text.size()) fail(std::string(key) + ": " + quote_word(text) + " is not a hex byte");
+    return static_cast<std::uint8_t>(byte);
   }
 
   // WIDTH x HEIGHT, as decimals.
@@ -230,11 +249,13 @@ class TableReader {
       fail_row("has a string descriptor mode switch without the mode layout it gives (uclogic v2 or a vendor layout)");
     if (row_.mode_layout == ModeLayout::vendor && (row_.x_max == 0 || row_.y_max == 0 || row_.pressure_max == 0))
       fail_row("has the vendor layout " + quote_word(layout_name_) + " without x max, y max and pressure max (no descriptor gives them)");
+    if (!row_.descriptor.empty() && row_.descriptor_length == 0)
+      fail_row("replaces the descriptor without descriptor length (the kernel replaces only a descriptor of the length it knows)");
     if (row_.firmware_prefix.empty() != (row_.firmware_string == 0))
       fail_row("has firmware and firmware string together or not at all (the prefix, and the string descriptor that holds it)");
     for (const DeviceRow& r : rows)
       if (r.vendor == row_.vendor && r.any_product == row_.any_product && r.product == row_.product &&
-          r.firmware_prefix == row_.firmware_prefix)
+          r.firmware_prefix == row_.firmware_prefix && r.descriptor_length == row_.descriptor_length)
         fail_row("matches the same devices as the row at line " + std::to_string(r.line));
     if (row_.mode_layout == ModeLayout::vendor) pending_layouts_.push_back({rows.size(), layout_name_});
     rows.push_back(std::move(row_));
@@ -280,6 +301,7 @@ std::string DeviceRow::match_text() const {
     text += id;
   }
   if (!firmware_prefix.empty()) text += " firmware " + firmware_prefix + "*";
+  if (descriptor_length != 0) text += " descriptor of " + std::to_string(descriptor_length) + " bytes";
   return text;
 }
 
@@ -289,14 +311,16 @@ DeviceTable DeviceTable::parse(std::string_view text, const std::string& name) {
   return table;
 }
 
-const DeviceRow* DeviceTable::find(std::uint16_t vendor, std::uint16_t product, std::string_view firmware) const {
+const DeviceRow* DeviceTable::find(std::uint16_t vendor, std::uint16_t product, std::string_view firmware,
+                                   std::size_t descriptor_length) const {
   const DeviceRow* best = nullptr;
   const auto more_specific = [](const DeviceRow& a, const DeviceRow& b) {
     if (a.any_product != b.any_product) return !a.any_product;
+    if ((a.descriptor_length != 0) != (b.descriptor_length != 0)) return a.descriptor_length != 0;
     return a.firmware_prefix.size() > b.firmware_prefix.size();
   };
   for (const DeviceRow& row : rows_)
-    if (row.matches(vendor, product, firmware) && (best == nullptr || more_specific(row, *best))) best = &row;
+    if (row.matches(vendor, product, firmware, descriptor_length) && (best == nullptr || more_specific(row, *best))) best = &row;
   return best;
 }
 

@@ -37,6 +37,12 @@ struct DeviceRow {
   std::uint16_t product = 0;
   bool any_product = false;
   std::string firmware_prefix;  // empty: any firmware
+  // The row is for an interface whose own report descriptor is this many bytes (0: any), as the
+  // kernel's drivers tell a tablet's interfaces and firmware apart.
+  std::size_t descriptor_length = 0;
+  // The descriptor to read instead of the device's own (empty: its own), as hid-uclogic and
+  // hid-kye replace a descriptor that misdescribes the pen or has none.
+  std::vector<std::uint8_t> descriptor;
   std::uint8_t firmware_string = 0;  // the string descriptor that holds the firmware (0: none needed)
   std::string name;             // the device or family, as its maker names it
   std::string source;           // where the facts came from
@@ -60,10 +66,11 @@ struct DeviceRow {
   bool eraser_is_barrel2 = false;
   std::size_t line = 0;                    // where the row starts in its table, for messages
 
-  bool matches(std::uint16_t v, std::uint16_t p, std::string_view firmware) const {
-    return vendor == v && (any_product || product == p) && firmware.starts_with(firmware_prefix);
+  bool matches(std::uint16_t v, std::uint16_t p, std::string_view firmware, std::size_t own_descriptor_length = 0) const {
+    return vendor == v && (any_product || product == p) && firmware.starts_with(firmware_prefix) &&
+           (descriptor_length == 0 || descriptor_length == own_descriptor_length);
   }
-  // "28bd:0075" or "256c:*", with " firmware HUION_*" where it needs one.
+  // "28bd:0075" or "256c:*", with " firmware HUION_*" or " descriptor of 234 bytes" where it needs one.
   std::string match_text() const;
 };
 
@@ -76,8 +83,9 @@ class DeviceTable {
 
   std::span<const DeviceRow> rows() const { return rows_; }
   std::span<const VendorLayout> layouts() const { return layouts_; }
-  // The most specific row that matches, or nullptr.
-  const DeviceRow* find(std::uint16_t vendor, std::uint16_t product, std::string_view firmware) const;
+  // The most specific row that matches, or nullptr: an exact product before any, a row for the
+  // descriptor's length before one for any, then the longest firmware prefix.
+  const DeviceRow* find(std::uint16_t vendor, std::uint16_t product, std::string_view firmware, std::size_t descriptor_length = 0) const;
   // The string descriptors that hold the firmware strings this device's rows look for, in order.
   std::vector<std::uint8_t> firmware_strings(std::uint16_t vendor, std::uint16_t product) const;
 

@@ -75,8 +75,13 @@ const char* to_string(ReportStatus status) {
 }
 
 PenDecoder::PenDecoder(const ReportLayout& layout, const DeviceIdentity& device, const DeviceTable& table)
-    : pens_(find_pens(layout)), row_(table.find(device.vendor, device.product, device.firmware)) {
-  if (row_ != nullptr) use_mode_layout(layout, table, device.switched);
+    : row_(table.find(device.vendor, device.product, device.firmware, device.descriptor_length)) {
+  // A row's replacement descriptor is read instead of the device's own, which is not read at all.
+  const std::optional<ReportLayout> replaced =
+      row_ != nullptr && !row_->descriptor.empty() ? std::optional<ReportLayout>(parse_descriptor(row_->descriptor)) : std::nullopt;
+  const ReportLayout& read_layout = replaced ? *replaced : layout;
+  pens_ = find_pens(read_layout);
+  if (row_ != nullptr) use_mode_layout(read_layout, table, device.switched);
   uclogic_v2_ = is_uclogic_v2_layout(pens_);
   if (row_ != nullptr && row_->proximity_timeout_us != 0) timeout_us_ = row_->proximity_timeout_us;
 }

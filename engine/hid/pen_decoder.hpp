@@ -23,6 +23,9 @@ struct DeviceIdentity {
   std::uint16_t vendor = 0;
   std::uint16_t product = 0;
   std::string firmware;  // empty when unknown (a capture file)
+  // Bytes of the device's own report descriptor (0: unknown): rows that replace a descriptor of
+  // that length match on it.
+  std::size_t descriptor_length = 0;
   // The host sent the row's mode switch and the device took it: the row's mode layout holds even
   // where the descriptor describes a pen of its own.
   bool switched = false;

@@ -13,7 +13,9 @@ add_library(sketchstage_platform STATIC
 # Xlib for the server's event times (x11_event_times.cpp), which GLFW does not pass on.
 target_link_libraries(sketchstage_platform
   PUBLIC sketchstage_gfx sketchstage_engine
-  PRIVATE glfw PkgConfig::OSMESA PkgConfig::EGL X11::X11 ${CMAKE_DL_LIBS})
+  PRIVATE glfw PkgConfig::EGL X11::X11 ${CMAKE_DL_LIBS})
+# OSMesa's header only: the library is opened with the first headless context (headless_osmesa.cpp).
+target_include_directories(sketchstage_platform PRIVATE ${OSMESA_INCLUDE_DIRS})
 
 # HID devices through hidapi's hidraw back end: enumeration, hot-plug rescans, non-blocking
 # reads, and what sysfs adds (report descriptors). Parsing stays in engine/hid, which knows no hidapi.

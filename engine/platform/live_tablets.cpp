@@ -61,7 +61,7 @@ void LiveTablets::add(const HidDeviceInfo& device) {
     // Only a device whose descriptor has a pen is opened: keyboards and pads are left alone.
     OpenedDevice opened = opener_(device, clock_);
     if (!opened.name.empty()) name = opened.name;
-    hid::DeviceIdentity identity{device.vendor, device.product, read_firmware(opened, device, name)};
+    hid::DeviceIdentity identity{device.vendor, device.product, read_firmware(opened, device, name), opened.descriptor.size()};
     const hid::ReportLayout layout = hid::parse_descriptor(opened.descriptor);
     hid::PenDecoder decoder(layout, identity);
     // A tablet switched by reading a string sends what that string's parameters describe (UC-Logic

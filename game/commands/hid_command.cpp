@@ -220,7 +220,7 @@ int run_hid_decode(const HidDecodeOptions& options) {
   std::optional<hid::DeviceTable> own_table;
   if (!options.device_table_path.empty()) own_table = read_device_table(options.device_table_path);
   const hid::DeviceTable& table = own_table ? *own_table : hid::shipped_device_table();
-  hid::PenDecoder decoder(layout, {recording.vendor, recording.product, options.firmware}, table);
+  hid::PenDecoder decoder(layout, {recording.vendor, recording.product, options.firmware, recording.descriptor.size()}, table);
   ReportCounts counts;
   Output out;
   hid::RecordingReader::Report report;

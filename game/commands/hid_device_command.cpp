@@ -45,8 +45,8 @@ std::string pen_status(const HidDeviceInfo& d) {
   const auto n = platform::hidraw_number(d.path);
   if (!n) return "descriptor unknown (not a hidraw node)";
   try {
-    const hid::PenDecoder decoder(hid::parse_descriptor(platform::read_report_descriptor(platform::default_sysfs_root, *n)),
-                                  {d.vendor, d.product, {}});
+    const std::vector<std::uint8_t> descriptor = platform::read_report_descriptor(platform::default_sysfs_root, *n);
+    const hid::PenDecoder decoder(hid::parse_descriptor(descriptor), {d.vendor, d.product, {}, descriptor.size()});
     if (!decoder.has_pen()) return "no pen";
     std::string status = decoder.uclogic_v2() ? "pen (UC-Logic v2 mode)" : "pen";
     // The row that fixes this device, and why it is needed: a tablet that misbehaves without one says so here.
@@ -140,7 +140,7 @@ int run_hid_capture(const HidCaptureOptions& options) {
 
   std::size_t pen = 0;
   try {
-    hid::PenDecoder decoder(hid::parse_descriptor(recording.descriptor), {recording.vendor, recording.product, {}});
+    hid::PenDecoder decoder(hid::parse_descriptor(recording.descriptor), {recording.vendor, recording.product, {}, recording.descriptor.size()});
     hid::PenSample sample;
     for (const hid::RecordedReport& r : recording.reports)
       if (decoder.decode(r.bytes, r.time_us, sample) == hid::ReportStatus::pen) ++pen;

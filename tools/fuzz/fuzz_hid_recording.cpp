@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const Recording recording = parse_recording(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.hid");
     if (parse_recording(format_recording(recording), "again.hid").reports.size() != recording.reports.size()) __builtin_trap();
-    PenDecoder decoder(parse_descriptor(recording.descriptor), {recording.vendor, recording.product, {}});
+    PenDecoder decoder(parse_descriptor(recording.descriptor), {recording.vendor, recording.product, {}, recording.descriptor.size()});
     for (const RecordedReport& report : recording.reports) {
       decoder.expire(report.time_us);
       PenSample s;

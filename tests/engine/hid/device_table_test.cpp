@@ -109,8 +109,8 @@ TEST(DeviceTable, ABadRowIsNamedWithItsLine) {
   EXPECT_EQ(error_of("[28bd-0075]\n"), "t.txt:1: expected [VENDOR:PRODUCT], not '[28bd-0075]'");
   EXPECT_EQ(error_of("[28bd:0075\n"), "t.txt:1: a row starts with [VENDOR:PRODUCT], such as [28bd:0075] or [256c:*], a layout with [layout NAME]; not '[28bd:0075'");
   EXPECT_EQ(error_of(g430 + "presure max: 3\n"),
-            "t.txt:6: unknown key 'presure max' (name, source, why, firmware, firmware string, fixes, x max, y max, pressure max, "
-            "size mm, mode switch, mode layout, proximity timeout ms, invert bit, eraser bit)");
+            "t.txt:6: unknown key 'presure max' (name, source, why, firmware, firmware string, descriptor length, descriptor, fixes, "
+            "x max, y max, pressure max, size mm, mode switch, mode layout, proximity timeout ms, invert bit, eraser bit)");
   EXPECT_EQ(error_of(g430 + "pressure max: 4\n"), "t.txt:6: 'pressure max' is given twice in this row");
   EXPECT_EQ(error_of("[28bd:0075]\nname: n\nsource: s\nwhy: w\nx max: 0\n"),
             "t.txt:5: 'x max' is '0'; it takes a whole number from 1 to 2147483647");
@@ -144,6 +144,35 @@ TEST(DeviceTable, ABadRowIsNamedWithItsLine) {
 const std::string pen_layout =
     "[layout pad8]\nsource: s\nreport id: 08\nlength: 8\nnot pen when: byte 1 & 40 = 40\nx: 2:16\ny: 4:16\npressure: 6:16\n";
 const std::string pad8_row = "[256c:0099]\nname: n\nsource: s\nwhy: w\nmode layout: pad8\nx max: 100\ny max: 50\npressure max: 1023\n";
+
+// A replacement descriptor, as hid-uclogic gives one: for an interface whose own descriptor has
+// the length the row names, and only for it.
+TEST(DeviceTable, ARowReplacesADescriptorOfTheLengthItNames) {
+  const DeviceTable table = DeviceTable::parse(
+      "[5543:0042]\nname: any PF1209\nsource: s\nwhy: w\n"
+      "[5543:0042]\ndescriptor length: 234\nname: PF1209\nsource: s\nwhy: w\n"
+      "descriptor: 05 0d 09 02 a1 01 85 07 09 20 a1 00 09 42 15 00 25 01 75 01 95 01 81 02 c0 c0\n",
+      "t.txt");
+  const DeviceRow* own = table.find(0x5543, 0x0042, "", 234);
+  ASSERT_NE(own, nullptr);
+  EXPECT_EQ(own->name, "PF1209");
+  EXPECT_EQ(own->descriptor.size(), 26u);
+  EXPECT_EQ(own->match_text(), "5543:0042 descriptor of 234 bytes");
+  EXPECT_EQ(table.find(0x5543, 0x0042, "", 233)->name, "any PF1209");
+  EXPECT_EQ(table.find(0x5543, 0x0042, "")->name, "any PF1209") << "a descriptor of unknown length is not replaced";
+}
+
+TEST(DeviceTable, ABadReplacementDescriptorIsNamedWithItsLine) {
+  const std::string row = "[5543:0042]\nname: n\nsource: s\nwhy: w\ndescriptor length: 234\n";
+  EXPECT_EQ(error_of(row + "descriptor: 05 0d 0\n"), "t.txt:6: descriptor: '0' is not a hex byte");
+  EXPECT_EQ(error_of(row + "descriptor: c0\n"), "t.txt:6: descriptor: descriptor byte 0: End Collection without a Collection");
+  EXPECT_EQ(error_of("[5543:0042]\nname: n\nsource: s\nwhy: w\ndescriptor: 05 0d\n"),
+            "t.txt:1: the row 5543:0042 replaces the descriptor without descriptor length (the kernel replaces only a descriptor of the "
+            "length it knows)");
+  EXPECT_EQ(error_of(row + "descriptor length: 2\n"), "t.txt:6: 'descriptor length' is given twice in this row");
+  EXPECT_EQ(error_of("[5543:0042]\nname: n\nsource: s\nwhy: w\ndescriptor length: 5000\n"),
+            "t.txt:5: 'descriptor length' is '5000'; it takes a whole number from 1 to 4096");
+}
 
 TEST(DeviceTable, ARowNamesAVendorLayoutGivenAnywhereInTheTable) {
   const DeviceTable table = DeviceTable::parse(pad8_row + "size mm: 152.4 x 95.25\n" + pen_layout, "t.txt");

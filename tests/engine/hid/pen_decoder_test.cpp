@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/hid/descriptor.hpp"
@@ -284,6 +285,57 @@ TEST(HidPenDecoder, TheShareOfCorpusCapturesThatDecodeRight) {
   EXPECT_EQ(by_table, 31u);
   // The Huion W58 sends pressure 2048 against its descriptor's 2047; no source states its range.
   EXPECT_EQ(wrong, std::vector<std::string>{"digimend_Huion_W58_if1.hid"});
+}
+
+}  // namespace
+}  // namespace sks::hid
+
+namespace sks::hid {
+namespace {
+
+// The UC-Logic tablets whose own descriptors the kernel's hid-uclogic replaces (DIGImend's dumps
+// hold those originals): each is read by the kernel's descriptor, its whole capture decodes, and
+// the pen's area gets the physical size that descriptor gives.
+TEST(HidPenDecoder, TheKernelsReplacementDescriptorsReadTheUcLogicCaptures) {
+  if (!std::filesystem::is_directory(test::hid_corpus_dir())) GTEST_SKIP() << "no HID corpus at " << test::hid_corpus_dir().string();
+  const DeviceTable no_rows = DeviceTable::parse("", "none");
+  for (const char* name : {"digimend_UC-Logic_PF1209_if0.hid", "digimend_UC-Logic_WP8060U_if0.hid", "digimend_UC-Logic_WP1062_if0.hid",
+                           "digimend_UC-Logic_TWHL850_if0.hid", "digimend_UC-Logic_TWHA60_v1_if0.hid"}) {
+    SCOPED_TRACE(name);
+    const Recording r = load_recording((test::hid_corpus_dir() / name).string());
+    const DeviceIdentity device{r.vendor, r.product, {}, r.descriptor.size()};
+    PenDecoder by_kernel(parse_descriptor(r.descriptor), device);
+    const PenDecoder as_is(parse_descriptor(r.descriptor), device, no_rows);
+    ASSERT_NE(by_kernel.row(), nullptr);
+    EXPECT_FALSE(by_kernel.row()->descriptor.empty());
+    EXPECT_EQ(by_kernel.row()->descriptor_length, r.descriptor.size());
+    ASSERT_TRUE(by_kernel.has_pen());
+    std::printf("%s: X %.1f mm, Y %.1f mm by the kernel's descriptor; %.1f and %.1f by its own\n", name,
+                by_kernel.pens().reports[0].x.length_mm, by_kernel.pens().reports[0].y.length_mm, as_is.pens().reports[0].x.length_mm,
+                as_is.pens().reports[0].y.length_mm);
+    std::size_t pens = 0;
+    for (const RecordedReport& report : r.reports) {
+      PenSample s;
+      const ReportStatus status = by_kernel.decode(report.bytes, report.time_us, s);
+      ASSERT_TRUE(status == ReportStatus::pen || status == ReportStatus::not_pen) << "line " << report.line;
+      pens += status == ReportStatus::pen;
+    }
+    EXPECT_GT(pens, 0u);
+    EXPECT_EQ(by_kernel.range_faults().total(), 0u);
+    EXPECT_GT(by_kernel.pens().reports[0].x.length_mm, 0.0);
+  }
+  // Where the fix shows: the PF1209 (12 x 9 inches) and WP8060U (8 x 6) say no size of their own,
+  // so their area's proportions were guessed from the logical ranges.
+  const auto size_of = [&](const char* name, const DeviceTable& table) {
+    const Recording r = load_recording((test::hid_corpus_dir() / name).string());
+    const PenDecoder d(parse_descriptor(r.descriptor), {r.vendor, r.product, {}, r.descriptor.size()}, table);
+    return std::pair{d.pens().reports[0].x.length_mm, d.pens().reports[0].y.length_mm};
+  };
+  EXPECT_EQ(size_of("digimend_UC-Logic_PF1209_if0.hid", no_rows), (std::pair{0.0, 0.0}));
+  EXPECT_NEAR(size_of("digimend_UC-Logic_PF1209_if0.hid", shipped_device_table()).first, 304.8, 1e-9);
+  EXPECT_NEAR(size_of("digimend_UC-Logic_PF1209_if0.hid", shipped_device_table()).second, 228.6, 1e-9);
+  EXPECT_EQ(size_of("digimend_UC-Logic_WP8060U_if0.hid", no_rows), (std::pair{0.0, 0.0}));
+  EXPECT_NEAR(size_of("digimend_UC-Logic_WP8060U_if0.hid", shipped_device_table()).first, 203.2, 1e-9);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -24,6 +25,25 @@ void expect_pixel(const gfx::Rgba8Image& image, int x, int y, std::uint8_t r, st
   EXPECT_EQ(p[1], g) << "at " << x << "," << y;
   EXPECT_EQ(p[2], b) << "at " << x << "," << y;
   EXPECT_EQ(p[3], a) << "at " << x << "," << y;
+}
+
+bool mapped(const std::string& library) {
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);)
+    if (line.find(library) != std::string::npos) return true;
+  return false;
+}
+
+// OSMesa (and LLVM behind it) is opened with the first headless context, not at start.
+TEST(HeadlessContext, OsmesaIsLoadedWithTheFirstContext) {
+  if (mapped("libOSMesa")) GTEST_SKIP() << "an earlier case of this process made a context (ctest runs each case alone)";
+  HeadlessOptions options;
+  options.width = 16;
+  options.height = 16;
+  options.gl = HeadlessGl::osmesa;
+  HeadlessContext context(options);
+  EXPECT_TRUE(mapped("libOSMesa"));
+  EXPECT_NE(context.description().find("OSMesa"), std::string::npos) << context.description();
 }
 
 TEST(HeadlessContext, GivesAnOpenGl33CoreContext) {
