@@ -216,6 +216,23 @@ def fixup_rows(root, commit, file_name):
     return rows
 
 
+def driven_devices(root, commit):
+    """Every tablet in hid-uclogic's device table, as rows that only name it: hid-uclogic probes
+    them (their parameters from string descriptors), which the rows with a fix already say."""
+    ids = c_defines((root / "hid-ids.h").read_text())
+    text = (root / "hid-uclogic-core.c").read_text()
+    rows = []
+    for vendor, product in re.findall(r"HID_USB_DEVICE\(\s*(\w+),\s*(\w+)\s*\)", text):
+        if vendor in ids and product in ids:
+            rows.append({
+                "id": (ids[vendor], ids[product], ""),
+                "name": device_name(product),
+                "source": f"DIGImend digimend-kernel-drivers {commit} hid-uclogic-core.c (uclogic_devices: {product})",
+                "why": "the kernel's hid-uclogic drives it; no fix of its own is known, so its descriptor is read as it is",
+            })
+    return rows
+
+
 def kernel_rows(root, commit):
     rows = uclogic_rows(root, commit)
     for name in ("hid-kye.c", "hid-viewsonic.c", "hid-polostar.c"):
@@ -301,8 +318,17 @@ def main():
             elif row["name"] not in first["name"] and len(first["name"]) < 120:
                 first["name"] += f", {row['name']}"
 
+    # hid-uclogic's own devices that no row names yet get a row that names them.
+    named = {(v, p) for (v, p, _) in rows} | {(v, p) for (v, p, _) in covered} | {r["id"][:2] for r in kernel}
+    for row in driven_devices(pathlib.Path(args.kernel[0]), args.kernel[1]):
+        vendor, product, _ = row["id"]
+        if (vendor, product) not in named and (vendor, -1) not in named:
+            named.add((vendor, product))
+            kernel.append(row)
     switched = sum(1 for r in rows.values() if "mode layout" in r)
-    out = [hand, "\n", f"{MARKER}: the kernel's drivers at {args.kernel[1]} ({len(kernel)} replacement descriptors), "
+    fixes = sum(1 for r in kernel if "descriptor" in r)
+    out = [hand, "\n", f"{MARKER}: the kernel's drivers at {args.kernel[1]} ({fixes} replacement descriptors, "
+           f"{len(kernel) - fixes} more hid-uclogic devices that no other row names), "
            f"OpenTabletDriver at {otd_commit} ({len(configs)} configurations, {len(rows)} rows, {switched} with a mode "
            f"switch and layout); do not edit below: run the tool again.\n"]
     for row in sorted(kernel, key=lambda r: r["id"]):
@@ -310,7 +336,8 @@ def main():
     for key in sorted(rows):
         out.append("\n" + row_text(rows[key]))
     args.table.write_text("".join(out), encoding="utf-8")
-    print(f"import_tablets: {len(kernel)} replacement descriptors; {len(configs)} configurations -> {len(rows)} rows "
+    print(f"import_tablets: {fixes} replacement descriptors, {len(kernel) - fixes} hid-uclogic devices named; "
+          f"{len(configs)} configurations -> {len(rows)} rows "
           f"({switched} switched, {merged} merged, {len(skipped)} identifiers skipped)")
     for problem in skipped:
         print("  skipped:", problem)

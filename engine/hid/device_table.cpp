@@ -7,6 +7,7 @@
 #include "engine/core/quoted_text.hpp"
 #include "engine/hid/descriptor.hpp"
 #include "engine/hid/hid_error.hpp"
+#include "engine/hid/table_text.hpp"
 
 namespace sks::hid {
 
@@ -19,21 +20,8 @@ constexpr const char* known_keys =
     "name, source, why, firmware, firmware string, descriptor length, descriptor, fixes, x max, y max, pressure max, size mm, "
     "mode switch, mode layout, proximity timeout ms, invert bit, eraser bit";
 
-std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> words(std::string_view s) {
-  std::vector<std::string_view> out;
-  while (!(s = trimmed(s)).empty()) {
-    const std::size_t end = std::min(s.find_first_of(" \t"), s.size());
-    out.push_back(s.substr(0, end));
-    s.remove_prefix(end);
-  }
-  return out;
-}
+using table_text::trimmed;
+using table_text::words;
 
 class TableReader {
  public:
@@ -197,10 +185,9 @@ class TableReader {
   }
 
   std::uint8_t hex_byte(std::string_view text, const char* key) const {
-    std::uint32_t byte = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), byte, 16);
-    if (text.size() != 2 || ec != std::errc() || end != text.data() + text.size()) fail(std::string(key) + ": " + quote_word(text) + " is not a hex byte");
-    return static_cast<std::uint8_t>(byte);
+    const std::optional<std::uint8_t> byte = table_text::hex_byte(text);
+    if (!byte) fail(std::string(key) + ": " + quote_word(text) + " is not a hex byte");
+    return *byte;
   }
 
   // WIDTH x HEIGHT, as decimals.

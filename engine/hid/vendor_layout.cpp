@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "engine/core/quoted_text.hpp"
+#include "engine/hid/table_text.hpp"
 
 namespace sks::hid {
 
@@ -11,21 +12,8 @@ namespace {
 
 constexpr std::uint32_t max_report_bytes = 64;
 
-std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> split(std::string_view s, char separator) {
-  std::vector<std::string_view> out;
-  for (;;) {
-    const std::size_t end = std::min(s.find(separator), s.size());
-    if (const std::string_view part = trimmed(s.substr(0, end)); !part.empty()) out.push_back(part);
-    if (end == s.size()) return out;
-    s.remove_prefix(end + 1);
-  }
-}
+using table_text::parts;
+using table_text::words;
 
 bool whole(std::string_view text, std::uint32_t& out, int base = 10) {
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out, base);
@@ -33,10 +21,9 @@ bool whole(std::string_view text, std::uint32_t& out, int base = 10) {
 }
 
 bool hex_byte(std::string_view text, std::uint8_t& out) {
-  std::uint32_t v = 0;
-  if (text.size() != 2 || !whole(text, v, 16)) return false;
-  out = static_cast<std::uint8_t>(v);
-  return true;
+  const std::optional<std::uint8_t> byte = table_text::hex_byte(text);
+  if (byte) out = *byte;
+  return byte.has_value();
 }
 
 // BYTE:BITS, the piece's first bit being bit 0 of that byte.
@@ -54,7 +41,7 @@ std::string value(std::string_view text, PenValue& v) {
                            quote_word(text);
   v = PenValue{};
   int pieces = 0;
-  for (const std::string_view w : split(text, ' ')) {
+  for (const std::string_view w : words(text)) {
     if (w == "signed") v.is_signed = true;
     else if (w == "negated") v.negated = true;
     else if (pieces == 0 && piece(w, v.bit_offset, v.bit_size)) ++pieces;
@@ -82,8 +69,8 @@ std::string bit(std::string_view text, PenValue& v) {
 // `byte N = XX` or `byte N & MM = XX`, several apart by commas.
 std::string tests(std::string_view text, std::vector<ByteTest>& out) {
   out.clear();
-  for (const std::string_view t : split(text, ',')) {
-    const std::vector<std::string_view> w = split(t, ' ');
+  for (const std::string_view t : parts(text, ',')) {
+    const std::vector<std::string_view> w = words(t);
     ByteTest test;
     const bool masked = w.size() == 6 && w[2] == "&" && hex_byte(w[3], test.mask);
     const bool plain = w.size() == 4;
