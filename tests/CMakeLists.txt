@@ -37,3 +37,6 @@ add_subdirectory(engine)
 add_subdirectory(systems)
 add_subdirectory(game)
 add_subdirectory(tools)
+
+# The house rules, checked on the source tree (tests/house_rules_test.cpp).
+sketchstage_test(house_rules_tests SOURCES house_rules_test.cpp LIBS sketchstage_flags)

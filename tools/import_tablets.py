@@ -150,7 +150,8 @@ def c_defines(text):
 def device_name(macro):
     """USB_DEVICE_ID_UCLOGIC_TABLET_PF1209 -> UC-Logic tablet PF1209 (the macro is all the name the driver gives)."""
     words = macro.replace("USB_DEVICE_ID_", "").split("_")
-    makers = {"UCLOGIC": "UC-Logic", "KYE": "KYE (Genius)", "VIEWSONIC": "ViewSonic", "SIGNOTEC": "Signotec", "POLOSTAR": "Polostar"}
+    makers = {"UCLOGIC": "UC-Logic", "KYE": "KYE (Genius)", "VIEWSONIC": "ViewSonic", "SIGNOTEC": "Signotec", "POLOSTAR": "Polostar",
+              "UGEE": "UGEE", "UGTIZER": "Ugtizer", "TRUST": "Trust", "HUION": "Huion", "XPPEN": "XP-Pen", "PARBLO": "Parblo"}
     return " ".join(makers.get(w, w if any(c.isdigit() for c in w) else w.lower()) for w in words)
 
 
