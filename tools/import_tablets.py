@@ -40,7 +40,7 @@ REGEX_META = set(".^$*+?()[]{}|\\")
 def firmware_prefixes(pattern):
     """The literal starts a firmware regex allows: 'HUION_T(194|227)_\\d{6}$' gives HUION_T194_ and
     HUION_T227_. None when the pattern is not a literal start (with at most one group of literal
-    alternatives)."""
+    alternatives) running up to a character class or the end."""
     pattern = pattern.lstrip("^")
     heads = [""]
     i = 0
@@ -61,6 +61,11 @@ def firmware_prefixes(pattern):
             break
         heads = [h + c for h in heads]
         i += 1
+    # The literal start must run up to a class of characters (\d{6}), a byte the table cannot
+    # hold, or the end: after a wildcard (.+) or a set the model is not told apart, and a row
+    # with its maxima would apply to other models that share the start.
+    if i < len(pattern) and pattern[i] not in "\\$" and " " <= pattern[i] <= "~":
+        return None
     heads = [h for h in heads if h]
     return heads or None
 

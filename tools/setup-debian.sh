@@ -8,7 +8,7 @@ packages=(
   libglfw3-dev libx11-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools libhidapi-dev libosmesa6-dev libegl-dev mesa-common-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libxxhash-dev
-  xvfb xauth xdotool
+  xvfb xauth xdotool python3
 )
 
 missing=()

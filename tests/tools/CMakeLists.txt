@@ -17,7 +17,8 @@ set(fuzz_inputs_journal ${fuzz_dir}/corpus/journal ${CMAKE_SOURCE_DIR}/tests/eng
 set(fuzz_inputs_contour_document ${fuzz_dir}/corpus/contour_document)
 set(fuzz_inputs_gesture_set ${CMAKE_SOURCE_DIR}/assets/gestures)
 set(fuzz_inputs_scene ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf)
-foreach(kind script journal contour_document gesture_set scene)
+set(fuzz_inputs_device_table ${CMAKE_SOURCE_DIR}/assets/tablets)
+foreach(kind script journal contour_document gesture_set scene device_table)
   add_executable(fuzz_${kind}_regression ${fuzz_dir}/fuzz_${kind}.cpp fuzz_replay_main.cpp)
   target_link_libraries(fuzz_${kind}_regression PRIVATE sketchstage_session sketchstage_scene)
   add_test(NAME fuzz_regression_${kind} COMMAND fuzz_${kind}_regression ${fuzz_inputs_${kind}})
@@ -29,3 +30,11 @@ add_test(NAME cli_render_by_egl COMMAND sketchstage render ${CMAKE_SOURCE_DIR}/a
 # Where EGL has no device the render says so and fails; where it has one (Mesa's software device
 # counts), it draws.
 set_tests_properties(cli_render_by_egl PROPERTIES PASS_REGULAR_EXPRESSION "rendered 64x36 .* by EGL device|headless OpenGL context \\\\(EGL\\\\)")
+
+# The device table's importer on made-up checkouts of its sources (tools/import_tablets.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME import_tablets COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/import_tablets_test.py)
+else()
+  message(STATUS "python3 not found: the import_tablets test is left out")
+endif()
