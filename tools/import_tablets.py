@@ -160,6 +160,18 @@ def device_name(macro):
     return " ".join(makers.get(w, w if any(c.isdigit() for c in w) else w.lower()) for w in words)
 
 
+def replacement_row(ids, product_macro, size, fixed, source, driver):
+    """A row that reads `fixed` instead of the device's own descriptor of `size` bytes."""
+    return {
+        "id": (ids[0], ids[1], f"={size}"),
+        "descriptor length": size,
+        "name": device_name(product_macro),
+        "source": source,
+        "why": f"its own {size}-byte descriptor misdescribes the pen; {driver} reads it by this one",
+        "descriptor": " ".join(f"{b:02x}" for b in fixed),
+    }
+
+
 def uclogic_rows(root, commit):
     """hid-uclogic-params.c: `case VID_PID(V, P):` labels, then WITH_OPT_DESC(X_ORIG, y_fixed) for them."""
     ids = c_defines((root / "hid-ids.h").read_text())
@@ -183,15 +195,9 @@ def uclogic_rows(root, commit):
         for vendor, product in labels:
             if size is None or fixed is None or vendor not in ids or product not in ids:
                 continue
-            rows.append({
-                "id": (ids[vendor], ids[product], f"={size}"),
-                "descriptor length": size,
-                "name": device_name(product),
-                "source": f"DIGImend digimend-kernel-drivers {commit} hid-uclogic-params.c WITH_OPT_DESC({m.group(3)}, {m.group(4)}), "
-                          f"hid-uclogic-rdesc.c uclogic_rdesc_{m.group(4)}_arr",
-                "why": f"its own {size}-byte descriptor misdescribes the pen; hid-uclogic reads it by this one",
-                "descriptor": " ".join(f"{b:02x}" for b in fixed),
-            })
+            source = (f"DIGImend digimend-kernel-drivers {commit} hid-uclogic-params.c WITH_OPT_DESC({m.group(3)}, {m.group(4)}), "
+                      f"hid-uclogic-rdesc.c uclogic_rdesc_{m.group(4)}_arr")
+            rows.append(replacement_row((ids[vendor], ids[product]), product, size, fixed, source, "hid-uclogic"))
         last = m.end()
     return rows
 
@@ -211,14 +217,8 @@ def fixup_rows(root, commit, file_name):
             vendor = vendors.get(product)
             if size is None or fixed is None or vendor not in ids or product not in ids:
                 continue
-            rows.append({
-                "id": (ids[vendor], ids[product], f"={size}"),
-                "descriptor length": size,
-                "name": device_name(product),
-                "source": f"DIGImend digimend-kernel-drivers {commit} {file_name} ({m.group(2)}, {m.group(3)})",
-                "why": f"its own {size}-byte descriptor misdescribes the pen; {file_name[:-2]} reads it by this one",
-                "descriptor": " ".join(f"{b:02x}" for b in fixed),
-            })
+            source = f"DIGImend digimend-kernel-drivers {commit} {file_name} ({m.group(2)}, {m.group(3)})"
+            rows.append(replacement_row((ids[vendor], ids[product]), product, size, fixed, source, file_name[:-2]))
     return rows
 
 

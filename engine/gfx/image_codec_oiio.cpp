@@ -10,18 +10,11 @@
 #include <vector>
 
 #include "engine/gfx/image_codec.hpp"
+#include "engine/gfx/image_errors.hpp"
 
 namespace sks::gfx {
 
 namespace {
-
-std::runtime_error file_error(const std::filesystem::path& path, const std::string& what) {
-  return std::runtime_error(path.string() + ": " + what);
-}
-
-std::size_t pixel_count(int width, int height) {
-  return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-}
 
 std::string oiio_message(const std::string& message) {
   return message.empty() ? std::string("no reason given by OpenImageIO") : message;

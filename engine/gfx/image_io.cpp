@@ -10,18 +10,11 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/gfx/image_codec.hpp"
+#include "engine/gfx/image_errors.hpp"
 
 namespace sks::gfx {
 
 namespace {
-
-std::runtime_error file_error(const std::filesystem::path& path, const std::string& what) {
-  return std::runtime_error(path.string() + ": " + what);
-}
-
-std::size_t pixel_count(int width, int height) {
-  return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-}
 
 void check_pixels(const std::filesystem::path& path, int width, int height, std::size_t values) {
   if (width <= 0 || height <= 0)

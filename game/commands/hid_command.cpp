@@ -72,7 +72,6 @@ class Output {
   std::size_t size_ = 0;
 };
 
-
 void append_json(Output& out, const hid::PenSample& s) {
   out.put("{\"t\":");
   out.put_seconds(s.time_us);
