@@ -156,8 +156,10 @@ def device_name(macro):
     """USB_DEVICE_ID_UCLOGIC_TABLET_PF1209 -> UC-Logic tablet PF1209 (the macro is all the name the driver gives)."""
     words = macro.replace("USB_DEVICE_ID_", "").split("_")
     makers = {"UCLOGIC": "UC-Logic", "KYE": "KYE (Genius)", "VIEWSONIC": "ViewSonic", "SIGNOTEC": "Signotec", "POLOSTAR": "Polostar",
-              "UGEE": "UGEE", "UGTIZER": "Ugtizer", "TRUST": "Trust", "HUION": "Huion", "XPPEN": "XP-Pen", "PARBLO": "Parblo"}
-    return " ".join(makers.get(w, w if any(c.isdigit() for c in w) else w.lower()) for w in words)
+              "UGEE": "UGEE", "UGTIZER": "Ugtizer", "TRUST": "Trust", "HUION": "Huion", "XPPEN": "XP-Pen", "PARBLO": "Parblo",
+              "WALTOP": "Waltop"}
+    name = " ".join(makers.get(w, w if any(c.isdigit() for c in w) else w.lower()) for w in words)
+    return re.sub(r"\b(\d+) (\d+) inch\b", r"\1.\2 inch", name)  # SLIM_TABLET_5_8_INCH: a 5.8 inch tablet
 
 
 def replacement_row(ids, product_macro, size, fixed, source, driver):
@@ -202,22 +204,25 @@ def uclogic_rows(root, commit):
     return rows
 
 
-def fixup_rows(root, commit, file_name):
-    """hid-kye.c and the like: `case PRODUCT: if ([iface_num == N &&] *rsize == X_ORIG_SIZE) { rdesc = fixed;`."""
+def fixup_rows(root, origin, file_name):
+    """hid-kye.c and the like: `case PRODUCT: if ([iface_num == N &&] *rsize == X_ORIG_SIZE) { rdesc = fixed;`
+    (or, as hid-waltop, `{ *rsize = sizeof(fixed); return fixed;`). `origin` starts each row's source."""
     text = (root / file_name).read_text()
     ids = c_defines((root / "hid-ids.h").read_text())
     defines = c_defines(text)
     arrays = c_arrays(text)
     vendors = {product: vendor for vendor, product in re.findall(r"HID_USB_DEVICE\(\s*(\w+),\s*(\w+)\s*\)", text)}
     rows = []
-    pattern = r"((?:case\s+\w+:\s*)+)if\s*\((?:[^)]*&&\s*)?\*rsize\s*==\s*(\w+)\)\s*\{\s*rdesc\s*=\s*(\w+);"
+    pattern = (r"((?:case\s+\w+:\s*)+)if\s*\((?:[^)]*&&\s*)?\*rsize\s*==\s*(\w+)\)\s*\{\s*"
+               r"(?:rdesc\s*=\s*(\w+);|\*rsize\s*=\s*sizeof\((\w+)\);)")
     for m in re.finditer(pattern, text):
-        size, fixed = defines.get(m.group(2)), arrays.get(m.group(3))
+        array = m.group(3) or m.group(4)
+        size, fixed = defines.get(m.group(2)), arrays.get(array)
         for product in re.findall(r"case\s+(\w+):", m.group(1)):
             vendor = vendors.get(product)
             if size is None or fixed is None or vendor not in ids or product not in ids:
                 continue
-            source = f"DIGImend digimend-kernel-drivers {commit} {file_name} ({m.group(2)}, {m.group(3)})"
+            source = f"{origin}{file_name} ({m.group(2)}, {array})"
             rows.append(replacement_row((ids[vendor], ids[product]), product, size, fixed, source, file_name[:-2]))
     return rows
 
@@ -239,11 +244,18 @@ def driven_devices(root, commit):
     return rows
 
 
-def kernel_rows(root, commit):
+FIXUP_DRIVERS = ("hid-kye.c", "hid-viewsonic.c", "hid-polostar.c", "hid-waltop.c")
+
+
+def kernel_rows(root, commit, mainline=None):
+    """DIGImend's tree, and from mainline Linux (`mainline`: checkout and commit) the fixup drivers
+    DIGImend's tree does not carry."""
     rows = uclogic_rows(root, commit)
-    for name in ("hid-kye.c", "hid-viewsonic.c", "hid-polostar.c"):
+    for name in FIXUP_DRIVERS:
         if (root / name).exists():
-            rows += fixup_rows(root, commit, name)
+            rows += fixup_rows(root, f"DIGImend digimend-kernel-drivers {commit} ", name)
+        elif mainline and (pathlib.Path(mainline[0]) / "drivers" / "hid" / name).exists():
+            rows += fixup_rows(pathlib.Path(mainline[0]) / "drivers" / "hid", f"Linux {mainline[1]} drivers/hid/", name)
     return rows
 
 
@@ -287,10 +299,12 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--kernel", nargs=2, metavar=("CHECKOUT", "COMMIT"), required=True)
     parser.add_argument("--otd", nargs=2, metavar=("CHECKOUT", "COMMIT"), required=True)
+    parser.add_argument("--mainline", nargs=2, metavar=("CHECKOUT", "COMMIT"),
+                        help="a Linux checkout, for the fixup drivers DIGImend's tree does not carry (hid-waltop)")
     parser.add_argument("--table", type=pathlib.Path, default=pathlib.Path(__file__).parent.parent / "assets/tablets/devices.txt")
     args = parser.parse_args()
     otd_checkout, otd_commit = pathlib.Path(args.otd[0]), args.otd[1]
-    kernel = kernel_rows(pathlib.Path(args.kernel[0]), args.kernel[1])
+    kernel = kernel_rows(pathlib.Path(args.kernel[0]), args.kernel[1], args.mainline)
     if not kernel:
         sys.exit(f"import_tablets: no replacement descriptors found in {args.kernel[0]}")
     root = otd_checkout / "OpenTabletDriver.Configurations" / "Configurations"

@@ -4,7 +4,9 @@
 
 #include <string>
 
+#include "engine/hid/descriptor.hpp"
 #include "engine/hid/hid_error.hpp"
+#include "engine/hid/pen_layout.hpp"
 
 namespace sks::hid {
 namespace {
@@ -209,6 +211,41 @@ TEST(DeviceTable, ABadLayoutOrLayoutNameIsNamedWithItsLine) {
   EXPECT_EQ(error_of("[layout l]\nname: n\n"), "t.txt:2: 'name' is not a layout key (" + std::string(vendor_layout_keys) + ")");
   EXPECT_EQ(error_of(g430 + "size mm: 10 by 20\n"),
             "t.txt:6: size mm is WIDTH x HEIGHT in mm, each above 0 and under 10000, such as 152.4 x 95.25; not '10 by 20'");
+}
+
+}  // namespace
+}  // namespace sks::hid
+
+namespace sks::hid {
+namespace {
+
+// The Waltop rows hold hid-waltop's replacement descriptors as the kernel wrote them: each pen's
+// ranges and size are those its comments state (in thousandths of an inch).
+TEST(DeviceTable, TheWaltopRowsGiveTheKernelsRanges) {
+  struct Stated {
+    std::uint16_t product;
+    std::size_t own_length;
+    std::int64_t x_max, y_max;
+    double x_thousandths, y_thousandths;
+  };
+  for (const Stated& w : {Stated{0x0032, 222, 10000, 6000, 5000, 3000}, Stated{0x0034, 269, 20000, 12500, 10000, 6250},
+                          Stated{0x0037, 241, 12288, 9216, 6000, 4500}, Stated{0x0038, 241, 17920, 10752, 8750, 5250},
+                          Stated{0x0501, 300, 18000, 11000, 9000, 5500}, Stated{0x0500, 309, 16383, 16383, 12000, 7250},
+                          Stated{0x0502, 335, 20000, 12000, 10000, 6000}}) {
+    SCOPED_TRACE(w.product);
+    const DeviceRow* row = shipped_device_table().find(0x172f, w.product, "", w.own_length);
+    ASSERT_NE(row, nullptr);
+    ASSERT_FALSE(row->descriptor.empty());
+    const PenLayout pens = find_pens(parse_descriptor(row->descriptor));
+    ASSERT_FALSE(pens.reports.empty());
+    const PenReport& pen = pens.reports[0];
+    EXPECT_EQ(pen.report_id, 16);
+    EXPECT_EQ(pen.x.logical_max, w.x_max);
+    EXPECT_EQ(pen.y.logical_max, w.y_max);
+    EXPECT_NEAR(pen.x.length_mm, w.x_thousandths * 0.0254, 1e-9);
+    EXPECT_NEAR(pen.y.length_mm, w.y_thousandths * 0.0254, 1e-9);
+    EXPECT_EQ(pen.pressure.logical_max, 1023);
+  }
 }
 
 }  // namespace
