@@ -117,7 +117,7 @@ TEST(HouseRules, ACapabilityIncludesAnothersHeadersOnlyWhereOwed) {
 
 // A file is read in one sitting.
 TEST(HouseRules, NoSourceFileIsOver400Lines) {
-  const std::set<std::string> owed = {"systems/render/scene_renderer.cpp"};
+  const std::set<std::string> owed = {};
   for (const std::string folder : {"engine", "components", "systems", "game", "tools"}) {
     for (const fs::path& file : sources_under(folder)) {
       std::ifstream in(file);

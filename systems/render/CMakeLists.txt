@@ -23,6 +23,7 @@ add_library(sketchstage_render STATIC
   mesh_edges.cpp
   edge_line_buffers.cpp
   scene_renderer.cpp
+  scene_renderer_shadows.cpp
   camera_blend.cpp
   presentation_view.cpp
 )
