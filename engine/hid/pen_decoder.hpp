@@ -1,11 +1,13 @@
 #pragma once
 // Raw input reports to PenSamples for one device: its pen layout, its device table row, the UC-Logic v2
 // rewrite when the descriptor is that mode's, and a proximity timeout for devices that never say
-// they left. The row's mode layout (a vendor layout, or UC-Logic v2 with the row's maxima) replaces
-// the descriptor's pens once the device was switched, or where the descriptor declares that
-// mode's report but no pen in it (a capture of a tablet in its vendor mode). Switches follow the kernel's reading: the tip is Tip Switch or Eraser (the eraser end
-// touching, with pressure), the eraser tool is Eraser or Invert, In Range holds while touching;
-// the device's row may make Invert or Eraser its second barrel button.
+// they left. A row's replacement descriptor is read instead of the device's own; the row's mode
+// layout (a vendor layout, or UC-Logic v2 with the row's maxima) replaces the descriptor's pens
+// once the device was switched, or where the descriptor declares that mode's report but no pen in
+// it (a capture of a tablet in its vendor mode). Switches follow the kernel's reading: the tip is
+// Tip Switch or Eraser (the eraser end touching, with pressure), the eraser tool is Eraser or
+// Invert, In Range holds while touching; the device's row may make Invert or Eraser its second
+// barrel button.
 
 #include <cstdint>
 #include <optional>
@@ -76,9 +78,9 @@ class PenDecoder {
   std::optional<PenSample> expire(std::uint64_t now_us);
 
  private:
-  PenLayout pens_;
   void use_mode_layout(const ReportLayout& layout, const DeviceTable& table, bool switched);
 
+  PenLayout pens_;
   const DeviceRow* row_ = nullptr;
   const VendorLayout* vendor_layout_ = nullptr;
   bool uclogic_v2_ = false;
