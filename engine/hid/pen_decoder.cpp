@@ -109,6 +109,12 @@ void PenDecoder::use_mode_layout(const ReportLayout& layout, const DeviceTable& 
   pens_.input_ids |= declared;
 }
 
+std::string PenDecoder::reading() const {
+  if (uclogic_v2_) return "UC-Logic v2 mode";
+  if (vendor_layout_ != nullptr) return "vendor layout " + vendor_layout_->name;
+  return {};
+}
+
 ReportStatus PenDecoder::decode(std::span<const std::uint8_t> report, std::uint64_t time_us, PenSample& sample) {
   if (pens_.uses_report_ids && report.empty()) return ReportStatus::too_short;
   const std::uint8_t id = pens_.uses_report_ids ? report[0] : 0;

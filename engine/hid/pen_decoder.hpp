@@ -66,6 +66,9 @@ class PenDecoder {
   bool uclogic_v2() const { return uclogic_v2_; }
   // The row's vendor layout when the reports are read by it, else null.
   const VendorLayout* vendor_layout() const { return vendor_layout_; }
+  // How the reports are read when not by the descriptor as it is: "UC-Logic v2 mode" or
+  // "vendor layout NAME"; empty otherwise.
+  std::string reading() const;
   bool has_pen() const { return !pens_.reports.empty(); }
   std::uint32_t proximity_timeout_us() const { return timeout_us_; }
   const RangeFaults& range_faults() const { return range_faults_; }

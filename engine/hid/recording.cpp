@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/hex.hpp"
 #include "engine/core/quoted_text.hpp"
 #include "engine/hid/hid_error.hpp"
 
@@ -16,13 +17,6 @@ namespace {
 // The kernel's limits (HID_MAX_DESCRIPTOR_SIZE, HID_MAX_BUFFER_SIZE): anything larger is not from a device.
 constexpr std::size_t max_descriptor_bytes = 4096;
 constexpr std::size_t max_report_bytes = 16384;
-
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 class LineReader {
  public:
@@ -123,23 +117,20 @@ std::string_view next_line(std::string_view text, std::size_t& pos) {
 }  // namespace
 
 RecordingReader::RecordingReader(std::string_view text, std::string_view source_name) : text_(text), source_(source_name) {
-  while (pos_ < text_.size() && !pending_) pending_ = read_line(&first_);
+  // The header ends where the first report starts; that line is left for next().
+  Report none;
+  while (pos_ < text_.size() && !(have_descriptor_ && text_.substr(pos_).starts_with("E:"))) read_line(none);
   if (!have_descriptor_) throw HidError(std::string(source_) + ": no report descriptor (R: line)");
 }
 
 bool RecordingReader::next(Report& report) {
-  if (pending_) {
-    pending_ = false;
-    report = first_;
-    return true;
-  }
   while (pos_ < text_.size())
-    if (read_line(&report)) return true;
+    if (read_line(report)) return true;
   return false;
 }
 
 // One line of the text; true when it was a report (E: line), then in `report`.
-bool RecordingReader::read_line(Report* report) {
+bool RecordingReader::read_line(Report& report) {
   std::string_view line = next_line(text_, pos_);
   ++line_;
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -168,13 +159,11 @@ bool RecordingReader::read_line(Report* report) {
     }
     case 'E': {
       if (!have_descriptor_) body.fail("a report before the report descriptor (R: line)");
-      report->time_us = parse_time(body);
+      report.time_us = parse_time(body);
       const std::uint64_t length = body.number("a report length", 10, max_report_bytes);
-      // The first report's bytes stay apart: the header is read past it before anyone asks.
-      std::vector<std::uint8_t>& into = report == &first_ ? first_bytes_ : bytes_;
-      body.bytes(length, into);
-      report->bytes = into;
-      report->line = line_;
+      body.bytes(length, bytes_);
+      report.bytes = bytes_;
+      report.line = line_;
       return true;
     }
     case 'P':

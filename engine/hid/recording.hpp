@@ -48,7 +48,7 @@ class RecordingReader {
   bool next(Report& report);
 
  private:
-  bool read_line(Report* report);
+  bool read_line(Report& report);
 
   std::string_view text_;
   std::string_view source_;
@@ -56,11 +56,7 @@ class RecordingReader {
   std::size_t line_ = 0;
   bool have_descriptor_ = false;
   Recording header_;
-  std::vector<std::uint8_t> bytes_;
-  std::vector<std::uint8_t> first_bytes_;
-  // The first E: line, read while looking for the end of the header.
-  bool pending_ = false;
-  Report first_;
+  std::vector<std::uint8_t> bytes_;  // the last report's
 };
 
 // Throws HidError "SOURCE:LINE: what is wrong" for any malformed line, a missing R: line, a second

@@ -3,11 +3,12 @@
 // readers share.
 
 #include <algorithm>
-#include <charconv>
 #include <cstdint>
 #include <optional>
 #include <string_view>
 #include <vector>
+
+#include "engine/core/hex.hpp"
 
 namespace sks::hid::table_text {
 
@@ -41,10 +42,10 @@ inline std::vector<std::string_view> parts(std::string_view s, char separator) {
 
 // Two hex digits, such as 0d.
 inline std::optional<std::uint8_t> hex_byte(std::string_view text) {
-  std::uint32_t v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v, 16);
-  if (text.size() != 2 || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return static_cast<std::uint8_t>(v);
+  const int high = text.size() == 2 ? hex_digit(text[0]) : -1;
+  const int low = text.size() == 2 ? hex_digit(text[1]) : -1;
+  if (high < 0 || low < 0) return std::nullopt;
+  return static_cast<std::uint8_t>(high << 4 | low);
 }
 
 }  // namespace sks::hid::table_text

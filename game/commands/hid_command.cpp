@@ -191,10 +191,8 @@ class ReportCounts {
 
 // "pen found, UC-Logic v2 mode; device table row 256c:* firmware HUION_* (NAME: WHY)"
 std::string device_text(const hid::PenDecoder& decoder) {
-  std::string text = !decoder.has_pen()                   ? "no pen found"
-                     : decoder.uclogic_v2()              ? "pen found, UC-Logic v2 mode"
-                     : decoder.vendor_layout() != nullptr ? "pen found, vendor layout " + decoder.vendor_layout()->name
-                                                          : "pen found";
+  const std::string reading = decoder.reading();
+  std::string text = !decoder.has_pen() ? "no pen found" : reading.empty() ? "pen found" : "pen found, " + reading;
   if (const hid::DeviceRow* row = decoder.row()) text += "; device table row " + row->match_text() + " (" + row->name + ": " + row->why + ")";
   const hid::RangeFaults& past = decoder.range_faults();
   if (past.total() > 0)

@@ -48,7 +48,8 @@ std::string pen_status(const HidDeviceInfo& d) {
     const std::vector<std::uint8_t> descriptor = platform::read_report_descriptor(platform::default_sysfs_root, *n);
     const hid::PenDecoder decoder(hid::parse_descriptor(descriptor), {d.vendor, d.product, {}, descriptor.size()});
     if (!decoder.has_pen()) return "no pen";
-    std::string status = decoder.uclogic_v2() ? "pen (UC-Logic v2 mode)" : "pen";
+    const std::string reading = decoder.reading();
+    std::string status = reading.empty() ? "pen" : "pen (" + reading + ")";
     // The row that fixes this device, and why it is needed: a tablet that misbehaves without one says so here.
     if (const hid::DeviceRow* row = decoder.row()) status += "; device table row " + row->match_text() + ": " + row->why;
     else status += "; no device table row (the descriptor is taken as it is)";
