@@ -47,15 +47,23 @@ target_compile_options(sketchstage_flags INTERFACE
 target_include_directories(sketchstage_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sketchstage_flags INTERFACE
   GLM_FORCE_XYZW_ONLY
-  SKETCHSTAGE_VERSION="${PROJECT_VERSION}"
-  SKETCHSTAGE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  SKETCHSTAGE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sketchstage_flags INTERFACE glm::glm)
+
+# Where the sources are, for the fixtures of tests, benchmarks and the soak only: the program finds
+# its own files beside itself (engine/core/program_files.hpp), installed or in this build tree,
+# whose share/sketchstage is the sources' assets/ (lib/sketchstage gets the image module).
+add_library(sketchstage_source_tree INTERFACE)
+target_compile_definitions(sketchstage_source_tree INTERFACE SKETCHSTAGE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/assets ${CMAKE_BINARY_DIR}/share/sketchstage SYMBOLIC)
 
 add_subdirectory(engine)
 add_subdirectory(systems)
 add_subdirectory(game)
 add_subdirectory(tools/demo_site)
 add_subdirectory(tools/soak)
+include(tools/cmake/install.cmake)
 
 if(SKETCHSTAGE_BUILD_TESTS)
   enable_testing()

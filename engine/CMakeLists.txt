@@ -20,6 +20,7 @@ add_library(sketchstage_engine STATIC
   hid/pen_decoder.cpp
   hid/device_table.cpp
   hid/vendor_layout.cpp
+  hid/udev_rules.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/hid/shipped_device_table.cpp
   hid/uclogic.cpp
   hid/tablet_area.cpp
@@ -37,6 +38,7 @@ add_library(sketchstage_engine STATIC
   core/vertex_normals.cpp
   core/view_volume.cpp
   core/quoted_text.cpp
+  core/program_files.cpp
   sim/verify.cpp
 )
 target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgConfig::XXHASH)
@@ -45,3 +47,10 @@ target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgCon
 add_subdirectory(gfx)
 add_subdirectory(platform)
 add_subdirectory(gltf)
+
+# An install puts modules in Debian's multiarch folder (lib/x86_64-linux-gnu/sketchstage) where
+# the toolchain names one: tools/cmake/install.cmake.
+if(CMAKE_LIBRARY_ARCHITECTURE)
+  set_source_files_properties(core/program_files.cpp PROPERTIES
+    COMPILE_DEFINITIONS SKETCHSTAGE_LIBRARY_ARCHITECTURE="${CMAKE_LIBRARY_ARCHITECTURE}")
+endif()

@@ -22,6 +22,8 @@ add_library(sketchstage_session STATIC
   session_recovery.cpp
   gesture_drawing.cpp
   presentation_session.cpp
+  verify_corpus.cpp
+  junit_report.cpp
 )
 target_link_libraries(sketchstage_session PUBLIC sketchstage_systems sketchstage_scene)
 
@@ -54,5 +56,12 @@ target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_sc
                       sketchstage_hid_transport
                       PRIVATE nlohmann_json::nlohmann_json)
 
-add_executable(sketchstage main.cpp)
+# The sources' git revision for --version, in a file of its own rewritten only when it changes.
+set(revision_file ${CMAKE_CURRENT_BINARY_DIR}/source_revision.cpp)
+add_custom_target(sketchstage_source_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DOUT=${revision_file} -P ${CMAKE_SOURCE_DIR}/tools/cmake/write_git_revision.cmake
+  BYPRODUCTS ${revision_file} COMMENT "" VERBATIM)
+
+add_executable(sketchstage main.cpp ${revision_file})
+add_dependencies(sketchstage sketchstage_source_revision)
 target_link_libraries(sketchstage PRIVATE sketchstage_game CLI11::CLI11)

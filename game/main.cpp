@@ -10,6 +10,8 @@
 #include <CLI/CLI.hpp>
 
 #include "game/commands/commands.hpp"
+#include "game/verify_corpus.hpp"
+#include "game/version.hpp"
 
 namespace {
 
@@ -94,6 +96,13 @@ const CLI::Validator existing_file(
     },
     "FILE");
 
+const CLI::Validator existing_path(
+    [](std::string& path) -> std::string {
+      std::error_code error;
+      return std::filesystem::exists(path, error) ? "" : path + ": no such file or folder";
+    },
+    "PATH");
+
 const CLI::Validator existing_folder(
     [](std::string& path) -> std::string {
       std::error_code error;
@@ -110,7 +119,7 @@ int main(int argc, char** argv) {
   using namespace sks::game;
   CLI::App app{"sketchstage: pen-driven drawing and presentation on a deterministic, replayable engine"};
   app.require_subcommand(0, 1);
-  app.set_version_flag("--version", SKETCHSTAGE_VERSION);
+  app.set_version_flag("--version", version_line());
 
   DrawOptions draw;
   auto* draw_cmd = app.add_subcommand("draw", "Open the drawing window; every input is recorded to a journal");
@@ -129,9 +138,13 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("--every", replay.every, "Write a frame every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
   replay_cmd->add_option("--speed", replay.speed, "Playback speed in a window")->capture_default_str()->check(CLI::PositiveNumber);
 
-  std::string verify_path;
-  auto* verify_cmd = app.add_subcommand("verify", "Replay a journal headless and check every recorded state hash");
-  verify_cmd->add_option("file", verify_path, "Journal (.ssrec)")->required()->check(existing_file);
+  VerifyOptions verify;
+  auto* verify_cmd = app.add_subcommand("verify", "Replay journals headless and check every recorded state hash");
+  verify_cmd->add_option("file", verify.paths, "Journals (.ssrec), or folders of them")->required()->check(existing_path);
+  verify_cmd->add_option("--jobs", verify.jobs, "Journals verified at a time (0: one a core)")->capture_default_str();
+  verify_cmd->add_option("--junit", verify.junit_path, "Write a JUnit XML report, one test case a journal");
+  verify_cmd->add_option("--shard", verify.shard, "Verify only shard K of N (a stable split by file name), e.g. 2/4")
+      ->check(CLI::Validator([](std::string& text) { return parse_shard(text) ? std::string() : text + ": not K/N with 1 <= K <= N"; }, "K/N"));
 
   RecordOptions record;
   auto* record_cmd = app.add_subcommand("record", "Turn an input script or a pen capture into a journal with state hashes");
@@ -229,6 +242,8 @@ int main(int argc, char** argv) {
   auto* hid_cmd = app.add_subcommand("hid", "Pen tablets: list them, capture their HID reports, decode captures");
   hid_cmd->require_subcommand(1);
   auto* hid_list_cmd = hid_cmd->add_subcommand("list", "The HID devices plugged in: vid:pid, name, interface, whether a pen was found");
+  auto* hid_udev_cmd = hid_cmd->add_subcommand(
+      "udev-rules", "Print the udev rules that let the logged-in user read the device table's tablets (an install puts them in place)");
   HidCaptureOptions hid_capture;
   auto* hid_capture_cmd = hid_cmd->add_subcommand("capture", "Record a device's raw reports to a hid-recorder capture");
   hid_capture_cmd->add_option("--device", hid_capture.device, "An index from `hid list` or a /dev/hidrawN path")->required();
@@ -294,7 +309,7 @@ int main(int argc, char** argv) {
   try {
     if (*draw_cmd) return run_draw(draw);
     if (*replay_cmd) return run_replay(replay);
-    if (*verify_cmd) return run_verify(verify_path);
+    if (*verify_cmd) return run_verify(verify);
     if (*studio_cmd) return run_studio(studio);
     if (*record_cmd) {
       if (!record.script_path && !record.hid_path) {
@@ -320,6 +335,7 @@ int main(int argc, char** argv) {
     if (*eval_cmd) return run_gestures_eval(gestures_eval);
     if (*hid_decode_cmd) return run_hid_decode(hid_decode);
     if (*hid_list_cmd) return run_hid_list();
+    if (*hid_udev_cmd) return run_hid_udev_rules();
     if (*hid_capture_cmd) return run_hid_capture(hid_capture);
     if (*scene_check_cmd) return run_scene_check(scene_path);
     if (*scene_render_cmd || *render_cmd) return run_scene_render(scene_render);

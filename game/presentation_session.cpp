@@ -19,6 +19,7 @@
 #include "components/stroke.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/content_hash.hpp"
+#include "engine/core/program_files.hpp"
 #include "game/recording.hpp"
 #include "game/scene/scene_setup.hpp"
 #include "systems/building/building_shape_system.hpp"
@@ -44,7 +45,7 @@ std::uint64_t file_hash(const std::filesystem::path& path) { return content_hash
 
 std::string presentation_gesture_set_text() {
   const std::vector<std::uint8_t> bytes =
-      read_whole_file((std::filesystem::path(SKETCHSTAGE_SOURCE_DIR) / "assets" / "gestures" / "presentation.json").string());
+      read_whole_file(data_file("gestures/presentation.json").string());
   return std::string(bytes.begin(), bytes.end());
 }
 

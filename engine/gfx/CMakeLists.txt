@@ -18,5 +18,6 @@ target_link_libraries(sketchstage_gfx PUBLIC sketchstage_engine PRIVATE ${CMAKE_
 add_library(sketchstage_image_codec MODULE image_codec_oiio.cpp)
 target_link_libraries(sketchstage_image_codec PRIVATE sketchstage_flags OpenImageIO::OpenImageIO)
 set_target_properties(sketchstage_image_codec PROPERTIES CXX_VISIBILITY_PRESET hidden)
+# Made where an install puts it, relative to the build tree's top (engine/core/program_files.hpp).
+set_target_properties(sketchstage_image_codec PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/sketchstage)
 add_dependencies(sketchstage_gfx sketchstage_image_codec)
-target_compile_definitions(sketchstage_gfx PRIVATE SKETCHSTAGE_IMAGE_CODEC_BUILD_PATH="$<TARGET_FILE:sketchstage_image_codec>")

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/program_files.hpp"
 #include "engine/gfx/image_codec.hpp"
 #include "engine/gfx/image_errors.hpp"
 
@@ -28,20 +29,14 @@ void check_pixels(const std::filesystem::path& path, int width, int height, std:
 
 constexpr const char* module_name = "libsketchstage_image_codec.so";
 
-// Where the module may be, in order: named by SKETCHSTAGE_IMAGE_CODEC, beside an installed program
-// (PREFIX/lib/sketchstage), beside the program, and where this build made it.
+// Where the module may be, in order: named by SKETCHSTAGE_IMAGE_CODEC, in the module folders of an
+// install or a build tree (program_files.hpp), and beside the program.
 std::vector<std::filesystem::path> module_candidates() {
   std::vector<std::filesystem::path> paths;
   if (const char* named = std::getenv("SKETCHSTAGE_IMAGE_CODEC"); named != nullptr && *named != '\0') paths.emplace_back(named);
-  std::error_code error;
-  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    paths.push_back(program.parent_path().parent_path() / "lib" / "sketchstage" / module_name);
-    paths.push_back(program.parent_path() / module_name);
-  }
-#ifdef SKETCHSTAGE_IMAGE_CODEC_BUILD_PATH
-  paths.emplace_back(SKETCHSTAGE_IMAGE_CODEC_BUILD_PATH);
-#endif
+  for (const std::string& folder : module_folders())
+    for (std::filesystem::path& path : program_file_candidates(folder, module_name)) paths.push_back(std::move(path));
+  if (const std::filesystem::path program = program_path(); !program.empty()) paths.push_back(program.parent_path() / module_name);
   return paths;
 }
 

@@ -139,6 +139,13 @@ struct SceneImageOptions {
   platform::HeadlessGl gl = platform::HeadlessGl::automatic;  // --gl: off-screen frames by EGL on a GPU or by OSMesa
 };
 
+struct VerifyOptions {
+  std::vector<std::string> paths;  // journals, and folders of them
+  unsigned jobs = 1;               // 0: one a core
+  std::string junit_path;          // a JUnit XML report to write (empty: none)
+  std::string shard;               // "K/N": only the K-th of N shards (empty: all)
+};
+
 struct HidDecodeOptions {
   std::string input_path;  // a hid-recorder capture
   bool json = false;
@@ -150,7 +157,7 @@ int run_draw(const DrawOptions& options);
 int run_studio(const StudioOptions& options);
 int run_studio_window(const StudioOptions& options);
 int run_replay(const ReplayOptions& options);
-int run_verify(const std::string& input_path);
+int run_verify(const VerifyOptions& options);
 int run_record(const RecordOptions& options);
 int run_hash(const HashOptions& options);
 int run_script(const ScriptOptions& options);
@@ -166,6 +173,7 @@ int run_gestures_eval(const GesturesEvalOptions& options);
 inline constexpr int hid_decode_skipped_reports = 3;
 int run_hid_decode(const HidDecodeOptions& options);
 int run_hid_list();
+int run_hid_udev_rules();
 int run_hid_capture(const HidCaptureOptions& options);
 // `scene check FILE`: loads a presentation scene and prints its summary.
 int run_scene_check(const std::string& path);

@@ -13,6 +13,7 @@
 #include "engine/hid/hid_error.hpp"
 #include "engine/hid/pen_decoder.hpp"
 #include "engine/hid/recording.hpp"
+#include "engine/hid/udev_rules.hpp"
 #include "engine/platform/hid_device_watch.hpp"
 #include "engine/platform/hid_reader.hpp"
 #include "engine/platform/hidapi_enumerator.hpp"
@@ -104,6 +105,11 @@ int run_hid_list() {
                 display_name(d).c_str(), pen.c_str());
   }
   std::printf("%zu HID devices, %zu with a pen\n", devices.size(), pens);
+  return 0;
+}
+
+int run_hid_udev_rules() {
+  std::fputs(hid::udev_rules(hid::shipped_device_table()).c_str(), stdout);
   return 0;
 }
 

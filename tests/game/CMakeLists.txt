@@ -2,6 +2,8 @@ sketchstage_test(game_tests
   SOURCES
     replay_determinism_test.cpp
     verify_test.cpp
+    verify_corpus_test.cpp
+    junit_report_test.cpp
     headless_replay_test.cpp
     studio_session_test.cpp
     unfinished_sessions_test.cpp
@@ -67,6 +69,13 @@ foreach(kind scripts journals contour_documents gesture_sets scenes hid_captures
 endforeach()
 
 # Scenes: the summary of the shipped demo site, a refused file's one-line message, a rendered frame.
+add_test(NAME cli_verify_corpus
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:sketchstage> -DSCRIPT=${demo} -DDIR=${cli_dir}/corpus
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_verify_corpus.cmake)
+add_test(NAME cli_verify_loads_few_libraries
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:sketchstage> -DDIR=${cli_dir}/few_libraries
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_few_libraries.cmake)
+
 set(demo_site ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf)
 file(WRITE ${cli_dir}/cyclic.gltf "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"children\":[1]},{\"children\":[0]}]}")
 add_test(NAME cli_scene_check_demo_site COMMAND ${cli} scene check ${demo_site})

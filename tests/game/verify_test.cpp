@@ -54,15 +54,21 @@ TEST(Verify, AChangedInputNamesTheFirstTickAndTheComponents) {
   EXPECT_NE(text.find("Stroke"), std::string::npos) << text;
 }
 
+VerifyOptions one_journal(const std::filesystem::path& path) {
+  VerifyOptions options;
+  options.paths = {path.string()};
+  return options;
+}
+
 TEST(Verify, TheVerifyCommandFailsOnATruncatedJournal) {
   test::TempDir dir;
   const auto path = dir / "demo.ssrec";
   record_track(test::demo_track(), "demo", path.string());
-  EXPECT_EQ(run_verify(path.string()), 0);
+  EXPECT_EQ(run_verify(one_journal(path)), 0);
   std::vector<std::uint8_t> bytes = read_whole_file(path);
   bytes.resize(bytes.size() - 10);
   write_file_atomically(dir / "torn.ssrec", bytes);
-  EXPECT_EQ(run_verify((dir / "torn.ssrec").string()), 1);
+  EXPECT_EQ(run_verify(one_journal(dir / "torn.ssrec")), 1);
 }
 
 TEST(Verify, RecordingNeverReplacesAGoodFileWhenTheScriptIsBad) {

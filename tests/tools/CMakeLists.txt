@@ -38,3 +38,14 @@ if(Python3_Interpreter_FOUND)
 else()
   message(STATUS "python3 not found: the import_tablets test is left out")
 endif()
+
+# The install and the Debian package, in the release build only (what a user installs): each plays
+# the walkthrough from a copy of the install or from the package installed into a throwaway root.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME install_plays_walkthrough COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+  find_program(DPKG_DEB dpkg-deb)
+  if(DPKG_DEB)
+    add_test(NAME deb_package_plays_walkthrough COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_package_test.sh ${CMAKE_BINARY_DIR})
+    set_tests_properties(deb_package_plays_walkthrough PROPERTIES RESOURCE_LOCK cpack TIMEOUT 300)
+  endif()
+endif()

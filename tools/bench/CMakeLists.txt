@@ -16,13 +16,13 @@ add_executable(sketchstage_bench
   hid_bench.cpp
   startup_bench.cpp
 )
-target_link_libraries(sketchstage_bench PRIVATE sketchstage_game benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(sketchstage_bench PRIVATE sketchstage_game sketchstage_source_tree benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(sketchstage_bench PRIVATE SKETCHSTAGE_PROGRAM_PATH="$<TARGET_FILE:sketchstage>")
 add_dependencies(sketchstage_bench sketchstage)
 
 # Frame times as a presenter sees them, on whichever GL: tools/bench/gpu_frames.sh runs it on a GPU.
 add_executable(sketchstage_frame_times frame_times.cpp)
-target_link_libraries(sketchstage_frame_times PRIVATE sketchstage_game)
+target_link_libraries(sketchstage_frame_times PRIVATE sketchstage_game sketchstage_source_tree)
 
 # It runs (tools/bench/gpu_frames.sh uses it on a GPU): a few small frames. Here, as the bench is
 # built only where SKETCHSTAGE_BUILD_BENCH is on.

@@ -2,6 +2,7 @@
 sketchstage_test(hid_tests
   SOURCES
     recording_test.cpp
+    udev_rules_test.cpp
     descriptor_test.cpp
     field_value_test.cpp
     pen_layout_test.cpp

@@ -1,0 +1,36 @@
+# `verify DIR --jobs 2 --junit OUT.xml` over a folder of journals, one of them damaged: exit 1, the
+# good ones verified on stdout, the damaged one named on stderr and as a failure in the report.
+# cmake -DCLI=sketchstage -DSCRIPT=demo.txt -DDIR=folder -P expect_verify_corpus.cmake
+file(REMOVE_RECURSE ${DIR})
+file(MAKE_DIRECTORY ${DIR}/corpus/more)
+execute_process(COMMAND ${CLI} record --script ${SCRIPT} --out ${DIR}/corpus/first.ssrec RESULT_VARIABLE failed OUTPUT_QUIET)
+if(failed)
+  message(FATAL_ERROR "record failed")
+endif()
+file(COPY_FILE ${DIR}/corpus/first.ssrec ${DIR}/corpus/more/second.ssrec)
+# The first 3000 bytes: a chunk cut short.
+execute_process(COMMAND head -c 3000 ${DIR}/corpus/first.ssrec OUTPUT_FILE ${DIR}/corpus/more/torn.ssrec)
+
+execute_process(COMMAND ${CLI} verify ${DIR}/corpus --jobs 2 --junit ${DIR}/report.xml
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 1)
+  message(FATAL_ERROR "verify exited ${status}, not 1\nstdout: ${out}\nstderr: ${err}")
+endif()
+foreach(good first.ssrec more/second.ssrec)
+  if(NOT out MATCHES "corpus/${good}: verified [0-9]+ ticks, final hash")
+    message(FATAL_ERROR "stdout does not say ${good} verified:\n${out}")
+  endif()
+endforeach()
+if(NOT out MATCHES "verified 2 of 3 journals \\(3 named\\), 1 failed, in [0-9.]+ s on 2 jobs")
+  message(FATAL_ERROR "no summary on stdout:\n${out}")
+endif()
+if(NOT err MATCHES "sketchstage: [^\n]*corpus/more/torn.ssrec: damaged from byte")
+  message(FATAL_ERROR "stderr does not name the damaged journal:\n${err}")
+endif()
+file(READ ${DIR}/report.xml report)
+if(NOT report MATCHES "tests=\"3\" failures=\"1\" errors=\"0\"")
+  message(FATAL_ERROR "the report does not count 3 tests and 1 failure:\n${report}")
+endif()
+if(NOT report MATCHES "name=\"[^\"]*corpus/more/torn.ssrec\"[^>]*>\n *<failure type=\"damaged\"")
+  message(FATAL_ERROR "the report does not name the damaged journal as a failure:\n${report}")
+endif()
