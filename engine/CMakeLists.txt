@@ -14,6 +14,7 @@ add_library(sketchstage_engine STATIC
   input/keys.cpp
   input/script.cpp
   input/script_writer.cpp
+  input/session_length.cpp
   hid/recording.cpp
   hid/descriptor.cpp
   hid/pen_layout.cpp
@@ -39,6 +40,8 @@ add_library(sketchstage_engine STATIC
   core/view_volume.cpp
   core/quoted_text.cpp
   core/program_files.cpp
+  core/json_position.cpp
+  core/temporary_files.cpp
   sim/verify.cpp
 )
 target_link_libraries(sketchstage_engine PUBLIC sketchstage_flags PRIVATE PkgConfig::XXHASH)

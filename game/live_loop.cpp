@@ -29,7 +29,11 @@ void run_tick(const LiveSession& s, const TickObserver& after_tick, std::uint64_
   const std::uint32_t tick = s.simulation.next_tick();
   const std::span<const input::InputEvent> events = s.gate.take(tick, until_us);
   s.simulation.step(events);
-  s.writer.end_tick(tick, s.simulation.world().state_hash());
+  try {
+    s.writer.end_tick(tick, s.simulation.world().state_hash());
+  } catch (const std::runtime_error&) {
+    // The writer has stopped and says why (say_if_recording_stopped); the session goes on.
+  }
   for (const input::InputEvent& e : events)
     if (is_help_key(e)) s.view.toggle_help();
   if (after_tick) after_tick(tick, events);
@@ -96,6 +100,17 @@ class DroppedTime {
   double said_seconds_ = 0.0;
 };
 
+// A journal that can no longer be written (a full disk) stops the recording, not the session: said
+// once on stderr and kept on the HUD, with what the journal still holds.
+void say_if_recording_stopped(const LiveSession& s, WindowNotices& notices, bool& said) {
+  if (said || s.writer.failure().empty()) return;
+  said = true;
+  const std::uint32_t ticks = s.writer.ticks_written();
+  notices.keep("recording stopped: " + s.writer.failure() + "; " +
+               (ticks == 0 ? std::string("no tick was recorded") : "ticks 0.." + std::to_string(ticks - 1) + " are in it, intact") +
+               "; the session goes on unrecorded");
+}
+
 }  // namespace
 
 platform::GlfwWindow open_session_window(const platform::WindowOptions& options, journal::JournalWriter& writer,
@@ -141,9 +156,11 @@ void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
   const std::uint64_t first_us = s.window.time_us();
   std::uint64_t last_us = first_us, flushed_us = first_us;
   std::uint32_t ticks = 0, frames = 0;
+  bool recording_stopped_said = false;
   stop_requested = 0;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  // Back to the handlers before (remove_temporaries_on_signals) once the loop is over.
+  const auto previous_int = std::signal(SIGINT, request_stop);
+  const auto previous_term = std::signal(SIGTERM, request_stop);
   while (!s.window.should_close() && stop_requested == 0) {
     s.window.poll_events();
     submit_pen_events(s, tablets, pen_events);
@@ -152,9 +169,14 @@ void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
     last_us = now_us;
     ticks += run_due_ticks(s, after_tick, timestep, now_us);
     if (now_us - flushed_us >= flush_every_us) {
-      s.writer.flush();
+      try {
+        s.writer.flush();
+      } catch (const std::runtime_error&) {
+        // Said just below, from the writer's failure().
+      }
       flushed_us = now_us;
     }
+    say_if_recording_stopped(s, notices, recording_stopped_said);
     dropped.check(timestep, notices);
     s.view.set_notice(notices.line(now_us));
     const platform::PixelSize size = s.window.framebuffer_size();
@@ -166,8 +188,8 @@ void run_live_loop(const LiveSession& s, const TickObserver& after_tick) {
   s.window.poll_events();
   run_tick(s, after_tick, input::InputGate::everything);
   ++ticks;
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
   const double seconds = static_cast<double>(s.window.time_us() - first_us) * 1e-6;
   std::fprintf(stderr, "window: %u ticks and %u frames in %.1f s (%.1f ticks and %.1f frames a second), %.1f s dropped\n", ticks,
                frames, seconds, seconds > 0.0 ? ticks / seconds : 0.0, seconds > 0.0 ? frames / seconds : 0.0,

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "engine/core/temporary_files.hpp"
 #include "game/commands/commands.hpp"
 #include "game/verify_corpus.hpp"
 #include "game/version.hpp"
@@ -45,6 +46,12 @@ void add_frame_delay_option(CLI::App* cmd, std::uint32_t& delay_ms) {
   cmd->add_option("--frame-delay-ms", delay_ms, "Make every window frame this many milliseconds slower (for tests)")
       ->group("Testing")
       ->check(CLI::Range(0, 2000));
+}
+
+void add_max_hours_option(CLI::App* cmd, double& hours) {
+  cmd->add_option("--max-hours", hours, "The longest session a script or pen capture may imply; one past it is refused before any work")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 9000.0));
 }
 
 void add_size_option(CLI::App* cmd, int& width, int& height, const char* what) {
@@ -117,6 +124,7 @@ const CLI::Validator existing_folder(
 
 int main(int argc, char** argv) {
   using namespace sks::game;
+  sks::remove_temporaries_on_signals();
   CLI::App app{"sketchstage: pen-driven drawing and presentation on a deterministic, replayable engine"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", version_line());
@@ -128,6 +136,7 @@ int main(int argc, char** argv) {
 
   ReplayOptions replay;
   auto* replay_cmd = app.add_subcommand("replay", "Play a journal or input script, in a window or headless");
+  add_max_hours_option(replay_cmd, replay.max_hours);
   replay_cmd->add_option("file", replay.input_path, "Journal (.ssrec) or input script")->required()->check(existing_file);
   replay_cmd->add_flag("--headless", replay.headless, "Render off-screen (OSMesa) as fast as possible");
   replay_cmd->add_option("--frames", replay.frames_dir, "Folder to write PNG frames into");
@@ -148,6 +157,7 @@ int main(int argc, char** argv) {
 
   RecordOptions record;
   auto* record_cmd = app.add_subcommand("record", "Turn an input script or a pen capture into a journal with state hashes");
+  add_max_hours_option(record_cmd, record.max_hours);
   auto* record_script = record_cmd->add_option("--script", record.script_path, "Input script")->check(existing_file);
   auto* record_hid = record_cmd->add_option("--hid", record.hid_path, "Pen capture (.hid, hid-recorder text), drawn through the pen mapping")
                          ->check(existing_file)->excludes(record_script);
@@ -159,6 +169,7 @@ int main(int argc, char** argv) {
 
   HashOptions hash;
   auto* hash_cmd = app.add_subcommand("hash", "Print 'tick hash' lines for a journal or script");
+  add_max_hours_option(hash_cmd, hash.max_hours);
   hash_cmd->add_option("file", hash.input_path, "Journal or input script")->required()->check(existing_file);
   hash_cmd->add_option("--every", hash.every, "Print every N ticks")->capture_default_str()->check(CLI::PositiveNumber);
 
@@ -169,7 +180,9 @@ int main(int argc, char** argv) {
 
   StudioOptions studio;
   auto* studio_cmd = app.add_subcommand("studio", "Grow a 2D shape with pen strokes in the contour studio window");
-  studio_cmd->add_option("document", studio.document_path, "Contour document (JSON) to open; Ctrl+S saves it back");
+  add_max_hours_option(studio_cmd, studio.max_hours);
+  studio_cmd->add_option("document", studio.document_path,
+                          "Contour document (JSON) to open; Ctrl+S saves it back (in a window, one not there yet is a new document)");
   studio_cmd->add_option("--script", studio.script_path, "Play a scripted session of pen strokes (in a window; off-screen with --headless)")
       ->check(existing_file);
   studio_cmd->add_option("--recover", studio.recover_path, "Go on from a studio journal (after a crash, say)")->check(existing_file);
@@ -185,6 +198,7 @@ int main(int argc, char** argv) {
 
   PresentOptions present;
   auto* present_cmd = app.add_subcommand("present", "Present a site of buildings (glTF) from its viewpoints, deformed by sketched gestures");
+  add_max_hours_option(present_cmd, present.max_hours);
   present_cmd->add_option("scene", present.scene_path, "Scene (.gltf or .glb); with --recover, the journal's")->check(existing_file);
   auto* present_script = present_cmd->add_option("--script", present.script_path, "Play a scripted presentation (in a window; off-screen with --headless)")
       ->check(existing_file);
@@ -211,7 +225,8 @@ int main(int argc, char** argv) {
   auto* train_cmd = gestures_cmd->add_subcommand("train", "Train a gesture set from labelled JSON-lines strokes or recorded sessions");
   train_cmd->add_option("--data", gestures_train.data_paths,
                         "JSON-lines files, folders of .jsonl files, or recorded sessions (journals, input scripts) with --classes")
-      ->required();
+      ->required()
+      ->check(existing_path);
   train_cmd->add_option("--out", gestures_train.out_path, "Gesture set to write (JSON)")->required();
   train_cmd->add_option("--classes", gestures_train.classes, "For recorded sessions: the gestures drawn, comma-separated, in order");
   train_cmd->add_option("--per-class", gestures_train.per_class, "For recorded sessions: strokes drawn of each gesture")->check(CLI::PositiveNumber);
@@ -310,7 +325,14 @@ int main(int argc, char** argv) {
     if (*draw_cmd) return run_draw(draw);
     if (*replay_cmd) return run_replay(replay);
     if (*verify_cmd) return run_verify(verify);
-    if (*studio_cmd) return run_studio(studio);
+    if (*studio_cmd) {
+      // A window may start a new document at a path; a scripted session starts from one that is there.
+      if (studio.script_path && studio.document_path && !std::filesystem::exists(*studio.document_path)) {
+        std::fprintf(stderr, "sketchstage: %s: no such file\n", studio.document_path->c_str());
+        return 2;
+      }
+      return run_studio(studio);
+    }
     if (*record_cmd) {
       if (!record.script_path && !record.hid_path) {
         std::fprintf(stderr, "sketchstage: record needs --script or --hid\n");

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/temporary_files.hpp"
 #include "engine/sim/track_player.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "game/session.hpp"
@@ -23,6 +24,21 @@ std::string build_description() {
   return compiler + " debug";
 #endif
 }
+// About what a journal of `track` takes (bytes a tick for its hash, a chunk's share, and bytes an
+// event, measured on the shipped sessions with a margin), to refuse before the work a journal the
+// disk cannot hold.
+std::uint64_t estimated_journal_bytes(const input::InputTrack& track) {
+  return 4096 + std::uint64_t{track.tick_count} * 32 + std::uint64_t{track.events.size()} * 16;
+}
+
+// A writer's fault names the temporary file; the user asked for `target`.
+std::runtime_error naming_target(const std::runtime_error& e, const std::filesystem::path& temp, const std::string& target) {
+  std::string message = e.what();
+  for (std::size_t at = message.find(temp.string()); at != std::string::npos; at = message.find(temp.string(), at + target.size()))
+    message.replace(at, temp.string().size(), target);
+  return std::runtime_error(message + "; " + what_is_kept(target));
+}
+
 }  // namespace
 
 journal::JournalHeader make_journal_header(const std::string& source, std::uint64_t seed, const std::string& mode) {
@@ -37,7 +53,10 @@ journal::JournalHeader make_journal_header(const std::string& source, std::uint6
 }
 
 RecordingSummary record_track(const input::InputTrack& track, const std::string& source, const std::string& out_path) {
+  check_can_save(out_path);
+  check_free_space(out_path, estimated_journal_bytes(track));
   const std::filesystem::path temp = temporary_sibling(out_path);
+  const RegisteredTemporary registered(temp);
   RecordingSummary summary;
   try {
     journal::JournalWriterOptions options;
@@ -56,6 +75,10 @@ RecordingSummary record_track(const input::InputTrack& track, const std::string&
     summary.ticks = track.tick_count;
     summary.bytes = writer.bytes_written();
     std::filesystem::rename(temp, out_path);
+  } catch (const std::runtime_error& e) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw naming_target(e, temp, out_path);
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);

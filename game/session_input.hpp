@@ -7,6 +7,7 @@
 
 #include "engine/hid/capture_track.hpp"
 #include "engine/input/input_track.hpp"
+#include "engine/input/session_length.hpp"
 #include "engine/journal/journal_reader.hpp"
 #include "engine/sim/simulation.hpp"
 
@@ -21,14 +22,16 @@ struct SessionInput {
 };
 
 // Throws std::runtime_error with a message naming the file and the fault (a file of another kind,
-// a scene or an image, is named for what it is). A damaged journal is not an error here: its
+// a scene or an image, is named for what it is; a script or capture that implies a session past
+// `longest`, or a script with nothing to play). A damaged journal is not an error here: its
 // complete chunks are used and `journal->damage` says what was lost.
-SessionInput load_session_input(const std::string& path);
+SessionInput load_session_input(const std::string& path, const input::SessionLength& longest = {});
 
 // A pen capture as a drawing session's input: its reports decoded and mapped with `settings`
 // (engine/hid/capture_track.hpp). Throws std::runtime_error naming the file, for a file that is
 // not a capture too.
-SessionInput load_capture_input(const std::string& path, const hid::PenMappingSettings& settings = {});
+SessionInput load_capture_input(const std::string& path, const hid::PenMappingSettings& settings = {},
+                                const input::SessionLength& longest = {});
 
 // A fresh simulation of the kind the input was recorded in: a drawing session, or a studio
 // session from the document it started with (scripts are drawing sessions; `sketchstage studio

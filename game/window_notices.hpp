@@ -24,6 +24,13 @@ class WindowNotices {
   // Shown as say() shows it, for text already written to stderr in other words.
   void show(std::string text) { pending_ = std::move(text); }
 
+  // Said as say() does, then shown whenever no other notice is, until the window closes: what
+  // stays true for the rest of the session (recording stopped).
+  void keep(std::string text) {
+    say(text);
+    standing_ = std::move(text);
+  }
+
   bool pending() const { return pending_.has_value(); }
 
   // The line to show at `now_us` (the window's clock); empty when there is none.
@@ -34,11 +41,12 @@ class WindowNotices {
       until_us_ = now_us + shown_us;
     }
     if (now_us >= until_us_) text_.clear();
-    return text_;
+    return text_.empty() ? standing_ : text_;
   }
 
  private:
   std::string text_;
+  std::string standing_;
   std::optional<std::string> pending_;
   std::uint64_t until_us_ = 0;
 };

@@ -6,7 +6,10 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "engine/core/temporary_files.hpp"
+
 #include <fcntl.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 namespace sks {
@@ -46,8 +49,33 @@ void check_can_save(const std::filesystem::path& target) {
   }
 }
 
+namespace {
+std::string megabytes(std::uint64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, bytes < 10'000'000 ? "%.1f MB" : "%.0f MB", static_cast<double>(bytes) / 1e6);
+  return text;
+}
+}  // namespace
+
+void check_free_space(const std::filesystem::path& target, std::uint64_t bytes) {
+  const std::filesystem::path folder = std::filesystem::absolute(target).parent_path();
+  struct statvfs fs {};
+  if (::statvfs(folder.c_str(), &fs) != 0) return;  // a file system that will not say: the write itself will
+  const std::uint64_t free_bytes = static_cast<std::uint64_t>(fs.f_bavail) * fs.f_frsize;
+  if (free_bytes < bytes)
+    throw std::runtime_error(target.string() + ": needs about " + megabytes(bytes) + " and its folder has " +
+                             megabytes(free_bytes) + " free; nothing was written");
+}
+
+std::string what_is_kept(const std::filesystem::path& target) {
+  std::error_code ignored;
+  return std::filesystem::exists(target, ignored) ? "the old file is kept" : "nothing was written";
+}
+
 void write_file_atomically(const std::filesystem::path& target, std::span<const std::uint8_t> bytes) {
+  const std::string kept = ", " + what_is_kept(target);
   const std::filesystem::path temp = temporary_sibling(target);
+  const RegisteredTemporary registered(temp);
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw file_error(target, "cannot create a temporary file beside it", errno);
   std::size_t written = 0;
@@ -58,19 +86,19 @@ void write_file_atomically(const std::filesystem::path& target, std::span<const 
       const int saved = n < 0 ? errno : ENOSPC;
       ::close(fd);
       ::unlink(temp.c_str());
-      throw file_error(target, "write failed, the old file is kept", saved);
+      throw file_error(target, "write failed" + kept, saved);
     }
     written += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     const int saved = errno;
     ::unlink(temp.c_str());
-    throw file_error(target, "flush failed, the old file is kept", saved);
+    throw file_error(target, "flush failed" + kept, saved);
   }
   if (::rename(temp.c_str(), target.c_str()) != 0) {
     const int saved = errno;
     ::unlink(temp.c_str());
-    throw file_error(target, "rename failed, the old file is kept", saved);
+    throw file_error(target, "rename failed" + kept, saved);
   }
 }
 

@@ -24,6 +24,14 @@ void check_folder_writable(const std::filesystem::path& folder);
 // missing, not a folder or not writable, or the name taken by a folder.
 void check_can_save(const std::filesystem::path& target);
 
+// Throws std::runtime_error "TARGET: needs about N MB and its folder has M MB free" unless the
+// target's file system has `bytes` free for the program (asked before a long write starts).
+void check_free_space(const std::filesystem::path& target, std::uint64_t bytes);
+
+// What a failed save leaves, for its message: "the old file is kept" where there was one, else
+// "nothing was written".
+std::string what_is_kept(const std::filesystem::path& target);
+
 // A temporary path in the target's folder, unique to this process and call.
 std::filesystem::path temporary_sibling(const std::filesystem::path& target);
 

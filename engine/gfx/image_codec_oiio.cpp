@@ -16,6 +16,12 @@ namespace sks::gfx {
 
 namespace {
 
+// What a failed write leaves (the module links no engine code to ask atomic_file.hpp).
+std::string what_is_kept(const std::filesystem::path& path) {
+  std::error_code ignored;
+  return std::filesystem::exists(path, ignored) ? "the old file is kept" : "nothing was written";
+}
+
 std::string oiio_message(const std::string& message) {
   return message.empty() ? std::string("no reason given by OpenImageIO") : message;
 }
@@ -30,7 +36,7 @@ std::vector<std::uint8_t> encode(const std::filesystem::path& path, const char* 
   if (!output)
     throw file_error(path, std::string("OpenImageIO cannot write ") + format + ": " + oiio_message(OIIO::geterror()));
   if (!output->supports("ioproxy"))
-    throw file_error(path, std::string("this OpenImageIO cannot write ") + format + " to memory; the old file is kept");
+    throw file_error(path, std::string("this OpenImageIO cannot write ") + format + " to memory; " + what_is_kept(path));
   OIIO::Filesystem::IOVecOutput memory;
   OIIO::ImageSpec spec(width, height, 4, type);
   // Our alpha is straight; without this OIIO takes it as premultiplied and divides it out on
@@ -42,7 +48,7 @@ std::vector<std::uint8_t> encode(const std::filesystem::path& path, const char* 
   const bool written = output->write_image(type, data);
   const bool closed = output->close();
   if (!written || !closed)
-    throw file_error(path, "encoding failed, the old file is kept: " + oiio_message(output->geterror()));
+    throw file_error(path, "encoding failed, " + what_is_kept(path) + ": " + oiio_message(output->geterror()));
   return {memory.buffer().begin(), memory.buffer().end()};
 }
 

@@ -20,11 +20,11 @@ namespace {
 void check_pixels(const std::filesystem::path& path, int width, int height, std::size_t values) {
   if (width <= 0 || height <= 0)
     throw file_error(path, "cannot write an image of " + std::to_string(width) + "x" + std::to_string(height) +
-                               " pixels, the old file is kept");
+                               " pixels, " + what_is_kept(path));
   if (values != pixel_count(width, height) * 4)
     throw file_error(path, "the pixel data holds " + std::to_string(values) + " values, " +
                                std::to_string(width) + "x" + std::to_string(height) + " RGBA needs " +
-                               std::to_string(pixel_count(width, height) * 4) + "; the old file is kept");
+                               std::to_string(pixel_count(width, height) * 4) + "; " + what_is_kept(path));
 }
 
 constexpr const char* module_name = "libsketchstage_image_codec.so";

@@ -13,7 +13,6 @@ add_library(sketchstage_gltf STATIC
   data_checks.cpp
   accessor_reader.cpp
   node_graph.cpp
-  json_position.cpp
   json_span.cpp
   json_shape.cpp
   file_checks.cpp

@@ -138,12 +138,19 @@ void check_nodes(const tinygltf::Model& model, const std::string& file) {
       parent[static_cast<std::size_t>(child)] = static_cast<int>(i);
     }
   }
-  // With one parent each, a cycle is a chain of parents that comes back to where it started.
+  // With one parent each, a cycle is a chain of parents that comes back to where it started. Each
+  // node's chain is walked only as far as a node an earlier walk went through, so the check is one
+  // pass however deep the hierarchy (walking every chain to its root took 17 s for 100,000 nodes).
+  std::vector<std::size_t> walked_by(model.nodes.size(), 0);  // 0: no walk yet; else the walk's number
   for (std::size_t i = 0; i < model.nodes.size(); ++i) {
-    int p = parent[i];
-    for (std::size_t steps = 0; p >= 0; ++steps, p = parent[static_cast<std::size_t>(p)])
-      if (static_cast<std::size_t>(p) == i || steps > model.nodes.size())
-        fail(file, at("nodes", i), "is its own ancestor (the node hierarchy has a cycle)");
+    if (walked_by[i] != 0) continue;
+    const std::size_t walk = i + 1;
+    for (int p = static_cast<int>(i); p >= 0; p = parent[static_cast<std::size_t>(p)]) {
+      const auto at_node = static_cast<std::size_t>(p);
+      if (walked_by[at_node] == walk) fail(file, at("nodes", at_node), "is its own ancestor (the node hierarchy has a cycle)");
+      if (walked_by[at_node] != 0) break;
+      walked_by[at_node] = walk;
+    }
   }
   for (std::size_t s = 0; s < model.scenes.size(); ++s)
     for (std::size_t r = 0; r < model.scenes[s].nodes.size(); ++r) {

@@ -14,7 +14,7 @@
 #include "engine/gltf/glb_container.hpp"
 #include "engine/gltf/image_reader.hpp"
 #include "engine/gltf/gltf_error.hpp"
-#include "engine/gltf/json_position.hpp"
+#include "engine/core/json_position.hpp"
 #include "engine/gltf/json_shape.hpp"
 #include "engine/gltf/model_reader.hpp"
 #include "engine/gltf/scene_reader.hpp"
@@ -74,12 +74,9 @@ json parse_json(std::string_view text, const std::string& file, bool binary) {
     fail(file, "byte " + std::to_string(e.byte) + (place.empty() ? "" : " (in " + place + ")"), "not valid JSON");
   } catch (const json::out_of_range& e) {
     // "number overflow parsing '1e309'": find the number to name its place.
-    const std::string what = e.what();
-    const std::size_t open = what.rfind("'", what.size() - 2);
-    const std::string token = open == std::string::npos || what.back() != '\'' ? "" : what.substr(open + 1, what.size() - open - 2);
-    const std::size_t at = find_value_token(text, token);
-    if (at == std::string_view::npos) fail(file, "", "unreadable JSON: " + what);
-    fail(file, pointer_at(text, at), token + " is beyond the range of a number");
+    const std::string fault = number_overflow_fault(text, e.what());
+    if (fault.empty()) fail(file, "", std::string("unreadable JSON: ") + e.what());
+    throw GltfError(file + ": " + fault);
   } catch (const json::exception& e) {
     fail(file, "", std::string("unreadable JSON: ") + e.what());
   }

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/core/json_position.hpp"
+
 namespace sks::gltf::json_access {
 
 inline const nlohmann::json* member(const nlohmann::json& object, const char* key) {
@@ -38,10 +40,6 @@ inline std::string text(const nlohmann::json& object, const char* key) {
 }
 
 // RFC 6901: '~' and '/' inside a member name are written ~0 and ~1.
-inline std::string escaped(const std::string& name) {
-  std::string out;
-  for (const char c : name) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
-  return out;
-}
+inline std::string escaped(const std::string& name) { return json_pointer_token(name); }
 
 }  // namespace sks::gltf::json_access

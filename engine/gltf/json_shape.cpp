@@ -16,7 +16,8 @@ using nlohmann::json;
 enum class Type {
   index,      // a whole number, 0 or more, that fits an int (tinygltf keeps indices as int)
   size,       // a whole number, 0 or more (offsets, lengths, counts)
-  integer,    // a whole number (enums: componentType, mode, target; byteStride)
+  integer,    // a whole number (enums: componentType, mode, target)
+  stride,     // a bufferView's byteStride: a multiple of 4 from 4 to 252, as the format says
   number,
   string,
   boolean,
@@ -42,7 +43,7 @@ constexpr Member accessor[] = {{"bufferView", Type::index}, {"byteOffset", Type:
                                {"normalized", Type::boolean}, {"count", Type::size, true},  {"type", Type::string, true},
                                {"max", Type::numbers},        {"min", Type::numbers},       {"sparse", Type::object, false, sparse}};
 constexpr Member buffer_view[] = {{"buffer", Type::index, true}, {"byteOffset", Type::size}, {"byteLength", Type::size, true},
-                                  {"byteStride", Type::integer}, {"target", Type::integer}};
+                                  {"byteStride", Type::stride}, {"target", Type::integer}};
 constexpr Member buffer[] = {{"uri", Type::string}, {"byteLength", Type::size, true}};
 constexpr Member primitive[] = {{"attributes", Type::index_map, true}, {"indices", Type::index}, {"material", Type::index},
                                 {"mode", Type::integer}, {"targets", Type::objects}};
@@ -113,6 +114,10 @@ void check_value(const json& v, const Member& m, const std::string& pointer, con
       return;
     case Type::integer:
       if (!whole(v, -int_max, int_max)) fail(file, pointer, "expected a whole number");
+      return;
+    case Type::stride:
+      if (!whole(v, 4, 252) || std::fmod(v.get<double>(), 4.0) != 0.0)
+        fail(file, pointer, v.dump() + " is not a multiple of 4 from 4 to 252");
       return;
     case Type::number:
       if (!v.is_number()) fail(file, pointer, "expected a number");

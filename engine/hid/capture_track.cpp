@@ -26,7 +26,7 @@ ReportLayout parse_recorded_descriptor(const Recording& recording, const std::st
 }
 
 input::InputTrack capture_track(const Recording& recording, const PenMappingSettings& settings, std::uint32_t tick_rate,
-                                const std::string& source, CaptureTrackSummary* summary) {
+                                const std::string& source, CaptureTrackSummary* summary, const input::SessionLength& longest) {
   const ReportLayout layout = parse_recorded_descriptor(recording, source);
   PenDecoder decoder(layout, {recording.vendor, recording.product, {}, recording.descriptor.size()});
   if (!decoder.has_pen()) throw HidError(descriptor_place(recording, source) + ": no pen in the report descriptor");
@@ -35,12 +35,14 @@ input::InputTrack capture_track(const Recording& recording, const PenMappingSett
   input::InputTrack track;
   std::vector<input::InputEvent> events;
   std::uint32_t tick = 0;
+  const input::SessionLength limit{longest.hours, tick_rate};
+  std::size_t line = 0;  // of the report being read, for messages
   const auto emit = [&](const PenSample& sample) {
     events.clear();
     mapper.map(sample, events);
     // floor(time * rate / 10^6), exactly and without overflow.
     const std::uint64_t at = sample.time_us / 1000000u * tick_rate + sample.time_us % 1000000u * tick_rate / 1000000u;
-    if (at > std::numeric_limits<std::uint32_t>::max() - 1) throw HidError(source + ": capture times beyond the longest session");
+    if (at >= limit.tick_limit()) throw HidError(source + ":" + std::to_string(line) + ": " + limit.past(at));
     if (at > tick) tick = static_cast<std::uint32_t>(at);
     for (input::InputEvent& e : events) {
       e.tick = tick;
@@ -50,6 +52,7 @@ input::InputTrack capture_track(const Recording& recording, const PenMappingSett
   CaptureTrackSummary counts;
   for (const RecordedReport& report : recording.reports) {
     ++counts.reports;
+    line = report.line;
     if (const std::optional<PenSample> leave = decoder.expire(report.time_us)) emit(*leave);
     PenSample sample;
     if (decoder.decode(report.bytes, report.time_us, sample) != ReportStatus::pen) continue;

@@ -12,6 +12,7 @@
 #include "engine/hid/recording.hpp"
 #include "engine/hid/report_layout.hpp"
 #include "engine/input/input_track.hpp"
+#include "engine/input/session_length.hpp"
 
 namespace sks::hid {
 
@@ -25,9 +26,11 @@ struct CaptureTrackSummary {
 ReportLayout parse_recorded_descriptor(const Recording& recording, const std::string& source);
 
 // Throws HidError as parse_recorded_descriptor does for a descriptor that does not parse, and
-// "SOURCE:LINE: no pen in the report descriptor" when there is nothing to draw with. A report
+// "SOURCE:LINE: no pen in the report descriptor" when there is nothing to draw with, and
+// "SOURCE:LINE: tick T is ... past the longest session" for a report timed past `longest`. A report
 // time that goes back (clocks do) is kept at the tick before it.
 input::InputTrack capture_track(const Recording& recording, const PenMappingSettings& settings, std::uint32_t tick_rate,
-                                const std::string& source, CaptureTrackSummary* summary = nullptr);
+                                const std::string& source, CaptureTrackSummary* summary = nullptr,
+                                const input::SessionLength& longest = {});
 
 }  // namespace sks::hid

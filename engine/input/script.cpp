@@ -43,7 +43,8 @@ std::vector<std::string_view> split_tokens(std::string_view line) {
 // State that carries from one line to the next, and the cursor over the current line.
 class LineParser {
  public:
-  LineParser(std::string_view source, std::uint32_t tick_rate) : source_(source), tick_rate_(tick_rate) {}
+  LineParser(std::string_view source, std::uint32_t tick_rate, const SessionLength& longest)
+      : source_(source), tick_rate_(tick_rate), longest_(longest) {}
 
   void parse_line(std::string_view line, std::size_t line_number, InputTrack& track) {
     tokens_ = split_tokens(line);
@@ -52,6 +53,7 @@ class LineParser {
     if (tokens_.empty()) return;
     expect_word("at");
     const std::uint32_t tick = read_tick();
+    if (tick >= longest_.tick_limit()) fail(longest_.past(tick));
     if (ended_) fail("event after the script's `end`");
     if (tick < last_tick_) fail("tick " + std::to_string(tick) + " comes before tick " + std::to_string(last_tick_) + " of an earlier line");
     last_tick_ = tick;
@@ -259,6 +261,7 @@ class LineParser {
 
   std::string_view source_;
   std::uint32_t tick_rate_;
+  SessionLength longest_;
   std::vector<std::string_view> tokens_;
   std::size_t next_ = 0;
   std::size_t line_number_ = 0;
@@ -272,32 +275,47 @@ class LineParser {
 
 }  // namespace
 
-InputTrack parse_script(std::string_view text, std::string_view source_name, std::uint32_t tick_rate) {
+InputTrack parse_script(std::string_view text, std::string_view source_name, std::uint32_t tick_rate, const SessionLength& longest) {
   if (tick_rate == 0) throw ScriptError(std::string(source_name) + ": tick rate must be positive");
   InputTrack track;
-  LineParser parser(source_name, tick_rate);
-  std::size_t line_number = 1;
-  std::size_t start = 0;
+  LineParser parser(source_name, tick_rate, longest);
   // A binary file is refused as one before any of its lines is read as words.
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
     const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
     throw ScriptError(std::string(source_name) + ":" + std::to_string(line) + ": a NUL byte: this is not a text script");
   }
+  std::size_t line_number = 1;
+  std::size_t start = 0;
   while (start <= text.size()) {
-    std::size_t end = text.find('\n', start);
+    // LF, CRLF and a lone CR (old Mac editors) each end a line.
+    std::size_t end = text.find_first_of("\r\n", start);
     if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = text.substr(start, end - start);
-    parser.parse_line(line, line_number, track);
-    start = end + 1;
+    parser.parse_line(text.substr(start, end - start), line_number, track);
+    start = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
     ++line_number;
   }
   return track;
 }
 
-InputTrack load_script(const std::string& path, std::uint32_t tick_rate) {
+InputTrack parse_script(std::string_view text, std::string_view source_name, std::uint32_t tick_rate) {
+  return parse_script(text, source_name, tick_rate, SessionLength{default_longest_session_hours, tick_rate});
+}
+
+void require_something_to_play(const InputTrack& track, std::string_view source_name) {
+  if (track.events.empty() && track.tick_count == 0)
+    throw ScriptError(std::string(source_name) + ": holds no event and no `end` (only blank lines and comments): nothing to play");
+}
+
+InputTrack load_script(const std::string& path, std::uint32_t tick_rate, const SessionLength& longest) {
   const std::vector<std::uint8_t> bytes = read_whole_file(path);
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  return parse_script(text, path, tick_rate);
+  InputTrack track = parse_script(text, path, tick_rate, longest);
+  require_something_to_play(track, path);
+  return track;
+}
+
+InputTrack load_script(const std::string& path, std::uint32_t tick_rate) {
+  return load_script(path, tick_rate, SessionLength{default_longest_session_hours, tick_rate});
 }
 
 }  // namespace sks::input

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -51,8 +52,17 @@ JournalWriter::~JournalWriter() {
   }
 }
 
+void JournalWriter::stop(std::string why) {
+  failure_ = std::move(why);
+  chunk_open_ = false;
+  release_seen_ = false;
+  chunk_.events.clear();
+  throw std::runtime_error(failure_);
+}
+
 void JournalWriter::record_events(std::uint32_t tick, std::span<const input::InputEvent> events) {
   (void)tick;
+  if (!failure_.empty()) return;
   for (const input::InputEvent& e : events) {
     chunk_.events.push_back(e);
     if (is_release(e.kind)) release_seen_ = true;
@@ -78,6 +88,7 @@ void JournalWriter::start_chunk(std::uint32_t tick, const ecs::StateHash& hash) 
 
 void JournalWriter::end_tick(std::uint32_t tick, const ecs::StateHash& hash) {
   if (file_ == nullptr) throw std::logic_error(path_.string() + ": journal already closed");
+  if (!failure_.empty()) return;
   if (chunk_open_ && !same_parts(hash)) {
     // A new component pool appeared: its chunk must list it. This tick's events move along.
     std::vector<input::InputEvent> this_tick;
@@ -100,9 +111,9 @@ void JournalWriter::end_tick(std::uint32_t tick, const ecs::StateHash& hash) {
 }
 
 void JournalWriter::flush() {
-  if (file_ == nullptr || !chunk_open_ || chunk_.tick_count == 0) return;
+  if (file_ == nullptr || !failure_.empty() || !chunk_open_ || chunk_.tick_count == 0) return;
   write_bytes(encode_chunk(chunk_));
-  if (std::fflush(file_) != 0) throw std::runtime_error(path_.string() + ": cannot flush the journal: " + std::strerror(errno));
+  if (std::fflush(file_) != 0) stop(path_.string() + ": cannot write the journal: " + std::strerror(errno));
   if (options_.sync_to_disk) ::fdatasync(::fileno(file_));
   ticks_written_ += chunk_.tick_count;
   chunk_open_ = false;
@@ -112,6 +123,12 @@ void JournalWriter::flush() {
 
 void JournalWriter::close() {
   if (file_ == nullptr) return;
+  if (!failure_.empty()) {
+    // Said when it stopped; what the file holds stays as it is.
+    std::fclose(file_);
+    file_ = nullptr;
+    return;
+  }
   flush();
   ::fdatasync(::fileno(file_));  // once at the end even when chunks were not synced one by one
   const bool failed = std::fclose(file_) != 0;
@@ -121,7 +138,7 @@ void JournalWriter::close() {
 
 void JournalWriter::write_bytes(std::span<const std::uint8_t> bytes) {
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size())
-    throw std::runtime_error(path_.string() + ": cannot write the journal: " + std::strerror(errno));
+    stop(path_.string() + ": cannot write the journal: " + std::strerror(errno));
   bytes_written_ += bytes.size();
 }
 

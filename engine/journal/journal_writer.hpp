@@ -3,12 +3,16 @@
 // gate's recorder); the state hash of each tick closes that tick. A chunk is written and flushed
 // at least once a second of ticks and at every pen or mouse release (and the live loop flushes it
 // at least once a wall-clock second, however few ticks that had), so a crash loses at most the
-// last second of input. The file is created new: an existing file is never overwritten.
+// last second of input. The file is created new: an existing file is never overwritten. A write
+// that fails (a full disk) throws once and stops the writer: the file keeps its complete chunks,
+// later events and ticks are dropped, and failure() says what happened, so that a live session
+// can go on unrecorded and say so.
 
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "engine/ecs/state_hash.hpp"
@@ -46,12 +50,16 @@ class JournalWriter final : public input::InputRecorder {
 
   std::uint64_t bytes_written() const { return bytes_written_; }
   std::uint32_t ticks_written() const { return ticks_written_; }
+  // Why the writer stopped ("PATH: cannot write the journal: No space left on device"); empty
+  // while it records.
+  const std::string& failure() const { return failure_; }
 
  private:
   void open_file(int flags, const char* what);
   void start_chunk(std::uint32_t tick, const ecs::StateHash& hash);
   void write_bytes(std::span<const std::uint8_t> bytes);
   bool same_parts(const ecs::StateHash& hash) const;
+  [[noreturn]] void stop(std::string why);
 
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
@@ -61,6 +69,7 @@ class JournalWriter final : public input::InputRecorder {
   bool release_seen_ = false;
   std::uint64_t bytes_written_ = 0;
   std::uint32_t ticks_written_ = 0;
+  std::string failure_;
 };
 
 }  // namespace sks::journal

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "components/presentation_style.hpp"
+#include "engine/input/session_length.hpp"
 #include "engine/platform/headless_context.hpp"
 
 namespace sks::game {
@@ -21,6 +22,7 @@ struct DrawOptions {
 struct ReplayOptions {
   std::string input_path;
   bool headless = false;
+  double max_hours = input::default_longest_session_hours;  // the longest session a script or capture may imply
   std::optional<std::string> frames_dir;
   int width = 1280;
   int height = 720;
@@ -33,6 +35,7 @@ struct ReplayOptions {
 
 struct RecordOptions {
   std::optional<std::string> script_path;  // exactly one of script_path and hid_path
+  double max_hours = input::default_longest_session_hours;  // the longest session a script or capture may imply
   std::optional<std::string> hid_path;     // a pen capture (hid-recorder text)
   std::string out_path;
   std::optional<std::string> area;         // with hid_path: "LEFT,TOP,RIGHT,BOTTOM", fractions of the tablet
@@ -47,10 +50,12 @@ struct ScriptOptions {
 struct HashOptions {
   std::string input_path;
   std::uint32_t every = 1;
+  double max_hours = input::default_longest_session_hours;  // the longest session a script or capture may imply
 };
 
 struct StudioOptions {
   std::optional<std::string> document_path;  // the document to open; Ctrl+S saves it back
+  double max_hours = input::default_longest_session_hours;  // the longest session a script or capture may imply
   std::optional<std::string> script_path;    // a scripted session, run off-screen
   std::optional<std::string> recover_path;   // a studio journal to go on from
   bool headless = false;                     // with --recover: restore and save, no window
@@ -75,7 +80,8 @@ struct GesturesTrainOptions {
 
 struct PresentOptions {
   std::string scene_path;
-  std::optional<std::string> script_path;  // a scripted presentation; without it, the live window
+  std::optional<std::string> script_path;
+  double max_hours = input::default_longest_session_hours;  // the longest session a script or capture may imply  // a scripted presentation; without it, the live window
   std::optional<std::string> recover_path; // a presentation's journal to go on from (its scene from the journal)
   bool headless = false;                   // with script_path: off-screen; with recover_path: restore and save
   std::uint32_t viewpoint = 0;             // live: the viewpoint to start at

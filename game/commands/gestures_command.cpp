@@ -63,7 +63,9 @@ int run_gestures_train(const GesturesTrainOptions& options) {
   std::vector<LabelledStroke> strokes;
   for (const std::string& path : options.data_paths) {
     if (!is_recorded_session(path)) {
-      append(strokes, read_all({path}));
+      std::vector<LabelledStroke> read = read_all({path});
+      if (read.empty()) throw std::runtime_error(path + ": holds no labelled strokes to train on");
+      append(strokes, std::move(read));
       continue;
     }
     if (options.classes.empty() || options.per_class == 0)

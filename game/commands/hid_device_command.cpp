@@ -125,8 +125,9 @@ int run_hid_capture(const HidCaptureOptions& options) {
   std::fprintf(stderr, "capturing %s (%s) for %.1f s; Ctrl+C stops early\n", path.c_str(), recording.name.c_str(), options.seconds);
 
   stop_requested = 0;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  // Back to the handlers before (remove_temporaries_on_signals) once the loop is over.
+  const auto previous_int = std::signal(SIGINT, request_stop);
+  const auto previous_term = std::signal(SIGTERM, request_stop);
   const auto limit_us = static_cast<std::uint64_t>(options.seconds * 1e6);
   std::vector<platform::TimedReport> reports;
   bool gone = false;
@@ -137,8 +138,8 @@ int run_hid_capture(const HidCaptureOptions& options) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));  // a report every 2 ms at most: none is lost
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
   if (gone) std::fprintf(stderr, "%s went away (%s); keeping what came before\n", path.c_str(), reader.error().c_str());
 
   for (platform::TimedReport& r : reports) recording.reports.push_back({r.time_us, std::move(r.bytes), 0});

@@ -23,7 +23,7 @@ namespace {
 int verify_single(const std::string& input_path) {
   const SessionInput input = load_session_input(input_path);
   if (!input.journal) {
-    std::fprintf(stderr, "%s: %s has no recorded hashes to verify; record it first (sketchstage record)\n",
+    std::fprintf(stderr, "sketchstage: %s: %s has no recorded hashes to verify; record it first (sketchstage record)\n",
                  input_path.c_str(), input.capture ? "a pen capture" : "a script");
     return 1;
   }
@@ -32,7 +32,7 @@ int verify_single(const std::string& input_path) {
   const VerifyReport report = verify_journal(*input.journal, simulation,
                                              [&](std::uint32_t done, std::uint32_t total) { progress.update(done, total); });
   if (report.divergence) {
-    std::printf("%s: %s\n", input_path.c_str(), describe(*report.divergence).c_str());
+    std::fprintf(stderr, "sketchstage: %s: %s\n", input_path.c_str(), describe(*report.divergence).c_str());
     return 1;
   }
   if (input.journal->damage) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/json_position.hpp"
 #include "systems/contour/contour_extraction.hpp"
 #include "systems/contour/dirty_region.hpp"
 
@@ -20,6 +21,7 @@ constexpr int format_version = 1;
 constexpr double max_coordinate = 1.0e5;
 constexpr double max_weight = 1.0e4;
 constexpr std::size_t max_nodes = 100000;
+constexpr std::size_t max_document_bytes = std::size_t{64} << 20;
 constexpr int max_rank = 1000;
 
 // Reads fields with checks; every fault names the document and the JSON pointer.
@@ -150,6 +152,10 @@ void append_subpath(std::string& d, const std::vector<glm::vec2>& points) {
 }  // namespace
 
 ContourDocument parse_document(std::string_view json_text, const std::string& name) {
+  // Refused before it is parsed: a JSON tree takes ten times its text or more.
+  if (json_text.size() > max_document_bytes)
+    throw DocumentError(name + ": " + std::to_string(json_text.size()) + " bytes; a contour document is at most " +
+                        std::to_string(max_document_bytes >> 20) + " MiB");
   json root;
   try {
     root = json::parse(json_text.begin(), json_text.end());
@@ -161,8 +167,9 @@ ContourDocument parse_document(std::string_view json_text, const std::string& na
     throw DocumentError(name + ": byte " + std::to_string(e.byte) + ": not valid JSON (" +
                         (detail == std::string::npos ? what : what.substr(detail + 2)) + ")");
   } catch (const json::exception& e) {
-    // A number too large for a double, for one (found by fuzz_contour_document).
-    throw DocumentError(name + ": not readable JSON: " + e.what());
+    // A number too large for a double, for one (found by fuzz_contour_document): named where it is.
+    const std::string fault = number_overflow_fault(json_text, e.what());
+    throw DocumentError(name + ": " + (fault.empty() ? std::string("not readable JSON: ") + e.what() : fault));
   }
   const Reader r(name);
   const json& format = r.member(root, "", "format");

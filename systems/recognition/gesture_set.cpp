@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/json_position.hpp"
 
 namespace sks::recognition {
 
@@ -22,6 +24,17 @@ constexpr int oldest_version = 1;
 constexpr std::size_t max_classes = 1000;
 constexpr std::size_t max_examples = 10000;
 constexpr std::size_t max_points = 100000;
+constexpr std::size_t max_name_bytes = 256;
+constexpr std::size_t max_set_bytes = std::size_t{64} << 20;
+// Example points: pixels as a pen tablet or screen gives them, and milliseconds into a stroke.
+constexpr double max_coordinate = 1.0e6;
+constexpr double max_time_ms = 1.0e9;
+
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 class Reader {
  public:
@@ -48,6 +61,12 @@ class Reader {
     if (!std::isfinite(v)) fail(pointer, "not finite");
     return v;
   }
+  double number_in(const json& value, const std::string& pointer, double lo, double hi) const {
+    const double v = number(value, pointer);
+    if (v < lo || v > hi) fail(pointer, number_text(v) + " is outside " + number_text(lo) + " to " + number_text(hi));
+    return v;
+  }
+
 
  private:
   std::string name_;
@@ -167,14 +186,21 @@ std::string gesture_set_to_json(const GestureSet& set) {
 }
 
 GestureSet parse_gesture_set(std::string_view json_text, const std::string& name) {
+  // Refused before it is parsed: a JSON tree takes ten times its text or more.
+  if (json_text.size() > max_set_bytes)
+    throw GestureFileError(name + ": " + std::to_string(json_text.size()) + " bytes; a gesture set is at most " +
+                           std::to_string(max_set_bytes >> 20) + " MiB");
   const Reader reader(name);
   json doc;
   try {
     doc = json::parse(json_text.begin(), json_text.end());
   } catch (const json::parse_error& e) {
     throw GestureFileError(name + ": byte " + std::to_string(e.byte) + ": not valid JSON");
-  } catch (const json::exception&) {
-    reader.fail("", "not valid JSON");  // a number beyond double range, say
+  } catch (const json::exception& e) {
+    // A number beyond a double's range, named where it is.
+    const std::string fault = number_overflow_fault(json_text, e.what());
+    if (fault.empty()) reader.fail("", std::string("not readable JSON: ") + e.what());
+    throw GestureFileError(name + ": " + fault);
   }
   const json& format = reader.member(doc, "", "format");
   if (!format.is_string() || format.get<std::string>() != format_name) reader.fail("/format", std::string("expected \"") + format_name + "\"");
@@ -187,6 +213,9 @@ GestureSet parse_gesture_set(std::string_view json_text, const std::string& name
     const std::string at = "/classes/" + std::to_string(c);
     const json& class_name = reader.member(classes[c], at, "name");
     if (!class_name.is_string() || class_name.get<std::string>().empty()) reader.fail(at + "/name", "expected a name");
+    if (class_name.get<std::string>().size() > max_name_bytes)
+      reader.fail(at + "/name", "a name of " + std::to_string(class_name.get<std::string>().size()) + " bytes; at most " +
+                                    std::to_string(max_name_bytes));
     for (const std::string& seen : set.class_names)
       if (seen == class_name.get<std::string>()) reader.fail(at + "/name", "a second class named " + seen);
     set.class_names.push_back(class_name.get<std::string>());
@@ -199,7 +228,9 @@ GestureSet parse_gesture_set(std::string_view json_text, const std::string& name
       for (std::size_t i = 0; i < points.size(); ++i) {
         const std::string pp = ep + "/" + std::to_string(i);
         reader.array(points[i], pp, 3, 3);
-        stroke.push_back({reader.number(points[i][0], pp + "/0"), reader.number(points[i][1], pp + "/1"), reader.number(points[i][2], pp + "/2")});
+        stroke.push_back({reader.number_in(points[i][0], pp + "/0", -max_coordinate, max_coordinate),
+                          reader.number_in(points[i][1], pp + "/1", -max_coordinate, max_coordinate),
+                          reader.number_in(points[i][2], pp + "/2", -max_time_ms, max_time_ms)});
       }
       list.push_back(std::move(stroke));
     }
@@ -227,8 +258,8 @@ GestureSet parse_gesture_set(std::string_view json_text, const std::string& name
   set.recognizer.templates = read_templates(reader, reader.member(*trained, "/trained", "templates"), "/trained/templates", classes.size());
   set.recognizer.protractor = train_protractor(set.examples);
   set.hints = train_prefixes(set.examples, set.recognizer.templates);
-  set.recognizer.fusion_weight = reader.number(reader.member(*trained, "/trained", "fusion_weight"), "/trained/fusion_weight");
-  if (set.recognizer.fusion_weight < 0.0) reader.fail("/trained/fusion_weight", "negative");
+  // Trained as a proportion (gesture_recognizer.cpp, choose_fusion_weight).
+  set.recognizer.fusion_weight = reader.number_in(reader.member(*trained, "/trained", "fusion_weight"), "/trained/fusion_weight", 0.0, 1.0);
   return set;
 }
 

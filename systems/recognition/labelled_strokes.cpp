@@ -16,6 +16,20 @@ using nlohmann::json;
 
 constexpr std::size_t max_points = 100000;
 constexpr double max_coordinate = 1.0e6;
+constexpr std::size_t max_name_bytes = 256;
+// A line holds one stroke: its points at up to 80 bytes each as JSON ("[-123456.789012,...]"),
+// and its names. Anything longer is refused before it is parsed, so that a line costs at most a
+// small multiple of its length in memory (a DOM of 13 million points took 2.2 GB).
+constexpr std::size_t max_line_bytes = max_points * 80 + 64 * 1024;
+
+// Before parsing: a line too long for one stroke, or with more arrays than points allow.
+void check_line_bounds(std::string_view line, const std::string& where) {
+  if (line.size() > max_line_bytes)
+    throw GestureFileError(where + "a line of " + std::to_string(line.size()) + " bytes; a stroke takes at most " +
+                           std::to_string(max_line_bytes));
+  if (static_cast<std::size_t>(std::count(line.begin(), line.end(), '[')) > max_points + 1)
+    throw GestureFileError(where + "more than " + std::to_string(max_points) + " points");
+}
 
 StrokePoints parse_points(const json& value, const std::string& where) {
   if (!value.is_array()) throw GestureFileError(where + "\"points\" is not an array");
@@ -43,6 +57,9 @@ std::string optional_string(const json& object, const char* key, const std::stri
   const auto it = object.find(key);
   if (it == object.end()) return {};
   if (!it->is_string()) throw GestureFileError(where + "\"" + key + "\" is not a string");
+  if (it->get_ref<const std::string&>().size() > max_name_bytes)
+    throw GestureFileError(where + "\"" + key + "\" of " + std::to_string(it->get_ref<const std::string&>().size()) +
+                           " bytes; at most " + std::to_string(max_name_bytes));
   return it->get<std::string>();
 }
 
@@ -60,6 +77,7 @@ std::vector<LabelledStroke> parse_labelled_strokes(std::string_view text, const 
     ++line_number;
     if (std::all_of(line.begin(), line.end(), [](char c) { return c == ' ' || c == '\t' || c == '\r'; })) continue;
     const std::string where = name + ":" + std::to_string(line_number) + ": ";
+    check_line_bounds(line, where);
     const json object = json::parse(line.begin(), line.end(), nullptr, false);
     if (object.is_discarded()) throw GestureFileError(where + "not valid JSON");
     if (!object.is_object()) throw GestureFileError(where + "expected a JSON object");

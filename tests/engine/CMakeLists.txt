@@ -7,6 +7,8 @@ sketchstage_test(engine_tests
     core/state_hasher_test.cpp
     core/prng_test.cpp
     core/atomic_file_test.cpp
+    core/json_position_test.cpp
+    core/temporary_files_test.cpp
     core/portable_math_test.cpp
     core/civil_time_test.cpp
     core/vertex_normals_test.cpp
@@ -16,8 +18,10 @@ sketchstage_test(engine_tests
     input/keys_test.cpp
     input/input_gate_test.cpp
     input/script_test.cpp
+    input/session_length_test.cpp
     input/script_writer_test.cpp
     journal/journal_round_trip_test.cpp
+    journal/journal_writer_test.cpp
     journal/journal_damage_test.cpp
     journal/journal_versions_test.cpp
   LIBS sketchstage_engine)

@@ -3,6 +3,7 @@ sketchstage_test(game_tests
     replay_determinism_test.cpp
     verify_test.cpp
     verify_corpus_test.cpp
+    window_notices_test.cpp
     junit_report_test.cpp
     headless_replay_test.cpp
     studio_session_test.cpp
@@ -72,6 +73,11 @@ endforeach()
 add_test(NAME cli_verify_corpus
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:sketchstage> -DSCRIPT=${demo} -DDIR=${cli_dir}/corpus
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_verify_corpus.cmake)
+add_test(NAME cli_record_signalled_leaves_nothing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/record_signal_test.sh $<TARGET_FILE:sketchstage>)
+# Under a memory limit, which the sanitizers' shadow memory would not fit.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME cli_malicious_line_refused_in_bounds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bounded_reading_test.sh $<TARGET_FILE:sketchstage>)
+endif()
 add_test(NAME cli_verify_loads_few_libraries
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:sketchstage> -DDIR=${cli_dir}/few_libraries
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_few_libraries.cmake)
@@ -235,7 +241,7 @@ set_tests_properties(cli_hash_hid PROPERTIES PASS_REGULAR_EXPRESSION "^0 [0-9a-f
 add_test(NAME cli_record_hid_bad_area COMMAND ${cli} record --hid ${cli_dir}/stroke.hid --out ${cli_dir}/bad_area.ssrec --area 0,0,1)
 set_tests_properties(cli_record_hid_bad_area PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_record_hid_refuses_a_script COMMAND ${cli} record --hid ${demo} --out ${cli_dir}/not_hid.ssrec)
-set_tests_properties(cli_record_hid_refuses_a_script PROPERTIES PASS_REGULAR_EXPRESSION "demo\\.txt: not a pen capture")
+set_tests_properties(cli_record_hid_refuses_a_script PROPERTIES PASS_REGULAR_EXPRESSION "demo\\.txt:[0-9]+: not a pen capture")
 if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices)
   add_test(NAME cli_hid_decode_hs610_vendor_mode
            COMMAND ${cli} hid decode ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices/uclogic_v2_Huion_HS610_if0.hid --json)

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/gltf/gltf_loader.hpp"
 #include "game/presentation_session.hpp"
 
 namespace sks::bench {
@@ -67,6 +68,24 @@ void BM_LoadTiledDemoSite(benchmark::State& state) {
 }
 // 1934 tiles: 46,416 mesh nodes over 24 meshes, the size of a large reused-mesh export.
 BENCHMARK(BM_LoadTiledDemoSite)->Arg(10)->Arg(100)->Arg(1934)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// A chain of N empty nodes, each the only child of the one before: a hierarchy as deep as it is
+// large. Reading and checking it must stay one pass (walking every node's ancestors took 17 s at
+// 100,000); the benchmark fits the time to N.
+std::string node_chain(std::int64_t count) {
+  std::string text = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[)";
+  for (std::int64_t i = 0; i < count; ++i)
+    text += (i == 0 ? "" : ",") + (i + 1 < count ? R"({"children":[)" + std::to_string(i + 1) + "]}" : std::string("{}"));
+  return text + "]}";
+}
+
+void BM_LoadNodeChain(benchmark::State& state) {
+  const std::string text = node_chain(state.range(0));
+  const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+  for (auto _ : state) benchmark::DoNotOptimize(gltf::load_gltf_bytes(bytes, "chain.gltf").nodes.size());
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_LoadNodeChain)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
 
 }  // namespace
 }  // namespace sks::bench

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include "tests/support/full_disk.hpp"
+
 namespace sks {
 namespace {
 
@@ -59,6 +61,43 @@ TEST_F(AtomicFileTest, AFailedWriteKeepsTheOldFileWhole) {
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &saved), 0);
   EXPECT_EQ(read_whole_file(target), good);
   EXPECT_EQ(files_in_dir(), 1u) << "the partial temporary is removed";
+}
+
+TEST_F(AtomicFileTest, AFailedWriteSaysWhatItLeftOnlyWhereTrue) {
+  const fs::path kept = dir_ / "kept.bin";
+  write_file_atomically(kept, std::vector<std::uint8_t>(10, 1));
+  const std::vector<std::uint8_t> big(100000, 9);
+  std::string over_old, over_nothing;
+  {
+    const test::FullDisk full(4096);
+    try {
+      write_file_atomically(kept, big);
+    } catch (const std::runtime_error& e) {
+      over_old = e.what();
+    }
+    try {
+      write_file_atomically(dir_ / "new.bin", big);
+    } catch (const std::runtime_error& e) {
+      over_nothing = e.what();
+    }
+  }
+  EXPECT_NE(over_old.find("the old file is kept"), std::string::npos) << over_old;
+  EXPECT_NE(over_nothing.find("nothing was written"), std::string::npos) << over_nothing;
+  EXPECT_EQ(over_nothing.find("old file"), std::string::npos) << over_nothing;
+  EXPECT_FALSE(fs::exists(dir_ / "new.bin"));
+}
+
+TEST_F(AtomicFileTest, FreeSpaceIsAskedBeforeTheWork) {
+  EXPECT_NO_THROW(check_free_space(dir_ / "small.ssrec", 1));
+  try {
+    check_free_space(dir_ / "huge.ssrec", std::uint64_t{1} << 62);
+    FAIL() << "4 EB fit";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find((dir_ / "huge.ssrec").string() + ": needs about 4611686018427 MB and its folder has "), std::string::npos)
+        << what;
+    EXPECT_NE(what.find(" free; nothing was written"), std::string::npos) << what;
+  }
 }
 
 TEST_F(AtomicFileTest, ReadingAMissingFileOrAFolderNamesIt) {

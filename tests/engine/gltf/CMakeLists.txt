@@ -3,7 +3,6 @@ sketchstage_test(gltf_tests
     glb_container_test.cpp
     confined_files_test.cpp
     data_uri_test.cpp
-    json_position_test.cpp
     json_span_test.cpp
     model_reader_test.cpp
     mesh_instancing_test.cpp

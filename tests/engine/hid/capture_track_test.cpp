@@ -62,6 +62,21 @@ TEST(HidCaptureTrack, TimeGoingBackStaysAtTheTickBefore) {
   for (std::size_t i = 1; i < track.events.size(); ++i) EXPECT_GE(track.events[i].tick, track.events[i - 1].tick);
 }
 
+TEST(HidCaptureTrack, AReportPastTheLongestSessionIsRefusedNamingItsLine) {
+  Recording r = mouse_capture();
+  r.reports.push_back(mouse_report(100000ull * 1000000ull, 100, 100, 0));  // 27.8 hours in
+  r.reports.back().line = 12;
+  try {
+    capture_track(r, {}, 60, "t.hid");
+    FAIL() << "a report 27.8 hours in was taken";
+  } catch (const HidError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.hid:12: tick 6000000 is 27.8 hours in, past the longest session of 24 hours"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(capture_track(r, {}, 60, "t.hid", nullptr, {30.0, 60}).events.back().tick, 6000006u);
+}
+
 TEST(HidCaptureTrack, ADeviceWithoutAPenIsRefused) {
   Recording r;
   r.descriptor = {0x05, 0x01, 0x09, 0x06, 0xa1, 0x01, 0x05, 0x07, 0x19, 0x00, 0x29, 0x65,

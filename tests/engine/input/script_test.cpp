@@ -123,5 +123,43 @@ TEST(Script, EmptyAndCommentOnlyScriptsHaveNoTicks) {
   EXPECT_EQ(parse_script("# only\n\n   \n", "s").events.size(), 0u);
 }
 
+TEST(Script, LfCrlfAndLoneCrLineEndsReadTheSame) {
+  const std::string lines[] = {"# a pen stroke", "at 1 pen down 10 10 pressure 0.5", "", "at 2 pen move 20 20", "at 3 pen up 20 20"};
+  std::string lf, crlf, cr;
+  for (const std::string& line : lines) {
+    lf += line + "\n";
+    crlf += line + "\r\n";
+    cr += line + "\r";
+  }
+  const InputTrack by_lf = parse_script(lf, "s");
+  ASSERT_EQ(by_lf.events.size(), 3u);
+  EXPECT_EQ(parse_script(crlf, "s").events, by_lf.events);
+  EXPECT_EQ(parse_script(cr, "s").events, by_lf.events);
+  EXPECT_EQ(parse_script(cr, "s").tick_count, by_lf.tick_count);
+  // A fault is on the same line number whichever the line ends.
+  expect_error("at 1 key A\r\rat x key B\r", "bad.txt:3:");
+  expect_error("at 1 key A\r\n\r\nat x key B\r\n", "bad.txt:3:");
+}
+
+TEST(Script, ATickPastTheLongestSessionIsRefusedNamingItsLine) {
+  expect_error("at 1 key A\nat 2147483647 key B\n", "bad.txt:2: tick 2147483647 is 9942.1 hours in, past the longest session of 24 hours");
+  const SessionLength hour{1.0, 60};
+  EXPECT_NO_THROW(parse_script("at 215999 key A\n", "s", 60, hour));
+  try {
+    parse_script("at 216000 key A\n", "s", 60, hour);
+    FAIL() << "a tick an hour in was taken under a one-hour limit";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("s:1: tick 216000 is 1.0 hours in, past the longest session of 1 hours"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(parse_script("at 9000000 key A\n", "s", 60, SessionLength{48.0, 60}).tick_count, 9000001u);
+}
+
+TEST(Script, AScriptWithNothingToPlayIsRefusedToPlay) {
+  EXPECT_THROW(require_something_to_play(parse_script("# only\n\n   \n", "s"), "s"), ScriptError);
+  EXPECT_NO_THROW(require_something_to_play(parse_script("at 600 end\n", "s"), "s")) << "an idle session of ten seconds";
+  EXPECT_NO_THROW(require_something_to_play(parse_script("at 0 key A\n", "s"), "s"));
+}
+
 }  // namespace
 }  // namespace sks::input

@@ -83,7 +83,8 @@ constexpr const char* header = R"({"format": "sketchstage-contour", "version": 1
 
 TEST(ContourDocument, MalformedDocumentsNameTheFaultsPlace) {
   expect_refused("{\"format\": ", "doc.json: byte 12: not valid JSON (syntax error");
-  expect_refused("{\"x\": 8888888888888888888888888888888888E8888888888888888888888}", "not readable JSON");
+  expect_refused("{\"x\": 8888888888888888888888888888888888E8888888888888888888888}",
+                 "doc.json: /x: 8888888888888888888888888888888888E8888888888888888888888 is beyond the range of a number");
   expect_refused("[1, 2]", "/: expected an object");
   expect_refused(R"({"version": 1})", "/format: missing");
   expect_refused(R"({"format": "svg", "version": 1})", "/format: expected \"sketchstage-contour\"");

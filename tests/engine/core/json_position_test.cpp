@@ -1,8 +1,8 @@
-#include "engine/gltf/json_position.hpp"
+#include "engine/core/json_position.hpp"
 
 #include <gtest/gtest.h>
 
-namespace sks::gltf {
+namespace sks {
 namespace {
 
 TEST(JsonPosition, NamesTheValueAByteLiesIn) {
@@ -19,5 +19,13 @@ TEST(JsonPosition, FindsATokenOnlyWhereItStandsAlone) {
   EXPECT_EQ(find_value_token(text, "2e309"), std::string::npos);
 }
 
+TEST(JsonPosition, ANumberBeyondADoubleIsNamedWhereItIs) {
+  const std::string text = R"({"name": "1e999", "weights": [1, 1e999]})";
+  EXPECT_EQ(number_overflow_fault(text, "[json.exception.out_of_range.406] number overflow parsing '1e999'"),
+            "/weights/1: 1e999 is beyond the range of a number");
+  EXPECT_EQ(number_overflow_fault(text, "something else"), "");
+  EXPECT_EQ(json_pointer_token("a/b~c"), "a~1b~0c");
+}
+
 }  // namespace
-}  // namespace sks::gltf
+}  // namespace sks

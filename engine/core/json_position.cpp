@@ -1,10 +1,8 @@
-#include "engine/gltf/json_position.hpp"
+#include "engine/core/json_position.hpp"
 
 #include <vector>
 
-#include "engine/gltf/json_access.hpp"
-
-namespace sks::gltf {
+namespace sks {
 
 namespace {
 
@@ -61,7 +59,7 @@ std::string pointer_at(std::string_view text, std::size_t offset) {
   std::string pointer;
   for (const Level& level : levels) {
     if (!level.array && level.expecting_key) break;  // between members: the object itself
-    pointer += "/" + (level.array ? std::to_string(level.index) : json_access::escaped(level.key));
+    pointer += "/" + (level.array ? std::to_string(level.index) : json_pointer_token(level.key));
   }
   return pointer;
 }
@@ -80,4 +78,21 @@ std::size_t find_value_token(std::string_view text, std::string_view token) {
   return std::string_view::npos;
 }
 
-}  // namespace sks::gltf
+std::string json_pointer_token(std::string_view name) {
+  std::string out;
+  for (const char c : name) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return out;
+}
+
+std::string number_overflow_fault(std::string_view text, const std::string& what) {
+  if (what.size() < 2 || what.back() != '\'') return {};
+  const std::size_t open = what.rfind('\'', what.size() - 2);
+  if (open == std::string::npos) return {};
+  const std::string token = what.substr(open + 1, what.size() - open - 2);
+  const std::size_t at = find_value_token(text, token);
+  if (at == std::string_view::npos) return {};
+  const std::string pointer = pointer_at(text, at);
+  return (pointer.empty() ? "/" : pointer) + ": " + token + " is beyond the range of a number";
+}
+
+}  // namespace sks
