@@ -10,6 +10,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/component_ids.hpp"
 #include "engine/ecs/entity.hpp"
 
 namespace sks {
@@ -57,7 +58,7 @@ struct LayoutReport {
 };
 
 struct AutomaticLayout {
-  static constexpr std::uint16_t component_id = 60;
+  static constexpr std::uint16_t component_id = component_ids::automatic_layout;
   static constexpr const char* component_name = "AutomaticLayout";
 
   LayoutPhase phase = LayoutPhase::idle;

@@ -9,6 +9,8 @@
 #include <tuple>
 #include <vector>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 // The most bumps a building keeps (and a scene file may hold): later inflations merge into them.
@@ -44,7 +46,7 @@ struct BuildingDeformation {
 };
 
 struct Building {
-  static constexpr std::uint16_t component_id = 50;
+  static constexpr std::uint16_t component_id = component_ids::building;
   static constexpr const char* component_name = "Building";
 
   std::uint32_t node = 0;    // glTF node index, where saving writes the deformation back

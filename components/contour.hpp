@@ -9,6 +9,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/component_ids.hpp"
 #include "components/skeleton.hpp"
 
 namespace sks {
@@ -29,7 +30,7 @@ struct ContourSourceEdge {
 };
 
 struct Contour {
-  static constexpr std::uint16_t component_id = 31;
+  static constexpr std::uint16_t component_id = component_ids::contour;
   static constexpr const char* component_name = "Contour";
 
   std::vector<ContourLoop> loops;

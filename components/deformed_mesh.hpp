@@ -9,10 +9,12 @@
 
 #include <glm/vec3.hpp>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct DeformedMesh {
-  static constexpr std::uint16_t component_id = 56;
+  static constexpr std::uint16_t component_id = component_ids::deformed_mesh;
   static constexpr const char* component_name = "DeformedMesh";
 
   std::vector<glm::vec3> positions;

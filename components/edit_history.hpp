@@ -5,6 +5,7 @@
 #include <tuple>
 #include <vector>
 
+#include "components/component_ids.hpp"
 #include "engine/ecs/entity.hpp"
 #include "components/stroke.hpp"
 
@@ -20,7 +21,7 @@ struct EditAction {
 };
 
 struct EditHistory {
-  static constexpr std::uint16_t component_id = 21;
+  static constexpr std::uint16_t component_id = component_ids::edit_history;
   static constexpr const char* component_name = "EditHistory";
 
   std::vector<EditAction> actions;
@@ -31,7 +32,7 @@ struct EditHistory {
 
 // The stroke being drawn or the eraser drag in progress.
 struct StrokeCapture {
-  static constexpr std::uint16_t component_id = 22;
+  static constexpr std::uint16_t component_id = component_ids::stroke_capture;
   static constexpr const char* component_name = "StrokeCapture";
 
   ecs::Entity active = ecs::null_entity;

@@ -7,10 +7,12 @@
 #include <string>
 #include <tuple>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct Gesture {
-  static constexpr std::uint16_t component_id = 40;
+  static constexpr std::uint16_t component_id = component_ids::gesture;
   static constexpr const char* component_name = "Gesture";
 
   std::string name;               // the class's name in the gesture set
@@ -26,7 +28,7 @@ struct Gesture {
 // While a stroke is drawn, on its entity: the gesture it is likely becoming (the seed thesis'
 // intelli-sense), for the display. Removed when the stroke is finished and gets its Gesture.
 struct DrawingHint {
-  static constexpr std::uint16_t component_id = 42;
+  static constexpr std::uint16_t component_id = component_ids::drawing_hint;
   static constexpr const char* component_name = "DrawingHint";
 
   std::string name;

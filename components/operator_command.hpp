@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <tuple>
 
+#include "components/component_ids.hpp"
 #include "components/building.hpp"
 #include "engine/ecs/entity.hpp"
 
@@ -14,7 +15,7 @@ namespace sks {
 enum class Operator : std::uint8_t { stretch, shrink, bend_left, bend_right, twist_clockwise, twist_anticlockwise, inflate, deflate };
 
 struct OperatorCommand {
-  static constexpr std::uint16_t component_id = 71;
+  static constexpr std::uint16_t component_id = component_ids::operator_command;
   static constexpr const char* component_name = "OperatorCommand";
 
   ecs::Entity building;

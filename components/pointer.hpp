@@ -7,10 +7,12 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct PointerState {
-  static constexpr std::uint16_t component_id = 17;
+  static constexpr std::uint16_t component_id = component_ids::pointer_state;
   static constexpr const char* component_name = "PointerState";
 
   glm::vec2 position{0.0f};  // canvas pixels
@@ -30,7 +32,7 @@ struct PointerState {
 };
 
 struct KeyboardState {
-  static constexpr std::uint16_t component_id = 18;
+  static constexpr std::uint16_t component_id = component_ids::keyboard_state;
   static constexpr const char* component_name = "KeyboardState";
 
   std::uint8_t mods = 0;

@@ -9,6 +9,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/component_ids.hpp"
 #include "components/contour.hpp"
 #include "components/skeleton.hpp"
 
@@ -23,7 +24,7 @@ struct PostureDetail {
 };
 
 struct PosturingGesture {
-  static constexpr std::uint16_t component_id = 36;
+  static constexpr std::uint16_t component_id = component_ids::posturing_gesture;
   static constexpr const char* component_name = "PosturingGesture";
 
   bool active = false;
@@ -43,7 +44,7 @@ struct PosturingGesture {
 
 // The contour of PosturingGesture::posed while a drag goes on (the ghost); no loops otherwise.
 struct GhostContour {
-  static constexpr std::uint16_t component_id = 37;
+  static constexpr std::uint16_t component_id = component_ids::ghost_contour;
   static constexpr const char* component_name = "GhostContour";
 
   Contour contour;                // its skeleton_revision follows PosturingGesture::posed

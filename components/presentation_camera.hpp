@@ -10,10 +10,12 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct PresentationCamera {
-  static constexpr std::uint16_t component_id = 57;
+  static constexpr std::uint16_t component_id = component_ids::presentation_camera;
   static constexpr const char* component_name = "PresentationCamera";
 
   glm::vec3 position{0.0f, 30.0f, 120.0f};           // world, metres

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <vector>
 
+#include "components/component_ids.hpp"
 #include "components/building.hpp"
 #include "engine/ecs/entity.hpp"
 
@@ -32,7 +33,7 @@ struct AppliedOperator {
 };
 
 struct PresentationMode {
-  static constexpr std::uint16_t component_id = 70;
+  static constexpr std::uint16_t component_id = component_ids::presentation_mode;
   static constexpr const char* component_name = "PresentationMode";
 
   PresentationState state = PresentationState::viewing;

@@ -8,13 +8,15 @@
 #include <cstdint>
 #include <tuple>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 enum class DrawingStyle : std::uint8_t { shaded = 0, outlined = 1, sketch = 2 };
 inline constexpr int drawing_style_count = 3;
 
 struct PresentationStyle {
-  static constexpr std::uint16_t component_id = 61;
+  static constexpr std::uint16_t component_id = component_ids::presentation_style;
   static constexpr const char* component_name = "PresentationStyle";
 
   std::uint32_t steps = 0;  // V presses so far

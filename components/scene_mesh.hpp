@@ -18,6 +18,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "components/component_ids.hpp"
 #include "components/mesh_shape.hpp"
 
 namespace sks {
@@ -29,7 +30,7 @@ inline const std::shared_ptr<const MeshShape>& no_shape() {
 }
 
 struct SceneMesh {
-  static constexpr std::uint16_t component_id = 51;
+  static constexpr std::uint16_t component_id = component_ids::scene_mesh;
   static constexpr const char* component_name = "SceneMesh";
 
   std::shared_ptr<const MeshShape> shape = no_shape();  // never null

@@ -6,10 +6,12 @@
 #include <string>
 #include <tuple>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct Scenery {
-  static constexpr std::uint16_t component_id = 52;
+  static constexpr std::uint16_t component_id = component_ids::scenery;
   static constexpr const char* component_name = "Scenery";
 
   std::uint32_t node = 0;  // glTF node index

@@ -5,10 +5,12 @@
 #include <cstdint>
 #include <tuple>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct Selected {
-  static constexpr std::uint16_t component_id = 58;
+  static constexpr std::uint16_t component_id = component_ids::selected;
   static constexpr const char* component_name = "Selected";
 
   std::uint32_t since_tick = 0;  // when it was selected (the highlight fades in from there)

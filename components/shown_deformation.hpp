@@ -5,12 +5,13 @@
 #include <cstdint>
 #include <tuple>
 
+#include "components/component_ids.hpp"
 #include "components/building.hpp"
 
 namespace sks {
 
 struct ShownDeformation {
-  static constexpr std::uint16_t component_id = 55;
+  static constexpr std::uint16_t component_id = component_ids::shown_deformation;
   static constexpr const char* component_name = "ShownDeformation";
 
   BuildingDeformation deformation;

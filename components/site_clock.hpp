@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <tuple>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct SiteClock {
-  static constexpr std::uint16_t component_id = 59;
+  static constexpr std::uint16_t component_id = component_ids::site_clock;
   static constexpr const char* component_name = "SiteClock";
 
   bool located = false;            // the scene says where it is

@@ -10,6 +10,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct SkeletonNode {
@@ -31,7 +33,7 @@ struct SkeletonEdge {
 };
 
 struct Skeleton {
-  static constexpr std::uint16_t component_id = 30;
+  static constexpr std::uint16_t component_id = component_ids::skeleton;
   static constexpr const char* component_name = "Skeleton";
 
   std::vector<SkeletonNode> nodes;

@@ -6,12 +6,13 @@
 #include <tuple>
 #include <vector>
 
+#include "components/component_ids.hpp"
 #include "components/skeleton.hpp"
 
 namespace sks {
 
 struct SkeletonHistory {
-  static constexpr std::uint16_t component_id = 33;
+  static constexpr std::uint16_t component_id = component_ids::skeleton_history;
   static constexpr const char* component_name = "SkeletonHistory";
 
   std::vector<Skeleton> undo;  // oldest first

@@ -7,6 +7,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct StrokePoint {
@@ -23,7 +25,7 @@ struct StrokePoint {
 enum class StrokeKind : std::uint8_t { ink = 0, eraser = 1 };
 
 struct Stroke {
-  static constexpr std::uint16_t component_id = 20;
+  static constexpr std::uint16_t component_id = component_ids::stroke;
   static constexpr const char* component_name = "Stroke";
 
   std::vector<StrokePoint> points;

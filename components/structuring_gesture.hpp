@@ -9,6 +9,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/component_ids.hpp"
 #include "components/skeleton.hpp"
 
 namespace sks {
@@ -24,7 +25,7 @@ struct BranchGesture {
 };
 
 struct StructuringGesture {
-  static constexpr std::uint16_t component_id = 32;
+  static constexpr std::uint16_t component_id = component_ids::structuring_gesture;
   static constexpr const char* component_name = "StructuringGesture";
 
   bool active = false;

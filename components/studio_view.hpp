@@ -5,10 +5,12 @@
 #include <cstdint>
 #include <tuple>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct StudioView {
-  static constexpr std::uint16_t component_id = 34;
+  static constexpr std::uint16_t component_id = component_ids::studio_view;
   static constexpr const char* component_name = "StudioView";
 
   bool show_skeleton = false;  // D: skeleton edges by rank, node discs and weights

@@ -7,10 +7,12 @@
 
 #include <glm/vec3.hpp>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct Sun {
-  static constexpr std::uint16_t component_id = 54;
+  static constexpr std::uint16_t component_id = component_ids::sun;
   static constexpr const char* component_name = "Sun";
 
   glm::vec3 direction{-0.36f, -0.8f, -0.48f};  // unit, the way the light travels (world)

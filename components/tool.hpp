@@ -8,12 +8,14 @@
 
 #include <glm/vec2.hpp>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 enum class StrokeOperator : std::uint8_t { none, structuring, posturing, removal };
 
 struct Tool {
-  static constexpr std::uint16_t component_id = 35;
+  static constexpr std::uint16_t component_id = component_ids::tool;
   static constexpr const char* component_name = "Tool";
 
   glm::vec2 position{0.0f};  // canvas pixels; on the contour when posturing (magnetic attraction)

@@ -12,10 +12,12 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "components/component_ids.hpp"
+
 namespace sks {
 
 struct Viewpoint {
-  static constexpr std::uint16_t component_id = 53;
+  static constexpr std::uint16_t component_id = component_ids::viewpoint;
   static constexpr const char* component_name = "Viewpoint";
 
   std::uint32_t order = 0;  // 0 for the first camera node in the file

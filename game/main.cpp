@@ -1,6 +1,7 @@
 // sketchstage: the command line. Each subcommand prints a one-line summary on success; failures
 // print one message naming the file and the fault, and exit non-zero.
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -125,6 +126,9 @@ const CLI::Validator existing_folder(
 int main(int argc, char** argv) {
   using namespace sks::game;
   sks::remove_temporaries_on_signals();
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, said and handled as a full disk
+  // is, instead of killing the program.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"sketchstage: pen-driven drawing and presentation on a deterministic, replayable engine"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", version_line());

@@ -24,6 +24,7 @@ std::string build_description() {
   return compiler + " debug";
 #endif
 }
+
 // About what a journal of `track` takes (bytes a tick for its hash, a chunk's share, and bytes an
 // event, measured on the shipped sessions with a margin), to refuse before the work a journal the
 // disk cannot hold.

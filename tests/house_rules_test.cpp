@@ -115,6 +115,21 @@ TEST(HouseRules, ACapabilityIncludesAnothersHeadersOnlyWhereOwed) {
     EXPECT_TRUE(seen.contains(owed)) << owed.first << " no longer includes " << owed.second << ": strike it from crossings_owed";
 }
 
+// Component ids come from one table (components/component_ids.hpp), so none is given twice;
+// the engine's one (InputFrame) is checked against the table by component_ids_test.
+TEST(HouseRules, EveryComponentIdNamesItsRowInTheTable) {
+  for (const std::string folder : {"engine", "components", "systems", "game"}) {
+    for (const fs::path& file : sources_under(folder)) {
+      std::ifstream in(file);
+      for (std::string line; std::getline(in, line);) {
+        if (line.find("static constexpr std::uint16_t component_id = ") == std::string::npos) continue;
+        if (from_root(file) == "engine/input/input_frame.hpp") continue;
+        EXPECT_NE(line.find("component_ids::"), std::string::npos) << from_root(file) << ": " << line;
+      }
+    }
+  }
+}
+
 // A file is read in one sitting.
 TEST(HouseRules, NoSourceFileIsOver400Lines) {
   const std::set<std::string> owed = {};

@@ -78,6 +78,16 @@ std::size_t find_value_token(std::string_view text, std::string_view token) {
   return std::string_view::npos;
 }
 
+std::size_t json_value_count(std::string_view text) {
+  std::size_t count = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') i = skip_string(text, i, nullptr);
+    else if (c == ',' || c == '[' || c == '{') ++count;
+  }
+  return count;
+}
+
 std::string json_pointer_token(std::string_view name) {
   std::string out;
   for (const char c : name) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);

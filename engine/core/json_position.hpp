@@ -16,6 +16,11 @@ std::string pointer_at(std::string_view text, std::size_t offset);
 // The first place `token` stands alone as a value (not inside a string), or npos.
 std::size_t find_value_token(std::string_view text, std::string_view token);
 
+// About how many values the text holds (each element and member, and the document), counted in
+// one pass without parsing (commas and opening brackets outside strings): what a JSON tree of it
+// costs, for a limit checked before a reader builds one.
+std::size_t json_value_count(std::string_view text);
+
 // A member name as a JSON pointer writes it (RFC 6901: '~' and '/' as ~0 and ~1).
 std::string json_pointer_token(std::string_view name);
 

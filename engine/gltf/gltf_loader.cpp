@@ -30,6 +30,10 @@ using nlohmann::json;
 constexpr std::size_t max_file_bytes = std::size_t{1} << 30;
 // tinygltf turns extras into its own values recursively; deep nesting would exhaust the stack.
 constexpr int max_json_depth = 64;
+// The JSON is read into two trees (the checks', then tinygltf's), each 30 to 120 bytes a value
+// whatever the text takes: 12 million numbers in 24 MB once took 0.5 GB and 14 s. Four million
+// values hold a scene of about 250,000 nodes.
+constexpr std::size_t max_json_values = std::size_t{1} << 22;
 
 void check_depth(std::string_view text, const std::string& file) {
   int depth = 0;
@@ -60,6 +64,9 @@ json parse_json(std::string_view text, const std::string& file, bool binary) {
   if (!binary && !starts_like_json(text))
     fail(file, "byte 0", "neither a GLB (it does not start with 'glTF') nor glTF JSON (it does not start with '{')");
   check_depth(text, file);
+  if (const std::size_t values = json_value_count(text); values > max_json_values)
+    fail(file, "", "its JSON holds about " + std::to_string(values) + " values; a glTF file's is at most " +
+                       std::to_string(max_json_values) + " (binary data belongs in buffers)");
   try {
     json root = json::parse(text.begin(), text.end());
     if (!root.is_object()) fail(file, "", "the glTF JSON is not an object");

@@ -22,6 +22,8 @@ constexpr double max_coordinate = 1.0e5;
 constexpr double max_weight = 1.0e4;
 constexpr std::size_t max_nodes = 100000;
 constexpr std::size_t max_document_bytes = std::size_t{64} << 20;
+// A JSON tree costs tens of bytes a value whatever the text takes: counted before it is built.
+constexpr std::size_t max_document_values = std::size_t{1} << 22;
 constexpr int max_rank = 1000;
 
 // Reads fields with checks; every fault names the document and the JSON pointer.
@@ -156,6 +158,9 @@ ContourDocument parse_document(std::string_view json_text, const std::string& na
   if (json_text.size() > max_document_bytes)
     throw DocumentError(name + ": " + std::to_string(json_text.size()) + " bytes; a contour document is at most " +
                         std::to_string(max_document_bytes >> 20) + " MiB");
+  if (const std::size_t values = json_value_count(json_text); values > max_document_values)
+    throw DocumentError(name + ": about " + std::to_string(values) + " JSON values; a contour document holds at most " +
+                        std::to_string(max_document_values));
   json root;
   try {
     root = json::parse(json_text.begin(), json_text.end());

@@ -8,6 +8,7 @@
 #include <string>
 #include <tuple>
 
+#include "components/component_ids.hpp"
 #include "systems/recognition/gesture_set.hpp"
 
 namespace sks::recognition {
@@ -19,7 +20,7 @@ struct ParsedGestureSet {
 };
 
 struct GestureClassifier {
-  static constexpr std::uint16_t component_id = 41;
+  static constexpr std::uint16_t component_id = component_ids::gesture_classifier;
   static constexpr const char* component_name = "GestureClassifier";
 
   std::string set_json;  // a gesture set (gesture_set.hpp); empty: no recognition

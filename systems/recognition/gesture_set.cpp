@@ -26,6 +26,8 @@ constexpr std::size_t max_examples = 10000;
 constexpr std::size_t max_points = 100000;
 constexpr std::size_t max_name_bytes = 256;
 constexpr std::size_t max_set_bytes = std::size_t{64} << 20;
+// A JSON tree costs tens of bytes a value whatever the text takes: counted before it is built.
+constexpr std::size_t max_set_values = std::size_t{1} << 22;
 // Example points: pixels as a pen tablet or screen gives them, and milliseconds into a stroke.
 constexpr double max_coordinate = 1.0e6;
 constexpr double max_time_ms = 1.0e9;
@@ -190,6 +192,9 @@ GestureSet parse_gesture_set(std::string_view json_text, const std::string& name
   if (json_text.size() > max_set_bytes)
     throw GestureFileError(name + ": " + std::to_string(json_text.size()) + " bytes; a gesture set is at most " +
                            std::to_string(max_set_bytes >> 20) + " MiB");
+  if (const std::size_t values = json_value_count(json_text); values > max_set_values)
+    throw GestureFileError(name + ": about " + std::to_string(values) + " JSON values; a gesture set holds at most " +
+                           std::to_string(max_set_values));
   const Reader reader(name);
   json doc;
   try {

@@ -6,9 +6,14 @@
 #include <cstdlib>
 #include <string>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <fstream>
+#include <sstream>
 
 #include "components/stroke.hpp"
 #include "engine/journal/journal_reader.hpp"
@@ -31,6 +36,65 @@ pid_t start_draw(const std::string& journal) {
     ::_exit(127);
   }
   return pid;
+}
+
+// `sketchstage draw` whose files may not grow past `max_file_bytes` (a disk that fills while it
+// records), its stderr in `log`.
+pid_t start_draw_on_a_small_disk(const std::string& journal, rlim_t max_file_bytes, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const rlimit small{max_file_bytes, max_file_bytes};
+    ::setrlimit(RLIMIT_FSIZE, &small);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, STDERR_FILENO);
+    ::execl(SKETCHSTAGE_BINARY, "sketchstage", "draw", "--record", journal.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(DrawLive, ADiskThatFillsStopsTheRecordingNotTheSession) {
+  if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "no DISPLAY: run through ctest, which starts Xvfb";
+  if (!run("command -v xdotool > /dev/null")) GTEST_SKIP() << "xdotool is not installed (tools/setup-debian.sh installs it)";
+  test::TempDir dir;
+  const std::string journal_path = (dir / "full.ssrec").string();
+  const std::string log = (dir / "stderr.txt").string();
+  const pid_t pid = start_draw_on_a_small_disk(journal_path, 6000, log);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for("xdotool search --onlyvisible --name 'sketchstage draw' > /dev/null 2>&1", 15))
+      << "the draw window did not appear";
+  // Strokes until the journal's file reaches the limit (about 6 KB: a few seconds of ticks).
+  bool stopped = false;
+  for (int stroke = 0; stroke < 60 && !stopped; ++stroke) {
+    ASSERT_TRUE(test::drag_vertically(300 + 5 * stroke, 200, 400, 8, 0.02));
+    stopped = file_text(log).find("recording stopped: ") != std::string::npos;
+  }
+  ASSERT_TRUE(stopped) << file_text(log);
+  // The session goes on: the window still takes a stroke and ends cleanly when asked.
+  ASSERT_TRUE(test::drag_vertically(700, 200, 400, 8, 0.02));
+  ASSERT_TRUE(run("sleep 0.3"));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "draw did not go on to a clean end: " << status;
+  const std::string said = file_text(log);
+  EXPECT_NE(said.find("recording stopped: " + journal_path + ": cannot write the journal: File too large; ticks 0.."), std::string::npos)
+      << said;
+  EXPECT_NE(said.find(" are in it, intact; the session goes on unrecorded"), std::string::npos) << said;
+  // What the journal holds is intact and verifies.
+  const journal::JournalContents journal = journal::load_journal(journal_path);
+  ASSERT_GT(journal.tick_count(), 0u);
+  Simulation verifier = make_drawing_simulation(journal.header.seed);
+  const VerifyReport report = verify_journal(journal, verifier);
+  EXPECT_FALSE(report.divergence.has_value()) << describe(*report.divergence);
+  EXPECT_EQ(report.ticks_verified, journal.tick_count());
 }
 
 TEST(DrawLive, APointerDragUndoAndRedoAreRecordedAndVerify) {

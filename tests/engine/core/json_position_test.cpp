@@ -19,6 +19,12 @@ TEST(JsonPosition, FindsATokenOnlyWhereItStandsAlone) {
   EXPECT_EQ(find_value_token(text, "2e309"), std::string::npos);
 }
 
+TEST(JsonPosition, ValuesAreCountedWithoutParsing) {
+  EXPECT_EQ(json_value_count("5"), 1u);
+  EXPECT_EQ(json_value_count(R"([1, 2, 3])"), 4u);  // the array and its three
+  EXPECT_EQ(json_value_count(R"({"a,[{": [1, {"b": 2}]})"), 5u) << "commas and brackets inside strings do not count";
+}
+
 TEST(JsonPosition, ANumberBeyondADoubleIsNamedWhereItIs) {
   const std::string text = R"({"name": "1e999", "weights": [1, 1e999]})";
   EXPECT_EQ(number_overflow_fault(text, "[json.exception.out_of_range.406] number overflow parsing '1e999'"),
