@@ -31,21 +31,6 @@ std::string_view as_text(const std::vector<std::uint8_t>& bytes) {
   return std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
-// The line that a file stops looking like a capture at: its first that is not blank or a comment
-// (0 when there is none).
-std::size_t first_content_line(std::string_view text) {
-  std::size_t line = 1;
-  for (std::size_t start = 0; start < text.size(); ++line) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view content = text.substr(start, end - start);
-    const std::size_t first = content.find_first_not_of(" \t\r");
-    if (first != std::string_view::npos && content[first] != '#') return line;
-    start = end + 1;
-  }
-  return 0;
-}
-
 // A file named .ssrec is read as a journal whatever its first bytes, so that a journal with a
 // damaged magic is refused as a journal (at byte 0), not parsed as a script of binary words.
 bool named_as_journal(const std::string& path) { return std::filesystem::path(path).extension() == ".ssrec"; }
@@ -56,7 +41,7 @@ SessionInput load_capture_input(const std::string& path, const hid::PenMappingSe
                                 const input::SessionLength& longest) {
   const std::vector<std::uint8_t> bytes = read_whole_file(path);
   if (!hid::looks_like_recording(as_text(bytes))) {
-    const std::size_t line = first_content_line(as_text(bytes));
+    const std::size_t line = hid::first_content_line(as_text(bytes)).number;
     if (line == 0) throw std::runtime_error(path + ": holds nothing, not a pen capture (hid-recorder text: N:, I:, R:, E: lines)");
     throw std::runtime_error(path + ":" + std::to_string(line) +
                              ": not a pen capture (hid-recorder text: N:, I:, R:, E: lines; this line is none of them)");
@@ -78,7 +63,7 @@ SessionInput load_session_input(const std::string& path, const input::SessionLen
   if (hid::looks_like_recording(text)) return capture_input(text, path, {}, longest);
   if (const std::string kind = other_file_kind(bytes); !kind.empty())
     throw std::runtime_error(path + ": " + kind + ", not a journal, a pen capture or an input script");
-  input.track = input::parse_script(text, path, tick_rate, {longest.hours, tick_rate});
+  input.track = input::parse_script(text, path, tick_rate, longest);
   input::require_something_to_play(input.track, path);
   return input;
 }

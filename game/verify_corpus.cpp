@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "engine/core/content_hash.hpp"
-#include "engine/sim/verify.hpp"
 #include "game/session.hpp"
 #include "game/session_input.hpp"
 
@@ -63,7 +62,7 @@ bool in_shard(const fs::path& path, const Shard& shard) {
 
 namespace {
 
-JournalVerdict judge(const fs::path& path) {
+JournalVerdict judge(const fs::path& path, const ProgressCallback& progress) {
   JournalVerdict verdict;
   verdict.path = path;
   const SessionInput input = load_session_input(path.string());
@@ -73,7 +72,7 @@ JournalVerdict judge(const fs::path& path) {
     return verdict;
   }
   Simulation simulation = make_session_simulation(input);
-  const VerifyReport report = verify_journal(*input.journal, simulation);
+  const VerifyReport report = verify_journal(*input.journal, simulation, progress);
   verdict.ticks_verified = report.ticks_verified;
   verdict.final_hash = report.final_hash;
   if (report.divergence) {
@@ -90,11 +89,11 @@ JournalVerdict judge(const fs::path& path) {
 
 }  // namespace
 
-JournalVerdict verify_one_journal(const fs::path& path) {
+JournalVerdict verify_one_journal(const fs::path& path, const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
   JournalVerdict verdict;
   try {
-    verdict = judge(path);
+    verdict = judge(path, progress);
   } catch (const std::exception& e) {
     // Readers name the file first; a message that does not is given its name.
     const std::string what = e.what();

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/sim/verify.hpp"
+
 namespace sks::game {
 
 struct Shard {
@@ -40,7 +42,7 @@ struct JournalVerdict {
 };
 
 // Verifies one journal; never throws (a file that cannot be read is `unreadable`).
-JournalVerdict verify_one_journal(const std::filesystem::path& path);
+JournalVerdict verify_one_journal(const std::filesystem::path& path, const ProgressCallback& progress = {});
 
 // Verifies every path on `jobs` threads; `on_verdict` is called on the calling thread for each
 // verdict in the order of `paths`, each as soon as it and those before it are done.

@@ -67,11 +67,6 @@ void check_free_space(const std::filesystem::path& target, std::uint64_t bytes) 
                              megabytes(free_bytes) + " free; nothing was written");
 }
 
-std::string what_is_kept(const std::filesystem::path& target) {
-  std::error_code ignored;
-  return std::filesystem::exists(target, ignored) ? "the old file is kept" : "nothing was written";
-}
-
 void write_file_atomically(const std::filesystem::path& target, std::span<const std::uint8_t> bytes) {
   const std::string kept = ", " + what_is_kept(target);
   const std::filesystem::path temp = temporary_sibling(target);

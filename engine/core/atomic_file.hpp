@@ -29,8 +29,12 @@ void check_can_save(const std::filesystem::path& target);
 void check_free_space(const std::filesystem::path& target, std::uint64_t bytes);
 
 // What a failed save leaves, for its message: "the old file is kept" where there was one, else
-// "nothing was written".
-std::string what_is_kept(const std::filesystem::path& target);
+// "nothing was written". Inline, so that the image codec module, which links no engine code, says
+// it in the same words.
+inline std::string what_is_kept(const std::filesystem::path& target) {
+  std::error_code ignored;
+  return std::filesystem::exists(target, ignored) ? "the old file is kept" : "nothing was written";
+}
 
 // A temporary path in the target's folder, unique to this process and call.
 std::filesystem::path temporary_sibling(const std::filesystem::path& target);

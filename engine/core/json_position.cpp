@@ -88,6 +88,14 @@ std::size_t json_value_count(std::string_view text) {
   return count;
 }
 
+std::string json_over_limits(std::string_view text, std::size_t max_bytes, std::size_t max_values, std::string_view what) {
+  if (text.size() > max_bytes)
+    return std::to_string(text.size()) + " bytes; " + std::string(what) + " is at most " + std::to_string(max_bytes >> 20) + " MiB";
+  if (const std::size_t values = json_value_count(text); values > max_values)
+    return "about " + std::to_string(values) + " JSON values; " + std::string(what) + " holds at most " + std::to_string(max_values);
+  return {};
+}
+
 std::string json_pointer_token(std::string_view name) {
   std::string out;
   for (const char c : name) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);

@@ -21,6 +21,10 @@ std::size_t find_value_token(std::string_view text, std::string_view token);
 // costs, for a limit checked before a reader builds one.
 std::size_t json_value_count(std::string_view text);
 
+// Why `text` is too large to build a JSON tree of, asked before a reader builds one ("N bytes;
+// WHAT is at most M MiB", "about N JSON values; WHAT holds at most M"), or "" when it is not.
+std::string json_over_limits(std::string_view text, std::size_t max_bytes, std::size_t max_values, std::string_view what);
+
 // A member name as a JSON pointer writes it (RFC 6901: '~' and '/' as ~0 and ~1).
 std::string json_pointer_token(std::string_view name);
 

@@ -9,18 +9,13 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/atomic_file.hpp"
 #include "engine/gfx/image_codec.hpp"
 #include "engine/gfx/image_errors.hpp"
 
 namespace sks::gfx {
 
 namespace {
-
-// What a failed write leaves (the module links no engine code to ask atomic_file.hpp).
-std::string what_is_kept(const std::filesystem::path& path) {
-  std::error_code ignored;
-  return std::filesystem::exists(path, ignored) ? "the old file is kept" : "nothing was written";
-}
 
 std::string oiio_message(const std::string& message) {
   return message.empty() ? std::string("no reason given by OpenImageIO") : message;

@@ -35,14 +35,13 @@ input::InputTrack capture_track(const Recording& recording, const PenMappingSett
   input::InputTrack track;
   std::vector<input::InputEvent> events;
   std::uint32_t tick = 0;
-  const input::SessionLength limit{longest.hours, tick_rate};
   std::size_t line = 0;  // of the report being read, for messages
   const auto emit = [&](const PenSample& sample) {
     events.clear();
     mapper.map(sample, events);
     // floor(time * rate / 10^6), exactly and without overflow.
     const std::uint64_t at = sample.time_us / 1000000u * tick_rate + sample.time_us % 1000000u * tick_rate / 1000000u;
-    if (at >= limit.tick_limit()) throw HidError(source + ":" + std::to_string(line) + ": " + limit.past(at));
+    if (at >= longest.tick_limit(tick_rate)) throw HidError(source + ":" + std::to_string(line) + ": " + longest.past(at, tick_rate));
     if (at > tick) tick = static_cast<std::uint32_t>(at);
     for (input::InputEvent& e : events) {
       e.tick = tick;

@@ -191,16 +191,20 @@ Recording load_recording(const std::string& path) {
   return parse_recording(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
 }
 
-bool looks_like_recording(std::string_view text) {
+ContentLine first_content_line(std::string_view text) {
   std::size_t pos = 0;
-  while (pos < text.size()) {
+  for (std::size_t number = 1; pos < text.size(); ++number) {
     std::string_view line = next_line(text, pos);
     while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
-    if (line.empty() || line[0] == '#') continue;
-    return line.size() >= 2 && line[1] == ':' && std::string_view("NIREPD").find(line[0]) != std::string_view::npos;
+    if (!line.empty() && line[0] != '#') return {number, line};
   }
-  return false;
+  return {};
+}
+
+bool looks_like_recording(std::string_view text) {
+  const ContentLine first = first_content_line(text);
+  return first.text.size() >= 2 && first.text[1] == ':' && std::string_view("NIREPD").find(first.text[0]) != std::string_view::npos;
 }
 
 std::string format_recording(const Recording& recording) {

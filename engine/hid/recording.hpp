@@ -65,9 +65,17 @@ Recording parse_recording(std::string_view text, std::string_view source_name);
 
 Recording load_recording(const std::string& path);
 
-// True when the first line that is neither blank nor a # comment starts with one of the line
-// types above ("N:", "I:", "R:", "E:", "P:", "D:"): how a session input tells a capture from an
-// input script, whose lines start with "at".
+// The number (from 1) of the text's first line that is neither blank nor a # comment, and that line
+// trimmed; number 0 when there is none.
+struct ContentLine {
+  std::size_t number = 0;
+  std::string_view text;
+};
+ContentLine first_content_line(std::string_view text);
+
+// True when the first content line starts with one of the line types above ("N:", "I:", "R:",
+// "E:", "P:", "D:"): how a session input tells a capture from an input script, whose lines start
+// with "at".
 bool looks_like_recording(std::string_view text);
 
 // The same text back (N:, I:, R:, then the E: lines); parse_recording(format_recording(r)) == r.

@@ -53,7 +53,7 @@ class LineParser {
     if (tokens_.empty()) return;
     expect_word("at");
     const std::uint32_t tick = read_tick();
-    if (tick >= longest_.tick_limit()) fail(longest_.past(tick));
+    if (tick >= longest_.tick_limit(tick_rate_)) fail(longest_.past(tick, tick_rate_));
     if (ended_) fail("event after the script's `end`");
     if (tick < last_tick_) fail("tick " + std::to_string(tick) + " comes before tick " + std::to_string(last_tick_) + " of an earlier line");
     last_tick_ = tick;
@@ -297,10 +297,6 @@ InputTrack parse_script(std::string_view text, std::string_view source_name, std
   return track;
 }
 
-InputTrack parse_script(std::string_view text, std::string_view source_name, std::uint32_t tick_rate) {
-  return parse_script(text, source_name, tick_rate, SessionLength{default_longest_session_hours, tick_rate});
-}
-
 void require_something_to_play(const InputTrack& track, std::string_view source_name) {
   if (track.events.empty() && track.tick_count == 0)
     throw ScriptError(std::string(source_name) + ": holds no event and no `end` (only blank lines and comments): nothing to play");
@@ -312,10 +308,6 @@ InputTrack load_script(const std::string& path, std::uint32_t tick_rate, const S
   InputTrack track = parse_script(text, path, tick_rate, longest);
   require_something_to_play(track, path);
   return track;
-}
-
-InputTrack load_script(const std::string& path, std::uint32_t tick_rate) {
-  return load_script(path, tick_rate, SessionLength{default_longest_session_hours, tick_rate});
 }
 
 }  // namespace sks::input

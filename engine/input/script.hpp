@@ -19,15 +19,14 @@ class ScriptError : public std::runtime_error {
 };
 
 // `source_name` names the script in messages; `tick_rate` dates events that give no `time`. Lines
-// end in LF, CRLF or a lone CR alike. A tick at or past `longest.tick_limit()` is refused, naming
+// end in LF, CRLF or a lone CR alike. A tick `longest` or more into the session is refused, naming
 // its line.
-InputTrack parse_script(std::string_view text, std::string_view source_name, std::uint32_t tick_rate = 60);
-InputTrack parse_script(std::string_view text, std::string_view source_name, std::uint32_t tick_rate, const SessionLength& longest);
+InputTrack parse_script(std::string_view text, std::string_view source_name, std::uint32_t tick_rate = 60,
+                        const SessionLength& longest = {});
 
 // A script file to play: as parse_script, and refused when it holds no event and no `end`
 // (only blank lines and comments), which would play as nothing at all.
-InputTrack load_script(const std::string& path, std::uint32_t tick_rate = 60);
-InputTrack load_script(const std::string& path, std::uint32_t tick_rate, const SessionLength& longest);
+InputTrack load_script(const std::string& path, std::uint32_t tick_rate = 60, const SessionLength& longest = {});
 
 // Throws ScriptError "NAME: ..." when `track` has nothing to play.
 void require_something_to_play(const InputTrack& track, std::string_view source_name);

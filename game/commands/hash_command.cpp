@@ -9,7 +9,7 @@
 namespace sks::game {
 
 int run_hash(const HashOptions& options) {
-  const SessionInput input = load_session_input(options.input_path, {options.max_hours, tick_rate});
+  const SessionInput input = load_session_input(options.input_path, {options.max_hours});
   if (input.journal && input.journal->damage)
     std::fprintf(stderr, "warning: %s\n", journal::describe_damage(*input.journal, options.input_path).c_str());
   Simulation simulation = make_session_simulation(input);

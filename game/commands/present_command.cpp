@@ -35,7 +35,7 @@ struct ScriptedPresentation {
 
   explicit ScriptedPresentation(const PresentOptions& options)
       : scene(load_presentation_scene(options.scene_path)),
-        track(input::load_script(*options.script_path, tick_rate, {options.max_hours, tick_rate})),
+        track(input::load_script(*options.script_path, tick_rate, {options.max_hours})),
         simulation(make_presentation_simulation(0, scene, presentation_gesture_set_text())),
         player(simulation, track),
         frames(options.frames_dir, options.every) {

@@ -27,7 +27,7 @@ hid::TabletArea parse_area(const std::string& text) {
 
 int run_record(const RecordOptions& options) {
   if (options.script_path) {
-    const input::InputTrack track = input::load_script(*options.script_path, tick_rate, {options.max_hours, tick_rate});
+    const input::InputTrack track = input::load_script(*options.script_path, tick_rate, {options.max_hours});
     const RecordingSummary summary = record_track(track, *options.script_path, options.out_path);
     std::printf("recorded %u ticks (%zu events) to %s, %llu bytes, final hash %s\n", summary.ticks, track.events.size(),
                 options.out_path.c_str(), static_cast<unsigned long long>(summary.bytes), hex64(summary.final_hash).c_str());
@@ -36,7 +36,7 @@ int run_record(const RecordOptions& options) {
   hid::PenMappingSettings settings;
   if (options.area) settings.area = parse_area(*options.area);
   settings.pressure.softness = options.softness;
-  const SessionInput input = load_capture_input(*options.hid_path, settings, {options.max_hours, tick_rate});
+  const SessionInput input = load_capture_input(*options.hid_path, settings, {options.max_hours});
   const RecordingSummary summary = record_track(input.track, *options.hid_path, options.out_path);
   std::printf("recorded %u ticks (%zu events from %zu pen reports of %zu) to %s, %llu bytes, final hash %s\n", summary.ticks,
               input.track.events.size(), input.capture->pen_reports, input.capture->reports, options.out_path.c_str(),

@@ -31,7 +31,7 @@ void print_summary(const char* how, std::uint32_t ticks, const FrameWriter& fram
 
 int run_replay(const ReplayOptions& options) {
   if (!(options.speed > 0.0)) throw std::runtime_error("--speed must be positive");
-  const SessionInput input = load_session_input(options.input_path, {options.max_hours, tick_rate});
+  const SessionInput input = load_session_input(options.input_path, {options.max_hours});
   warn_about_damage(input);
   Simulation simulation = make_session_simulation(input);
   TrackPlayer player(simulation, input.track);

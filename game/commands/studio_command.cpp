@@ -42,7 +42,7 @@ std::optional<Skeleton> opened_skeleton(const StudioOptions& options) {
 }
 
 int run_studio_script(const StudioOptions& options) {
-  const input::InputTrack track = input::load_script(*options.script_path, tick_rate, {options.max_hours, tick_rate});
+  const input::InputTrack track = input::load_script(*options.script_path, tick_rate, {options.max_hours});
   const std::optional<Skeleton> opened = opened_skeleton(options);
   Simulation simulation = opened ? make_studio_simulation(0, *opened) : make_studio_simulation(0);
   TrackPlayer player(simulation, track);

@@ -155,12 +155,9 @@ void append_subpath(std::string& d, const std::vector<glm::vec2>& points) {
 
 ContourDocument parse_document(std::string_view json_text, const std::string& name) {
   // Refused before it is parsed: a JSON tree takes ten times its text or more.
-  if (json_text.size() > max_document_bytes)
-    throw DocumentError(name + ": " + std::to_string(json_text.size()) + " bytes; a contour document is at most " +
-                        std::to_string(max_document_bytes >> 20) + " MiB");
-  if (const std::size_t values = json_value_count(json_text); values > max_document_values)
-    throw DocumentError(name + ": about " + std::to_string(values) + " JSON values; a contour document holds at most " +
-                        std::to_string(max_document_values));
+  if (const std::string fault = json_over_limits(json_text, max_document_bytes, max_document_values, "a contour document");
+      !fault.empty())
+    throw DocumentError(name + ": " + fault);
   json root;
   try {
     root = json::parse(json_text.begin(), json_text.end());

@@ -189,12 +189,8 @@ std::string gesture_set_to_json(const GestureSet& set) {
 
 GestureSet parse_gesture_set(std::string_view json_text, const std::string& name) {
   // Refused before it is parsed: a JSON tree takes ten times its text or more.
-  if (json_text.size() > max_set_bytes)
-    throw GestureFileError(name + ": " + std::to_string(json_text.size()) + " bytes; a gesture set is at most " +
-                           std::to_string(max_set_bytes >> 20) + " MiB");
-  if (const std::size_t values = json_value_count(json_text); values > max_set_values)
-    throw GestureFileError(name + ": about " + std::to_string(values) + " JSON values; a gesture set holds at most " +
-                           std::to_string(max_set_values));
+  if (const std::string fault = json_over_limits(json_text, max_set_bytes, max_set_values, "a gesture set"); !fault.empty())
+    throw GestureFileError(name + ": " + fault);
   const Reader reader(name);
   json doc;
   try {

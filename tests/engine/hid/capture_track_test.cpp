@@ -74,7 +74,7 @@ TEST(HidCaptureTrack, AReportPastTheLongestSessionIsRefusedNamingItsLine) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(capture_track(r, {}, 60, "t.hid", nullptr, {30.0, 60}).events.back().tick, 6000006u);
+  EXPECT_EQ(capture_track(r, {}, 60, "t.hid", nullptr, {30.0}).events.back().tick, 6000006u);
 }
 
 TEST(HidCaptureTrack, ADeviceWithoutAPenIsRefused) {

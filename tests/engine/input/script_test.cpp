@@ -143,7 +143,7 @@ TEST(Script, LfCrlfAndLoneCrLineEndsReadTheSame) {
 
 TEST(Script, ATickPastTheLongestSessionIsRefusedNamingItsLine) {
   expect_error("at 1 key A\nat 2147483647 key B\n", "bad.txt:2: tick 2147483647 is 9942.1 hours in, past the longest session of 24 hours");
-  const SessionLength hour{1.0, 60};
+  const SessionLength hour{1.0};
   EXPECT_NO_THROW(parse_script("at 215999 key A\n", "s", 60, hour));
   try {
     parse_script("at 216000 key A\n", "s", 60, hour);
@@ -152,7 +152,7 @@ TEST(Script, ATickPastTheLongestSessionIsRefusedNamingItsLine) {
     EXPECT_NE(std::string(e.what()).find("s:1: tick 216000 is 1.0 hours in, past the longest session of 1 hours"), std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(parse_script("at 9000000 key A\n", "s", 60, SessionLength{48.0, 60}).tick_count, 9000001u);
+  EXPECT_EQ(parse_script("at 9000000 key A\n", "s", 60, SessionLength{48.0}).tick_count, 9000001u);
 }
 
 TEST(Script, AScriptWithNothingToPlayIsRefusedToPlay) {

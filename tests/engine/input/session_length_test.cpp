@@ -6,16 +6,16 @@ namespace sks::input {
 namespace {
 
 TEST(SessionLength, TheDefaultIsADayOfTicks) {
-  EXPECT_EQ(SessionLength{}.tick_limit(), 24u * 3600u * 60u);
-  EXPECT_EQ((SessionLength{0.5, 240}.tick_limit()), 1800u * 240u);
+  EXPECT_EQ(SessionLength{}.tick_limit(60), 24u * 3600u * 60u);
+  EXPECT_EQ(SessionLength{0.5}.tick_limit(240), 1800u * 240u);
 }
 
 TEST(SessionLength, TheLimitNeverPassesTheLargestTickAScriptMayName) {
-  EXPECT_EQ((SessionLength{9000.0, 1000}.tick_limit()), 2147483648u);
+  EXPECT_EQ(SessionLength{9000.0}.tick_limit(1000), 2147483648u);
 }
 
 TEST(SessionLength, PastSaysHowFarInAndHowToAskForMore) {
-  EXPECT_EQ(SessionLength{}.past(7776000), "tick 7776000 is 36.0 hours in, past the longest session of 24 hours (--max-hours H allows longer)");
+  EXPECT_EQ(SessionLength{}.past(7776000, 60), "tick 7776000 is 36.0 hours in, past the longest session of 24 hours (--max-hours H allows longer)");
 }
 
 }  // namespace
