@@ -24,6 +24,7 @@ inline constexpr std::uint16_t studio_view = 34;  // StudioView, components/stud
 inline constexpr std::uint16_t tool = 35;  // Tool, components/tool.hpp
 inline constexpr std::uint16_t posturing_gesture = 36;  // PosturingGesture, components/posturing_gesture.hpp
 inline constexpr std::uint16_t ghost_contour = 37;  // GhostContour, components/posturing_gesture.hpp
+inline constexpr std::uint16_t contour_reading = 38;  // ContourReading, components/contour_reading.hpp
 inline constexpr std::uint16_t gesture = 40;  // Gesture, components/gesture.hpp
 inline constexpr std::uint16_t gesture_classifier = 41;  // GestureClassifier, systems/recognition/gesture_classifier.hpp
 inline constexpr std::uint16_t drawing_hint = 42;  // DrawingHint, components/gesture.hpp
@@ -41,5 +42,7 @@ inline constexpr std::uint16_t automatic_layout = 60;  // AutomaticLayout, compo
 inline constexpr std::uint16_t presentation_style = 61;  // PresentationStyle, components/presentation_style.hpp
 inline constexpr std::uint16_t presentation_mode = 70;  // PresentationMode, components/presentation_mode.hpp
 inline constexpr std::uint16_t operator_command = 71;  // OperatorCommand, components/operator_command.hpp
+inline constexpr std::uint16_t camera_move_request = 72;  // CameraMoveRequest, components/camera_move_request.hpp
+inline constexpr std::uint16_t layout_request = 73;  // LayoutRequest, components/layout_request.hpp
 
 }  // namespace sks::component_ids

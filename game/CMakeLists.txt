@@ -14,6 +14,7 @@ target_link_libraries(sketchstage_scene PUBLIC sketchstage_engine sketchstage_gl
 # The sessions (drawing, studio, presentation) without any GPU or window: what record, verify, hash and the fuzzers need.
 add_library(sketchstage_session STATIC
   session.cpp
+  session_modes.cpp
   session_input.cpp
   file_kind.cpp
   recording.cpp

@@ -5,9 +5,11 @@
 
 #include "components/automatic_layout.hpp"
 #include "components/building.hpp"
+#include "components/camera_move_request.hpp"
 #include "components/deformed_mesh.hpp"
 #include "components/edit_history.hpp"
 #include "components/gesture.hpp"
+#include "components/layout_request.hpp"
 #include "components/operator_command.hpp"
 #include "components/pointer.hpp"
 #include "components/presentation_camera.hpp"
@@ -25,8 +27,10 @@
 #include "systems/building/building_shape_system.hpp"
 #include "systems/camera/camera_system.hpp"
 #include "systems/camera/free_orbit.hpp"
-#include "systems/camera/walkthrough_keys.hpp"
+#include "systems/camera/walkthrough.hpp"
+#include "systems/dispatch/operator_commands.hpp"
 #include "systems/dispatch/operator_dispatch.hpp"
+#include "systems/dispatch/presentation_keys.hpp"
 #include "systems/layout/automatic_layout_system.hpp"
 #include "systems/pointer/pointer_system.hpp"
 #include "systems/presentation/style_keys.hpp"
@@ -55,9 +59,10 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
           {"pointer", systems::update_pointer},
           {"strokes", systems::capture_strokes},
           {"gestures", systems::recognize_gestures},
+          {"keys", systems::apply_presentation_keys},
           {"dispatch", systems::dispatch_gestures},
           {"operators", systems::apply_operator_commands},
-          {"walkthrough", systems::walk_viewpoints_by_keys},
+          {"walkthrough", systems::walk_viewpoints},
           {"sun", systems::move_sun_by_keys},
           {"style", systems::cycle_style_by_keys},
           {"orbit", systems::orbit_camera},
@@ -79,6 +84,8 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
   world.register_component<PresentationCamera>();
   world.register_component<Selected>();
   world.register_component<OperatorCommand>();
+  world.register_component<CameraMoveRequest>();
+  world.register_component<LayoutRequest>();
   world.singleton<PresentationMode>();
   world.singleton<PresentationStyle>();
   world.register_component<AutomaticLayout>();

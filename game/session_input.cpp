@@ -8,10 +8,8 @@
 #include "engine/hid/recording.hpp"
 #include "engine/input/script.hpp"
 #include "game/file_kind.hpp"
-#include "game/presentation_session.hpp"
 #include "game/session.hpp"
-#include "game/studio_session.hpp"
-#include "game/studio_start.hpp"
+#include "game/session_modes.hpp"
 
 namespace sks::game {
 
@@ -69,11 +67,9 @@ SessionInput load_session_input(const std::string& path, const input::SessionLen
 }
 
 Simulation make_session_simulation(const SessionInput& input) {
-  if (!input.journal || input.journal->header.mode == "draw") return make_drawing_simulation(input.seed);
+  if (!input.journal) return make_drawing_simulation(input.seed);
   const journal::JournalHeader& header = input.journal->header;
-  if (header.mode == studio_mode) return make_studio_simulation(input.seed, studio_start_skeleton(header, input.path));
-  if (header.mode == presentation_mode) return presentation_simulation_for(header, input.path);
-  throw std::runtime_error(input.path + ": recorded in mode '" + header.mode + "', which this build of sketchstage does not know");
+  return session_mode(header.mode, input.path).start(header, input.path);
 }
 
 }  // namespace sks::game

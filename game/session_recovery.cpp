@@ -9,22 +9,19 @@
 #include "engine/journal/journal_reader.hpp"
 #include "game/presentation_session.hpp"
 #include "game/progress_bar.hpp"
+#include "game/session_modes.hpp"
 #include "game/studio_session.hpp"
-#include "game/studio_start.hpp"
 
 namespace sks::game {
 
 namespace {
 
-// `kind` names the session in messages ("studio"); `start` makes the simulation it started as.
-template <class Start>
-RecoveredSession recover(const std::filesystem::path& journal_path, const char* mode, const char* kind, const Start& start,
-                         const ProgressCallback& progress) {
+RecoveredSession recover(const std::filesystem::path& journal_path, const SessionMode& expected, const ProgressCallback& progress) {
   const journal::JournalContents contents = journal::load_journal(journal_path);
-  if (contents.header.mode != mode)
-    throw std::runtime_error(journal_path.string() + ": a '" + contents.header.mode + "' session, not a " + kind +
+  if (contents.header.mode != expected.name)
+    throw std::runtime_error(journal_path.string() + ": a '" + contents.header.mode + "' session, not a " + expected.kind +
                              " one: replay it with sketchstage replay");
-  RecoveredSession recovered{start(contents.header), contents.header, 0, contents.file_size, ""};
+  RecoveredSession recovered{expected.start(contents.header, journal_path.string()), contents.header, 0, contents.file_size, ""};
   const VerifyReport report = verify_journal(contents, recovered.simulation, progress);
   if (report.divergence)
     throw std::runtime_error(journal_path.string() + ": cannot be recovered on this build: " + describe(*report.divergence));
@@ -39,15 +36,11 @@ RecoveredSession recover(const std::filesystem::path& journal_path, const char* 
 }  // namespace
 
 RecoveredSession recover_studio(const std::filesystem::path& journal_path, const ProgressCallback& progress) {
-  return recover(journal_path, studio_mode, "studio", [&](const journal::JournalHeader& header) {
-    return make_studio_simulation(header.seed, studio_start_skeleton(header, journal_path));
-  }, progress);
+  return recover(journal_path, session_mode(studio_mode, journal_path.string()), progress);
 }
 
 RecoveredSession recover_presentation(const std::filesystem::path& journal_path, const ProgressCallback& progress) {
-  return recover(journal_path, presentation_mode, "presentation", [&](const journal::JournalHeader& header) {
-    return presentation_simulation_for(header, journal_path.string());
-  }, progress);
+  return recover(journal_path, session_mode(presentation_mode, journal_path.string()), progress);
 }
 
 RecoveredSession recover_on_terminal(Recovery recover, const std::filesystem::path& journal_path) {

@@ -1,6 +1,6 @@
 #pragma once
-// The view a session is drawn with: a presentation shows its site in 3D, every other session
-// (drawing, studio) its canvas.
+// The view a session is drawn with, as its mode's row says (game/session_modes.hpp): a
+// presentation shows its site in 3D, every other session (drawing, studio) its canvas.
 
 #include <memory>
 

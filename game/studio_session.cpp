@@ -1,6 +1,7 @@
 #include "game/studio_session.hpp"
 
 #include "components/contour.hpp"
+#include "components/contour_reading.hpp"
 #include "components/pointer.hpp"
 #include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
@@ -8,6 +9,7 @@
 #include "components/structuring_gesture.hpp"
 #include "components/studio_view.hpp"
 #include "components/tool.hpp"
+#include "systems/contour/contour_reading_system.hpp"
 #include "systems/contour/contour_system.hpp"
 #include "systems/posture/ghost_contour_system.hpp"
 #include "systems/contour/initial_shape.hpp"
@@ -32,6 +34,7 @@ Simulation make_studio_simulation(std::uint64_t seed, const Skeleton& start) {
           {"posturing", systems::apply_posturing},
           {"tool", systems::update_tool},
           {"contour", systems::update_contour},
+          {"reading", systems::read_contour_curvature},
           {"ghost", systems::update_ghost_contour},
       },
       seed);
@@ -40,6 +43,7 @@ Simulation make_studio_simulation(std::uint64_t seed, const Skeleton& start) {
   world.register_component<KeyboardState>();
   world.register_component<Skeleton>();
   world.register_component<Contour>();
+  world.register_component<ContourReading>();
   world.register_component<StructuringGesture>();
   world.register_component<SkeletonHistory>();
   world.register_component<StudioView>();

@@ -13,6 +13,7 @@ add_library(sketchstage_systems STATIC
   contour/contour_tracking.cpp
   contour/curvature_word.cpp
   contour/contour_system.cpp
+  contour/contour_reading_system.cpp
   contour/contour_document.cpp
   contour/structuring.cpp
   contour/egg_guide.cpp
@@ -52,7 +53,7 @@ add_library(sketchstage_systems STATIC
   building/building_shape_system.cpp
   camera/quaternion_slerp.cpp
   camera/camera_system.cpp
-  camera/walkthrough_keys.cpp
+  camera/walkthrough.cpp
   camera/free_orbit.cpp
   presentation/screen_projection.cpp
   presentation/style_keys.cpp
@@ -60,7 +61,10 @@ add_library(sketchstage_systems STATIC
   sun/sun_clock_system.cpp
   presentation/id_buffer.cpp
   dispatch/building_operators.cpp
+  dispatch/presentation_state.cpp
+  dispatch/presentation_keys.cpp
   dispatch/operator_dispatch.cpp
+  dispatch/operator_commands.cpp
   presentation/occlusion.cpp
   layout/bend_lean.cpp
   layout/layout_forces.cpp

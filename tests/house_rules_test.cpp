@@ -83,8 +83,6 @@ TEST(HouseRules, SystemsIncludeNoSession) {
 // crossing issue 19 is to replace by a component (a request, or what render shows) or by the
 // other capability's face, once each has one.
 const std::set<std::pair<std::string, std::string>> crossings_owed = {
-    {"systems/dispatch/operator_dispatch.cpp", "systems/camera/camera_system.hpp"},
-    {"systems/dispatch/operator_dispatch.cpp", "systems/layout/automatic_layout_system.hpp"},
     {"systems/dispatch/operator_dispatch.cpp", "systems/presentation/id_buffer.hpp"},
     {"systems/dispatch/operator_dispatch.cpp", "systems/presentation/screen_projection.hpp"},
     {"systems/layout/automatic_layout_system.cpp", "systems/presentation/occlusion.hpp"},
@@ -94,14 +92,10 @@ const std::set<std::pair<std::string, std::string>> crossings_owed = {
     {"systems/posture/ghost_tracking.cpp", "systems/contour/contour_extraction.hpp"},
     {"systems/posture/ghost_tracking.cpp", "systems/contour/scalis_edge.hpp"},
     {"systems/posture/ghost_tracking.cpp", "systems/contour/skeleton_field.hpp"},
-    {"systems/posture/posturing_system.cpp", "systems/contour/pen_phase.hpp"},
     {"systems/posture/posturing_system.cpp", "systems/contour/skeleton_history_ops.hpp"},
     {"systems/posture/posturing_system.cpp", "systems/contour/stroke_operator.hpp"},
     {"systems/presentation/screen_projection.cpp", "systems/camera/quaternion_slerp.hpp"},
-    {"systems/render/presentation_view.cpp", "systems/dispatch/operator_dispatch.hpp"},
-    {"systems/render/studio_overlay.cpp", "systems/contour/curvature_word.hpp"},
     {"systems/strokes/stroke_capture_system.cpp", "systems/history/edit_history_ops.hpp"},
-    {"systems/strokes/stroke_capture_system.cpp", "systems/pointer/pointer_system.hpp"},
 };
 
 TEST(HouseRules, ACapabilityIncludesAnothersHeadersOnlyWhereOwed) {

@@ -18,7 +18,7 @@
 #include "game/scene/scene_notices.hpp"
 #include "game/session.hpp"
 #include "game/track_playback.hpp"
-#include "systems/dispatch/operator_dispatch.hpp"
+#include "systems/render/presentation_hud.hpp"
 #include "systems/render/presentation_view.hpp"
 
 namespace sks::game {
@@ -74,7 +74,7 @@ int run_present_script(const PresentOptions& options) {
   const std::uint32_t played = p.simulation.next_tick();
   if (options.save_path) save_presentation_scene(presented_scene(p.scene, p.simulation.world()), options.scene_path, *options.save_path);
   std::printf("present: %u of %u ticks%s, %s, final hash %s\n", played, p.player.tick_count(),
-              windowed ? " in a window" : " headless", systems::presentation_hud_line(p.simulation.world()).c_str(),
+              windowed ? " in a window" : " headless", render::presentation_hud_line(p.simulation.world()).c_str(),
               hex64(p.simulation.world().state_hash().combined).c_str());
   if (p.frames.written() > 0) std::printf("present: wrote %u frames to %s\n", p.frames.written(), p.frames.folder().c_str());
   return 0;

@@ -25,7 +25,7 @@
 #include "game/scene/building_settings.hpp"
 #include "game/window_help.hpp"
 #include "game/window_saves.hpp"
-#include "systems/dispatch/operator_dispatch.hpp"
+#include "systems/render/presentation_hud.hpp"
 #include "systems/render/presentation_view.hpp"
 
 namespace sks::game {
@@ -148,7 +148,7 @@ int run_present_recovered_headless(const PresentOptions& options) {
   save_presentation_scene(presented_scene(load_presentation_scene(scene_path), recovered.simulation.world()), scene_path,
                           *options.save_path);
   std::printf("present: recovered %u ticks, %s, final hash %s; saved %s\n", recovered.ticks,
-              systems::presentation_hud_line(recovered.simulation.world()).c_str(),
+              render::presentation_hud_line(recovered.simulation.world()).c_str(),
               hex64(recovered.simulation.world().state_hash().combined).c_str(), options.save_path->c_str());
   return 0;
 }

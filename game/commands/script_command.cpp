@@ -10,24 +10,10 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/input/script_writer.hpp"
 #include "game/commands/commands.hpp"
-#include "game/presentation_session.hpp"
 #include "game/session_input.hpp"
-#include "game/studio_session.hpp"
-#include "game/studio_start.hpp"
+#include "game/session_modes.hpp"
 
 namespace sks::game {
-
-namespace {
-
-// How the script is played again, for its opening comment.
-std::string replay_command(const journal::JournalHeader& header, const std::string& journal_path, const std::string& script) {
-  if (header.mode == presentation_mode) return "sketchstage present " + header.scene + " --script " + script + " --headless";
-  if (header.mode == studio_mode)
-    return "sketchstage studio " + start_document_path(journal_path).string() + " --script " + script;
-  return "sketchstage replay " + script;
-}
-
-}  // namespace
 
 int run_script(const ScriptOptions& options) {
   const SessionInput input = load_session_input(options.journal_path);
@@ -40,7 +26,7 @@ int run_script(const ScriptOptions& options) {
   std::string comment = "written by sketchstage " SKETCHSTAGE_VERSION " from " + options.journal_path + " (" + header.mode + " session, " +
                         std::to_string(input.track.tick_count) + " ticks)\n";
   if (!header.scene.empty()) comment += "started from " + header.scene + "\n";
-  comment += "play it: " + replay_command(header, options.journal_path, script_name);
+  comment += "play it: " + session_mode(header.mode, options.journal_path).replay_command(header, options.journal_path, script_name);
   const std::string text = input::write_script(input.track, comment, header.tick_rate);
   if (input.journal->damage)
     std::fprintf(stderr, "warning: %s\n", journal::describe_damage(*input.journal, options.journal_path).c_str());

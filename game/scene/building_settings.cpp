@@ -16,10 +16,10 @@ constexpr std::size_t max_bumps = max_deformation_bumps;
 
 BuildingDeformation read_deformation(const ExtrasReader& r, const ordered_json& d, const std::string& at) {
   BuildingDeformation out;
-  out.stretch = r.number(d, at, "stretch", 0.1, 10.0, 1.0);
-  out.bend_angle_deg = r.number(d, at, "bend_angle_deg", -180.0, 180.0, 0.0);
-  out.bend_direction_deg = r.number(d, at, "bend_direction_deg", -360.0, 360.0, 0.0);
-  out.twist_deg = r.number(d, at, "twist_deg", -720.0, 720.0, 0.0);
+  out.stretch = r.optional_number_in(d, at, "stretch", 0.1, 10.0, 1.0);
+  out.bend_angle_deg = r.optional_number_in(d, at, "bend_angle_deg", -180.0, 180.0, 0.0);
+  out.bend_direction_deg = r.optional_number_in(d, at, "bend_direction_deg", -360.0, 360.0, 0.0);
+  out.twist_deg = r.optional_number_in(d, at, "twist_deg", -720.0, 720.0, 0.0);
   const auto bumps = d.find("bumps");
   if (bumps == d.end()) return out;
   const std::string bp = at + "/bumps";
@@ -32,9 +32,9 @@ BuildingDeformation read_deformation(const ExtrasReader& r, const ordered_json& 
     for (const char* required : {"height", "extent", "amount"})
       if (!b.contains(required)) r.fail(p + "/" + required, "missing");
     DeformationBump bump;
-    bump.height = r.number(b, p, "height", 0.0, 1.0, 0.0);
-    bump.extent = r.number(b, p, "extent", 0.0, 1.0, 0.0);
-    bump.amount = r.number(b, p, "amount", -0.9, 4.0, 0.0);
+    bump.height = r.optional_number_in(b, p, "height", 0.0, 1.0, 0.0);
+    bump.extent = r.optional_number_in(b, p, "extent", 0.0, 1.0, 0.0);
+    bump.amount = r.optional_number_in(b, p, "amount", -0.9, 4.0, 0.0);
     out.bumps.push_back(bump);
   }
   return out;
@@ -49,7 +49,7 @@ BuildingSettings read_building_settings(const std::string& extras_json, const st
   if (!extras.is_object()) return out;  // glTF allows any extras; only an object can hold ours
   const ExtrasReader r(file);
   const std::string at = node_pointer + "/extras";
-  const ordered_json* s = r.object(extras, at, key);
+  const ordered_json* s = r.optional_object(extras, at, key);
   if (s == nullptr) return out;
   out.present = true;
   const std::string sp = at + "/" + key;
@@ -58,10 +58,10 @@ BuildingSettings read_building_settings(const std::string& extras_json, const st
     else if (*role == "scenery") out.role = NodeRole::scenery;
     else r.fail(sp + "/role", "must be \"building\" or \"scenery\"");
   }
-  const double importance = r.number(*s, sp, "importance", 1.0, 10.0, 5.0);
+  const double importance = r.optional_number_in(*s, sp, "importance", 1.0, 10.0, 5.0);
   if (importance != std::floor(importance)) r.fail(sp + "/importance", "must be a whole number 1 to 10");
   out.importance = static_cast<std::uint8_t>(importance);
-  if (const ordered_json* d = r.object(*s, sp, "deformation")) out.deformation = read_deformation(r, *d, sp + "/deformation");
+  if (const ordered_json* d = r.optional_object(*s, sp, "deformation")) out.deformation = read_deformation(r, *d, sp + "/deformation");
   return out;
 }
 

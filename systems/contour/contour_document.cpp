@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/checked_json.hpp"
 #include "engine/core/json_position.hpp"
 #include "systems/contour/contour_extraction.hpp"
 #include "systems/contour/dirty_region.hpp"
@@ -26,74 +27,30 @@ constexpr std::size_t max_document_bytes = std::size_t{64} << 20;
 constexpr std::size_t max_document_values = std::size_t{1} << 22;
 constexpr int max_rank = 1000;
 
-// Reads fields with checks; every fault names the document and the JSON pointer.
-class Reader {
- public:
-  explicit Reader(const std::string& name) : name_(name) {}
-
-  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
-    throw DocumentError(name_ + ": " + (pointer.empty() ? "/" : pointer) + ": " + what);
-  }
-
-  const json& member(const json& object, const std::string& pointer, const char* key) const {
-    if (!object.is_object()) fail(pointer, "expected an object");
-    const auto it = object.find(key);
-    if (it == object.end()) fail(pointer + "/" + key, "missing");
-    return *it;
-  }
-
-  const json& array(const json& value, const std::string& pointer, std::size_t max_size) const {
-    if (!value.is_array()) fail(pointer, "expected an array");
-    if (value.size() > max_size) fail(pointer, "more than " + std::to_string(max_size) + " entries");
-    return value;
-  }
-
-  double number(const json& value, const std::string& pointer, double lo, double hi) const {
-    if (!value.is_number()) fail(pointer, "expected a number");
-    const double v = value.get<double>();
-    if (!std::isfinite(v) || v < lo || v > hi)
-      fail(pointer, "value " + value.dump() + " is outside " + trim(lo) + " to " + trim(hi));
-    return v;
-  }
-
-  std::int64_t integer(const json& value, const std::string& pointer, std::int64_t lo, std::int64_t hi) const {
-    if (!value.is_number_integer()) fail(pointer, "expected an integer");
-    const std::int64_t v = value.get<std::int64_t>();
-    if (v < lo || v > hi) fail(pointer, "value " + std::to_string(v) + " is outside " + std::to_string(lo) + " to " + std::to_string(hi));
-    return v;
-  }
-
- private:
-  static std::string trim(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", v);
-    return text;
-  }
-  const std::string& name_;
-};
+using Reader = CheckedJson<json, DocumentError>;
 
 Skeleton read_skeleton(const Reader& r, const json& root) {
   Skeleton s;
   const json& skeleton = r.member(root, "", "skeleton");
-  const json& nodes = r.array(r.member(skeleton, "/skeleton", "nodes"), "/skeleton/nodes", max_nodes);
+  const json& nodes = r.array(r.member(skeleton, "/skeleton", "nodes"), "/skeleton/nodes", 0, max_nodes);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string at = "/skeleton/nodes/" + std::to_string(i);
     SkeletonNode n;
-    n.position.x = static_cast<float>(r.number(r.member(nodes[i], at, "x"), at + "/x", -max_coordinate, max_coordinate));
-    n.position.y = static_cast<float>(r.number(r.member(nodes[i], at, "y"), at + "/y", -max_coordinate, max_coordinate));
-    n.weight = static_cast<float>(r.number(r.member(nodes[i], at, "w"), at + "/w", 1e-3, max_weight));
+    n.position.x = static_cast<float>(r.number_in(r.member(nodes[i], at, "x"), at + "/x", -max_coordinate, max_coordinate));
+    n.position.y = static_cast<float>(r.number_in(r.member(nodes[i], at, "y"), at + "/y", -max_coordinate, max_coordinate));
+    n.weight = static_cast<float>(r.number_in(r.member(nodes[i], at, "w"), at + "/w", 1e-3, max_weight));
     s.nodes.push_back(n);
   }
-  const json& edges = r.array(r.member(skeleton, "/skeleton", "edges"), "/skeleton/edges", 4 * max_nodes);
+  const json& edges = r.array(r.member(skeleton, "/skeleton", "edges"), "/skeleton/edges", 0, 4 * max_nodes);
   const auto last = static_cast<std::int64_t>(s.nodes.size()) - 1;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const std::string at = "/skeleton/edges/" + std::to_string(i);
     if (last < 0) r.fail(at, "an edge needs nodes");
     SkeletonEdge e;
-    e.a = static_cast<std::uint32_t>(r.integer(r.member(edges[i], at, "a"), at + "/a", 0, last));
-    e.b = static_cast<std::uint32_t>(r.integer(r.member(edges[i], at, "b"), at + "/b", 0, last));
+    e.a = static_cast<std::uint32_t>(r.integer_in(r.member(edges[i], at, "a"), at + "/a", 0, last));
+    e.b = static_cast<std::uint32_t>(r.integer_in(r.member(edges[i], at, "b"), at + "/b", 0, last));
     if (e.a == e.b) r.fail(at, "an edge joins node " + std::to_string(e.a) + " to itself");
-    e.rank = static_cast<std::int32_t>(r.integer(r.member(edges[i], at, "rank"), at + "/rank", -max_rank, max_rank));
+    e.rank = static_cast<std::int32_t>(r.integer_in(r.member(edges[i], at, "rank"), at + "/rank", -max_rank, max_rank));
     if (const auto carve = edges[i].find("carve"); carve != edges[i].end()) {
       if (!carve->is_boolean()) r.fail(at + "/carve", "expected true or false");
       e.carves = carve->get<bool>();
@@ -107,16 +64,16 @@ Skeleton read_skeleton(const Reader& r, const json& root) {
 // The stored contours are checked (a bad file is refused whole) but not trusted: the shape is
 // extracted again from the skeleton.
 void check_contours(const Reader& r, const json& root) {
-  const json& contours = r.array(r.member(root, "", "contours"), "/contours", max_nodes);
+  const json& contours = r.array(r.member(root, "", "contours"), "/contours", 0, max_nodes);
   for (std::size_t i = 0; i < contours.size(); ++i) {
     const std::string at = "/contours/" + std::to_string(i);
-    const json& loop = r.array(contours[i], at, 10 * max_nodes);
+    const json& loop = r.array(contours[i], at, 0, 10 * max_nodes);
     for (std::size_t j = 0; j < loop.size(); ++j) {
       const std::string point = at + "/" + std::to_string(j);
-      const json& xy = r.array(loop[j], point, 2);
+      const json& xy = r.array(loop[j], point, 0, 2);
       if (xy.size() != 2) r.fail(point, "expected [x, y]");
-      r.number(xy[0], point + "/0", -max_coordinate, max_coordinate);
-      r.number(xy[1], point + "/1", -max_coordinate, max_coordinate);
+      r.number_in(xy[0], point + "/0", -max_coordinate, max_coordinate);
+      r.number_in(xy[1], point + "/1", -max_coordinate, max_coordinate);
     }
   }
 }
@@ -177,7 +134,7 @@ ContourDocument parse_document(std::string_view json_text, const std::string& na
   const json& format = r.member(root, "", "format");
   if (!format.is_string() || format.get<std::string>() != format_name)
     r.fail("/format", std::string("expected \"") + format_name + "\"");
-  r.integer(r.member(root, "", "version"), "/version", format_version, format_version);
+  r.integer_in(r.member(root, "", "version"), "/version", format_version, format_version);
   ContourDocument document;
   document.skeleton = read_skeleton(r, root);
   check_contours(r, root);

@@ -5,9 +5,9 @@
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "engine/input/input_frame.hpp"
+#include "engine/input/pen_phase.hpp"
 #include "systems/contour/branch_joining.hpp"
 #include "systems/contour/carving.hpp"
-#include "systems/contour/pen_phase.hpp"
 #include "systems/contour/stroke_operator.hpp"
 #include "systems/contour/structuring.hpp"
 #include "systems/contour/skeleton_history_ops.hpp"
@@ -16,7 +16,7 @@ namespace sks::systems {
 
 namespace {
 
-using contour::PenPhase;
+using input::PenPhase;
 using input::EventKind;
 using input::InputEvent;
 
@@ -72,14 +72,14 @@ void apply_structuring(ecs::World& world) {
   const bool posturing_active = posturing != nullptr && posturing->active;
   bool changed = false;
   for (const InputEvent& e : frame->events) {
-    const PenPhase phase = contour::pen_phase(e);
+    const PenPhase phase = input::tip_phase(e);
     if (phase == PenPhase::press && !gesture.active && !posturing_active) {
-      begin(gesture, skeleton, world.read_singleton<Contour>(), contour::pen_position(e));
+      begin(gesture, skeleton, world.read_singleton<Contour>(), input::pen_position(e));
     } else if (phase == PenPhase::drag && gesture.active) {
-      follow(gesture, contour::pen_position(e));
+      follow(gesture, input::pen_position(e));
       changed = true;
     } else if (phase == PenPhase::release && gesture.active) {
-      if (e.kind != EventKind::pen_leave) follow(gesture, contour::pen_position(e));
+      if (e.kind != EventKind::pen_leave) follow(gesture, input::pen_position(e));
       record_studio_operation(world, gesture.base);
       restore_base(skeleton, gesture.base);
       finish(gesture, skeleton, world.read_singleton<Contour>());

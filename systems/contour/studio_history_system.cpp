@@ -3,6 +3,7 @@
 #include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
+#include "engine/input/edit_keys.hpp"
 #include "engine/input/input_frame.hpp"
 #include "systems/contour/skeleton_history_ops.hpp"
 
@@ -16,10 +17,9 @@ void apply_studio_history(ecs::World& world) {
   const PosturingGesture* posturing = world.read_singleton<PosturingGesture>();
   if ((structuring != nullptr && structuring->active) || (posturing != nullptr && posturing->active)) return;
   for (const input::InputEvent& e : frame->events) {
-    if (e.kind != input::EventKind::key_down || (e.mods & input::key_mod::ctrl) == 0) continue;
-    const bool shift = (e.mods & input::key_mod::shift) != 0;
-    if (e.key == 'Z' && !shift) undo_studio_operation(world);
-    else if ((e.key == 'Z' && shift) || e.key == 'Y') redo_studio_operation(world);
+    const input::EditKey key = input::edit_key(e);
+    if (key == input::EditKey::undo) undo_studio_operation(world);
+    else if (key == input::EditKey::redo) redo_studio_operation(world);
   }
 }
 

@@ -8,28 +8,27 @@
 #include <utility>
 #include <vector>
 
-#include "components/automatic_layout.hpp"
 #include "components/building.hpp"
 #include "components/deformed_mesh.hpp"
 #include "components/gesture.hpp"
 #include "components/operator_command.hpp"
 #include "components/presentation_camera.hpp"
-#include "components/presentation_mode.hpp"
 #include "components/scene_mesh.hpp"
-#include "components/selected.hpp"
 #include "components/stroke.hpp"
 #include "components/viewpoint.hpp"
-#include "engine/input/input_frame.hpp"
-#include "engine/input/keys.hpp"
-#include "systems/camera/camera_system.hpp"
 #include "systems/dispatch/building_operators.hpp"
-#include "systems/layout/automatic_layout_system.hpp"
+#include "systems/dispatch/presentation_state.hpp"
 #include "systems/presentation/id_buffer.hpp"
 #include "systems/presentation/screen_projection.hpp"
 
 namespace sks::systems {
 
 namespace {
+
+using dispatch::building_name;
+using dispatch::give_feedback;
+using dispatch::select;
+using dispatch::selected_building;
 
 struct StrokeOnScreen {
   glm::dvec2 start{0.0}, end{0.0}, low{0.0}, high{0.0};  // low/high: the bounding box
@@ -68,31 +67,6 @@ BuildingOnScreen on_screen(const ecs::World& world, ecs::Entity e, const present
       b.high = glm::max(b.high, s->pixel);
     }
   return b;
-}
-
-std::optional<ecs::Entity> selected_building(const ecs::World& world) {
-  const ecs::Pool<Selected>* pool = world.find_pool<Selected>();
-  if (pool == nullptr || pool->size() == 0) return std::nullopt;
-  return pool->entities().front();
-}
-
-// What the HUD says about the last stroke or key, and when it said it.
-void give_feedback(const ecs::World& world, PresentationMode& mode, std::string text) {
-  mode.feedback = std::move(text);
-  mode.feedback_tick = static_cast<std::uint32_t>(world.tick());
-}
-
-void select(ecs::World& world, std::optional<ecs::Entity> building, std::uint32_t tick) {
-  if (const std::optional<ecs::Entity> old = selected_building(world)) {
-    if (building && *old == *building) return;
-    world.remove<Selected>(*old);
-  }
-  if (building) world.emplace<Selected>(*building, Selected{tick});
-}
-
-std::string building_name(const ecs::World& world, ecs::Entity e) {
-  const Building* b = world.find_read<Building>(e);
-  return b == nullptr ? "?" : b->name;
 }
 
 // The building most of whose pixels lie inside the loop's box (a loop selects what it encloses).
@@ -180,9 +154,10 @@ struct Dispatch {
 
   void walk(bool next) {
     const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
-    const std::uint32_t count = viewpoint_count(world);
+    const ecs::Pool<Viewpoint>* viewpoints = world.find_pool<Viewpoint>();
+    const std::uint32_t count = viewpoints == nullptr ? 0 : static_cast<std::uint32_t>(viewpoints->size());
     if (camera == nullptr || count == 0) return;
-    start_camera_move(world, next ? camera->viewpoint + 1 : camera->viewpoint + count - 1);
+    dispatch::request_camera_move(world, next ? camera->viewpoint + 1 : camera->viewpoint + count - 1);
     give_feedback(world, mode, next ? "next viewpoint" : "previous viewpoint");
   }
 
@@ -212,71 +187,10 @@ struct Dispatch {
   }
 };
 
-void apply_keys(ecs::World& world, PresentationMode& mode) {
-  const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
-  if (frame == nullptr) return;
-  for (const input::InputEvent& e : frame->events) {
-    if (e.kind != input::EventKind::key_down) continue;
-    const bool ctrl = (e.mods & input::key_mod::ctrl) != 0, shift = (e.mods & input::key_mod::shift) != 0;
-    if (ctrl && e.key == 'Z' && !shift && mode.undone < mode.history.size()) {
-      const AppliedOperator& op = mode.history[mode.history.size() - 1 - mode.undone];
-      if (Building* b = world.find<Building>(op.building)) b->deformation = op.before;
-      ++mode.undone;
-      give_feedback(world, mode, "undone");
-    } else if (ctrl && ((e.key == 'Z' && shift) || e.key == 'Y') && mode.undone > 0) {
-      --mode.undone;
-      const AppliedOperator& op = mode.history[mode.history.size() - 1 - mode.undone];
-      if (Building* b = world.find<Building>(op.building)) b->deformation = op.after;
-      give_feedback(world, mode, "redone");
-    } else if (!ctrl && e.key == input::key::escape) {
-      select(world, std::nullopt, 0);
-      mode.state = PresentationState::viewing;
-      give_feedback(world, mode, "nothing selected");
-    } else if (!ctrl && e.key == 'L') {
-      const AutomaticLayout* layout = world.read_singleton<AutomaticLayout>();
-      if (layout != nullptr && layout->running()) {
-        stop_automatic_layout(world);
-        mode.state = selected_building(world) ? PresentationState::sketch : PresentationState::viewing;
-        give_feedback(world, mode, "automatic layout stopped");
-      } else {
-        start_automatic_layout(world);
-        mode.state = PresentationState::automatic_layout;
-        give_feedback(world, mode, "automatic layout: moving occluders out of the way");
-      }
-    } else if (!ctrl && e.key == 'I' && selected_building(world)) {
-      mode.state = mode.state == PresentationState::inflation ? PresentationState::sketch : PresentationState::inflation;
-      give_feedback(world, mode, mode.state == PresentationState::inflation ? "inflation mode: stroke across the outline" : "sketch mode");
-    }
-  }
-}
-
-// The viewpoint the camera is at or moving to, by its name in the scene (or its number).
-std::string viewpoint_name(const ecs::World& world) {
-  const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
-  if (camera == nullptr) return {};
-  const ecs::Pool<Viewpoint>* viewpoints = world.find_pool<Viewpoint>();
-  for (std::uint32_t pos = 0; viewpoints != nullptr && pos < viewpoints->size(); ++pos) {
-    const Viewpoint& v = viewpoints->read_at(pos);
-    if (v.order == camera->viewpoint) return v.name.empty() ? "viewpoint " + std::to_string(v.order + 1) : v.name;
-  }
-  return {};
-}
-
-// A result stays on the HUD until the next stroke starts or for feedback_shown_ticks.
-bool feedback_is_current(const ecs::World& world, const PresentationMode& mode) {
-  if (mode.feedback.empty() || world.tick() >= std::uint64_t{mode.feedback_tick} + feedback_shown_ticks) return false;
-  const ecs::Pool<Stroke>* strokes = world.find_pool<Stroke>();
-  for (std::uint32_t pos = 0; strokes != nullptr && pos < strokes->size(); ++pos)
-    if (!strokes->read_at(pos).finished) return false;
-  return true;
-}
-
 }  // namespace
 
 void dispatch_gestures(ecs::World& world) {
-  if (world.read_singleton<PresentationMode>() == nullptr) world.singleton<PresentationMode>();
-  PresentationMode& mode = world.singleton<PresentationMode>();
-  apply_keys(world, mode);
+  PresentationMode& mode = dispatch::presentation_mode(world);
   const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
   // A camera move, whatever started it, holds strokes back until it ends.
   if (camera != nullptr && camera->moving() && mode.state != PresentationState::camera_move) {
@@ -288,8 +202,7 @@ void dispatch_gestures(ecs::World& world) {
     mode.state = mode.after_move;
   }
   if (mode.state == PresentationState::automatic_layout) {
-    const AutomaticLayout* layout = world.read_singleton<AutomaticLayout>();
-    if (layout == nullptr || !layout->running()) {
+    if (!dispatch::layout_will_run(world)) {
       mode.state = selected_building(world) ? PresentationState::sketch : PresentationState::viewing;
       give_feedback(world, mode, "automatic layout settled");
     }
@@ -307,39 +220,12 @@ void dispatch_gestures(ecs::World& world) {
     // it would grow the World (and this scan) with every gesture of an hour-long talk.
     world.destroy(e);
     mode.strokes_done = sequence + 1;
-    if (world.read_singleton<PresentationCamera>()->moving()) {
+    if (dispatch::camera_move_requested(world)) {
       mode.after_move = mode.state;
       mode.state = PresentationState::camera_move;
       break;  // later strokes wait for the move's end
     }
   }
-}
-
-void apply_operator_commands(ecs::World& world) {
-  std::vector<std::pair<std::uint32_t, ecs::Entity>> commands;
-  world.view<const OperatorCommand>().each([&](ecs::Entity e, const OperatorCommand& c) { commands.emplace_back(c.stroke_sequence, e); });
-  if (commands.empty()) return;
-  std::sort(commands.begin(), commands.end());
-  PresentationMode& mode = world.singleton<PresentationMode>();
-  for (const auto& [sequence, e] : commands) {
-    const OperatorCommand c = world.read<OperatorCommand>(e);
-    world.destroy(e);
-    Building* b = world.find<Building>(c.building);
-    if (b == nullptr) continue;
-    mode.history.resize(mode.history.size() - mode.undone);  // a new operator drops what was undone
-    mode.undone = 0;
-    mode.history.push_back({c.building, b->deformation, c.deformation});
-    b->deformation = c.deformation;
-  }
-}
-
-std::string presentation_hud_line(const ecs::World& world) {
-  const PresentationMode* mode = world.read_singleton<PresentationMode>();
-  std::string line = mode == nullptr ? "viewing" : state_name(mode->state);
-  if (const std::optional<ecs::Entity> b = selected_building(world)) line += ": " + building_name(world, *b);
-  if (const std::string viewpoint = viewpoint_name(world); !viewpoint.empty()) line += " | at " + viewpoint;
-  if (mode != nullptr && feedback_is_current(world, *mode)) line += " | " + mode->feedback;
-  return line;
 }
 
 }  // namespace sks::systems

@@ -1,10 +1,12 @@
 #include "systems/layout/automatic_layout_system.hpp"
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "components/automatic_layout.hpp"
 #include "components/building.hpp"
+#include "components/layout_request.hpp"
 #include "components/presentation_camera.hpp"
 #include "systems/layout/bend_lean.hpp"
 #include "systems/layout/layout_integrator.hpp"
@@ -57,6 +59,19 @@ void finish(ecs::World& world, AutomaticLayout& layout, LayoutPhase phase) {
   layout.report.ticks = layout.tick;
 }
 
+// Every request is taken, in pool order, and removed: a start and a stop asked in one tick end stopped.
+void take_layout_requests(ecs::World& world) {
+  const ecs::Pool<LayoutRequest>* pool = world.find_pool<LayoutRequest>();
+  if (pool == nullptr || pool->empty()) return;
+  std::vector<std::pair<ecs::Entity, LayoutAction>> asked;
+  for (std::uint32_t pos = 0; pos < pool->size(); ++pos) asked.emplace_back(pool->entities()[pos], pool->read_at(pos).action);
+  for (const auto& [asker, action] : asked) {
+    world.remove<LayoutRequest>(asker);
+    if (action == LayoutAction::start) start_automatic_layout(world);
+    else stop_automatic_layout(world);
+  }
+}
+
 }  // namespace
 
 void start_automatic_layout(ecs::World& world) {
@@ -83,6 +98,7 @@ void stop_automatic_layout(ecs::World& world) {
 }
 
 void run_automatic_layout(ecs::World& world) {
+  take_layout_requests(world);
   // Read first: a layout at rest is not marked changed, so its hash is not recomputed.
   const AutomaticLayout* now = world.read_singleton<AutomaticLayout>();
   if (now == nullptr || !now->running()) return;

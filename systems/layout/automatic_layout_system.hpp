@@ -6,12 +6,14 @@
 // target deformations, which the shape system then animates. It stops by itself once settled or
 // at the tick cap, reporting the occlusion before and after; after that it writes nothing more.
 //
-// The presentation's state machine starts and stops it; nothing here reads keys or gestures.
+// The presentation's keys start and stop it through a LayoutRequest (components/layout_request.hpp),
+// which the system takes first thing in its tick; nothing here reads keys or gestures.
 
 #include "engine/ecs/world.hpp"
 
 namespace sks::systems {
 
+// What a LayoutRequest does, for the system and for tests that drive the layout directly.
 // Rest state: every building's target deformation now. Starting again starts over from there.
 void start_automatic_layout(ecs::World& world);
 // Leaves the targets where the layout had them and reports; nothing when it is not running.

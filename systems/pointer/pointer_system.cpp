@@ -4,6 +4,7 @@
 
 #include "components/pointer.hpp"
 #include "engine/input/input_frame.hpp"
+#include "engine/input/pen_phase.hpp"
 #include "engine/input/quantize.hpp"
 
 namespace sks::systems {
@@ -14,22 +15,23 @@ using input::EventKind;
 using input::InputEvent;
 
 void apply_pen(PointerState& p, const InputEvent& e) {
-  p.position = {input::position_pixels(e.x), input::position_pixels(e.y)};
+  p.position = input::pen_position(e);
   p.pressure = input::pressure_unit(e.pressure);
   p.tilt = {input::tilt_degrees(e.tilt_x), input::tilt_degrees(e.tilt_y)};
   p.pen_flags = e.pen_flags;
-  p.tip_down = e.kind == EventKind::pen_down || e.kind == EventKind::pen_move;
+  const input::PenPhase phase = input::pen_phase(e);
+  p.tip_down = phase == input::PenPhase::press || phase == input::PenPhase::drag;
   p.in_range = e.kind != EventKind::pen_leave;
   p.from_pen = true;
   p.time_us = e.time_us;
 }
 
 void apply_mouse(PointerState& p, const InputEvent& e) {
-  p.position = {input::position_pixels(e.x), input::position_pixels(e.y)};
-  const bool left = e.button == static_cast<std::uint8_t>(input::MouseButton::left);
-  if (e.kind == EventKind::mouse_down && left) p.tip_down = true;
-  if (e.kind == EventKind::mouse_up && left) p.tip_down = false;
-  p.pressure = p.tip_down ? mouse_pressure : 0.0f;
+  p.position = input::pen_position(e);
+  const input::PenPhase phase = input::pen_phase(e);
+  if (phase == input::PenPhase::press) p.tip_down = true;
+  if (phase == input::PenPhase::release) p.tip_down = false;
+  p.pressure = p.tip_down ? input::mouse_pressure : 0.0f;
   p.tilt = glm::vec2(0.0f);
   p.pen_flags = 0;
   p.in_range = true;

@@ -6,11 +6,11 @@
 #include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
+#include "engine/input/edit_keys.hpp"
 #include "engine/input/input_frame.hpp"
-#include "engine/input/keys.hpp"
+#include "engine/input/pen_phase.hpp"
 #include "systems/posture/beam_chain.hpp"
 #include "systems/posture/characteristic_branch.hpp"
-#include "systems/contour/pen_phase.hpp"
 #include "systems/posture/rigid_details.hpp"
 #include "systems/contour/skeleton_history_ops.hpp"
 #include "systems/contour/stroke_operator.hpp"
@@ -19,7 +19,7 @@ namespace sks::systems {
 
 namespace {
 
-using contour::PenPhase;
+using input::PenPhase;
 
 void grab(PosturingGesture& g, const Skeleton& skeleton, const Contour* shape, glm::vec2 at) {
   const contour::OperatorChoice choice = contour::choose_operator(contour::SkeletonField(skeleton), shape, at);
@@ -55,8 +55,6 @@ void end(PosturingGesture& g) {
   g.posed = {};
 }
 
-bool is_escape(const input::InputEvent& e) { return e.kind == input::EventKind::key_down && e.key == input::key::escape; }
-
 }  // namespace
 
 void apply_posturing(ecs::World& world) {
@@ -66,16 +64,16 @@ void apply_posturing(ecs::World& world) {
   if (structuring != nullptr && structuring->active) return;
   PosturingGesture& gesture = world.singleton<PosturingGesture>();
   for (const input::InputEvent& e : frame->events) {
-    const PenPhase phase = contour::pen_phase(e);
+    const PenPhase phase = input::tip_phase(e);
     const Skeleton& skeleton = *world.read_singleton<Skeleton>();
     if (!gesture.active) {
-      if (phase == PenPhase::press) grab(gesture, skeleton, world.read_singleton<Contour>(), contour::pen_position(e));
-    } else if (is_escape(e)) {
+      if (phase == PenPhase::press) grab(gesture, skeleton, world.read_singleton<Contour>(), input::pen_position(e));
+    } else if (input::edit_key(e) == input::EditKey::cancel) {
       end(gesture);
     } else if (phase == PenPhase::drag) {
-      drag(gesture, skeleton, contour::pen_position(e));
+      drag(gesture, skeleton, input::pen_position(e));
     } else if (phase == PenPhase::release) {
-      if (e.kind != input::EventKind::pen_leave) drag(gesture, skeleton, contour::pen_position(e));
+      if (e.kind != input::EventKind::pen_leave) drag(gesture, skeleton, input::pen_position(e));
       record_studio_operation(world, skeleton);
       Skeleton& document = world.singleton<Skeleton>();
       const std::uint32_t revision = document.revision;

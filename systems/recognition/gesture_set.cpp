@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/checked_json.hpp"
 #include "engine/core/json_position.hpp"
 
 namespace sks::recognition {
@@ -32,47 +33,7 @@ constexpr std::size_t max_set_values = std::size_t{1} << 22;
 constexpr double max_coordinate = 1.0e6;
 constexpr double max_time_ms = 1.0e9;
 
-std::string number_text(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
-class Reader {
- public:
-  explicit Reader(const std::string& name) : name_(name) {}
-
-  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
-    throw GestureFileError(name_ + ": " + (pointer.empty() ? "/" : pointer) + ": " + what);
-  }
-  const json& member(const json& object, const std::string& pointer, const char* key) const {
-    if (!object.is_object()) fail(pointer, "expected an object");
-    const auto it = object.find(key);
-    if (it == object.end()) fail(pointer + "/" + key, "missing");
-    return *it;
-  }
-  const json& array(const json& value, const std::string& pointer, std::size_t size_min, std::size_t size_max) const {
-    if (!value.is_array()) fail(pointer, "expected an array");
-    if (value.size() < size_min || value.size() > size_max)
-      fail(pointer, "expected " + std::to_string(size_min) + " to " + std::to_string(size_max) + " entries");
-    return value;
-  }
-  double number(const json& value, const std::string& pointer) const {
-    if (!value.is_number()) fail(pointer, "expected a number");
-    const double v = value.get<double>();
-    if (!std::isfinite(v)) fail(pointer, "not finite");
-    return v;
-  }
-  double number_in(const json& value, const std::string& pointer, double lo, double hi) const {
-    const double v = number(value, pointer);
-    if (v < lo || v > hi) fail(pointer, number_text(v) + " is outside " + number_text(lo) + " to " + number_text(hi));
-    return v;
-  }
-
-
- private:
-  std::string name_;
-};
+using Reader = CheckedJson<json, GestureFileError>;
 
 json points_to_json(const StrokePoints& points) {
   json out = json::array();

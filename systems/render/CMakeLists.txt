@@ -25,6 +25,7 @@ add_library(sketchstage_render STATIC
   scene_renderer.cpp
   scene_renderer_shadows.cpp
   camera_blend.cpp
+  presentation_hud.cpp
   presentation_view.cpp
 )
 target_link_libraries(sketchstage_render PUBLIC sketchstage_gfx sketchstage_engine sketchstage_systems)

@@ -4,13 +4,13 @@
 
 #include "components/gesture.hpp"
 #include "components/stroke.hpp"
-#include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/render/camera_blend.hpp"
+#include "systems/render/presentation_hud.hpp"
 
 namespace sks::render {
 
 std::string presentation_hud_text(const ecs::World& world) {
-  std::string text = systems::presentation_hud_line(world);
+  std::string text = presentation_hud_line(world);
   const ecs::Pool<DrawingHint>* hints = world.find_pool<DrawingHint>();
   if (hints == nullptr) return text;
   for (std::uint32_t pos = 0; pos < hints->size(); ++pos) {

@@ -8,11 +8,11 @@
 #include <glm/geometric.hpp>
 
 #include "components/contour.hpp"
+#include "components/contour_reading.hpp"
 #include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/studio_view.hpp"
 #include "components/tool.hpp"
-#include "systems/contour/curvature_word.hpp"
 #include "systems/render/label_placement.hpp"
 #include "systems/render/stroke_font.hpp"
 
@@ -67,7 +67,7 @@ void append_skeleton(const Skeleton& skeleton, float feather, LabelPlacer& label
   }
 }
 
-style::Rgb codon_colour(const contour::CurvatureExtremum& e) {
+style::Rgb codon_colour(const CurvatureCodon& e) {
   if (e.maximum) return e.curvature > 0.0 ? style::codon_convex_maximum : style::codon_concave_maximum;
   return e.curvature > 0.0 ? style::codon_convex_minimum : style::codon_concave_minimum;
 }
@@ -100,26 +100,33 @@ glm::vec2 append_wrapped_word(const std::string& word, glm::vec2 origin, float f
   return {origin.x, at.y + line_step};
 }
 
+// A loop's word: its codons in order along it.
+std::string word_of(const LoopReading& loop) {
+  std::string word;
+  for (const CurvatureCodon& c : loop.codons) word += (word.empty() ? "" : " ") + codon_name(c);
+  return word;
+}
+
 // Each loop's word (Leyton's codons in order), from the top-left below the window's first HUD row
 // (the studio's tool legend).
-void append_words(const Contour& contour, double threshold, float feather, LabelPlacer& labels, std::vector<OverlayBatch>& batches) {
+void append_words(const Contour& contour, const ContourReading& reading, float feather, LabelPlacer& labels, std::vector<OverlayBatch>& batches) {
   glm::vec2 word_origin{20.0f, style::hud_margin + 1.2f * style::hud_text_height + 2.0f * style::hud_padding + 20.0f};
-  for (const ContourLoop& loop : contour.loops)
-    if (loop.points.size() >= 3)
-      word_origin = append_wrapped_word(contour::curvature_word(loop, threshold), word_origin, feather, labels,
-                                        batch_for(batches, false, opaque(style::ink)));
+  for (std::size_t i = 0; i < contour.loops.size() && i < reading.loops.size(); ++i)
+    if (contour.loops[i].points.size() >= 3)
+      word_origin = append_wrapped_word(word_of(reading.loops[i]), word_origin, feather, labels, batch_for(batches, false, opaque(style::ink)));
 }
 
 // The curvature extrema on the contour, each with its codon.
-void append_codons(const Contour& contour, double threshold, float feather, LabelPlacer& labels, std::vector<OverlayBatch>& batches) {
-  for (const ContourLoop& loop : contour.loops) {
-    if (loop.points.size() < 3) continue;
-    for (const contour::CurvatureExtremum& e : contour::curvature_extrema(contour::smoothed_curvature(loop), threshold)) {
+void append_codons(const Contour& contour, const ContourReading& reading, float feather, LabelPlacer& labels, std::vector<OverlayBatch>& batches) {
+  for (std::size_t i = 0; i < contour.loops.size() && i < reading.loops.size(); ++i) {
+    const ContourLoop& loop = contour.loops[i];
+    for (const CurvatureCodon& e : reading.loops[i].codons) {
+      if (e.index >= loop.points.size()) continue;
       std::vector<ShapeVertex>& out = batch_for(batches, false, opaque(codon_colour(e)));
       const glm::vec2 p = loop.points[e.index];
       const CentrePoint dot[] = {{p, 4.0f}};
       append_capsule_quads(dot, feather, out);
-      const std::string codon = std::string(1, e.maximum ? 'M' : 'm') + (e.curvature > 0.0 ? '+' : '-');
+      const std::string codon = codon_name(e);
       const glm::vec2 centre = p + 16.0f * outward_normal(loop.points, e.index);
       const glm::vec2 corner = centre - 0.5f * glm::vec2(text_width(codon, style::label_height), style::label_height);
       append_label(labels, codon, corner, p, style::label_height, 0.7f, feather, out);
@@ -163,13 +170,11 @@ std::vector<OverlayBatch> build_studio_overlay(const ecs::World& world, float fe
   if (view == nullptr || skeleton == nullptr) return batches;
   LabelPlacer labels;
   const Contour* contour = world.read_singleton<Contour>();
-  const bool codons = view->show_codons && contour != nullptr && !skeleton->nodes.empty();
-  float largest_weight = 0.0f;
-  for (const SkeletonNode& n : skeleton->nodes) largest_weight = std::max(largest_weight, n.weight);
-  const double threshold = contour::codon_threshold(largest_weight);
-  if (codons) append_words(*contour, threshold, feather, labels, batches);
+  const ContourReading* reading = world.read_singleton<ContourReading>();
+  const bool codons = view->show_codons && contour != nullptr && reading != nullptr && !skeleton->nodes.empty();
+  if (codons) append_words(*contour, *reading, feather, labels, batches);
   if (view->show_skeleton) append_skeleton(*skeleton, feather, labels, batches);
-  if (codons) append_codons(*contour, threshold, feather, labels, batches);
+  if (codons) append_codons(*contour, *reading, feather, labels, batches);
   return batches;
 }
 

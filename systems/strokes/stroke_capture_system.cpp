@@ -7,9 +7,9 @@
 #include "components/edit_history.hpp"
 #include "components/stroke.hpp"
 #include "engine/input/input_frame.hpp"
+#include "engine/input/pen_phase.hpp"
 #include "engine/input/quantize.hpp"
 #include "systems/history/edit_history_ops.hpp"
-#include "systems/pointer/pointer_system.hpp"
 #include "systems/strokes/stroke_geometry.hpp"
 
 namespace sks::systems {
@@ -19,10 +19,10 @@ namespace {
 using input::EventKind;
 using input::InputEvent;
 
-enum class Phase { press, drag, release, none };
+using input::PenPhase;
 
 struct Sample {
-  Phase phase = Phase::none;
+  PenPhase phase = PenPhase::none;
   bool eraser = false;
   StrokePoint point;
 };
@@ -30,22 +30,12 @@ struct Sample {
 // Pen and left-mouse events become one kind of sample; everything else is ignored here.
 Sample to_sample(const InputEvent& e) {
   Sample s;
-  s.point.position = {input::position_pixels(e.x), input::position_pixels(e.y)};
+  s.phase = input::pen_phase(e);
+  s.eraser = input::uses_eraser(e);
+  s.point.position = input::pen_position(e);
   s.point.tilt = {input::tilt_degrees(e.tilt_x), input::tilt_degrees(e.tilt_y)};
   s.point.time_us = e.time_us;
-  if (input::is_pen(e.kind)) {
-    s.point.pressure = input::pressure_unit(e.pressure);
-    s.eraser = (e.pen_flags & input::pen_flag::eraser) != 0;
-    if (e.kind == EventKind::pen_down) s.phase = Phase::press;
-    else if (e.kind == EventKind::pen_move) s.phase = Phase::drag;
-    else if (e.kind == EventKind::pen_up || e.kind == EventKind::pen_leave) s.phase = Phase::release;
-    return s;
-  }
-  const bool left = e.button == static_cast<std::uint8_t>(input::MouseButton::left);
-  s.point.pressure = mouse_pressure;
-  if (e.kind == EventKind::mouse_down && left) s.phase = Phase::press;
-  else if (e.kind == EventKind::mouse_move) s.phase = Phase::drag;
-  else if (e.kind == EventKind::mouse_up && left) s.phase = Phase::release;
+  s.point.pressure = input::is_pen(e.kind) ? input::pressure_unit(e.pressure) : input::mouse_pressure;
   return s;
 }
 
@@ -119,12 +109,12 @@ void capture_strokes(ecs::World& world) {
   for (const InputEvent& e : frame->events) {
     if (!input::is_pen(e.kind) && !input::is_mouse(e.kind)) continue;
     const Sample s = to_sample(e);
-    if (s.phase == Phase::press) {
+    if (s.phase == PenPhase::press) {
       if (drawing(capture)) finish(world, capture);  // a lost release: close the old stroke first
       begin(world, capture, s);
-    } else if (s.phase == Phase::drag && drawing(capture)) {
+    } else if (s.phase == PenPhase::drag && drawing(capture)) {
       extend(world, capture, s);
-    } else if (s.phase == Phase::release && drawing(capture)) {
+    } else if (s.phase == PenPhase::release && drawing(capture)) {
       if (s.point.position != world.read<Stroke>(capture.active).points.back().position &&
           e.kind != EventKind::pen_leave)
         extend(world, capture, s);

@@ -7,10 +7,13 @@
 
 #include "components/automatic_layout.hpp"
 #include "components/building.hpp"
+#include "components/camera_move_request.hpp"
 #include "components/contour.hpp"
+#include "components/contour_reading.hpp"
 #include "components/deformed_mesh.hpp"
 #include "components/edit_history.hpp"
 #include "components/gesture.hpp"
+#include "components/layout_request.hpp"
 #include "components/operator_command.hpp"
 #include "components/pointer.hpp"
 #include "components/posturing_gesture.hpp"
@@ -51,6 +54,7 @@ static_assert(StudioView::component_id == component_ids::studio_view);
 static_assert(Tool::component_id == component_ids::tool);
 static_assert(PosturingGesture::component_id == component_ids::posturing_gesture);
 static_assert(GhostContour::component_id == component_ids::ghost_contour);
+static_assert(ContourReading::component_id == component_ids::contour_reading);
 static_assert(Gesture::component_id == component_ids::gesture);
 static_assert(recognition::GestureClassifier::component_id == component_ids::gesture_classifier);
 static_assert(DrawingHint::component_id == component_ids::drawing_hint);
@@ -68,6 +72,8 @@ static_assert(AutomaticLayout::component_id == component_ids::automatic_layout);
 static_assert(PresentationStyle::component_id == component_ids::presentation_style);
 static_assert(PresentationMode::component_id == component_ids::presentation_mode);
 static_assert(OperatorCommand::component_id == component_ids::operator_command);
+static_assert(CameraMoveRequest::component_id == component_ids::camera_move_request);
+static_assert(LayoutRequest::component_id == component_ids::layout_request);
 
 constexpr std::array all_ids = {
     component_ids::input_frame,
@@ -84,6 +90,7 @@ constexpr std::array all_ids = {
     component_ids::tool,
     component_ids::posturing_gesture,
     component_ids::ghost_contour,
+    component_ids::contour_reading,
     component_ids::gesture,
     component_ids::gesture_classifier,
     component_ids::drawing_hint,
@@ -101,6 +108,8 @@ constexpr std::array all_ids = {
     component_ids::presentation_style,
     component_ids::presentation_mode,
     component_ids::operator_command,
+    component_ids::camera_move_request,
+    component_ids::layout_request,
 };
 
 TEST(ComponentIds, NoTwoComponentsShareAnId) {

@@ -16,6 +16,8 @@ sketchstage_test(engine_tests
     time/fixed_timestep_test.cpp
     input/quantize_test.cpp
     input/keys_test.cpp
+    input/edit_keys_test.cpp
+    input/pen_phase_test.cpp
     input/input_gate_test.cpp
     input/script_test.cpp
     input/session_length_test.cpp

@@ -25,7 +25,7 @@
 #include "game/session.hpp"
 #include "game/session_input.hpp"
 #include "systems/camera/camera_system.hpp"
-#include "systems/dispatch/operator_dispatch.hpp"
+#include "systems/render/presentation_hud.hpp"
 #include "systems/presentation/id_buffer.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
 #include "tests/game/presentation_test_support.hpp"
@@ -53,7 +53,7 @@ TEST(PresentationOperators, ATapSelectsAndAnUpwardStrokeStretches) {
   play(s, script.done());
   EXPECT_TRUE(s.world().has<Selected>(t.entity));
   EXPECT_EQ(s.world().read_singleton<PresentationMode>()->state, PresentationState::sketch);
-  EXPECT_GT(target_of(s, t.entity).stretch, 1.2) << systems::presentation_hud_line(s.world());
+  EXPECT_GT(target_of(s, t.entity).stretch, 1.2) << render::presentation_hud_line(s.world());
   EXPECT_EQ(s.world().read<ShownDeformation>(t.entity).deformation, target_of(s, t.entity)) << "animated to the end";
 }
 
@@ -65,7 +65,7 @@ TEST(PresentationOperators, SidewaysBendsCirclesTwistAndUndoTakesItBack) {
   script.line(t.centre() - glm::dvec2(60, 0), t.centre() + glm::dvec2(60, 0));
   play(s, script.done());
   const BuildingDeformation bent = target_of(s, t.entity);
-  EXPECT_GT(bent.bend_angle_deg, 10.0) << systems::presentation_hud_line(s.world());
+  EXPECT_GT(bent.bend_angle_deg, 10.0) << render::presentation_hud_line(s.world());
   Script more(s);
   more.circle(t.centre(), 50, true);
   play(s, more.done());
@@ -87,7 +87,7 @@ TEST(PresentationOperators, InflationModeInflatesFromInsideAndDeflatesFromOutsid
   script.line(t.centre() + glm::dvec2(-width, 30), t.centre() + glm::dvec2(0, 30));  // from outside in
   play(s, script.done());
   const BuildingDeformation& d = target_of(s, t.entity);
-  ASSERT_EQ(d.bumps.size(), 2u) << systems::presentation_hud_line(s.world());
+  ASSERT_EQ(d.bumps.size(), 2u) << render::presentation_hud_line(s.world());
   EXPECT_GT(d.bumps[0].amount, 0.0);
   EXPECT_LT(d.bumps[1].amount, 0.0);
   EXPECT_GT(d.bumps[0].height, d.bumps[1].height) << "the second stroke was lower on the screen";
@@ -103,7 +103,7 @@ TEST(PresentationOperators, ARejectedStrokeChangesNothingAndSaysSo) {
   const BuildingDeformation before = target_of(s, t.entity);
   play(s, script.done());
   EXPECT_EQ(target_of(s, t.entity), before);
-  EXPECT_NE(systems::presentation_hud_line(s.world()).find("not a gesture"), std::string::npos) << systems::presentation_hud_line(s.world());
+  EXPECT_NE(render::presentation_hud_line(s.world()).find("not a gesture"), std::string::npos) << render::presentation_hud_line(s.world());
 }
 
 TEST(PresentationOperators, AChevronWalksToTheNextViewpoint) {
@@ -112,7 +112,7 @@ TEST(PresentationOperators, AChevronWalksToTheNextViewpoint) {
   script.stroke({{600, 300}, {640, 330}, {680, 360}, {640, 390}, {600, 420}});
   script.wait(static_cast<int>(systems::camera_move_ticks));
   play(s, script.done());
-  EXPECT_EQ(s.world().read_singleton<PresentationCamera>()->viewpoint, 1u) << systems::presentation_hud_line(s.world());
+  EXPECT_EQ(s.world().read_singleton<PresentationCamera>()->viewpoint, 1u) << render::presentation_hud_line(s.world());
 }
 
 TEST(PresentationOperators, LStartsTheAutomaticLayoutWhichSettlesAndHandsBack) {
@@ -124,7 +124,7 @@ TEST(PresentationOperators, LStartsTheAutomaticLayoutWhichSettlesAndHandsBack) {
   Script later(s);
   later.wait(900);
   play(s, later.done());
-  EXPECT_EQ(s.world().read_singleton<PresentationMode>()->state, PresentationState::viewing) << systems::presentation_hud_line(s.world());
+  EXPECT_EQ(s.world().read_singleton<PresentationMode>()->state, PresentationState::viewing) << render::presentation_hud_line(s.world());
   EXPECT_NE(s.world().read_singleton<PresentationMode>()->feedback.find("settled"), std::string::npos)
       << "the state machine says so (the HUD showed it for a few seconds)";
 }
@@ -134,21 +134,21 @@ TEST(PresentationOperators, TheHudNamesTheViewpointAndAResultGoesAtTheNextStroke
   Script script(s);
   script.key("escape");
   play(s, script.text + "at " + std::to_string(script.tick + 1) + " end\n");
-  const std::string shown = systems::presentation_hud_line(s.world());
+  const std::string shown = render::presentation_hud_line(s.world());
   EXPECT_NE(shown.find("| at entrance"), std::string::npos) << shown;
   EXPECT_NE(shown.find("nothing selected"), std::string::npos) << shown;
 
   Script later(s);
-  later.wait(static_cast<int>(systems::feedback_shown_ticks));
+  later.wait(static_cast<int>(render::feedback_shown_ticks));
   play(s, later.done());
-  EXPECT_EQ(systems::presentation_hud_line(s.world()).find("nothing selected"), std::string::npos) << "gone after a few seconds";
+  EXPECT_EQ(render::presentation_hud_line(s.world()).find("nothing selected"), std::string::npos) << "gone after a few seconds";
 
   Script again(s);
   again.key("escape");
   std::string text = again.text + "at " + std::to_string(again.tick + 2) + " pen down 300 300\nat " + std::to_string(again.tick + 3) +
                      " pen move 320 300\nat " + std::to_string(again.tick + 4) + " end\n";
   play(s, text);
-  EXPECT_EQ(systems::presentation_hud_line(s.world()).find("nothing selected"), std::string::npos) << "gone when a stroke starts";
+  EXPECT_EQ(render::presentation_hud_line(s.world()).find("nothing selected"), std::string::npos) << "gone when a stroke starts";
 }
 
 TEST(PresentationOperators, AWholePresentationVerifiesBitForBit) {

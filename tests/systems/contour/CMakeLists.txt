@@ -11,6 +11,7 @@ sketchstage_test(contour_tests
     contour_tracking_test.cpp
     curvature_word_test.cpp
     contour_system_test.cpp
+    contour_reading_system_test.cpp
     contour_document_test.cpp
     structuring_test.cpp
     egg_guide_test.cpp

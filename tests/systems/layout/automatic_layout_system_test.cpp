@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "components/building.hpp"
+#include "components/layout_request.hpp"
 #include "components/shown_deformation.hpp"
 #include "systems/layout/layout_parameters.hpp"
 #include "systems/presentation/occlusion.hpp"
@@ -35,6 +36,23 @@ TEST(AutomaticLayout, DoesNothingUntilStarted) {
   EXPECT_EQ(site.world.read_singleton<AutomaticLayout>(), nullptr);
   EXPECT_EQ(site.world.read<Building>(site.occluder).deformation, BuildingDeformation{});
   EXPECT_EQ(layout::test::component_parts(site.world), before);
+}
+
+// Another system asks with a LayoutRequest on its own entity; the layout takes it first in its tick.
+TEST(AutomaticLayout, ARequestStartsOrStopsItInTheTickItIsAsked) {
+  TwoBoxes site;
+  set_up(site);
+  const ecs::Entity asker = site.world.create();
+  site.world.emplace<LayoutRequest>(asker, LayoutRequest{LayoutAction::start});
+  run_automatic_layout(site.world);
+  ASSERT_NE(site.world.read_singleton<AutomaticLayout>(), nullptr);
+  EXPECT_TRUE(site.world.read_singleton<AutomaticLayout>()->running());
+  EXPECT_EQ(site.world.read_singleton<AutomaticLayout>()->tick, 1u) << "started and stepped in the same tick";
+  EXPECT_EQ(site.world.find_read<LayoutRequest>(asker), nullptr) << "taken";
+  site.world.emplace<LayoutRequest>(asker, LayoutRequest{LayoutAction::stop});
+  run_automatic_layout(site.world);
+  EXPECT_EQ(site.world.read_singleton<AutomaticLayout>()->phase, LayoutPhase::stopped);
+  EXPECT_EQ(site.world.read_singleton<AutomaticLayout>()->tick, 1u) << "a stopped layout takes no step";
 }
 
 TEST(AutomaticLayout, TheOccluderBendsAwayAndShrinksUntilItSettles) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/input/pen_phase.hpp"
 #include "tests/systems/system_test_support.hpp"
 
 namespace sks::systems {
@@ -33,7 +34,7 @@ TEST(PointerSystem, AMouseDragHasTheMousePressure) {
   const PointerState* p = sim.world().read_singleton<PointerState>();
   EXPECT_TRUE(p->tip_down);
   EXPECT_FALSE(p->from_pen);
-  EXPECT_FLOAT_EQ(p->pressure, mouse_pressure);
+  EXPECT_FLOAT_EQ(p->pressure, input::mouse_pressure);
   test::run_script(sim, "at 2 mouse up 9 9 left\n");
   EXPECT_FALSE(sim.world().read_singleton<PointerState>()->tip_down);
 }

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "components/contour.hpp"
+#include "components/contour_reading.hpp"
 #include "components/skeleton.hpp"
 #include "components/studio_view.hpp"
 #include "engine/platform/headless_context.hpp"
 #include "systems/contour/contour_extraction.hpp"
+#include "systems/contour/contour_reading_system.hpp"
 #include "systems/contour/initial_shape.hpp"
 #include "systems/render/stroke_renderer.hpp"
 
@@ -24,6 +26,7 @@ class StudioOverlay : public ::testing::Test {
     s.edges.push_back({0, 2, -1});
     Contour& c = world_.singleton<Contour>();
     c.loops = contour::extract_contour(contour::SkeletonField(s), c.spacing);
+    systems::read_contour_curvature(world_);  // what the studio shows of the shape is read once, in the tick
     world_.singleton<StudioView>();
   }
 
@@ -60,6 +63,13 @@ TEST_F(StudioOverlay, TheCodonsMarkEveryExtremumOfTheWord) {
   const std::vector<OverlayBatch> batches = build_studio_overlay(world_, 1.0f);
   EXPECT_GE(batches.size(), 2u) << "the word in ink and at least the M+ colour";
   EXPECT_EQ(vertex_count(true), 0u) << "no skeleton discs unless D asks";
+}
+
+TEST_F(StudioOverlay, TheCodonsAreWhatTheReadingSays) {
+  world_.singleton<StudioView>().show_codons = true;
+  const std::size_t with_codons = build_studio_overlay(world_, 1.0f).size();
+  world_.singleton<ContourReading>().loops.clear();
+  EXPECT_LT(build_studio_overlay(world_, 1.0f).size(), with_codons) << "drawing computes no curvature of its own";
 }
 
 TEST_F(StudioOverlay, TheRendererDrawsTheSkeletonOverThePaper) {

@@ -1,5 +1,9 @@
-#include "systems/camera/walkthrough_keys.hpp"
+#include "systems/camera/walkthrough.hpp"
 
+#include <utility>
+#include <vector>
+
+#include "components/camera_move_request.hpp"
 #include "components/presentation_camera.hpp"
 #include "engine/input/input_frame.hpp"
 #include "engine/input/keys.hpp"
@@ -7,7 +11,21 @@
 
 namespace sks::systems {
 
-void walk_viewpoints_by_keys(ecs::World& world) {
+namespace {
+
+// Every request is taken, in pool order, and removed: the last one asked decides where the camera goes.
+void take_move_requests(ecs::World& world) {
+  const ecs::Pool<CameraMoveRequest>* pool = world.find_pool<CameraMoveRequest>();
+  if (pool == nullptr || pool->empty()) return;
+  std::vector<std::pair<ecs::Entity, std::uint32_t>> asked;
+  for (std::uint32_t pos = 0; pos < pool->size(); ++pos) asked.emplace_back(pool->entities()[pos], pool->read_at(pos).viewpoint);
+  for (const auto& [asker, viewpoint] : asked) {
+    world.remove<CameraMoveRequest>(asker);
+    start_camera_move(world, viewpoint);
+  }
+}
+
+void walk_by_keys(ecs::World& world) {
   const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
   if (frame == nullptr) return;
   for (const input::InputEvent& e : frame->events) {
@@ -20,6 +38,13 @@ void walk_viewpoints_by_keys(ecs::World& world) {
     else if (e.key == input::key::left || e.key == input::key::page_up || e.key == 'P') start_camera_move(world, at + count - 1);
     else if (e.key == input::key::home) start_camera_move(world, 0);
   }
+}
+
+}  // namespace
+
+void walk_viewpoints(ecs::World& world) {
+  take_move_requests(world);
+  walk_by_keys(world);
 }
 
 }  // namespace sks::systems

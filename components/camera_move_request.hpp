@@ -1,0 +1,22 @@
+#pragma once
+// A move of the presentation camera to another viewpoint, asked for by a system that is not the
+// camera (the presentation's gesture dispatch): it lives on the asker's entity until the camera
+// takes it, in the same tick (systems/camera/walkthrough.hpp), so no tick's state ever holds one.
+
+#include <cstdint>
+#include <tuple>
+
+#include "components/component_ids.hpp"
+
+namespace sks {
+
+struct CameraMoveRequest {
+  static constexpr std::uint16_t component_id = component_ids::camera_move_request;
+  static constexpr const char* component_name = "CameraMoveRequest";
+
+  std::uint32_t viewpoint = 0;  // the walkthrough's order, wrapping around
+
+  static constexpr auto fields() { return std::make_tuple(&CameraMoveRequest::viewpoint); }
+};
+
+}  // namespace sks

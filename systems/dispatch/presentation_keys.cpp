@@ -1,0 +1,66 @@
+#include "systems/dispatch/presentation_keys.hpp"
+
+#include "components/building.hpp"
+#include "engine/input/edit_keys.hpp"
+#include "engine/input/input_frame.hpp"
+#include "engine/input/keys.hpp"
+#include "systems/dispatch/presentation_state.hpp"
+
+namespace sks::systems {
+
+namespace {
+
+void undo(ecs::World& world, PresentationMode& mode) {
+  const AppliedOperator& op = mode.history[mode.history.size() - 1 - mode.undone];
+  if (Building* b = world.find<Building>(op.building)) b->deformation = op.before;
+  ++mode.undone;
+  dispatch::give_feedback(world, mode, "undone");
+}
+
+void redo(ecs::World& world, PresentationMode& mode) {
+  --mode.undone;
+  const AppliedOperator& op = mode.history[mode.history.size() - 1 - mode.undone];
+  if (Building* b = world.find<Building>(op.building)) b->deformation = op.after;
+  dispatch::give_feedback(world, mode, "redone");
+}
+
+void toggle_layout(ecs::World& world, PresentationMode& mode) {
+  if (dispatch::layout_will_run(world)) {
+    dispatch::request_layout(world, LayoutAction::stop);
+    mode.state = dispatch::selected_building(world) ? PresentationState::sketch : PresentationState::viewing;
+    dispatch::give_feedback(world, mode, "automatic layout stopped");
+  } else {
+    dispatch::request_layout(world, LayoutAction::start);
+    mode.state = PresentationState::automatic_layout;
+    dispatch::give_feedback(world, mode, "automatic layout: moving occluders out of the way");
+  }
+}
+
+}  // namespace
+
+void apply_presentation_keys(ecs::World& world) {
+  PresentationMode& mode = dispatch::presentation_mode(world);
+  const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
+  if (frame == nullptr) return;
+  for (const input::InputEvent& e : frame->events) {
+    if (e.kind != input::EventKind::key_down) continue;
+    const input::EditKey edit = input::edit_key(e);
+    const bool ctrl = (e.mods & input::key_mod::ctrl) != 0;
+    if (edit == input::EditKey::undo && mode.undone < mode.history.size()) {
+      undo(world, mode);
+    } else if (edit == input::EditKey::redo && mode.undone > 0) {
+      redo(world, mode);
+    } else if (edit == input::EditKey::cancel) {
+      dispatch::select(world, std::nullopt, 0);
+      mode.state = PresentationState::viewing;
+      dispatch::give_feedback(world, mode, "nothing selected");
+    } else if (!ctrl && e.key == 'L') {
+      toggle_layout(world, mode);
+    } else if (!ctrl && e.key == 'I' && dispatch::selected_building(world)) {
+      mode.state = mode.state == PresentationState::inflation ? PresentationState::sketch : PresentationState::inflation;
+      dispatch::give_feedback(world, mode, mode.state == PresentationState::inflation ? "inflation mode: stroke across the outline" : "sketch mode");
+    }
+  }
+}
+
+}  // namespace sks::systems

@@ -1,0 +1,12 @@
+#pragma once
+// The presentation's keys (docs/presentation.md): Escape deselects, I toggles inflation mode on the
+// selected building, L asks the automatic layout to start or stop, Ctrl+Z / Ctrl+Shift+Z (or
+// Ctrl+Y) undo and redo operators. The walkthrough's keys are the camera's (walkthrough.hpp).
+
+#include "engine/ecs/world.hpp"
+
+namespace sks::systems {
+
+void apply_presentation_keys(ecs::World& world);
+
+}  // namespace sks::systems
