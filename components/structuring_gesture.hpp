@@ -29,7 +29,7 @@ struct StructuringGesture {
   static constexpr const char* component_name = "StructuringGesture";
 
   bool active = false;
-  bool carving = false;  // a material-removal stroke: the branch's edges carve (systems/contour/carving.hpp)
+  bool carving = false;  // a material-removal stroke: the branch's edges carve (systems/structuring/carving.hpp)
   BranchGesture branch;
   Skeleton base;  // the skeleton before the stroke
 

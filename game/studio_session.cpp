@@ -12,12 +12,12 @@
 #include "systems/contour/contour_reading_system.hpp"
 #include "systems/contour/contour_system.hpp"
 #include "systems/posture/ghost_contour_system.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 #include "systems/posture/posturing_system.hpp"
-#include "systems/contour/structuring_system.hpp"
-#include "systems/contour/studio_history_system.hpp"
-#include "systems/contour/studio_view_system.hpp"
-#include "systems/contour/tool_system.hpp"
+#include "systems/structuring/structuring_system.hpp"
+#include "systems/studio/studio_history_system.hpp"
+#include "systems/studio/studio_view_system.hpp"
+#include "systems/studio/tool_system.hpp"
 #include "systems/pointer/pointer_system.hpp"
 
 namespace sks::game {

@@ -6,7 +6,7 @@
 #include "components/skeleton.hpp"
 #include "engine/ecs/world.hpp"
 #include "engine/sim/simulation.hpp"
-#include "systems/contour/contour_document.hpp"
+#include "systems/studio/contour_document.hpp"
 
 namespace sks::game {
 

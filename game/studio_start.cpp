@@ -9,8 +9,8 @@
 #include "engine/core/hex.hpp"
 #include "game/recording.hpp"
 #include "game/studio_session.hpp"
-#include "systems/contour/contour_document.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/contour_document.hpp"
+#include "systems/studio/initial_shape.hpp"
 
 namespace sks::game {
 

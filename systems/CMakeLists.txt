@@ -14,17 +14,17 @@ add_library(sketchstage_systems STATIC
   contour/curvature_word.cpp
   contour/contour_system.cpp
   contour/contour_reading_system.cpp
-  contour/contour_document.cpp
-  contour/structuring.cpp
-  contour/egg_guide.cpp
-  contour/branch_joining.cpp
-  contour/stroke_operator.cpp
-  contour/carving.cpp
-  contour/structuring_system.cpp
-  contour/tool_system.cpp
-  contour/studio_history_system.cpp
-  contour/skeleton_history_ops.cpp
-  contour/studio_view_system.cpp
+  history/skeleton_history_ops.cpp
+  structuring/structuring.cpp
+  structuring/egg_guide.cpp
+  structuring/branch_joining.cpp
+  structuring/stroke_operator.cpp
+  structuring/carving.cpp
+  structuring/structuring_system.cpp
+  studio/contour_document.cpp
+  studio/tool_system.cpp
+  studio/studio_history_system.cpp
+  studio/studio_view_system.cpp
   posture/characteristic_branch.cpp
   posture/beam_chain.cpp
   posture/rigid_details.cpp

@@ -1,12 +1,13 @@
 // The house rules (CONVENTIONS.md, docs/architecture.md) checked on the source tree itself: which
 // layer may include which, which capability another's headers, and how long a file may grow.
-// What breaks a rule today is listed below by name, as a debt (issue 19): a new crossing fails,
-// and so does a listed one that is gone, so the list only shrinks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
+#include <regex>
 #include <set>
 #include <string>
 #include <utility>
@@ -75,38 +76,81 @@ TEST(HouseRules, ComponentsArePlainData) {
     EXPECT_TRUE(top(i.target) == "components" || engine_allowed.contains(i.target)) << i.file << " includes " << i.target;
 }
 
+// ...and of outside libraries only GLM: no component needs another library to be read.
+TEST(HouseRules, ComponentsUseNoLibraryButGlm) {
+  for (const fs::path& file : sources_under("components")) {
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+      const std::size_t at = line.find("#include <");
+      if (at == std::string::npos || line.find_first_not_of(" \t") != at) continue;
+      const std::string header = line.substr(at + 10, line.find('>') - at - 10);
+      const bool standard = header.find('/') == std::string::npos && header.find('.') == std::string::npos;
+      EXPECT_TRUE(standard || header.starts_with("glm/")) << from_root(file) << " includes <" << header << ">";
+    }
+  }
+}
+
 TEST(HouseRules, SystemsIncludeNoSession) {
   for (const Include& i : includes_under("systems")) EXPECT_NE(top(i.target), "game") << i.file << " includes " << i.target;
 }
 
-// A capability (a folder of systems/) includes another's headers only where listed here: each a
-// crossing issue 19 is to replace by a component (a request, or what render shows) or by the
-// other capability's face, once each has one.
-const std::set<std::pair<std::string, std::string>> crossings_owed = {
-    {"systems/dispatch/operator_dispatch.cpp", "systems/presentation/id_buffer.hpp"},
-    {"systems/dispatch/operator_dispatch.cpp", "systems/presentation/screen_projection.hpp"},
-    {"systems/layout/automatic_layout_system.cpp", "systems/presentation/occlusion.hpp"},
-    {"systems/layout/automatic_layout_system.cpp", "systems/presentation/screen_projection.hpp"},
-    {"systems/posture/characteristic_branch.cpp", "systems/contour/branch_joining.hpp"},
-    {"systems/posture/ghost_tracking.cpp", "systems/contour/axis_box.hpp"},
-    {"systems/posture/ghost_tracking.cpp", "systems/contour/contour_extraction.hpp"},
-    {"systems/posture/ghost_tracking.cpp", "systems/contour/scalis_edge.hpp"},
-    {"systems/posture/ghost_tracking.cpp", "systems/contour/skeleton_field.hpp"},
-    {"systems/posture/posturing_system.cpp", "systems/contour/skeleton_history_ops.hpp"},
-    {"systems/posture/posturing_system.cpp", "systems/contour/stroke_operator.hpp"},
-    {"systems/presentation/screen_projection.cpp", "systems/camera/quaternion_slerp.hpp"},
-    {"systems/strokes/stroke_capture_system.cpp", "systems/history/edit_history_ops.hpp"},
+// A capability (a folder of systems/) shows others its face: at most three headers, listed here,
+// that say what it offers (a library's types and queries, operations on its components). Another
+// capability includes only those; the rest are its internals. No face declares a system: systems
+// talk through components (a request, what render shows), never by calling each other.
+const std::map<std::string, std::set<std::string>> faces = {
+    {"camera", {"systems/camera/quaternion_slerp.hpp"}},
+    {"contour", {"systems/contour/skeleton_field.hpp", "systems/contour/contour_extraction.hpp", "systems/contour/axis_box.hpp"}},
+    {"history", {"systems/history/edit_history_ops.hpp", "systems/history/skeleton_history_ops.hpp"}},
+    {"presentation",
+     {"systems/presentation/id_buffer.hpp", "systems/presentation/screen_projection.hpp", "systems/presentation/occlusion.hpp"}},
+    {"structuring", {"systems/structuring/stroke_operator.hpp", "systems/structuring/branch_joining.hpp", "systems/structuring/carving.hpp"}},
 };
 
-TEST(HouseRules, ACapabilityIncludesAnothersHeadersOnlyWhereOwed) {
-  std::set<std::pair<std::string, std::string>> seen;
+TEST(HouseRules, ACapabilityIncludesOnlyAnothersFace) {
   for (const Include& i : includes_under("systems")) {
     if (top(i.target) != "systems" || capability(i.target) == capability(i.file)) continue;
-    seen.insert({i.file, i.target});
-    EXPECT_TRUE(crossings_owed.contains({i.file, i.target})) << i.file << " includes " << i.target << ", another capability's header";
+    const auto face = faces.find(capability(i.target));
+    EXPECT_TRUE(face != faces.end() && face->second.contains(i.target))
+        << i.file << " includes " << i.target << ", an internal of systems/" << capability(i.target) << " (not in its face)";
   }
-  for (const auto& owed : crossings_owed)
-    EXPECT_TRUE(seen.contains(owed)) << owed.first << " no longer includes " << owed.second << ": strike it from crossings_owed";
+}
+
+// The systems the sessions run, by function name: {"contour", systems::update_contour} in game/.
+std::set<std::string> system_functions() {
+  std::set<std::string> names;
+  const std::regex entry(R"re(\{"[a-z_]+", systems::([a-z_]+)\})re");
+  for (const fs::path& file : sources_under("game")) {
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it) names.insert((*it)[1]);
+  }
+  return names;
+}
+
+TEST(HouseRules, EachFaceIsAtMostThreeHeadersThatDeclareNoSystem) {
+  const std::set<std::string> systems = system_functions();
+  ASSERT_GT(systems.size(), 20u) << "the sessions' system lists were not found";
+  for (const auto& [name, headers] : faces) {
+    EXPECT_LE(headers.size(), 3u) << name;
+    for (const std::string& header : headers) {
+      std::ifstream in(root / header);
+      ASSERT_TRUE(in) << header << " is listed in a face but is not there";
+      for (std::string line; std::getline(in, line);)
+        for (const std::string& system : systems)
+          EXPECT_EQ(line.find(" " + system + "("), std::string::npos) << header << " declares the system " << system;
+    }
+  }
+}
+
+// The presentation's dispatch asks the camera and the layout through request components; render
+// reads components and includes no simulation capability at all.
+TEST(HouseRules, DispatchAndRenderCallNoOtherSystem) {
+  for (const Include& i : includes_under("systems/dispatch"))
+    EXPECT_TRUE(top(i.target) != "systems" || capability(i.target) == "dispatch" || capability(i.target) == "presentation")
+        << i.file << " includes " << i.target;
+  for (const Include& i : includes_under("systems/render"))
+    EXPECT_TRUE(top(i.target) != "systems" || capability(i.target) == "render") << i.file << " includes " << i.target;
 }
 
 // Component ids come from one table (components/component_ids.hpp), so none is given twice;

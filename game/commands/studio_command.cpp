@@ -17,7 +17,7 @@
 #include "game/studio_start.hpp"
 #include "game/unfinished_sessions.hpp"
 #include "game/track_playback.hpp"
-#include "systems/contour/contour_document.hpp"
+#include "systems/studio/contour_document.hpp"
 #include "systems/render/stroke_renderer.hpp"
 
 namespace sks::game {

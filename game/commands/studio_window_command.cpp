@@ -20,7 +20,7 @@
 #include "game/user_data.hpp"
 #include "game/window_help.hpp"
 #include "game/window_saves.hpp"
-#include "systems/contour/contour_document.hpp"
+#include "systems/studio/contour_document.hpp"
 #include "systems/render/stroke_renderer.hpp"
 
 namespace sks::game {

@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/camera (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // Spherical linear interpolation of rotations, the shorter way round, with the portable sin and
 // atan2 (engine/core/portable_math.hpp) so that a camera move replays to the same bits everywhere.
 

@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/contour (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // An axis-aligned box in canvas pixels, and the merging of overlapping boxes into disjoint ones:
 // the shape of the regions where a skeleton's field changed.
 

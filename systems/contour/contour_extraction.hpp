@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/contour (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // Full extraction of the contour from the field: coarse marching squares (cells of half the
 // smallest weight) for topology, damped Newton projection onto F = 1, arc-length resampling at a
 // spacing that follows the smallest feature, and a last Newton step.

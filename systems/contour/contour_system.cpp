@@ -6,6 +6,7 @@
 #include "systems/contour/contour_extraction.hpp"
 #include "systems/contour/contour_tracking.hpp"
 #include "systems/contour/dirty_region.hpp"
+#include "systems/contour/skeleton_field.hpp"
 
 namespace sks::systems {
 

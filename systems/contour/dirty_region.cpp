@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "systems/contour/scalis_edge.hpp"
+#include "systems/contour/skeleton_field.hpp"
 
 namespace sks::contour {
 
@@ -40,16 +41,6 @@ std::vector<KeyedEdge> difference(const std::vector<KeyedEdge>& from, const std:
 }
 
 }  // namespace
-
-std::vector<ContourSourceEdge> source_edges(const Skeleton& skeleton) {
-  std::vector<ContourSourceEdge> edges;
-  edges.reserve(skeleton.edges.size());
-  for (const SkeletonEdge& edge : skeleton.edges) {
-    if (edge.a >= skeleton.nodes.size() || edge.b >= skeleton.nodes.size() || edge.a == edge.b) continue;
-    edges.push_back({skeleton.nodes[edge.a], skeleton.nodes[edge.b]});
-  }
-  return edges;
-}
 
 std::vector<AxisBox> dirty_region(std::span<const ContourSourceEdge> before, std::span<const ContourSourceEdge> after) {
   // A stroke appends to the skeleton or moves its last nodes: comparing place by place finds the

@@ -12,9 +12,6 @@
 
 namespace sks::contour {
 
-// The edges the field is built from (SkeletonField skips the same bad ones), in skeleton order.
-std::vector<ContourSourceEdge> source_edges(const Skeleton& skeleton);
-
 // Disjoint boxes covering the supports of the edges found in one list and not in the other,
 // compared by the exact bits of their ends' positions and weights, so any move counts; an edge
 // that only changed its place in the list is no change. Past a few dozen changed edges (an undo,

@@ -20,6 +20,23 @@ constexpr int max_cells_per_axis = 512;
 
 }  // namespace
 
+std::vector<ContourSourceEdge> source_edges(const Skeleton& skeleton) {
+  std::vector<ContourSourceEdge> edges;
+  edges.reserve(skeleton.edges.size());
+  for (const SkeletonEdge& edge : skeleton.edges) {
+    if (edge.a >= skeleton.nodes.size() || edge.b >= skeleton.nodes.size() || edge.a == edge.b) continue;
+    edges.push_back({skeleton.nodes[edge.a], skeleton.nodes[edge.b]});
+  }
+  return edges;
+}
+
+AxisBox edge_support(const Skeleton& skeleton, const SkeletonEdge& edge) {
+  const SkeletonNode& a = skeleton.nodes[edge.a];
+  const SkeletonNode& b = skeleton.nodes[edge.b];
+  const double scale = edge.carves ? carving_reach : 1.0;
+  return support_box({glm::dvec2(a.position), glm::dvec2(b.position), scale * a.weight, scale * b.weight});
+}
+
 SkeletonField::SkeletonField(const Skeleton& skeleton) {
   std::vector<EdgeGeometry> geometry;
   geometry.reserve(skeleton.edges.size());

@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/contour (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // The convolution field of a whole skeleton, with a uniform grid over the edges' supports so a
 // query evaluates only the one or two edges that can reach it, however large the skeleton is.
 // Built from a Skeleton in a few microseconds; rebuilt whenever the skeleton changes. Carving
@@ -10,7 +11,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include "components/contour.hpp"
 #include "components/skeleton.hpp"
+#include "systems/contour/axis_box.hpp"
 #include "systems/contour/scalis_edge.hpp"
 
 namespace sks::contour {
@@ -21,6 +24,14 @@ namespace sks::contour {
 // weight, and deep inside (field 2.7 on an axis) the cut still goes through, since a long edge's
 // axis value is the same at every scale.
 inline constexpr double carving_reach = 0.5;
+
+// The edges the field is built from, in skeleton order: SkeletonField skips edges whose ends are
+// missing or the same node.
+std::vector<ContourSourceEdge> source_edges(const Skeleton& skeleton);
+
+// Where `edge` of `skeleton` reaches (a carving edge at its reach): outside this box it adds
+// nothing to the field.
+AxisBox edge_support(const Skeleton& skeleton, const SkeletonEdge& edge);
 
 class SkeletonField {
  public:

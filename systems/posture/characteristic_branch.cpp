@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "systems/contour/branch_joining.hpp"
+#include "systems/structuring/branch_joining.hpp"
 
 namespace sks::posture {
 

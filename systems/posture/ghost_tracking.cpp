@@ -7,7 +7,6 @@
 
 #include "systems/contour/axis_box.hpp"
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/scalis_edge.hpp"
 #include "systems/contour/skeleton_field.hpp"
 
 namespace sks::posture {
@@ -26,10 +25,7 @@ struct EdgeSupports {
 EdgeSupports supports(const Skeleton& s, std::span<const std::int32_t> detail_of_node, const std::vector<bool>& on_branch) {
   EdgeSupports out;
   for (const SkeletonEdge& e : s.edges) {
-    const SkeletonNode& a = s.nodes[e.a];
-    const SkeletonNode& b = s.nodes[e.b];
-    const double scale = e.carves ? contour::carving_reach : 1.0;
-    out.boxes.push_back(contour::support_box({glm::dvec2(a.position), glm::dvec2(b.position), scale * a.weight, scale * b.weight}));
+    out.boxes.push_back(contour::edge_support(s, e));
     // An edge moves with a detail when one end is in it and the other is in it or on the branch.
     const std::int32_t da = detail_of_node[e.a];
     const std::int32_t db = detail_of_node[e.b];

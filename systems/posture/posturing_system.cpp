@@ -12,8 +12,8 @@
 #include "systems/posture/beam_chain.hpp"
 #include "systems/posture/characteristic_branch.hpp"
 #include "systems/posture/rigid_details.hpp"
-#include "systems/contour/skeleton_history_ops.hpp"
-#include "systems/contour/stroke_operator.hpp"
+#include "systems/history/skeleton_history_ops.hpp"
+#include "systems/structuring/stroke_operator.hpp"
 
 namespace sks::systems {
 

@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/presentation (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // A small software rasterisation of the site's buildings from the presentation camera: per pixel,
 // which building is nearest and how far it is. Everything on screen that the simulation must know
 // (which building a tap or loop picks, through the deformed geometry; how much of a building

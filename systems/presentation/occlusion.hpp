@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/presentation (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // How much of each building the others hide from the presentation camera, from the id buffer
 // (seed 001 §6.2; research notes, render.md 1.6): a building's hidden share is 1 - visible /
 // covered, and the pairwise occlusion O(i, j) is the share of j's covered pixels (drawn alone)

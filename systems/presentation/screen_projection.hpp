@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/presentation (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // Where world points fall on the 1280x720 canvas for the presentation camera: its view and
 // perspective transform (glTF camera conventions: looks down local -z, +y up), in double
 // precision with the portable sin and cos, so that what is picked and measured on screen is

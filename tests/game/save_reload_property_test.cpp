@@ -18,7 +18,7 @@
 #include "game/scene/presentation_scene.hpp"
 #include "components/contour.hpp"
 #include "game/studio_session.hpp"
-#include "systems/contour/contour_document.hpp"
+#include "systems/studio/contour_document.hpp"
 #include "systems/dispatch/building_operators.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "game/session_input.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
 
 namespace sks::game {

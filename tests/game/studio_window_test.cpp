@@ -15,7 +15,7 @@
 #include "engine/sim/verify.hpp"
 #include "game/session_input.hpp"
 #include "game/unfinished_sessions.hpp"
-#include "systems/contour/contour_document.hpp"
+#include "systems/studio/contour_document.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
 #include "tests/game/live_window_support.hpp"
 

@@ -8,6 +8,8 @@ sketchstage_test(systems_tests
 
 add_subdirectory(render)
 add_subdirectory(contour)
+add_subdirectory(structuring)
+add_subdirectory(studio)
 add_subdirectory(posture)
 add_subdirectory(recognition)
 add_subdirectory(building)

@@ -72,6 +72,7 @@ BENCHMARK(BM_TrackContourOneTick)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark:
 
 #include "systems/contour/contour_tracking.hpp"
 #include "systems/contour/dirty_region.hpp"
+#include "systems/contour/skeleton_field.hpp"
 
 namespace sks::bench {
 namespace {

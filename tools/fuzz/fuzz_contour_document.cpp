@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "systems/contour/contour_document.hpp"
+#include "systems/studio/contour_document.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 64 * 1024) return 0;  // keeps each run short; the reader's own bounds are tested

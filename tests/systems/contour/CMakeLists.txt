@@ -12,13 +12,5 @@ sketchstage_test(contour_tests
     curvature_word_test.cpp
     contour_system_test.cpp
     contour_reading_system_test.cpp
-    contour_document_test.cpp
-    structuring_test.cpp
-    egg_guide_test.cpp
-    branch_joining_test.cpp
-    studio_view_system_test.cpp
-    stroke_operator_test.cpp
-    carving_test.cpp
-    tool_system_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS contour)

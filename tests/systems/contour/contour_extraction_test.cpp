@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 #include "tests/support/random_skeleton.hpp"
 
 namespace sks::contour {

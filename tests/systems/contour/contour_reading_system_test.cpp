@@ -10,7 +10,7 @@
 #include "components/skeleton.hpp"
 #include "systems/contour/contour_system.hpp"
 #include "systems/contour/curvature_word.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 
 namespace sks::systems {
 namespace {

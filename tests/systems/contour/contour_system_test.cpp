@@ -6,7 +6,7 @@
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 
 namespace sks::systems {
 namespace {

@@ -6,7 +6,8 @@
 #include <glm/geometric.hpp>
 
 #include "systems/contour/dirty_region.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/contour/skeleton_field.hpp"
+#include "systems/studio/initial_shape.hpp"
 #include "tests/support/random_skeleton.hpp"
 
 namespace sks::contour {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 
 namespace sks::contour {
 namespace {

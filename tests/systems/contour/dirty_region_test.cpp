@@ -1,4 +1,5 @@
 #include "systems/contour/dirty_region.hpp"
+#include "systems/contour/skeleton_field.hpp"
 
 #include <algorithm>
 

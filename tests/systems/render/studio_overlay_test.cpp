@@ -9,7 +9,7 @@
 #include "engine/platform/headless_context.hpp"
 #include "systems/contour/contour_extraction.hpp"
 #include "systems/contour/contour_reading_system.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 #include "systems/render/stroke_renderer.hpp"
 
 namespace sks::render {

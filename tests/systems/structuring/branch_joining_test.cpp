@@ -1,9 +1,9 @@
-#include "systems/contour/branch_joining.hpp"
+#include "systems/structuring/branch_joining.hpp"
 
 #include <gtest/gtest.h>
 
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 
 namespace sks::contour {
 namespace {

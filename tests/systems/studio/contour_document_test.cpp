@@ -1,10 +1,10 @@
-#include "systems/contour/contour_document.hpp"
+#include "systems/studio/contour_document.hpp"
 
 #include <gtest/gtest.h>
 
 #include "engine/core/atomic_file.hpp"
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
 #include "tests/support/full_disk.hpp"
 #include "tests/support/random_skeleton.hpp"

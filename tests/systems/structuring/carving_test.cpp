@@ -1,10 +1,10 @@
-#include "systems/contour/carving.hpp"
+#include "systems/structuring/carving.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 
 namespace sks::contour {
 namespace {

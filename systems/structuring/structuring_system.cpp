@@ -1,4 +1,4 @@
-#include "systems/contour/structuring_system.hpp"
+#include "systems/structuring/structuring_system.hpp"
 
 #include "components/contour.hpp"
 #include "components/posturing_gesture.hpp"
@@ -6,11 +6,11 @@
 #include "components/structuring_gesture.hpp"
 #include "engine/input/input_frame.hpp"
 #include "engine/input/pen_phase.hpp"
-#include "systems/contour/branch_joining.hpp"
-#include "systems/contour/carving.hpp"
-#include "systems/contour/stroke_operator.hpp"
-#include "systems/contour/structuring.hpp"
-#include "systems/contour/skeleton_history_ops.hpp"
+#include "systems/structuring/branch_joining.hpp"
+#include "systems/structuring/carving.hpp"
+#include "systems/structuring/stroke_operator.hpp"
+#include "systems/structuring/structuring.hpp"
+#include "systems/history/skeleton_history_ops.hpp"
 
 namespace sks::systems {
 

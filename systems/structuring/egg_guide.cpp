@@ -1,4 +1,4 @@
-#include "systems/contour/egg_guide.hpp"
+#include "systems/structuring/egg_guide.hpp"
 
 #include <glm/geometric.hpp>
 

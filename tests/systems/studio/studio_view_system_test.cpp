@@ -1,4 +1,4 @@
-#include "systems/contour/studio_view_system.hpp"
+#include "systems/studio/studio_view_system.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/history (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // Operations on the SkeletonHistory component, shared by the system that makes studio
 // operations (structuring) and the one that undoes them. They act on components only.
 

@@ -1,11 +1,11 @@
-#include "systems/contour/studio_history_system.hpp"
+#include "systems/studio/studio_history_system.hpp"
 
 #include "components/posturing_gesture.hpp"
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "engine/input/edit_keys.hpp"
 #include "engine/input/input_frame.hpp"
-#include "systems/contour/skeleton_history_ops.hpp"
+#include "systems/history/skeleton_history_ops.hpp"
 
 namespace sks::systems {
 

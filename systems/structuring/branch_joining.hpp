@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/structuring (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // Joining a finished structuring branch to the skeleton (seed 000 §4.2, "Connect a branch to
 // Sk_c - hierarchy"). The branch's first vertex b_0 links to one of three anchors:
 //   q_grad    the skeleton point that influences b_0 most; usually inside an edge, which the link
@@ -21,7 +22,7 @@
 
 #include "components/contour.hpp"
 #include "components/skeleton.hpp"
-#include "systems/contour/structuring.hpp"
+#include "systems/structuring/structuring.hpp"
 
 namespace sks::contour {
 

@@ -1,4 +1,4 @@
-#include "systems/contour/skeleton_history_ops.hpp"
+#include "systems/history/skeleton_history_ops.hpp"
 
 #include <vector>
 

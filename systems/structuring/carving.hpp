@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/structuring (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // Material removal (beyond seed 000, which lists it as future work): a stroke that starts outside
 // the shape carves along its path with a branch of carving edges, whose field is subtracted from
 // the shape's. Its width is inferred as structuring infers thickness: from the distance between

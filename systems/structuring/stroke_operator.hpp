@@ -1,4 +1,5 @@
 #pragma once
+// Face of systems/structuring (tests/house_rules_test.cpp lists it): other capabilities may include it.
 // Which operator a stroke starts, from where it starts, with no mode (seed 000 §4): inside the
 // shape, structuring; on or near the contour (within the posturing band, on either side),
 // posturing, with the pen drawn to the nearest contour point (magnetic attraction); outside,

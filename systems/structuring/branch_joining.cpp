@@ -1,4 +1,4 @@
-#include "systems/contour/branch_joining.hpp"
+#include "systems/structuring/branch_joining.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "systems/contour/structuring.hpp"
+#include "systems/structuring/structuring.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <glm/geometric.hpp>
 
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/egg_guide.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/structuring/egg_guide.hpp"
+#include "systems/studio/initial_shape.hpp"
 
 namespace sks::contour {
 namespace {

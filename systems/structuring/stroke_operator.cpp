@@ -1,12 +1,12 @@
-#include "systems/contour/stroke_operator.hpp"
+#include "systems/structuring/stroke_operator.hpp"
 
 #include <algorithm>
 
 #include <glm/geometric.hpp>
 
-#include "systems/contour/carving.hpp"
+#include "systems/structuring/carving.hpp"
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/structuring.hpp"
+#include "systems/structuring/structuring.hpp"
 
 namespace sks::contour {
 

@@ -1,4 +1,4 @@
-#include "systems/contour/tool_system.hpp"
+#include "systems/studio/tool_system.hpp"
 
 #include "components/contour.hpp"
 #include "components/pointer.hpp"
@@ -6,8 +6,8 @@
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "components/tool.hpp"
-#include "systems/contour/carving.hpp"
-#include "systems/contour/stroke_operator.hpp"
+#include "systems/structuring/carving.hpp"
+#include "systems/structuring/stroke_operator.hpp"
 
 namespace sks::systems {
 

@@ -1,11 +1,11 @@
-#include "systems/contour/structuring.hpp"
+#include "systems/structuring/structuring.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "systems/contour/egg_guide.hpp"
+#include "systems/structuring/egg_guide.hpp"
 
 namespace sks::contour {
 

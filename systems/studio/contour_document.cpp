@@ -1,4 +1,4 @@
-#include "systems/contour/contour_document.hpp"
+#include "systems/studio/contour_document.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "engine/core/checked_json.hpp"
 #include "engine/core/json_position.hpp"
 #include "systems/contour/contour_extraction.hpp"
-#include "systems/contour/dirty_region.hpp"
+#include "systems/contour/skeleton_field.hpp"
 
 namespace sks::contour {
 

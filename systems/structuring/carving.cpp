@@ -1,11 +1,11 @@
-#include "systems/contour/carving.hpp"
+#include "systems/structuring/carving.hpp"
 
 #include <algorithm>
 
 #include <glm/geometric.hpp>
 
-#include "systems/contour/stroke_operator.hpp"
-#include "systems/contour/structuring.hpp"
+#include "systems/structuring/stroke_operator.hpp"
+#include "systems/structuring/structuring.hpp"
 
 namespace sks::contour {
 

@@ -1,4 +1,4 @@
-#include "systems/contour/tool_system.hpp"
+#include "systems/studio/tool_system.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include "components/skeleton.hpp"
 #include "components/structuring_gesture.hpp"
 #include "components/tool.hpp"
-#include "systems/contour/initial_shape.hpp"
+#include "systems/studio/initial_shape.hpp"
 
 namespace sks::systems {
 namespace {
