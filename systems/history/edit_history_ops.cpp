@@ -1,5 +1,9 @@
 #include "systems/history/edit_history_ops.hpp"
 
+#include <utility>
+
+#include "systems/history/undo_list.hpp"
+
 namespace sks::systems {
 
 namespace {
@@ -19,34 +23,26 @@ void show(ecs::World& world, const EditAction& action, bool done) {
 
 void push_edit(ecs::World& world, EditAction action) {
   EditHistory& history = world.singleton<EditHistory>();
-  for (std::size_t i = history.applied; i < history.actions.size(); ++i)
-    if (history.actions[i].kind == EditKind::add_stroke)
-      for (const ecs::Entity e : history.actions[i].strokes) world.destroy(e);
-  history.actions.resize(history.applied);
-  history.actions.push_back(std::move(action));
-  if (history.actions.size() > max_undo_edits) {
-    const EditAction& oldest = history.actions.front();
-    if (oldest.kind == EditKind::erase_strokes)
-      for (const ecs::Entity e : oldest.strokes) world.destroy(e);
-    history.actions.erase(history.actions.begin());
-  }
-  history.applied = static_cast<std::uint32_t>(history.actions.size());
+  // Strokes only a dropped entry could bring back go with it: those an undone add hid, those the
+  // oldest erase hid.
+  UndoList<EditAction>(history.actions, history.applied).push(std::move(action), max_undo_edits, [&](const EditAction& a, bool was_done) {
+    if (a.kind == (was_done ? EditKind::erase_strokes : EditKind::add_stroke))
+      for (const ecs::Entity e : a.strokes) world.destroy(e);
+  });
 }
 
 bool undo_edit(ecs::World& world) {
   EditHistory& history = world.singleton<EditHistory>();
-  if (history.applied == 0) return false;
-  --history.applied;
-  show(world, history.actions[history.applied], false);
-  return true;
+  const EditAction* action = UndoList<EditAction>(history.actions, history.applied).undo();
+  if (action != nullptr) show(world, *action, false);
+  return action != nullptr;
 }
 
 bool redo_edit(ecs::World& world) {
   EditHistory& history = world.singleton<EditHistory>();
-  if (history.applied >= history.actions.size()) return false;
-  show(world, history.actions[history.applied], true);
-  ++history.applied;
-  return true;
+  const EditAction* action = UndoList<EditAction>(history.actions, history.applied).redo();
+  if (action != nullptr) show(world, *action, true);
+  return action != nullptr;
 }
 
 }  // namespace sks::systems

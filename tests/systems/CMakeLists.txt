@@ -4,6 +4,8 @@ sketchstage_test(systems_tests
     strokes/stroke_capture_system_test.cpp
     history/history_system_test.cpp
     history/edit_history_ops_test.cpp
+    history/undo_list_test.cpp
+    history/skeleton_history_ops_test.cpp
   LIBS sketchstage_systems)
 
 add_subdirectory(render)
