@@ -1,28 +1,28 @@
 # The presentation site: glTF scenes read into buildings, scenery, viewpoints and the sun.
 add_library(sketchstage_scene STATIC
-  scene/auto_framing.cpp
-  scene/scene_notices.cpp
-  scene/building_settings.cpp
-  scene/extras_reader.cpp
-  scene/site_settings.cpp
-  scene/scene_materials.cpp
-  scene/presentation_scene.cpp
-  scene/scene_setup.cpp
+  presentation/scene/auto_framing.cpp
+  presentation/scene/scene_notices.cpp
+  presentation/scene/building_settings.cpp
+  presentation/scene/extras_reader.cpp
+  presentation/scene/site_settings.cpp
+  presentation/scene/scene_materials.cpp
+  presentation/scene/presentation_scene.cpp
+  presentation/scene/scene_setup.cpp
 )
 target_link_libraries(sketchstage_scene PUBLIC sketchstage_engine sketchstage_gltf sketchstage_systems PRIVATE nlohmann_json::nlohmann_json)
 
 # The sessions (drawing, studio, presentation) without any GPU or window: what record, verify, hash and the fuzzers need.
 add_library(sketchstage_session STATIC
-  session.cpp
+  draw/drawing_session.cpp
   session_modes.cpp
   session_input.cpp
   file_kind.cpp
   recording.cpp
-  studio_session.cpp
-  studio_start.cpp
+  studio/studio_session.cpp
+  studio/studio_start.cpp
   session_recovery.cpp
   gesture_drawing.cpp
-  presentation_session.cpp
+  presentation/presentation_session.cpp
   verify_corpus.cpp
   junit_report.cpp
 )
@@ -40,18 +40,18 @@ add_library(sketchstage_game STATIC
   commands/hash_command.cpp
   commands/script_command.cpp
   commands/replay_command.cpp
-  commands/draw_command.cpp
-  commands/studio_command.cpp
-  commands/studio_window_command.cpp
+  draw/draw_command.cpp
+  studio/studio_command.cpp
+  studio/studio_window_command.cpp
   commands/gestures_command.cpp
   commands/gestures_draw_command.cpp
-  commands/present_command.cpp
-  commands/present_window_command.cpp
+  presentation/present_command.cpp
+  presentation/present_window_command.cpp
   window_playback.cpp
   track_playback.cpp
   commands/hid_command.cpp
   commands/hid_device_command.cpp
-  commands/scene_command.cpp
+  presentation/scene_command.cpp
 )
 target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_scene sketchstage_render sketchstage_platform
                       sketchstage_hid_transport

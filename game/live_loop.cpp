@@ -12,7 +12,7 @@
 #include "engine/input/keys.hpp"
 #include "engine/platform/hidapi_enumerator.hpp"
 #include "engine/time/fixed_timestep.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 
 namespace sks::game {
 

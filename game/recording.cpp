@@ -7,7 +7,7 @@
 #include "engine/core/temporary_files.hpp"
 #include "engine/sim/track_player.hpp"
 #include "engine/journal/journal_writer.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 
 namespace sks::game {
 

@@ -8,7 +8,7 @@
 #include "engine/hid/recording.hpp"
 #include "engine/input/script.hpp"
 #include "game/file_kind.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "game/session_modes.hpp"
 
 namespace sks::game {

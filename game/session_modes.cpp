@@ -3,10 +3,10 @@
 #include <array>
 #include <stdexcept>
 
-#include "game/presentation_session.hpp"
-#include "game/session.hpp"
-#include "game/studio_session.hpp"
-#include "game/studio_start.hpp"
+#include "game/presentation/presentation_session.hpp"
+#include "game/draw/drawing_session.hpp"
+#include "game/studio/studio_session.hpp"
+#include "game/studio/studio_start.hpp"
 
 namespace sks::game {
 

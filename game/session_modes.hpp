@@ -2,7 +2,8 @@
 // Every kind of session in one table (docs/architecture.md): its name in journals, what messages
 // call it, the view it is drawn with, how a fresh simulation of it starts from a journal's header,
 // and how a script written from its journal is played again. Each row's simulation lists its own
-// components and systems in tick order (session.cpp, studio_session.cpp, presentation_session.cpp).
+// components and systems in tick order (game/draw/drawing_session.cpp, game/studio/studio_session.cpp,
+// game/presentation/presentation_session.cpp).
 // Replay, verify, hash, recovery and the script writer look a mode up here; adding a mode is a row.
 
 #include <span>

@@ -7,10 +7,10 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/journal/journal_reader.hpp"
-#include "game/presentation_session.hpp"
+#include "game/presentation/presentation_session.hpp"
 #include "game/progress_bar.hpp"
 #include "game/session_modes.hpp"
-#include "game/studio_session.hpp"
+#include "game/studio/studio_session.hpp"
 
 namespace sks::game {
 

@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "engine/core/content_hash.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "game/session_input.hpp"
 
 namespace sks::game {

@@ -1,7 +1,7 @@
 #include "game/window_playback.hpp"
 
 #include "engine/time/fixed_timestep.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 
 namespace sks::game {
 

@@ -12,7 +12,7 @@
 #include "game/gesture_drawing.hpp"
 #include "game/live_loop.hpp"
 #include "game/recording.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "game/user_data.hpp"
 #include "systems/recognition/gesture_set.hpp"
 #include "systems/render/stroke_renderer.hpp"

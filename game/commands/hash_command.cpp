@@ -3,7 +3,7 @@
 #include "engine/core/hex.hpp"
 #include "engine/sim/track_player.hpp"
 #include "game/commands/commands.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "game/session_input.hpp"
 
 namespace sks::game {

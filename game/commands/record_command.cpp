@@ -6,7 +6,7 @@
 #include "engine/input/script.hpp"
 #include "game/commands/commands.hpp"
 #include "game/recording.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "game/session_input.hpp"
 
 namespace sks::game {

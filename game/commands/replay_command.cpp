@@ -6,7 +6,7 @@
 #include "engine/sim/track_player.hpp"
 #include "game/commands/commands.hpp"
 #include "game/frame_writer.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "game/session_input.hpp"
 #include "game/session_view.hpp"
 #include "game/track_playback.hpp"

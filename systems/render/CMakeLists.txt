@@ -28,4 +28,6 @@ add_library(sketchstage_render STATIC
   presentation_hud.cpp
   presentation_view.cpp
 )
-target_link_libraries(sketchstage_render PUBLIC sketchstage_gfx sketchstage_engine sketchstage_systems)
+# Render reads components only: it links no simulation capability (tests/house_rules_test.cpp
+# checks its includes too).
+target_link_libraries(sketchstage_render PUBLIC sketchstage_gfx sketchstage_engine)

@@ -6,27 +6,27 @@ sketchstage_test(game_tests
     window_notices_test.cpp
     junit_report_test.cpp
     headless_replay_test.cpp
-    studio_session_test.cpp
+    studio/studio_session_test.cpp
     unfinished_sessions_test.cpp
-    studio_start_test.cpp
-    studio_posturing_test.cpp
+    studio/studio_start_test.cpp
+    studio/studio_posturing_test.cpp
     gesture_drawing_test.cpp
-    presentation_session_test.cpp
-    presentation_operators_test.cpp
+    presentation/presentation_session_test.cpp
+    presentation/presentation_operators_test.cpp
     session_input_test.cpp
     file_kind_test.cpp
-    commands/scene_command_test.cpp
+    presentation/scene_command_test.cpp
     commands/script_command_test.cpp
-    commands/present_command_test.cpp
+    presentation/present_command_test.cpp
     save_reload_property_test.cpp
   LIBS sketchstage_game nlohmann_json::nlohmann_json)
-add_subdirectory(scene)
+add_subdirectory(presentation/scene)
 
 add_executable(game_window_tests window_replay_test.cpp window_playback_test.cpp)
 target_link_libraries(game_window_tests PRIVATE sketchstage_game)
 sketchstage_window_test(game_window_tests game window)
 
-add_executable(draw_live_tests draw_live_test.cpp)
+add_executable(draw_live_tests draw/draw_live_test.cpp)
 target_link_libraries(draw_live_tests PRIVATE sketchstage_session)
 target_compile_definitions(draw_live_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
 add_dependencies(draw_live_tests sketchstage)
@@ -153,13 +153,13 @@ target_compile_definitions(gestures_draw_live_tests PRIVATE SKETCHSTAGE_BINARY="
 add_dependencies(gestures_draw_live_tests sketchstage)
 sketchstage_window_test(gestures_draw_live_tests game window)
 
-add_executable(studio_window_tests studio_window_test.cpp)
+add_executable(studio_window_tests studio/studio_window_test.cpp)
 target_link_libraries(studio_window_tests PRIVATE sketchstage_game)
 target_compile_definitions(studio_window_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
 add_dependencies(studio_window_tests sketchstage)
 sketchstage_window_test(studio_window_tests game window)
 
-add_executable(present_window_tests present_window_test.cpp)
+add_executable(present_window_tests presentation/present_window_test.cpp)
 target_link_libraries(present_window_tests PRIVATE sketchstage_game)
 target_compile_definitions(present_window_tests PRIVATE SKETCHSTAGE_BINARY="$<TARGET_FILE:sketchstage>")
 add_dependencies(present_window_tests sketchstage)

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "engine/input/script.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 
 namespace sks::test {
 

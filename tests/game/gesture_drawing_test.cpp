@@ -7,7 +7,7 @@
 
 #include "engine/input/script.hpp"
 #include "engine/sim/track_player.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 
 namespace sks::game {
 namespace {

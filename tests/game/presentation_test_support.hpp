@@ -14,8 +14,8 @@
 #include "engine/input/script.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/sim/track_player.hpp"
-#include "game/presentation_session.hpp"
-#include "game/session.hpp"
+#include "game/presentation/presentation_session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "systems/presentation/id_buffer.hpp"
 
 namespace sks::test {

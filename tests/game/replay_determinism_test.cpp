@@ -4,7 +4,7 @@
 #include "engine/sim/track_player.hpp"
 #include "engine/sim/verify.hpp"
 #include "game/session_input.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "tests/game/game_test_support.hpp"
 #include "tests/support/track_hashes.hpp"
 

@@ -15,9 +15,9 @@
 
 #include "engine/input/script.hpp"
 #include "engine/sim/track_player.hpp"
-#include "game/scene/presentation_scene.hpp"
+#include "game/presentation/scene/presentation_scene.hpp"
 #include "components/contour.hpp"
-#include "game/studio_session.hpp"
+#include "game/studio/studio_session.hpp"
 #include "systems/studio/contour_document.hpp"
 #include "systems/dispatch/building_operators.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"

@@ -11,7 +11,7 @@
 #include "engine/sim/track_player.hpp"
 #include "engine/sim/verify.hpp"
 #include "game/recording.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
 #include "tests/game/game_test_support.hpp"
 #include "tests/support/hid_corpus.hpp"

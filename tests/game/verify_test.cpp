@@ -7,7 +7,7 @@
 #include "engine/core/atomic_file.hpp"
 #include "game/commands/commands.hpp"
 #include "game/recording.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
 #include "tests/game/game_test_support.hpp"
 

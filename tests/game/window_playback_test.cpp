@@ -9,7 +9,7 @@
 #include "engine/input/script.hpp"
 #include "engine/platform/glfw_window.hpp"
 #include "engine/sim/track_player.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "game/window_playback.hpp"
 #include "systems/render/stroke_renderer.hpp"
 

@@ -11,7 +11,7 @@
 #include "components/scenery.hpp"
 #include "components/viewpoint.hpp"
 #include "engine/core/vertex_normals.hpp"
-#include "game/scene/presentation_scene.hpp"
+#include "game/presentation/scene/presentation_scene.hpp"
 
 namespace sks::test {
 

@@ -20,8 +20,8 @@
 
 #include "components/presentation_camera.hpp"
 #include "engine/platform/headless_context.hpp"
-#include "game/scene/presentation_scene.hpp"
-#include "game/scene/scene_setup.hpp"
+#include "game/presentation/scene/presentation_scene.hpp"
+#include "game/presentation/scene/scene_setup.hpp"
 #include "systems/render/scene_renderer.hpp"
 
 namespace {

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "components/automatic_layout.hpp"
-#include "game/presentation_session.hpp"
+#include "game/presentation/presentation_session.hpp"
 #include "systems/layout/automatic_layout_system.hpp"
 #include "systems/presentation/occlusion.hpp"
 

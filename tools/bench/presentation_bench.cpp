@@ -5,7 +5,7 @@
 #include "components/building.hpp"
 #include "engine/input/event.hpp"
 #include "engine/input/quantize.hpp"
-#include "game/presentation_session.hpp"
+#include "game/presentation/presentation_session.hpp"
 #include "systems/presentation/id_buffer.hpp"
 
 namespace sks::bench {

@@ -5,7 +5,7 @@
 #include "engine/input/event.hpp"
 #include "engine/input/quantize.hpp"
 #include "engine/platform/headless_context.hpp"
-#include "game/presentation_session.hpp"
+#include "game/presentation/presentation_session.hpp"
 #include "systems/render/presentation_view.hpp"
 
 namespace sks::bench {

@@ -2,7 +2,7 @@
 
 #include "engine/sim/track_player.hpp"
 #include "engine/input/script.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "tests/support/synthetic_pen_session.hpp"
 
 namespace sks::bench {

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/gltf/gltf_loader.hpp"
-#include "game/presentation_session.hpp"
+#include "game/presentation/presentation_session.hpp"
 
 namespace sks::bench {
 namespace {

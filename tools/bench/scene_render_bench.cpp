@@ -13,8 +13,8 @@
 #include <string>
 
 #include "engine/platform/headless_context.hpp"
-#include "game/scene/presentation_scene.hpp"
-#include "game/scene/scene_setup.hpp"
+#include "game/presentation/scene/presentation_scene.hpp"
+#include "game/presentation/scene/scene_setup.hpp"
 #include "systems/render/scene_renderer.hpp"
 
 namespace sks::bench {

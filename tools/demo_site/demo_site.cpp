@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/prng.hpp"
-#include "game/scene/building_settings.hpp"
+#include "game/presentation/scene/building_settings.hpp"
 #include "tools/demo_site/site_mesh.hpp"
 #include "tools/demo_site/site_textures.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "engine/sim/track_player.hpp"
 #include "engine/journal/journal_reader.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   sks::journal::JournalContents contents;

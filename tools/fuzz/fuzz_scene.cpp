@@ -8,7 +8,7 @@
 
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/gltf_loader.hpp"
-#include "game/scene/presentation_scene.hpp"
+#include "game/presentation/scene/presentation_scene.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 256 * 1024) return 0;  // keeps each run short; the loader's own bounds are tested

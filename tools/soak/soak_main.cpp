@@ -17,9 +17,9 @@
 #include "engine/input/script.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/sim/track_player.hpp"
-#include "game/presentation_session.hpp"
+#include "game/presentation/presentation_session.hpp"
 #include "game/recording.hpp"
-#include "game/session.hpp"
+#include "game/draw/drawing_session.hpp"
 #include "tools/soak/soak_scripts.hpp"
 
 namespace {

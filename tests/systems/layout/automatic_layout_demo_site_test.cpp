@@ -12,7 +12,7 @@
 #include "components/building.hpp"
 #include "components/presentation_camera.hpp"
 #include "components/viewpoint.hpp"
-#include "game/presentation_session.hpp"
+#include "game/presentation/presentation_session.hpp"
 #include "systems/layout/automatic_layout_system.hpp"
 #include "systems/layout/layout_parameters.hpp"
 #include "systems/presentation/occlusion.hpp"

@@ -17,7 +17,7 @@ sketchstage_test(render_tests
     mesh_edges_test.cpp
     edge_line_buffers_test.cpp
     camera_blend_test.cpp
-  LIBS sketchstage_render sketchstage_platform
+  LIBS sketchstage_render sketchstage_platform sketchstage_systems
   PROPERTIES LABELS render)
 
 # The presentation site rendered headless (OSMesa), loaded through the game's scene reader.

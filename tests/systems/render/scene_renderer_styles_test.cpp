@@ -10,8 +10,8 @@
 #include "components/selected.hpp"
 #include "components/sun.hpp"
 #include "engine/platform/headless_context.hpp"
-#include "game/scene/presentation_scene.hpp"
-#include "game/scene/scene_setup.hpp"
+#include "game/presentation/scene/presentation_scene.hpp"
+#include "game/presentation/scene/scene_setup.hpp"
 #include "systems/render/scene_renderer.hpp"
 #include "tests/support/test_sites.hpp"
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/atomic_file.hpp"
-#include "game/scene/presentation_scene.hpp"
+#include "game/presentation/scene/presentation_scene.hpp"
 
 namespace sks::demo_site {
 namespace {
