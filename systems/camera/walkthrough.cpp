@@ -1,10 +1,8 @@
 #include "systems/camera/walkthrough.hpp"
 
-#include <utility>
-#include <vector>
-
 #include "components/camera_move_request.hpp"
 #include "components/presentation_camera.hpp"
+#include "engine/ecs/take_all.hpp"
 #include "engine/input/input_frame.hpp"
 #include "engine/input/keys.hpp"
 #include "systems/camera/camera_system.hpp"
@@ -13,16 +11,9 @@ namespace sks::systems {
 
 namespace {
 
-// Every request is taken, in pool order, and removed: the last one asked decides where the camera goes.
+// Every request is taken: the last one asked decides where the camera goes.
 void take_move_requests(ecs::World& world) {
-  const ecs::Pool<CameraMoveRequest>* pool = world.find_pool<CameraMoveRequest>();
-  if (pool == nullptr || pool->empty()) return;
-  std::vector<std::pair<ecs::Entity, std::uint32_t>> asked;
-  for (std::uint32_t pos = 0; pos < pool->size(); ++pos) asked.emplace_back(pool->entities()[pos], pool->read_at(pos).viewpoint);
-  for (const auto& [asker, viewpoint] : asked) {
-    world.remove<CameraMoveRequest>(asker);
-    start_camera_move(world, viewpoint);
-  }
+  for (const auto& [asker, request] : ecs::take_all<CameraMoveRequest>(world)) start_camera_move(world, request.viewpoint);
 }
 
 void walk_by_keys(ecs::World& world) {

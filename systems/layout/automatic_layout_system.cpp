@@ -1,13 +1,13 @@
 #include "systems/layout/automatic_layout_system.hpp"
 
 #include <cmath>
-#include <utility>
 #include <vector>
 
 #include "components/automatic_layout.hpp"
 #include "components/building.hpp"
 #include "components/layout_request.hpp"
 #include "components/presentation_camera.hpp"
+#include "engine/ecs/take_all.hpp"
 #include "systems/layout/bend_lean.hpp"
 #include "systems/layout/layout_integrator.hpp"
 #include "systems/layout/layout_parameters.hpp"
@@ -59,15 +59,10 @@ void finish(ecs::World& world, AutomaticLayout& layout, LayoutPhase phase) {
   layout.report.ticks = layout.tick;
 }
 
-// Every request is taken, in pool order, and removed: a start and a stop asked in one tick end stopped.
+// Every request is taken, in the order asked: a start and a stop in one tick end stopped.
 void take_layout_requests(ecs::World& world) {
-  const ecs::Pool<LayoutRequest>* pool = world.find_pool<LayoutRequest>();
-  if (pool == nullptr || pool->empty()) return;
-  std::vector<std::pair<ecs::Entity, LayoutAction>> asked;
-  for (std::uint32_t pos = 0; pos < pool->size(); ++pos) asked.emplace_back(pool->entities()[pos], pool->read_at(pos).action);
-  for (const auto& [asker, action] : asked) {
-    world.remove<LayoutRequest>(asker);
-    if (action == LayoutAction::start) start_automatic_layout(world);
+  for (const auto& [asker, request] : ecs::take_all<LayoutRequest>(world)) {
+    if (request.action == LayoutAction::start) start_automatic_layout(world);
     else stop_automatic_layout(world);
   }
 }

@@ -3,6 +3,7 @@ sketchstage_test(engine_tests
     ecs/world_test.cpp
     ecs/view_test.cpp
     ecs/snapshot_test.cpp
+    ecs/take_all_test.cpp
     ecs/group_test.cpp
     core/state_hasher_test.cpp
     core/prng_test.cpp
