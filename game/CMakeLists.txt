@@ -52,6 +52,7 @@ add_library(sketchstage_game STATIC
   commands/hid_command.cpp
   commands/hid_device_command.cpp
   presentation/scene_command.cpp
+  presentation/site_command.cpp
 )
 target_link_libraries(sketchstage_game PUBLIC sketchstage_session sketchstage_scene sketchstage_render sketchstage_platform
                       sketchstage_hid_transport

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -311,6 +312,21 @@ int main(int argc, char** argv) {
   add_render_options(scene_render_cmd);
   auto* render_cmd = app.add_subcommand("render", "Render one frame of a scene from a viewpoint to an image, off-screen (as `scene render`)");
   add_render_options(render_cmd);
+  auto* site_cmd = app.add_subcommand("site", "Add to a presentation site");
+  site_cmd->require_subcommand(1);
+  SiteAddOptions site_add;
+  std::vector<double> site_at;
+  auto* site_add_cmd = site_cmd->add_subcommand("add", "Make a building from a studio shape: a footprint raised, or a profile revolved");
+  site_add_cmd->add_option("site", site_add.site_path, "glTF site (.gltf or .glb)")->required()->check(existing_file);
+  site_add_cmd->add_option("--shape", site_add.shape_path, "Studio document (.json): a footprint seen from above, or a side profile")
+      ->required()->check(existing_file);
+  site_add_cmd->add_option("--at", site_at, "X,Z: where the footprint's centre stands, metres")->required()->delimiter(',')->expected(2);
+  site_add_cmd->add_option("--height", site_add.height, "A footprint's height, metres")->check(CLI::Range(0.1, 2000.0))->capture_default_str();
+  site_add_cmd->add_option("--metres-per-pixel", site_add.metres_per_pixel, "The drawing's scale")
+      ->check(CLI::Range(1e-4, 100.0))->capture_default_str();
+  site_add_cmd->add_option("--importance", site_add.importance, "1 to 10 (default: the site's mean)")->check(CLI::Range(1, 10));
+  site_add_cmd->add_flag("--profile", site_add.profile, "The shape is a side profile: revolve it into a round tower");
+  site_add_cmd->add_option("--out", site_add.out_path, "The site with the building, same kind of file (may be the site itself)")->required();
 
   // A usage fault is one line on stderr, like every other fault; --help and --version print as CLI11 prints them.
   try {
@@ -364,6 +380,11 @@ int main(int argc, char** argv) {
     if (*hid_udev_cmd) return run_hid_udev_rules();
     if (*hid_capture_cmd) return run_hid_capture(hid_capture);
     if (*scene_check_cmd) return run_scene_check(scene_path);
+    if (*site_add_cmd) {
+      site_add.x = site_at[0];
+      site_add.z = site_at[1];
+      return run_site_add(site_add);
+    }
     if (*scene_render_cmd || *render_cmd) return run_scene_render(scene_render);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sketchstage: %s\n", e.what());

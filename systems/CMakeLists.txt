@@ -51,6 +51,8 @@ add_library(sketchstage_systems STATIC
   building/skeleton_deformation.cpp
   building/deformation_easing.cpp
   building/building_shape_system.cpp
+  building/polygon_triangulation.cpp
+  building/raised_mesh.cpp
   camera/quaternion_slerp.cpp
   camera/camera_system.cpp
   camera/walkthrough.cpp

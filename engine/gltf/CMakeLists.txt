@@ -22,6 +22,7 @@ add_library(sketchstage_gltf STATIC
   scene_reader.cpp
   gltf_loader.cpp
   extras_writer.cpp
+  mesh_adder.cpp
   scene_files.cpp
 )
 target_include_directories(sketchstage_gltf SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})

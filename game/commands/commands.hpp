@@ -181,6 +181,20 @@ int run_hid_decode(const HidDecodeOptions& options);
 int run_hid_list();
 int run_hid_udev_rules();
 int run_hid_capture(const HidCaptureOptions& options);
+struct SiteAddOptions {
+  std::string site_path;
+  std::string shape_path;  // a studio document
+  std::string out_path;
+  double x = 0.0, z = 0.0;  // where the footprint's centroid stands, metres
+  double height = 30.0;     // metres (a footprint's)
+  double metres_per_pixel = 0.1;
+  std::optional<int> importance;  // default: the site's mean
+  bool profile = false;     // the shape is a side profile: revolve it into a round tower
+};
+
+// `site add SITE --shape SHAPE.json --at X,Z --out OUT`: a studio shape made a building of the site.
+int run_site_add(const SiteAddOptions& options);
+
 // `scene check FILE`: loads a presentation scene and prints its summary.
 int run_scene_check(const std::string& path);
 // `scene render FILE --out PNG`: one frame of the site from a viewpoint, rendered off-screen.

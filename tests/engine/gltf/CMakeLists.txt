@@ -15,4 +15,5 @@ sketchstage_test(gltf_tests
     gltf_loader_test.cpp
     material_reader_test.cpp
     extras_writer_test.cpp
+    mesh_adder_test.cpp
   LIBS sketchstage_gltf nlohmann_json::nlohmann_json)

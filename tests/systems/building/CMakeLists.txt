@@ -4,5 +4,7 @@ sketchstage_test(building_tests
     skeleton_deformation_test.cpp
     deformation_easing_test.cpp
     building_shape_system_test.cpp
+    polygon_triangulation_test.cpp
+    raised_mesh_test.cpp
   LIBS sketchstage_systems
   PROPERTIES LABELS building)

@@ -1,0 +1,180 @@
+#include "engine/gltf/mesh_adder.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <limits>
+
+#include <glm/common.hpp>
+#include <nlohmann/json.hpp>
+
+#include "engine/core/atomic_file.hpp"
+#include "engine/gltf/glb_container.hpp"
+#include "engine/gltf/gltf_error.hpp"
+#include "engine/gltf/json_span.hpp"
+#include "engine/gltf/scene_files.hpp"
+
+namespace sks::gltf {
+
+namespace {
+
+namespace fs = std::filesystem;
+using ordered = nlohmann::ordered_json;
+
+constexpr int gl_float = 5126, gl_unsigned_int = 5125, gl_array_buffer = 34962, gl_element_array_buffer = 34963;
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+  static constexpr char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t n = (std::uint32_t{bytes[i]} << 16) | (i + 1 < bytes.size() ? std::uint32_t{bytes[i + 1]} << 8 : 0u) |
+                            (i + 2 < bytes.size() ? std::uint32_t{bytes[i + 2]} : 0u);
+    out += digits[(n >> 18) & 63];
+    out += digits[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? digits[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? digits[n & 63] : '=';
+  }
+  return out;
+}
+
+// glTF's byte order is little-endian, as is every machine this builds for.
+template <class T>
+void append(std::vector<std::uint8_t>& out, const T& value) {
+  static_assert(std::endian::native == std::endian::little);
+  const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
+  out.insert(out.end(), p, p + sizeof(T));
+}
+
+void check_mesh(const AddedMesh& mesh, const std::string& file) {
+  if (mesh.indices.empty() || mesh.indices.size() % 3 != 0) fail(file, "", "the added mesh has no whole triangles");
+  if (mesh.normals.size() != mesh.positions.size()) fail(file, "", "the added mesh has a normal for some vertices only");
+  const std::uint32_t last = *std::max_element(mesh.indices.begin(), mesh.indices.end());
+  if (last >= mesh.positions.size()) fail(file, "", "the added mesh's triangles use vertices it does not have");
+  if (mesh.positions.size() > std::numeric_limits<std::uint32_t>::max() / 4) fail(file, "", "the added mesh is too large");
+}
+
+// The members to add, each a JSON value: the buffer, its three views, three accessors, the mesh.
+struct Added {
+  ordered buffer, views, accessors, mesh, node;
+};
+
+Added describe(const AddedMesh& mesh, std::size_t buffer, std::size_t view, std::size_t accessor, std::size_t mesh_index) {
+  std::vector<std::uint8_t> data;
+  for (const glm::vec3& p : mesh.positions) append(data, p.x), append(data, p.y), append(data, p.z);
+  const std::size_t normals_at = data.size();
+  for (const glm::vec3& n : mesh.normals) append(data, n.x), append(data, n.y), append(data, n.z);
+  const std::size_t indices_at = data.size();
+  for (const std::uint32_t i : mesh.indices) append(data, i);
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+  for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  Added a;
+  a.buffer = {{"byteLength", data.size()}, {"uri", "data:application/octet-stream;base64," + base64(data)}};
+  a.views = ordered::array({{{"buffer", buffer}, {"byteOffset", 0}, {"byteLength", normals_at}, {"target", gl_array_buffer}},
+                            {{"buffer", buffer}, {"byteOffset", normals_at}, {"byteLength", indices_at - normals_at}, {"target", gl_array_buffer}},
+                            {{"buffer", buffer}, {"byteOffset", indices_at}, {"byteLength", data.size() - indices_at}, {"target", gl_element_array_buffer}}});
+  const std::size_t n = mesh.positions.size();
+  a.accessors = ordered::array({{{"bufferView", view}, {"componentType", gl_float}, {"count", n}, {"type", "VEC3"},
+                                 {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}},
+                                {{"bufferView", view + 1}, {"componentType", gl_float}, {"count", n}, {"type", "VEC3"}},
+                                {{"bufferView", view + 2}, {"componentType", gl_unsigned_int}, {"count", mesh.indices.size()}, {"type", "SCALAR"}}});
+  a.mesh = {{"name", mesh.name},
+            {"primitives", ordered::array({{{"attributes", {{"POSITION", accessor}, {"NORMAL", accessor + 1}}}, {"indices", accessor + 2}}})}};
+  a.node = {{"name", mesh.name}, {"mesh", mesh_index}, {"translation", {mesh.translation.x, mesh.translation.y, mesh.translation.z}},
+            {"extras", ordered::parse(mesh.extras_json)}};
+  return a;
+}
+
+std::size_t count_of(const ordered& root, const char* list) {
+  const auto it = root.find(list);
+  return it != root.end() && it->is_array() ? it->size() : 0;
+}
+
+// `text` with `values` appended to the root's array `list` (made when the file has none).
+std::string appended(const std::string& text, const char* list, const std::vector<std::string>& values) {
+  const JsonSpan root = document_span(text);
+  std::string joined;
+  for (const std::string& v : values) joined += (joined.empty() ? "" : ", ") + v;
+  const std::optional<JsonSpan> array = find_member(text, root, list);
+  if (!array) return with_member(text, root, list, "[" + joined + "]");
+  const std::vector<JsonSpan> elements = array_elements(text, *array);
+  const std::size_t at = elements.empty() ? array->begin + 1 : elements.back().end;
+  return text.substr(0, at) + (elements.empty() ? "" : ", ") + joined + text.substr(at);
+}
+
+// `text` with `node` put in the root nodes of scene `scene`.
+std::string in_scene(const std::string& text, std::size_t scene, std::size_t node, const std::string& file) {
+  const std::optional<JsonSpan> scenes = find_member(text, document_span(text), "scenes");
+  const std::vector<JsonSpan> list = array_elements(text, *scenes);
+  const JsonSpan s = list[scene];
+  const std::optional<JsonSpan> nodes = find_member(text, s, "nodes");
+  if (!nodes) return with_member(text, s, "nodes", "[" + std::to_string(node) + "]");
+  if (text[nodes->begin] != '[') fail(file, "/scenes/" + std::to_string(scene) + "/nodes", "not an array");
+  const std::vector<JsonSpan> elements = array_elements(text, *nodes);
+  const std::size_t at = elements.empty() ? nodes->begin + 1 : elements.back().end;
+  return text.substr(0, at) + (elements.empty() ? "" : ", ") + std::to_string(node) + text.substr(at);
+}
+
+std::string_view unpadded(std::string_view json) {
+  while (!json.empty() && (json.back() == ' ' || json.back() == '\0')) json.remove_suffix(1);
+  return json;
+}
+
+}  // namespace
+
+std::uint32_t add_mesh_node(const fs::path& source, const fs::path& target, const AddedMesh& mesh) {
+  const std::string file = source.string();
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = read_whole_file(source);
+  } catch (const std::runtime_error& e) {
+    throw GltfError(e.what());
+  }
+  const bool binary = looks_like_glb(bytes);
+  GlbParts parts;
+  if (binary) parts = split_glb(bytes, file);
+  const std::string extension = lowercase_extension(target);
+  if ((extension == ".glb" && !binary) || (extension == ".gltf" && binary))
+    fail(target.string(), "", std::string("a building is added into the same kind of file as the site (") + (binary ? ".glb" : ".gltf") + ")");
+  const std::string text(binary ? unpadded(parts.json) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  ordered root;
+  try {
+    root = ordered::parse(text);
+  } catch (const ordered::parse_error& e) {
+    fail(file, "byte " + std::to_string(e.byte), "not valid JSON");
+  }
+  if (!root.is_object()) fail(file, "", "not a JSON object");
+  check_mesh(mesh, file);
+  if (count_of(root, "scenes") == 0) fail(file, "/scenes", "there is no scene to add the building to");
+  const std::size_t scene = root.contains("scene") && root["scene"].is_number_unsigned() ? root["scene"].get<std::size_t>() : 0;
+  if (scene >= count_of(root, "scenes") || !root["scenes"][scene].is_object()) fail(file, "/scene", "names no scene of the file");
+  for (const char* list : {"buffers", "bufferViews", "accessors", "meshes", "nodes"})
+    if (root.contains(list) && !root[list].is_array()) fail(file, std::string("/") + list, "not an array");
+
+  const std::size_t node = count_of(root, "nodes");
+  const Added a = describe(mesh, count_of(root, "buffers"), count_of(root, "bufferViews"), count_of(root, "accessors"), count_of(root, "meshes"));
+  std::string edited = appended(text, "buffers", {a.buffer.dump()});
+  std::vector<std::string> views, accessors;
+  for (const ordered& v : a.views) views.push_back(v.dump());
+  for (const ordered& v : a.accessors) accessors.push_back(v.dump());
+  edited = appended(edited, "bufferViews", views);
+  edited = appended(edited, "accessors", accessors);
+  edited = appended(edited, "meshes", {a.mesh.dump()});
+  edited = appended(edited, "nodes", {a.node.dump()});
+  edited = in_scene(edited, scene, node, file);
+  // What is written must read again.
+  if (!ordered::accept(edited)) fail(file, "", "adding the building would not give valid JSON");
+  const std::vector<PlannedFile> beside = plan_copies(source, target, external_files(root, file));
+  std::vector<std::uint8_t> out;
+  if (binary) out = join_glb(edited, parts.after_json);
+  else out.assign(edited.begin(), edited.end());
+  write_planned(beside);
+  try {
+    write_file_atomically(target, out);
+  } catch (const std::runtime_error& e) {
+    throw GltfError(e.what());
+  }
+  return static_cast<std::uint32_t>(node);
+}
+
+}  // namespace sks::gltf

@@ -1,0 +1,34 @@
+#pragma once
+// Adds one mesh node to an existing glTF and changes nothing else: the new node's vertices go in a
+// buffer of their own, embedded as a base64 data URI (so the file stays whole wherever it is
+// copied), with its buffer views, accessors and mesh appended to the file's lists and the node put
+// in the file's default scene. The file's other bytes stay as they were (its indentation, its
+// key order, its numbers as written); for a GLB the binary chunk is kept byte for byte. Written by
+// temporary file and rename, never half-written.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace sks::gltf {
+
+struct AddedMesh {
+  std::string name;
+  std::vector<glm::vec3> positions;  // the node's own space, metres
+  std::vector<glm::vec3> normals;
+  std::vector<std::uint32_t> indices;  // triangles, counter-clockwise from the front
+  glm::dvec3 translation{0.0};
+  std::string extras_json = "{}";    // the node's extras, as JSON text
+};
+
+// Reads `source`, adds `mesh` as a new node of its default scene and writes `target` (which may be
+// `source`) in the same container; a target in another folder gets copies of the files the scene
+// refers to beside it. Returns the new node's index. Throws GltfError naming the file and the fault
+// (no scene to add to, a target of the other container, a mesh of no triangles or with indices
+// past its vertices) before anything is written.
+std::uint32_t add_mesh_node(const std::filesystem::path& source, const std::filesystem::path& target, const AddedMesh& mesh);
+
+}  // namespace sks::gltf
