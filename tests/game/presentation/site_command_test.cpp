@@ -4,12 +4,21 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+
+#include <glm/geometric.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include "components/building.hpp"
+#include "components/deformed_mesh.hpp"
+#include "components/scene_mesh.hpp"
 #include "game/commands/commands.hpp"
 #include "game/presentation/scene/presentation_scene.hpp"
+#include "game/presentation/scene/scene_setup.hpp"
+#include "systems/building/building_shape_system.hpp"
 #include "systems/studio/contour_document.hpp"
 #include "systems/studio/initial_shape.hpp"
 #include "tests/game/presentation_test_support.hpp"
@@ -90,6 +99,56 @@ TEST_F(SiteAdd, AddedAgainAndAsARoundTowerTheBuildingsAddUp) {
   int nines = 0;
   for (const SceneBuilding& b : site.buildings) nines += b.building.importance == 9 ? 1 : 0;
   EXPECT_GE(nines, 1);
+}
+
+// The drawn building deformed as the file says, shaped by the building system like any other.
+struct Shaped {
+  std::vector<glm::vec3> rest;     // world space
+  std::vector<glm::vec3> rest_normals;
+  std::vector<glm::vec3> deformed;
+  std::vector<glm::vec3> deformed_normals;
+};
+
+Shaped shaped(const fs::path& site_path, const BuildingDeformation& d) {
+  PresentationScene site = load_presentation_scene(site_path);
+  for (SceneBuilding& b : site.buildings)
+    if (b.building.name == "wing") b.building.deformation = d;
+  ecs::World world;
+  add_scene_to_world(world, site);
+  systems::shape_buildings(world);
+  Shaped out;
+  world.view<const Building, const SceneMesh, const DeformedMesh>().each(
+      [&](ecs::Entity, const Building& b, const SceneMesh& mesh, const DeformedMesh& deformed) {
+        if (b.name != "wing") return;
+        for (std::size_t i = 0; i < mesh.geometry().positions.size(); ++i) out.rest.push_back(mesh.world_position(i));
+        out.rest_normals = mesh.geometry().normals;
+        out.deformed = deformed.positions;
+        out.deformed_normals = deformed.normals;
+      });
+  return out;
+}
+
+TEST_F(SiteAdd, OperatorsShapeTheDrawnBuildingAsTheyShapeTheOthers) {
+  ASSERT_EQ(run_site_add(options("with_wing.gltf")), 0);
+  BuildingDeformation stretch;
+  stretch.stretch = 1.5;
+  const Shaped tall = shaped(dir_ / "with_wing.gltf", stretch);
+  ASSERT_FALSE(tall.deformed.empty());
+  float low = 1e9f, high = -1e9f;
+  for (const glm::vec3& p : tall.deformed) low = std::min(low, p.y), high = std::max(high, p.y);
+  EXPECT_NEAR(low, 0.0f, 1e-3f) << "stretch keeps the base";
+  EXPECT_NEAR(high, 45.0f, 0.05f);
+
+  BuildingDeformation bend;
+  bend.bend_angle_deg = 30.0;
+  const Shaped bent = shaped(dir_ / "with_wing.gltf", bend);
+  ASSERT_EQ(bent.deformed_normals.size(), bent.rest.size());
+  glm::dvec3 roof(0.0);
+  for (std::size_t i = 0; i < bent.rest.size(); ++i)
+    if (bent.rest_normals[i].y > 0.99f && bent.rest[i].y > 29.9f) roof += glm::dvec3(bent.deformed_normals[i]);
+  ASSERT_GT(glm::length(roof), 0.0);
+  const double turned = std::acos(glm::normalize(roof).y) * 180.0 / M_PI;
+  EXPECT_NEAR(turned, 30.0, 1.5) << "bend turns the roof's normal by the angle";
 }
 
 TEST_F(SiteAdd, ASaveThatCannotSucceedIsRefusedFirst) {
