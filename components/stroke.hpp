@@ -34,12 +34,26 @@ struct Stroke {
   bool finished = false;
   bool hidden = false;  // undone or erased; kept so that redo and undo bring it back
   float width = 6.0f;   // pixels at full pressure
+  // The box around the points' positions, kept as points are added (add_point), so that the
+  // eraser passes a stroke it cannot reach without looking at its points.
+  glm::vec2 low{0.0f};
+  glm::vec2 high{0.0f};
 
   static constexpr auto fields() {
     return std::make_tuple(&Stroke::points, &Stroke::sequence, &Stroke::kind, &Stroke::finished, &Stroke::hidden,
-                           &Stroke::width);
+                           &Stroke::width, &Stroke::low, &Stroke::high);
   }
 };
+
+inline void add_point(Stroke& stroke, const StrokePoint& p) {
+  if (stroke.points.empty()) {
+    stroke.low = stroke.high = p.position;
+  } else {
+    stroke.low = {p.position.x < stroke.low.x ? p.position.x : stroke.low.x, p.position.y < stroke.low.y ? p.position.y : stroke.low.y};
+    stroke.high = {p.position.x > stroke.high.x ? p.position.x : stroke.high.x, p.position.y > stroke.high.y ? p.position.y : stroke.high.y};
+  }
+  stroke.points.push_back(p);
+}
 
 // Half the drawn width at a sample: a light touch still leaves a visible line.
 inline float stroke_radius(const Stroke& stroke, float pressure) {

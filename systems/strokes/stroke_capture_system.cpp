@@ -1,5 +1,6 @@
 #include "systems/strokes/stroke_capture_system.hpp"
 
+#include <atomic>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -20,6 +21,8 @@ using input::EventKind;
 using input::InputEvent;
 
 using input::PenPhase;
+
+std::atomic<std::uint64_t> strokes_looked_at{0};
 
 struct Sample {
   PenPhase phase = PenPhase::none;
@@ -44,10 +47,15 @@ bool drawing(const StrokeCapture& capture) { return !capture.active.is_null(); }
 // Looks read-only and changes only the strokes it hits: mutable access marks a value for the
 // state hash to read again, and marking every stroke of the drawing at every eraser sample made
 // a tick's cost grow with everything ever drawn.
+// A stroke whose box, widened by the eraser and the widest the stroke draws, misses the eraser is
+// passed without a look at its points: the cost of an eraser sample is the strokes near it.
 void erase_at(ecs::World& world, StrokeCapture& capture, glm::vec2 at) {
   std::vector<ecs::Entity> hit;
   world.view<const Stroke>().each([&](ecs::Entity e, const Stroke& stroke) {
     if (stroke.hidden || stroke.kind != StrokeKind::ink) return;
+    const float reach = eraser_radius + 0.5f * stroke.width;
+    if (at.x < stroke.low.x - reach || at.x > stroke.high.x + reach || at.y < stroke.low.y - reach || at.y > stroke.high.y + reach) return;
+    strokes_looked_at.fetch_add(1, std::memory_order_relaxed);
     if (disc_touches_stroke(stroke, at, eraser_radius)) hit.push_back(e);
   });
   for (const ecs::Entity e : hit) {
@@ -63,7 +71,7 @@ void begin(ecs::World& world, StrokeCapture& capture, const Sample& s) {
   Stroke& stroke = world.emplace<Stroke>(e);
   stroke.kind = capture.kind;
   stroke.sequence = capture.next_sequence++;
-  stroke.points.push_back(s.point);
+  add_point(stroke, s.point);
   capture.active = e;
   if (capture.kind == StrokeKind::eraser) erase_at(world, capture, s.point.position);
 }
@@ -75,7 +83,7 @@ void extend(ecs::World& world, StrokeCapture& capture, const Sample& s) {
     stroke.points.back().pressure = s.point.pressure;
     return;
   }
-  stroke.points.push_back(s.point);
+  add_point(stroke, s.point);
   if (capture.kind == StrokeKind::eraser) {
     // A fast eraser moves more than its size between samples: sweep the gap.
     const float gap = glm::length(s.point.position - last);
@@ -101,6 +109,8 @@ void finish(ecs::World& world, StrokeCapture& capture) {
 }
 
 }  // namespace
+
+std::uint64_t strokes_the_eraser_looked_at() { return strokes_looked_at.load(std::memory_order_relaxed); }
 
 void capture_strokes(ecs::World& world) {
   const input::InputFrame* frame = world.read_singleton<input::InputFrame>();

@@ -2,6 +2,8 @@
 // Turns pen and mouse drags into Stroke entities, and eraser drags into hidden strokes. A finished
 // stroke or erase becomes one undoable edit.
 
+#include <cstdint>
+
 #include "engine/ecs/world.hpp"
 
 namespace sks::systems {
@@ -12,5 +14,9 @@ inline constexpr float min_sample_spacing = 0.5f;
 inline constexpr float eraser_radius = 10.0f;
 
 void capture_strokes(ecs::World& world);
+
+// A count of work, for tests that check a long session costs no more as it goes on: the strokes
+// whose points the eraser has looked at, since the program started (the same in every replay).
+std::uint64_t strokes_the_eraser_looked_at();
 
 }  // namespace sks::systems

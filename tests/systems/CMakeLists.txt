@@ -2,6 +2,7 @@ sketchstage_test(systems_tests
   SOURCES
     pointer/pointer_system_test.cpp
     strokes/stroke_capture_system_test.cpp
+    strokes/eraser_long_session_test.cpp
     history/history_system_test.cpp
     history/edit_history_ops_test.cpp
     history/undo_list_test.cpp
