@@ -40,8 +40,7 @@ void World::destroy(Entity e) {
 
 void World::destroy_now(Entity e) {
   if (!alive(e)) return;
-  for (auto& p : pools_)
-    if (p) p->remove(e);
+  for (PoolBase* p : listed_pools_) p->remove(e);
   alive_[e.index] = 0;
   if (generations_[e.index] == last_generation - 1) {
     generations_[e.index] = last_generation;
@@ -50,6 +49,12 @@ void World::destroy_now(Entity e) {
   }
   ++generations_[e.index];
   free_list_.push_back(e.index);
+}
+
+void World::list_pools() {
+  listed_pools_.clear();
+  for (const auto& p : pools_)
+    if (p) listed_pools_.push_back(p.get());
 }
 
 void World::defer(std::function<void(World&)> work) {
@@ -167,6 +172,7 @@ void World::restore(const WorldSnapshot& s) {
       pools_[id] = saved->clone();
     }
   }
+  list_pools();
   for (std::size_t i = 0; i < groups_.size(); ++i) groups_[i]->set_size(s.group_sizes_[i]);
 }
 

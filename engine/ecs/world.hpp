@@ -136,6 +136,7 @@ class World {
     if (id >= pools_.size()) pools_.resize(std::size_t{id} + 1);
     if (!pools_[id]) {
       pools_[id] = std::make_unique<Pool<T>>();
+      list_pools();
     } else if (pools_[id]->type_tag() != Pool<T>::tag()) {
       throw std::logic_error(std::string("component id ") + std::to_string(id) + " is used by both " +
                              pools_[id]->component_name() + " and " + T::component_name);
@@ -162,6 +163,7 @@ class World {
   void begin_iteration() { ++iteration_depth_; }
   void end_iteration();
   void destroy_now(Entity e);
+  void list_pools();
   void require_alive(Entity e, const char* what) const;
   [[noreturn]] void throw_missing(Entity e, const char* what) const;
   std::uint64_t entity_table_hash() const;
@@ -171,7 +173,10 @@ class World {
   std::vector<std::uint8_t> alive_;
   std::vector<std::uint32_t> free_list_;
   std::size_t retired_count_ = 0;
-  std::vector<std::unique_ptr<PoolBase>> pools_;
+  std::vector<std::unique_ptr<PoolBase>> pools_;  // by component id: most slots are empty
+  // The pools that exist, in id order, for what visits every pool of an entity (destroy): ids
+  // spread into the hundreds would otherwise make each visit walk hundreds of empty slots.
+  std::vector<PoolBase*> listed_pools_;
   std::vector<std::unique_ptr<OwningGroup>> groups_;  // after pools_: destroyed first
   std::vector<std::function<void(World&)>> deferred_;
   int iteration_depth_ = 0;

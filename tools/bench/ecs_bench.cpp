@@ -1,5 +1,8 @@
 #include <benchmark/benchmark.h>
 
+#include <tuple>
+#include <vector>
+
 #include "engine/ecs/group.hpp"
 #include "engine/ecs/world.hpp"
 #include "tests/engine/ecs/test_components.hpp"
@@ -29,6 +32,31 @@ void BM_CreateEntitiesWithTwoComponents(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_CreateEntitiesWithTwoComponents)->Arg(million)->Unit(benchmark::kMillisecond);
+
+// A component of a session's sort at a high id: a real World's pools are spread over ids 16 to 80.
+struct FarTag {
+  static constexpr std::uint16_t component_id = 250;
+  static constexpr const char* component_name = "FarTag";
+  std::uint8_t value = 0;
+  static constexpr auto fields() { return std::make_tuple(&FarTag::value); }
+};
+
+// Destroying entities of two components in a World whose pools reach id 250, as EnTT's destroy
+// benchmark does (create in the loop's pause, destroy timed).
+void BM_DestroyEntitiesWithTwoComponents(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    ecs::World world;
+    world.register_component<FarTag>();
+    fill(world, state.range(0));
+    std::vector<ecs::Entity> entities = world.pool<Velocity>().entities();
+    state.ResumeTiming();
+    for (const ecs::Entity e : entities) world.destroy(e);
+    benchmark::DoNotOptimize(world.alive_count());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_DestroyEntitiesWithTwoComponents)->Arg(million)->Unit(benchmark::kMillisecond);
 
 void BM_ViewIteratePositionPlusVelocity(benchmark::State& state) {
   ecs::World world;

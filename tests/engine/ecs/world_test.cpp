@@ -1,5 +1,7 @@
 #include "engine/ecs/world.hpp"
 
+#include "engine/ecs/snapshot.hpp"
+
 #include <gtest/gtest.h>
 
 #include "tests/engine/ecs/test_components.hpp"
@@ -49,6 +51,27 @@ TEST(World, DestroyRemovesEveryComponent) {
   EXPECT_EQ(w.pool<Velocity>().size(), 0u);
   w.destroy(e);  // destroying a stale handle does nothing
   EXPECT_EQ(w.alive_count(), 0u);
+}
+
+// Destroy visits the pools there are, whenever they were made: before the entity, after it, or
+// by a restore.
+TEST(World, DestroyReachesPoolsMadeLaterAndByARestore) {
+  World w;
+  const Entity e = w.create();
+  w.emplace<Position>(e);
+  w.emplace<Label>(e);  // a pool made after the first
+  const WorldSnapshot saved = w.snapshot();
+  w.destroy(e);
+  EXPECT_TRUE(w.pool<Position>().empty());
+  EXPECT_TRUE(w.pool<Label>().empty());
+
+  World other;
+  other.restore(saved);  // its pools are made by the restore
+  ASSERT_TRUE(other.has<Label>(e));
+  other.destroy(e);
+  EXPECT_FALSE(other.alive(e));
+  EXPECT_TRUE(other.pool<Position>().empty());
+  EXPECT_TRUE(other.pool<Label>().empty());
 }
 
 TEST(World, AddGetHasRemove) {
