@@ -56,10 +56,11 @@ void check_mesh(const AddedMesh& mesh, const std::string& file) {
 
 // The members to add, each a JSON value: the buffer, its three views, three accessors, the mesh.
 struct Added {
-  ordered buffer, views, accessors, mesh, node;
+  ordered buffer, views, accessors, material, mesh, node;
 };
 
-Added describe(const AddedMesh& mesh, std::size_t buffer, std::size_t view, std::size_t accessor, std::size_t mesh_index) {
+Added describe(const AddedMesh& mesh, std::size_t buffer, std::size_t view, std::size_t accessor, std::size_t material,
+               std::size_t mesh_index) {
   std::vector<std::uint8_t> data;
   for (const glm::vec3& p : mesh.positions) append(data, p.x), append(data, p.y), append(data, p.z);
   const std::size_t normals_at = data.size();
@@ -78,8 +79,13 @@ Added describe(const AddedMesh& mesh, std::size_t buffer, std::size_t view, std:
                                  {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}},
                                 {{"bufferView", view + 1}, {"componentType", gl_float}, {"count", n}, {"type", "VEC3"}},
                                 {{"bufferView", view + 2}, {"componentType", gl_unsigned_int}, {"count", mesh.indices.size()}, {"type", "SCALAR"}}});
+  const glm::vec4 c = mesh.base_color;
+  a.material = {{"name", mesh.name},
+                {"pbrMetallicRoughness", {{"baseColorFactor", {c.x, c.y, c.z, c.w}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.9}}}};
   a.mesh = {{"name", mesh.name},
-            {"primitives", ordered::array({{{"attributes", {{"POSITION", accessor}, {"NORMAL", accessor + 1}}}, {"indices", accessor + 2}}})}};
+            {"primitives", ordered::array({{{"attributes", {{"POSITION", accessor}, {"NORMAL", accessor + 1}}},
+                                             {"indices", accessor + 2},
+                                             {"material", material}}})}};
   a.node = {{"name", mesh.name}, {"mesh", mesh_index}, {"translation", {mesh.translation.x, mesh.translation.y, mesh.translation.z}},
             {"extras", ordered::parse(mesh.extras_json)}};
   return a;
@@ -148,17 +154,19 @@ std::uint32_t add_mesh_node(const fs::path& source, const fs::path& target, cons
   if (count_of(root, "scenes") == 0) fail(file, "/scenes", "there is no scene to add the building to");
   const std::size_t scene = root.contains("scene") && root["scene"].is_number_unsigned() ? root["scene"].get<std::size_t>() : 0;
   if (scene >= count_of(root, "scenes") || !root["scenes"][scene].is_object()) fail(file, "/scene", "names no scene of the file");
-  for (const char* list : {"buffers", "bufferViews", "accessors", "meshes", "nodes"})
+  for (const char* list : {"buffers", "bufferViews", "accessors", "materials", "meshes", "nodes"})
     if (root.contains(list) && !root[list].is_array()) fail(file, std::string("/") + list, "not an array");
 
   const std::size_t node = count_of(root, "nodes");
-  const Added a = describe(mesh, count_of(root, "buffers"), count_of(root, "bufferViews"), count_of(root, "accessors"), count_of(root, "meshes"));
+  const Added a = describe(mesh, count_of(root, "buffers"), count_of(root, "bufferViews"), count_of(root, "accessors"),
+                           count_of(root, "materials"), count_of(root, "meshes"));
   std::string edited = appended(text, "buffers", {a.buffer.dump()});
   std::vector<std::string> views, accessors;
   for (const ordered& v : a.views) views.push_back(v.dump());
   for (const ordered& v : a.accessors) accessors.push_back(v.dump());
   edited = appended(edited, "bufferViews", views);
   edited = appended(edited, "accessors", accessors);
+  edited = appended(edited, "materials", {a.material.dump()});
   edited = appended(edited, "meshes", {a.mesh.dump()});
   edited = appended(edited, "nodes", {a.node.dump()});
   edited = in_scene(edited, scene, node, file);

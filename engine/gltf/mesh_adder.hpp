@@ -1,7 +1,7 @@
 #pragma once
 // Adds one mesh node to an existing glTF and changes nothing else: the new node's vertices go in a
 // buffer of their own, embedded as a base64 data URI (so the file stays whole wherever it is
-// copied), with its buffer views, accessors and mesh appended to the file's lists and the node put
+// copied), with its buffer views, accessors, material and mesh appended to the file's lists and the node put
 // in the file's default scene. The file's other bytes stay as they were (its indentation, its
 // key order, its numbers as written); for a GLB the binary chunk is kept byte for byte. Written by
 // temporary file and rename, never half-written.
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace sks::gltf {
 
@@ -21,6 +22,7 @@ struct AddedMesh {
   std::vector<glm::vec3> normals;
   std::vector<std::uint32_t> indices;  // triangles, counter-clockwise from the front
   glm::dvec3 translation{0.0};
+  glm::vec4 base_color{0.78f, 0.76f, 0.72f, 1.0f};  // linear RGBA of its material: light concrete
   std::string extras_json = "{}";    // the node's extras, as JSON text
 };
 

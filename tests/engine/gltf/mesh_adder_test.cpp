@@ -51,6 +51,9 @@ TEST_F(MeshAdderTest, TheNodeIsAddedToTheSceneWithItsMeshAndExtras) {
   EXPECT_EQ(tower->mesh->indices, triangle().indices);
   EXPECT_EQ(glm::dvec3(tower->world[3]), glm::dvec3(10.0, 0.0, -5.0));
   EXPECT_EQ(json::parse(tower->extras_json)["sketchstage"]["importance"], 7);
+  ASSERT_EQ(tower->mesh->parts.size(), 1u);
+  ASSERT_EQ(scene.materials.size(), 1u) << "a material of its own";
+  EXPECT_EQ(tower->mesh->parts[0].material, 0);
   // The rest of the file as it was: the first node's text, in the file's own indentation, is still there.
   const std::vector<std::uint8_t> saved = read_whole_file(dir_ / "out.gltf");
   const std::string out(saved.begin(), saved.end());
