@@ -78,11 +78,12 @@ cat > "$work/scene/textured.gltf" <<SCENE
  "buffers":[{"byteLength":92,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAACAPwAAgD8AAAAAAAAAAAAAgD8AAAAAAAABAAIAAAACAAMAAAAAAAAAgD8AAIA/AACAPwAAgD8AAAAAAAAAAAAAAAA="}]}
 SCENE
 
-# The JSON locator starts from the same scenes.
-mkdir -p "$work/json_span"
+# The JSON locator and the mesh adder start from the same scenes.
+mkdir -p "$work/json_span" "$work/mesh_adder"
 cp "$work/scene/"*.gltf "$work/json_span/"
+cp "$work/scene/"*.gltf "$work/mesh_adder/"
 
-for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_device_table fuzz_scene fuzz_json_span; do
+for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_device_table fuzz_scene fuzz_json_span fuzz_mesh_adder; do
   corpus="$work/${target#fuzz_}"
   log="$artifacts/$target.log"
   echo "fuzz: $target for ${seconds}s"

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstring>
 #include <limits>
+#include <span>
 
 #include <glm/common.hpp>
 #include <nlohmann/json.hpp>
@@ -128,20 +129,10 @@ std::string_view unpadded(std::string_view json) {
 
 }  // namespace
 
-std::uint32_t add_mesh_node(const fs::path& source, const fs::path& target, const AddedMesh& mesh) {
-  const std::string file = source.string();
-  std::vector<std::uint8_t> bytes;
-  try {
-    bytes = read_whole_file(source);
-  } catch (const std::runtime_error& e) {
-    throw GltfError(e.what());
-  }
+AddedNode with_mesh_node(std::span<const std::uint8_t> bytes, const std::string& file, const AddedMesh& mesh) {
   const bool binary = looks_like_glb(bytes);
   GlbParts parts;
   if (binary) parts = split_glb(bytes, file);
-  const std::string extension = lowercase_extension(target);
-  if ((extension == ".glb" && !binary) || (extension == ".gltf" && binary))
-    fail(target.string(), "", std::string("a building is added into the same kind of file as the site (") + (binary ? ".glb" : ".gltf") + ")");
   const std::string text(binary ? unpadded(parts.json) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   ordered root;
   try {
@@ -170,19 +161,41 @@ std::uint32_t add_mesh_node(const fs::path& source, const fs::path& target, cons
   edited = appended(edited, "meshes", {a.mesh.dump()});
   edited = appended(edited, "nodes", {a.node.dump()});
   edited = in_scene(edited, scene, node, file);
-  // What is written must read again.
-  if (!ordered::accept(edited)) fail(file, "", "adding the building would not give valid JSON");
-  const std::vector<PlannedFile> beside = plan_copies(source, target, external_files(root, file));
-  std::vector<std::uint8_t> out;
-  if (binary) out = join_glb(edited, parts.after_json);
-  else out.assign(edited.begin(), edited.end());
-  write_planned(beside);
+  // What is written must read again as the file with one more node in its scene (a name written
+  // with escapes is not found as written, and such a file is refused rather than written wrong).
+  const ordered after = ordered::accept(edited) ? ordered::parse(edited) : ordered();
+  const bool whole = after.is_object() && count_of(after, "nodes") == node + 1 && count_of(after, "meshes") == count_of(root, "meshes") + 1 &&
+                     after["scenes"][scene].contains("nodes") && after["scenes"][scene]["nodes"].is_array() &&
+                     !after["scenes"][scene]["nodes"].empty() && after["scenes"][scene]["nodes"].back() == node;
+  if (!whole) fail(file, "", "its JSON, as written, cannot take the building (names written with escapes?)");
+  AddedNode out{static_cast<std::uint32_t>(node), {}};
+  if (binary) out.bytes = join_glb(edited, parts.after_json);
+  else out.bytes.assign(edited.begin(), edited.end());
+  return out;
+}
+
+std::uint32_t add_mesh_node(const fs::path& source, const fs::path& target, const AddedMesh& mesh) {
+  const std::string file = source.string();
+  std::vector<std::uint8_t> bytes;
   try {
-    write_file_atomically(target, out);
+    bytes = read_whole_file(source);
   } catch (const std::runtime_error& e) {
     throw GltfError(e.what());
   }
-  return static_cast<std::uint32_t>(node);
+  const std::string extension = lowercase_extension(target);
+  const bool binary = looks_like_glb(bytes);
+  if ((extension == ".glb" && !binary) || (extension == ".gltf" && binary))
+    fail(target.string(), "", std::string("a building is added into the same kind of file as the site (") + (binary ? ".glb" : ".gltf") + ")");
+  const AddedNode added = with_mesh_node(bytes, file, mesh);
+  const ordered root = ordered::parse(binary ? std::string(unpadded(split_glb(bytes, file).json)) : std::string(bytes.begin(), bytes.end()));
+  const std::vector<PlannedFile> beside = plan_copies(source, target, external_files(root, file));
+  write_planned(beside);
+  try {
+    write_file_atomically(target, added.bytes);
+  } catch (const std::runtime_error& e) {
+    throw GltfError(e.what());
+  }
+  return added.node;
 }
 
 }  // namespace sks::gltf

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,13 @@ struct AddedMesh {
 // (no scene to add to, a target of the other container, a mesh of no triangles or with indices
 // past its vertices) before anything is written.
 std::uint32_t add_mesh_node(const std::filesystem::path& source, const std::filesystem::path& target, const AddedMesh& mesh);
+
+struct AddedNode {
+  std::uint32_t node = 0;           // the new node's index
+  std::vector<std::uint8_t> bytes;  // the file with it, in the same container
+};
+
+// The same in memory: a file's bytes (`file` names it in messages) with `mesh` added.
+AddedNode with_mesh_node(std::span<const std::uint8_t> bytes, const std::string& file, const AddedMesh& mesh);
 
 }  // namespace sks::gltf

@@ -16,7 +16,9 @@ add_executable(fuzz_scene fuzz_scene.cpp)
 target_link_libraries(fuzz_scene PRIVATE sketchstage_scene)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
 
-# The JSON locator a save splices with needs only the glTF library.
-add_executable(fuzz_json_span fuzz_json_span.cpp)
-target_link_libraries(fuzz_json_span PRIVATE sketchstage_gltf)
-target_link_options(fuzz_json_span PRIVATE -fsanitize=fuzzer)
+# The JSON locator a save splices with, and the mesh adder (`site add`), need only the glTF library.
+foreach(target fuzz_json_span fuzz_mesh_adder)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE sketchstage_gltf)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
