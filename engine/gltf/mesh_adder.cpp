@@ -139,6 +139,8 @@ AddedNode with_mesh_node(std::span<const std::uint8_t> bytes, const std::string&
     root = ordered::parse(text);
   } catch (const ordered::parse_error& e) {
     fail(file, "byte " + std::to_string(e.byte), "not valid JSON");
+  } catch (const ordered::exception& e) {
+    fail(file, "", std::string("unreadable JSON: ") + e.what());  // a number too large for a double, for one
   }
   if (!root.is_object()) fail(file, "", "not a JSON object");
   check_mesh(mesh, file);
@@ -163,7 +165,11 @@ AddedNode with_mesh_node(std::span<const std::uint8_t> bytes, const std::string&
   edited = in_scene(edited, scene, node, file);
   // What is written must read again as the file with one more node in its scene (a name written
   // with escapes is not found as written, and such a file is refused rather than written wrong).
-  const ordered after = ordered::accept(edited) ? ordered::parse(edited) : ordered();
+  ordered after;
+  try {
+    after = ordered::parse(edited);
+  } catch (const ordered::exception&) {
+  }
   const bool whole = after.is_object() && count_of(after, "nodes") == node + 1 && count_of(after, "meshes") == count_of(root, "meshes") + 1 &&
                      after["scenes"][scene].contains("nodes") && after["scenes"][scene]["nodes"].is_array() &&
                      !after["scenes"][scene]["nodes"].empty() && after["scenes"][scene]["nodes"].back() == node;
