@@ -109,10 +109,10 @@ glm::dvec2 centroid(const std::vector<Part>& parts) {
       area += sign * 0.5 * c;
     }
   };
+  // Each outline counted with a positive area, each hole with a negative one, however they wind.
   for (const Part& part : parts) {
-    const double sign = signed_area(part.outer) < 0.0 ? -1.0 : 1.0;
-    add(part.outer, sign);
-    for (const auto& hole : part.holes) add(hole, signed_area(hole) < 0.0 ? -sign : sign);
+    add(part.outer, signed_area(part.outer) < 0.0 ? -1.0 : 1.0);
+    for (const auto& hole : part.holes) add(hole, signed_area(hole) < 0.0 ? 1.0 : -1.0);
   }
   return std::abs(area) > 0.0 ? sum / (6.0 * area) : parts.front().outer.front();
 }

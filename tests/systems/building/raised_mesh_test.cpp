@@ -165,6 +165,17 @@ TEST(RaisedMesh, AProfileRevolvesIntoAClosedRoundTower) {
   EXPECT_NEAR(widest, 0.5 * (right - left) * scale, 0.01 * (right - left) * scale) << "half the profile's width";
 }
 
+// The mesh stands on the footprint's centroid: a hole off the middle moves it the other way.
+TEST(RaisedMesh, TheCentreIsTheCentroidOfTheFootprintLessItsHoles) {
+  Contour shape;
+  shape.loops.push_back({{{0, 0}, {100, 0}, {100, 100}, {0, 100}}, false});
+  shape.loops.push_back({{{60, 35}, {60, 65}, {90, 65}, {90, 35}}, true});
+  const RaisedMesh m = raise_footprint(shape, 1.0, 10.0);
+  const double expected_x = (10000.0 * 50.0 - 900.0 * 75.0) / (10000.0 - 900.0);
+  EXPECT_NEAR(m.centre_pixels.x, expected_x, 1e-9);
+  EXPECT_NEAR(m.centre_pixels.y, 50.0, 1e-9);
+}
+
 TEST(RaisedMesh, WhatCannotBeRaisedIsRefused) {
   EXPECT_THROW(raise_footprint(Contour{}, 0.1, 10.0), std::invalid_argument);
   EXPECT_THROW(raise_footprint(oval(), 0.0, 10.0), std::invalid_argument);
