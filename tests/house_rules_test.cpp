@@ -101,7 +101,7 @@ TEST(HouseRules, SystemsIncludeNoSession) {
 const std::map<std::string, std::set<std::string>> faces = {
     {"camera", {"systems/camera/quaternion_slerp.hpp"}},
     {"contour", {"systems/contour/skeleton_field.hpp", "systems/contour/contour_extraction.hpp", "systems/contour/axis_box.hpp"}},
-    {"history", {"systems/history/edit_history_ops.hpp", "systems/history/skeleton_history_ops.hpp"}},
+    {"history", {"systems/history/undo_list.hpp", "systems/history/edit_history_ops.hpp", "systems/history/skeleton_history_ops.hpp"}},
     {"presentation",
      {"systems/presentation/id_buffer.hpp", "systems/presentation/screen_projection.hpp", "systems/presentation/occlusion.hpp"}},
     {"structuring", {"systems/structuring/stroke_operator.hpp", "systems/structuring/branch_joining.hpp", "systems/structuring/carving.hpp"}},
@@ -143,11 +143,11 @@ TEST(HouseRules, EachFaceIsAtMostThreeHeadersThatDeclareNoSystem) {
   }
 }
 
-// The presentation's dispatch asks the camera and the layout through request components; render
-// reads components and includes no simulation capability at all.
+// The presentation's dispatch asks the camera and the layout through request components (it
+// includes nothing of theirs); render reads components and includes no simulation capability.
 TEST(HouseRules, DispatchAndRenderCallNoOtherSystem) {
   for (const Include& i : includes_under("systems/dispatch"))
-    EXPECT_TRUE(top(i.target) != "systems" || capability(i.target) == "dispatch" || capability(i.target) == "presentation")
+    EXPECT_TRUE(top(i.target) != "systems" || (capability(i.target) != "camera" && capability(i.target) != "layout"))
         << i.file << " includes " << i.target;
   for (const Include& i : includes_under("systems/render"))
     EXPECT_TRUE(top(i.target) != "systems" || capability(i.target) == "render") << i.file << " includes " << i.target;

@@ -1,12 +1,14 @@
 #include "systems/dispatch/operator_commands.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 #include <vector>
 
 #include "components/building.hpp"
 #include "components/operator_command.hpp"
 #include "systems/dispatch/presentation_state.hpp"
+#include "systems/history/undo_list.hpp"
 
 namespace sks::systems {
 
@@ -21,9 +23,11 @@ void apply_operator_commands(ecs::World& world) {
     world.destroy(e);
     Building* b = world.find<Building>(c.building);
     if (b == nullptr) continue;
-    mode.history.resize(mode.history.size() - mode.undone);  // a new operator drops what was undone
+    // A new operator drops what was undone (the one undo mechanism; the count kept from the end).
+    auto applied = static_cast<std::uint32_t>(mode.history.size() - mode.undone);
+    UndoList<AppliedOperator>(mode.history, applied)
+        .push({c.building, b->deformation, c.deformation}, std::numeric_limits<std::size_t>::max(), [](const AppliedOperator&, bool) {});
     mode.undone = 0;
-    mode.history.push_back({c.building, b->deformation, c.deformation});
     b->deformation = c.deformation;
   }
 }

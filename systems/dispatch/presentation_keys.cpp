@@ -5,22 +5,34 @@
 #include "engine/input/input_frame.hpp"
 #include "engine/input/keys.hpp"
 #include "systems/dispatch/presentation_state.hpp"
+#include "systems/history/undo_list.hpp"
 
 namespace sks::systems {
 
 namespace {
 
+// The presentation's operators in the one undo mechanism (systems/history/undo_list.hpp). Its
+// journals count the undone operators from the end, so the count is turned to `applied` and back.
+template <class Step>
+const AppliedOperator* step(PresentationMode& mode, Step&& take) {
+  auto applied = static_cast<std::uint32_t>(mode.history.size() - mode.undone);
+  UndoList<AppliedOperator> operators(mode.history, applied);
+  const AppliedOperator* op = take(operators);
+  mode.undone = static_cast<std::uint32_t>(mode.history.size()) - applied;
+  return op;
+}
+
 void undo(ecs::World& world, PresentationMode& mode) {
-  const AppliedOperator& op = mode.history[mode.history.size() - 1 - mode.undone];
-  if (Building* b = world.find<Building>(op.building)) b->deformation = op.before;
-  ++mode.undone;
+  const AppliedOperator* op = step(mode, [](UndoList<AppliedOperator>& list) { return list.undo(); });
+  if (op == nullptr) return;
+  if (Building* b = world.find<Building>(op->building)) b->deformation = op->before;
   dispatch::give_feedback(world, mode, "undone");
 }
 
 void redo(ecs::World& world, PresentationMode& mode) {
-  --mode.undone;
-  const AppliedOperator& op = mode.history[mode.history.size() - 1 - mode.undone];
-  if (Building* b = world.find<Building>(op.building)) b->deformation = op.after;
+  const AppliedOperator* op = step(mode, [](UndoList<AppliedOperator>& list) { return list.redo(); });
+  if (op == nullptr) return;
+  if (Building* b = world.find<Building>(op->building)) b->deformation = op->after;
   dispatch::give_feedback(world, mode, "redone");
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// The one undo mechanism (the drawing's edits, the studio's operations): entries in order, the
-// first `applied` of them done and the rest undone, so undo and redo move one index and a new entry
-// drops what was undone. A component keeps the list and the index as two fields of its own
-// (EditHistory, SkeletonHistory); an UndoList works on them.
+// Face of systems/history (tests/house_rules_test.cpp lists it): other capabilities may include it.
+// The one undo mechanism (the drawing's edits, the studio's operations, the presentation's
+// operators): entries in order, the first `applied` of them done and the rest undone, so undo and
+// redo move one index and a new entry drops what was undone. A component keeps the list and the
+// index as fields of its own (EditHistory, SkeletonHistory; PresentationMode counts the undone
+// from the end, as its journals have it); an UndoList works on them.
 
 #include <cstddef>
 #include <cstdint>
