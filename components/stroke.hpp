@@ -5,6 +5,7 @@
 #include <tuple>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/vec2.hpp>
 
 #include "components/component_ids.hpp"
@@ -46,12 +47,8 @@ struct Stroke {
 };
 
 inline void add_point(Stroke& stroke, const StrokePoint& p) {
-  if (stroke.points.empty()) {
-    stroke.low = stroke.high = p.position;
-  } else {
-    stroke.low = {p.position.x < stroke.low.x ? p.position.x : stroke.low.x, p.position.y < stroke.low.y ? p.position.y : stroke.low.y};
-    stroke.high = {p.position.x > stroke.high.x ? p.position.x : stroke.high.x, p.position.y > stroke.high.y ? p.position.y : stroke.high.y};
-  }
+  stroke.low = stroke.points.empty() ? p.position : glm::min(stroke.low, p.position);
+  stroke.high = stroke.points.empty() ? p.position : glm::max(stroke.high, p.position);
   stroke.points.push_back(p);
 }
 

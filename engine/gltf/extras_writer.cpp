@@ -8,7 +8,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/core/atomic_file.hpp"
 #include "engine/gltf/confined_files.hpp"
 #include "engine/gltf/glb_container.hpp"
 #include "engine/gltf/json_span.hpp"
@@ -21,14 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using ordered = nlohmann::ordered_json;
-
-void write_target(const fs::path& target, const std::vector<std::uint8_t>& bytes) {
-  try {
-    write_file_atomically(target, bytes);
-  } catch (const std::runtime_error& e) {
-    throw GltfError(e.what());
-  }
-}
 
 // The container the target's name asks for: .glb is binary, .gltf text, anything else as the source.
 bool writes_glb(const fs::path& target, bool source_is_glb) {
@@ -50,12 +41,7 @@ std::vector<std::uint8_t> take_first_buffer_file(ordered& root, const fs::path& 
   const fs::path folder = fs::weakly_canonical(fs::absolute(source).parent_path());
   const fs::path path = folder / percent_decoded(uri->get<std::string>());
   if (!lies_inside(folder, path.string())) fail(file, "/buffers/0/uri", "leaves the scene's folder");
-  std::vector<std::uint8_t> bytes;
-  try {
-    bytes = read_whole_file(path);
-  } catch (const std::runtime_error& e) {
-    throw GltfError(e.what());
-  }
+  std::vector<std::uint8_t> bytes = read_scene_file(path);
   first.erase("uri");
   return bytes;
 }
@@ -150,22 +136,11 @@ std::string spliced(std::string_view text, const std::vector<ExtrasEdit>& edits,
   return out;
 }
 
-// A GLB's JSON chunk without the spaces that pad it to 4 bytes (join_glb pads it again).
-std::string_view unpadded(std::string_view json) {
-  while (!json.empty() && (json.back() == ' ' || json.back() == '\0')) json.remove_suffix(1);
-  return json;
-}
-
 }  // namespace
 
 void write_extras(const fs::path& source, const fs::path& target, const std::vector<ExtrasEdit>& edits) {
   const std::string file = source.string();
-  std::vector<std::uint8_t> bytes;
-  try {
-    bytes = read_whole_file(source);
-  } catch (const std::runtime_error& e) {
-    throw GltfError(e.what());
-  }
+  const std::vector<std::uint8_t> bytes = read_scene_file(source);
   const bool binary = looks_like_glb(bytes);
   GlbParts parts;
   if (binary) parts = split_glb(bytes, file);
@@ -183,13 +158,13 @@ void write_extras(const fs::path& source, const fs::path& target, const std::vec
   const bool glb_out = writes_glb(target, binary);
   if (glb_out == binary) {
     // The same container: the edits spliced into the text as it is (the buffers' URIs with it).
-    const std::string edited = spliced(binary ? unpadded(text) : text, edits, file);
+    const std::string edited = spliced(binary ? unpadded_json(text) : text, edits, file);
     const std::vector<PlannedFile> beside = plan_copies(source, target, external_files(root, file));
     std::vector<std::uint8_t> out;
     if (binary) out = join_glb(edited, parts.after_json);
     else out.assign(edited.begin(), edited.end());
     write_planned(beside);
-    write_target(target, out);
+    write_scene_file(target, out);
     return;
   }
   std::vector<std::uint8_t> embedded;
@@ -221,7 +196,7 @@ void write_extras(const fs::path& source, const fs::path& target, const std::vec
     out.assign(json_text.begin(), json_text.end());
   }
   write_planned(beside);
-  write_target(target, out);
+  write_scene_file(target, out);
 }
 
 }  // namespace sks::gltf

@@ -24,6 +24,12 @@ bool looks_like_glb(std::span<const std::uint8_t> bytes);
 // Throws GltfError naming `file` and the byte offset of the fault.
 GlbParts split_glb(std::span<const std::uint8_t> bytes, const std::string& file);
 
+// A GLB's JSON chunk without the spaces that pad it to 4 bytes (join_glb pads it again).
+inline std::string_view unpadded_json(std::string_view json) {
+  while (!json.empty() && (json.back() == ' ' || json.back() == '\0')) json.remove_suffix(1);
+  return json;
+}
+
 // A container with `json` (padded with spaces to 4 bytes) followed by `after_json` unchanged.
 std::vector<std::uint8_t> join_glb(std::string_view json, std::span<const std::uint8_t> after_json);
 

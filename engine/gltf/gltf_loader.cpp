@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/core/atomic_file.hpp"
 #include "engine/gltf/buffer_loader.hpp"
 #include "engine/gltf/confined_files.hpp"
 #include "engine/gltf/data_use.hpp"
@@ -17,6 +16,7 @@
 #include "engine/core/json_position.hpp"
 #include "engine/gltf/json_shape.hpp"
 #include "engine/gltf/model_reader.hpp"
+#include "engine/gltf/scene_files.hpp"
 #include "engine/gltf/scene_reader.hpp"
 #include "engine/gltf/unread_checks.hpp"
 
@@ -141,12 +141,7 @@ Scene load(std::span<const std::uint8_t> bytes, const std::string& file, const C
 
 Scene load_gltf(const fs::path& path) {
   const std::string file = path.string();
-  std::vector<std::uint8_t> bytes;
-  try {
-    bytes = read_whole_file(path);
-  } catch (const std::runtime_error& e) {
-    throw GltfError(e.what());
-  }
+  const std::vector<std::uint8_t> bytes = read_scene_file(path);
   std::error_code error;
   ConfinedFolder folder;
   folder.folder = fs::canonical(fs::absolute(path, error).parent_path(), error);

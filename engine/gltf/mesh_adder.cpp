@@ -9,7 +9,6 @@
 #include <glm/common.hpp>
 #include <nlohmann/json.hpp>
 
-#include "engine/core/atomic_file.hpp"
 #include "engine/gltf/glb_container.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/json_span.hpp"
@@ -122,18 +121,13 @@ std::string in_scene(const std::string& text, std::size_t scene, std::size_t nod
   return text.substr(0, at) + (elements.empty() ? "" : ", ") + std::to_string(node) + text.substr(at);
 }
 
-std::string_view unpadded(std::string_view json) {
-  while (!json.empty() && (json.back() == ' ' || json.back() == '\0')) json.remove_suffix(1);
-  return json;
-}
-
 }  // namespace
 
 AddedNode with_mesh_node(std::span<const std::uint8_t> bytes, const std::string& file, const AddedMesh& mesh) {
   const bool binary = looks_like_glb(bytes);
   GlbParts parts;
   if (binary) parts = split_glb(bytes, file);
-  const std::string text(binary ? unpadded(parts.json) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  const std::string text(binary ? unpadded_json(parts.json) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   ordered root;
   try {
     root = ordered::parse(text);
@@ -174,33 +168,21 @@ AddedNode with_mesh_node(std::span<const std::uint8_t> bytes, const std::string&
                      after["scenes"][scene].contains("nodes") && after["scenes"][scene]["nodes"].is_array() &&
                      !after["scenes"][scene]["nodes"].empty() && after["scenes"][scene]["nodes"].back() == node;
   if (!whole) fail(file, "", "its JSON, as written, cannot take the building (names written with escapes?)");
-  AddedNode out{static_cast<std::uint32_t>(node), {}};
+  AddedNode out{static_cast<std::uint32_t>(node), {}, external_files(root, file)};
   if (binary) out.bytes = join_glb(edited, parts.after_json);
   else out.bytes.assign(edited.begin(), edited.end());
   return out;
 }
 
 std::uint32_t add_mesh_node(const fs::path& source, const fs::path& target, const AddedMesh& mesh) {
-  const std::string file = source.string();
-  std::vector<std::uint8_t> bytes;
-  try {
-    bytes = read_whole_file(source);
-  } catch (const std::runtime_error& e) {
-    throw GltfError(e.what());
-  }
+  const std::vector<std::uint8_t> bytes = read_scene_file(source);
   const std::string extension = lowercase_extension(target);
   const bool binary = looks_like_glb(bytes);
   if ((extension == ".glb" && !binary) || (extension == ".gltf" && binary))
     fail(target.string(), "", std::string("a building is added into the same kind of file as the site (") + (binary ? ".glb" : ".gltf") + ")");
-  const AddedNode added = with_mesh_node(bytes, file, mesh);
-  const ordered root = ordered::parse(binary ? std::string(unpadded(split_glb(bytes, file).json)) : std::string(bytes.begin(), bytes.end()));
-  const std::vector<PlannedFile> beside = plan_copies(source, target, external_files(root, file));
-  write_planned(beside);
-  try {
-    write_file_atomically(target, added.bytes);
-  } catch (const std::runtime_error& e) {
-    throw GltfError(e.what());
-  }
+  const AddedNode added = with_mesh_node(bytes, source.string(), mesh);
+  write_planned(plan_copies(source, target, added.external_files));
+  write_scene_file(target, added.bytes);
   return added.node;
 }
 

@@ -37,6 +37,7 @@ std::uint32_t add_mesh_node(const std::filesystem::path& source, const std::file
 struct AddedNode {
   std::uint32_t node = 0;           // the new node's index
   std::vector<std::uint8_t> bytes;  // the file with it, in the same container
+  std::vector<std::string> external_files;  // what the file refers to (scene_files.hpp), to copy beside another folder's target
 };
 
 // The same in memory: a file's bytes (`file` names it in messages) with `mesh` added.

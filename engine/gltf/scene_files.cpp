@@ -70,16 +70,26 @@ std::vector<PlannedFile> plan_copies(const fs::path& source, const fs::path& tar
     std::error_code error;
     if (!lies_inside(from_folder, from.string()) || !fs::is_regular_file(from, error))
       throw GltfError(from.string() + ": cannot be copied beside " + target.string() + ": no such file in the scene's folder");
-    std::vector<std::uint8_t> bytes;
-    try {
-      bytes = read_whole_file(from);
-    } catch (const std::runtime_error& e) {
-      throw GltfError(e.what());
-    }
-    copies.push_back(plan_file(to_folder / uri, std::move(bytes),
+    copies.push_back(plan_file(to_folder / uri, read_scene_file(from),
                                "the scene's " + uri + " (save into another folder, or beside " + source.string() + ")"));
   }
   return copies;
+}
+
+std::vector<std::uint8_t> read_scene_file(const fs::path& path) {
+  try {
+    return read_whole_file(path);
+  } catch (const std::runtime_error& e) {
+    throw GltfError(e.what());
+  }
+}
+
+void write_scene_file(const fs::path& path, std::span<const std::uint8_t> bytes) {
+  try {
+    write_file_atomically(path, bytes);
+  } catch (const std::runtime_error& e) {
+    throw GltfError(e.what());
+  }
 }
 
 void write_planned(const std::vector<PlannedFile>& files) {
@@ -87,11 +97,7 @@ void write_planned(const std::vector<PlannedFile>& files) {
     if (file.already_there) continue;
     std::error_code error;
     fs::create_directories(file.to.parent_path(), error);
-    try {
-      write_file_atomically(file.to, file.bytes);
-    } catch (const std::runtime_error& e) {
-      throw GltfError(e.what());
-    }
+    write_scene_file(file.to, file.bytes);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,11 @@ struct PlannedFile {
 // `bytes` to go at `to`. Throws GltfError naming `to` and `what` would replace it when a different
 // file already has that name.
 PlannedFile plan_file(std::filesystem::path to, std::vector<std::uint8_t> bytes, const std::string& what);
+
+// A scene's file (or one it refers to) read whole, or written whole by temporary file and rename;
+// a failure is a GltfError naming the file.
+std::vector<std::uint8_t> read_scene_file(const std::filesystem::path& path);
+void write_scene_file(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
 
 // ".glb", ".gltf", ...: the extension in lower case.
 std::string lowercase_extension(const std::filesystem::path& path);
