@@ -83,12 +83,21 @@ mkdir -p "$work/json_span" "$work/mesh_adder"
 cp "$work/scene/"*.gltf "$work/json_span/"
 cp "$work/scene/"*.gltf "$work/mesh_adder/"
 
-for target in fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_device_table fuzz_scene fuzz_json_span fuzz_mesh_adder; do
+# Every fuzz target in tools/fuzz runs: one whose source is there but whose binary was not built
+# fails here by name rather than as "command not found".
+for source in tools/fuzz/fuzz_*.cpp; do
+  target="$(basename "$source" .cpp)"
+  binary="build/clang-fuzz/tools/fuzz/$target"
+  if [ ! -x "$binary" ]; then
+    echo "fuzz: $target was not built (is it a dependency of fuzz_targets in tools/fuzz/CMakeLists.txt?)" >&2
+    exit 1
+  fi
   corpus="$work/${target#fuzz_}"
+  mkdir -p "$corpus"
   log="$artifacts/$target.log"
   echo "fuzz: $target for ${seconds}s"
   status=0
-  "build/clang-fuzz/tools/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$binary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$artifacts/$target-" -print_final_stats=1 "$corpus" > "$log" 2>&1 || status=$?
   grep -E 'stat::number_of_executed_units|ERROR|SUMMARY' "$log" || true
   if [ "$status" -ne 0 ]; then

@@ -22,3 +22,10 @@ foreach(target fuzz_json_span fuzz_mesh_adder)
   target_link_libraries(${target} PRIVATE sketchstage_gltf)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# One target that builds them all: the clang-fuzz build preset builds it, so a new target is listed
+# here only. tools/fuzz.sh runs every fuzz_* executable this directory builds.
+add_custom_target(fuzz_targets)
+add_dependencies(fuzz_targets fuzz_script fuzz_journal fuzz_contour_document fuzz_gesture_set
+  fuzz_labelled_strokes fuzz_hid_descriptor fuzz_hid_recording fuzz_capture_track fuzz_device_table
+  fuzz_scene fuzz_json_span fuzz_mesh_adder)
