@@ -44,5 +44,7 @@ inline constexpr std::uint16_t presentation_mode = 70;  // PresentationMode, com
 inline constexpr std::uint16_t operator_command = 71;  // OperatorCommand, components/operator_command.hpp
 inline constexpr std::uint16_t camera_move_request = 72;  // CameraMoveRequest, components/camera_move_request.hpp
 inline constexpr std::uint16_t layout_request = 73;  // LayoutRequest, components/layout_request.hpp
+inline constexpr std::uint16_t ground_design = 74;  // GroundDesign, components/ground_design.hpp
+inline constexpr std::uint16_t drawn_building = 75;  // DrawnBuilding, components/drawn_building.hpp
 
 }  // namespace sks::component_ids

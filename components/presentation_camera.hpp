@@ -1,6 +1,6 @@
 #pragma once
-// The presentation's camera, a singleton: where it is now, and the move between two viewpoints
-// it may be making (position swung around the site's centre, orientation by slerp, eased in and
+// The presentation's camera, a singleton: where it is now, and the move to a viewpoint (or to a
+// design's top view) it may be making (position swung around the site's centre, orientation by slerp, eased in and
 // out).
 // Looks down its local -z with +y up, as glTF cameras do.
 
@@ -14,6 +14,19 @@
 
 namespace sks {
 
+// Where a camera stands and how it sees: a move's target.
+struct CameraPose {
+  glm::vec3 position{0.0f};                       // world, metres
+  glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};  // world rotation (w, x, y, z)
+  float yfov = 0.8f;                              // vertical field of view, radians
+  float znear = 0.5f;
+  float zfar = 2000.0f;
+
+  static constexpr auto fields() {
+    return std::make_tuple(&CameraPose::position, &CameraPose::orientation, &CameraPose::yfov, &CameraPose::znear, &CameraPose::zfar);
+  }
+};
+
 struct PresentationCamera {
   static constexpr std::uint16_t component_id = component_ids::presentation_camera;
   static constexpr const char* component_name = "PresentationCamera";
@@ -24,7 +37,8 @@ struct PresentationCamera {
   float znear = 0.5f;
   float zfar = 2000.0f;
 
-  std::uint32_t viewpoint = 0;  // the viewpoint it is at, or moving to
+  std::uint32_t viewpoint = 0;  // the viewpoint it is at, or moving to (or left for a design's top view)
+  CameraPose target;            // where the current move ends
   // Where the current move started (a viewpoint, or wherever an earlier move was interrupted).
   glm::vec3 from_position{0.0f};
   glm::vec3 orbit_centre{0.0f};  // the site's centre: the move's position swings around it
@@ -39,7 +53,7 @@ struct PresentationCamera {
 
   static constexpr auto fields() {
     return std::make_tuple(&PresentationCamera::position, &PresentationCamera::orientation, &PresentationCamera::yfov,
-                           &PresentationCamera::znear, &PresentationCamera::zfar, &PresentationCamera::viewpoint,
+                           &PresentationCamera::znear, &PresentationCamera::zfar, &PresentationCamera::viewpoint, &PresentationCamera::target,
                            &PresentationCamera::from_position, &PresentationCamera::orbit_centre, &PresentationCamera::from_orientation, &PresentationCamera::from_yfov, &PresentationCamera::orbiting, &PresentationCamera::orbit_from,
                            &PresentationCamera::move_tick, &PresentationCamera::move_ticks);
   }

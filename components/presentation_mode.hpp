@@ -19,6 +19,7 @@ enum class PresentationState : std::uint8_t {
   inflation = 2,   // a building selected, strokes across its outline inflate or deflate it
   camera_move = 3, // moving to another viewpoint; strokes wait
   automatic_layout = 4,
+  design = 5,      // a top view of the ground: the studio's operators shape a new footprint
 };
 
 const char* state_name(PresentationState state);
@@ -60,6 +61,7 @@ inline const char* state_name(PresentationState state) {
     case PresentationState::inflation: return "inflation";
     case PresentationState::camera_move: return "camera move";
     case PresentationState::automatic_layout: return "automatic layout";
+    case PresentationState::design: return "design";
   }
   return "?";
 }

@@ -3,6 +3,7 @@ add_library(sketchstage_scene STATIC
   presentation/scene/auto_framing.cpp
   presentation/scene/scene_notices.cpp
   presentation/scene/building_settings.cpp
+  presentation/scene/drawn_extras.cpp
   presentation/scene/extras_reader.cpp
   presentation/scene/site_settings.cpp
   presentation/scene/scene_materials.cpp

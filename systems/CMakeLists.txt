@@ -53,6 +53,7 @@ add_library(sketchstage_systems STATIC
   building/building_shape_system.cpp
   building/polygon_triangulation.cpp
   building/raised_mesh.cpp
+  building/footprint_design_system.cpp
   camera/quaternion_slerp.cpp
   camera/camera_system.cpp
   camera/walkthrough.cpp
@@ -65,6 +66,7 @@ add_library(sketchstage_systems STATIC
   dispatch/building_operators.cpp
   dispatch/presentation_state.cpp
   dispatch/presentation_keys.cpp
+  dispatch/design_mode.cpp
   dispatch/operator_dispatch.cpp
   dispatch/operator_commands.cpp
   presentation/occlusion.cpp

@@ -139,8 +139,11 @@ std::string spliced(std::string_view text, const std::vector<ExtrasEdit>& edits,
 }  // namespace
 
 void write_extras(const fs::path& source, const fs::path& target, const std::vector<ExtrasEdit>& edits) {
+  write_extras(source, read_scene_file(source), target, edits);
+}
+
+void write_extras(const fs::path& source, std::span<const std::uint8_t> bytes, const fs::path& target, const std::vector<ExtrasEdit>& edits) {
   const std::string file = source.string();
-  const std::vector<std::uint8_t> bytes = read_scene_file(source);
   const bool binary = looks_like_glb(bytes);
   GlbParts parts;
   if (binary) parts = split_glb(bytes, file);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct ExtrasEdit {
 // it). Throws GltfError naming the file and the JSON pointer of the fault, before anything is
 // written.
 void write_extras(const std::filesystem::path& source, const std::filesystem::path& target,
+                  const std::vector<ExtrasEdit>& edits);
+// The same for `source`'s content as `bytes` (nodes added to it in memory, mesh_adder.hpp):
+// `source` names it in messages, and its folder is where the files it refers to are.
+void write_extras(const std::filesystem::path& source, std::span<const std::uint8_t> bytes, const std::filesystem::path& target,
                   const std::vector<ExtrasEdit>& edits);
 
 }  // namespace sks::gltf

@@ -7,7 +7,9 @@
 #include "components/building.hpp"
 #include "components/camera_move_request.hpp"
 #include "components/deformed_mesh.hpp"
+#include "components/drawn_building.hpp"
 #include "components/gesture.hpp"
+#include "components/ground_design.hpp"
 #include "components/layout_request.hpp"
 #include "components/operator_command.hpp"
 #include "components/presentation_camera.hpp"
@@ -19,22 +21,30 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/content_hash.hpp"
 #include "engine/core/program_files.hpp"
+#include "game/presentation/scene/drawn_extras.hpp"
 #include "game/presentation/scene/scene_setup.hpp"
 #include "game/recording.hpp"
 #include "game/session_parts.hpp"
 #include "systems/building/building_shape_system.hpp"
+#include "systems/building/footprint_design_system.hpp"
 #include "systems/camera/camera_system.hpp"
 #include "systems/camera/free_orbit.hpp"
 #include "systems/camera/walkthrough.hpp"
+#include "systems/contour/contour_system.hpp"
 #include "systems/dispatch/operator_commands.hpp"
 #include "systems/dispatch/operator_dispatch.hpp"
 #include "systems/dispatch/presentation_keys.hpp"
 #include "systems/layout/automatic_layout_system.hpp"
 #include "systems/pointer/pointer_system.hpp"
+#include "systems/posture/ghost_contour_system.hpp"
+#include "systems/posture/posturing_system.hpp"
 #include "systems/presentation/style_keys.hpp"
 #include "systems/recognition/gesture_classifier.hpp"
 #include "systems/recognition/gesture_recognition_system.hpp"
 #include "systems/strokes/stroke_capture_system.hpp"
+#include "systems/structuring/structuring_system.hpp"
+#include "systems/studio/studio_history_system.hpp"
+#include "systems/studio/tool_system.hpp"
 #include "systems/sun/sun_clock_system.hpp"
 
 namespace sks::game {
@@ -59,6 +69,15 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
           {"gestures", systems::recognize_gestures},
           {"keys", systems::apply_presentation_keys},
           {"dispatch", systems::dispatch_gestures},
+          // The design mode's footprint: the studio's systems, on the studio's components, which
+          // exist only while a footprint is designed (each does nothing without a Skeleton).
+          {"design_history", systems::apply_studio_history},
+          {"structuring", systems::apply_structuring},
+          {"posturing", systems::apply_posturing},
+          {"footprint", systems::design_footprint},
+          {"tool", systems::update_tool},
+          {"contour", systems::update_contour},
+          {"ghost", systems::update_ghost_contour},
           {"operators", systems::apply_operator_commands},
           {"walkthrough", systems::walk_viewpoints},
           {"sun", systems::move_sun_by_keys},
@@ -85,6 +104,9 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
   world.singleton<PresentationMode>();
   world.singleton<PresentationStyle>();
   world.register_component<AutomaticLayout>();
+  world.register_component<GroundDesign>();
+  world.register_component<DrawnBuilding>();
+  register_studio_components(world);
   world.singleton<recognition::GestureClassifier>().set_json = gestures_json;
   add_scene_to_world(world, scene);
   systems::place_sun_by_clock(world);
@@ -94,12 +116,37 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
   return simulation;
 }
 
+namespace {
+
+// A designed building as saving adds it: its rest shape in its own space, placed by translation.
+DesignedBuilding designed_building(const Building& building, const SceneMesh& mesh, const DrawnBuilding& drawn) {
+  DesignedBuilding out;
+  gltf::AddedMesh& m = out.mesh;
+  m.name = building.name;
+  m.positions = mesh.geometry().positions;
+  m.normals = mesh.geometry().normals;
+  m.indices = mesh.geometry().indices;
+  m.translation = {drawn.at.x, 0.0, drawn.at.y};
+  m.base_color = mesh.geometry().first_material().base_color;
+  m.extras_json = drawn_building_extras({false, drawn.metres_per_pixel, drawn.height, drawn.footprint}, building.importance, building.deformation);
+  return out;
+}
+
+}  // namespace
+
 PresentationScene presented_scene(const PresentationScene& loaded, const ecs::World& world) {
   PresentationScene out = loaded;
   const ecs::Pool<Building>* pool = world.find_pool<Building>();
   if (pool == nullptr) return out;
   for (std::uint32_t i = 0; i < pool->size(); ++i) {
     const Building& now = pool->read_at(i);
+    const ecs::Entity e = pool->entities()[i];
+    if (now.node == unsaved_node) {
+      const SceneMesh* mesh = world.find_read<SceneMesh>(e);
+      const DrawnBuilding* drawn = world.find_read<DrawnBuilding>(e);
+      if (mesh != nullptr && drawn != nullptr) out.designed.push_back(designed_building(now, *mesh, *drawn));
+      continue;
+    }
     for (SceneBuilding& b : out.buildings)
       if (b.building.node == now.node) {
         b.building.deformation = now.deformation;

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 #include "engine/gltf/mesh_adder.hpp"
 #include "engine/gltf/scene_files.hpp"
 #include "game/commands/commands.hpp"
+#include "game/presentation/scene/drawn_extras.hpp"
 #include "game/presentation/scene/presentation_scene.hpp"
 #include "systems/building/raised_mesh.hpp"
 #include "systems/studio/contour_document.hpp"
@@ -25,22 +25,6 @@ int mean_importance(const PresentationScene& site) {
   double sum = 0.0;
   for (const SceneBuilding& b : site.buildings) sum += b.building.importance;
   return static_cast<int>(std::lround(sum / static_cast<double>(site.buildings.size())));
-}
-
-std::string building_extras(const SiteAddOptions& options, const contour::ContourDocument& shape, int importance) {
-  nlohmann::ordered_json drawn;
-  drawn["kind"] = options.profile ? "profile" : "footprint";
-  drawn["metres_per_pixel"] = options.metres_per_pixel;
-  if (!options.profile) drawn["height"] = options.height;
-  // The skeleton is the shape; its contour follows from it when the document is opened again.
-  drawn["document"] = nlohmann::ordered_json::parse(contour::document_to_json({shape.skeleton, {}}));
-  nlohmann::ordered_json ours;
-  ours["role"] = "building";
-  ours["importance"] = importance;
-  ours["drawn"] = std::move(drawn);
-  nlohmann::ordered_json extras;
-  extras["sketchstage"] = std::move(ours);
-  return extras.dump();
 }
 
 }  // namespace
@@ -63,7 +47,11 @@ int run_site_add(const SiteAddOptions& options) {
   mesh.normals = std::move(raised.normals);
   mesh.indices = std::move(raised.indices);
   mesh.translation = {options.x, 0.0, options.z};
-  mesh.extras_json = building_extras(options, shape, importance);
+  mesh.base_color = building::raised_building_colour;
+  std::optional<double> height;
+  if (!options.profile) height = options.height;
+  mesh.extras_json = drawn_building_extras({options.profile, options.metres_per_pixel, height, shape.skeleton},
+                                           static_cast<std::uint8_t>(importance), {});
   const std::uint32_t node = gltf::add_mesh_node(options.site_path, options.out_path, mesh);
   // What was saved must open again: read back, it is the site with one more building.
   const PresentationScene saved = load_presentation_scene(options.out_path);

@@ -40,15 +40,9 @@ Simulation make_studio_simulation(std::uint64_t seed, const Skeleton& start) {
       seed);
   ecs::World& world = simulation.world();
   register_pointer_components(world);
-  world.register_component<Skeleton>();
-  world.register_component<Contour>();
+  register_studio_components(world);
   world.register_component<ContourReading>();
-  world.register_component<StructuringGesture>();
-  world.register_component<SkeletonHistory>();
   world.register_component<StudioView>();
-  world.register_component<Tool>();
-  world.register_component<PosturingGesture>();
-  world.register_component<GhostContour>();
   world.singleton<Skeleton>() = start;
   world.singleton<StructuringGesture>();
   world.singleton<StudioView>();

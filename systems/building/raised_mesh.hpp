@@ -12,6 +12,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "components/contour.hpp"
 
@@ -27,6 +28,9 @@ struct RaisedMesh {
 // Rings of wall between the ground and the roof: about one per 1/24 of the height, so a bend of
 // 90 degrees turns each ring by less than 4.
 inline constexpr int wall_rings = 24;
+
+// A raised building's material until someone paints it: light concrete (linear RGBA).
+inline constexpr glm::vec4 raised_building_colour{0.78f, 0.76f, 0.72f, 1.0f};
 
 // Outer loops with the holes inside them; throws std::invalid_argument for a contour with no
 // outer loop of three points, a height or scale not above zero.

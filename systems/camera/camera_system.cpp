@@ -22,12 +22,16 @@ std::optional<Viewpoint> viewpoint_at(const ecs::World& world, std::uint32_t ord
   return std::nullopt;
 }
 
-void place_at(PresentationCamera& camera, const Viewpoint& v) {
-  camera.position = v.position;
-  camera.orientation = v.orientation;
-  camera.yfov = v.yfov;
-  camera.znear = v.znear;
-  if (v.zfar > 0.0f) camera.zfar = v.zfar;
+CameraPose pose_of(const Viewpoint& v, const PresentationCamera& camera) {
+  return {v.position, v.orientation, v.yfov, v.znear, v.zfar > 0.0f ? v.zfar : camera.zfar};
+}
+
+void place_at(PresentationCamera& camera, const CameraPose& pose) {
+  camera.position = pose.position;
+  camera.orientation = pose.orientation;
+  camera.yfov = pose.yfov;
+  camera.znear = pose.znear;
+  camera.zfar = pose.zfar;
 }
 
 // The middle of the bounding box of everything drawn, at ground level, or the origin for an empty site.
@@ -51,13 +55,24 @@ bool ensure_camera(ecs::World& world) {
   const std::optional<Viewpoint> first = viewpoint_at(world, 0);
   if (!first) return false;
   PresentationCamera& camera = world.singleton<PresentationCamera>();
-  place_at(camera, *first);
+  camera.target = pose_of(*first, camera);
+  place_at(camera, camera.target);
   camera.orbit_centre = site_centre(world);
   return true;
 }
 
 // Smoothstep: the move starts and ends at rest.
 double eased(double t) { return t * t * (3.0 - 2.0 * t); }
+
+void start_move(PresentationCamera& camera, const ecs::World& world, const CameraPose& target) {
+  camera.target = target;
+  camera.from_position = camera.position;
+  camera.orbit_centre = site_centre(world);
+  camera.from_orientation = camera.orientation;
+  camera.from_yfov = camera.yfov;
+  camera.move_tick = 0;
+  camera.move_ticks = camera_move_ticks;
+}
 
 }  // namespace
 
@@ -73,21 +88,17 @@ void move_camera(ecs::World& world) {
   }
   if (!world.read_singleton<PresentationCamera>()->moving()) return;
   PresentationCamera& camera = world.singleton<PresentationCamera>();
-  const std::optional<Viewpoint> target = viewpoint_at(world, camera.viewpoint);
-  if (!target) {
-    camera.move_ticks = 0;
-    return;
-  }
+  const CameraPose& target = camera.target;
   ++camera.move_tick;
   if (camera.move_tick >= camera.move_ticks) {
-    place_at(camera, *target);
+    place_at(camera, target);
     camera.move_tick = camera.move_ticks = 0;
     return;
   }
   const double u = eased(static_cast<double>(camera.move_tick) / static_cast<double>(camera.move_ticks));
-  camera.position = glm::vec3(camera::swing(glm::dvec3(camera.orbit_centre), glm::dvec3(camera.from_position), glm::dvec3(target->position), u));
-  camera.orientation = glm::quat(camera::slerp(glm::dquat(camera.from_orientation), glm::dquat(target->orientation), u));
-  camera.yfov = static_cast<float>(camera.from_yfov + (static_cast<double>(target->yfov) - camera.from_yfov) * u);
+  camera.position = glm::vec3(camera::swing(glm::dvec3(camera.orbit_centre), glm::dvec3(camera.from_position), glm::dvec3(target.position), u));
+  camera.orientation = glm::quat(camera::slerp(glm::dquat(camera.from_orientation), glm::dquat(target.orientation), u));
+  camera.yfov = static_cast<float>(camera.from_yfov + (static_cast<double>(target.yfov) - camera.from_yfov) * u);
 }
 
 void start_camera_move(ecs::World& world, std::uint32_t order) {
@@ -95,12 +106,12 @@ void start_camera_move(ecs::World& world, std::uint32_t order) {
   if (count == 0 || !ensure_camera(world)) return;
   PresentationCamera& camera = world.singleton<PresentationCamera>();
   camera.viewpoint = order % count;
-  camera.from_position = camera.position;
-  camera.orbit_centre = site_centre(world);
-  camera.from_orientation = camera.orientation;
-  camera.from_yfov = camera.yfov;
-  camera.move_tick = 0;
-  camera.move_ticks = camera_move_ticks;
+  start_move(camera, world, pose_of(*viewpoint_at(world, camera.viewpoint), camera));
+}
+
+void start_camera_move_to(ecs::World& world, const CameraPose& pose) {
+  if (!ensure_camera(world)) return;
+  start_move(world.singleton<PresentationCamera>(), world, pose);
 }
 
 }  // namespace sks::systems

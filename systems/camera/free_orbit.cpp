@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "components/ground_design.hpp"
 #include "components/presentation_camera.hpp"
 #include "engine/core/portable_math.hpp"
 #include "engine/input/input_frame.hpp"
@@ -51,7 +52,8 @@ void orbit(PresentationCamera& c, double yaw, double pitch) {
 
 void orbit_camera(ecs::World& world) {
   const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
-  if (frame == nullptr || world.read_singleton<PresentationCamera>() == nullptr) return;
+  // A design's top view stays put: its canvas is the ground the footprint is drawn on.
+  if (frame == nullptr || world.read_singleton<PresentationCamera>() == nullptr || world.read_singleton<GroundDesign>() != nullptr) return;
   for (const input::InputEvent& e : frame->events) {
     const glm::vec2 at(input::position_pixels(e.x), input::position_pixels(e.y));
     if (e.kind == input::EventKind::mouse_down && e.button == right_button) {

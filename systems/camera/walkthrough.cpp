@@ -1,6 +1,7 @@
 #include "systems/camera/walkthrough.hpp"
 
 #include "components/camera_move_request.hpp"
+#include "components/ground_design.hpp"
 #include "components/presentation_camera.hpp"
 #include "engine/ecs/take_all.hpp"
 #include "engine/input/input_frame.hpp"
@@ -13,12 +14,16 @@ namespace {
 
 // Every request is taken: the last one asked decides where the camera goes.
 void take_move_requests(ecs::World& world) {
-  for (const auto& [asker, request] : ecs::take_all<CameraMoveRequest>(world)) start_camera_move(world, request.viewpoint);
+  for (const auto& [asker, request] : ecs::take_all<CameraMoveRequest>(world)) {
+    if (request.to_pose) start_camera_move_to(world, request.pose);
+    else start_camera_move(world, request.viewpoint);
+  }
 }
 
 void walk_by_keys(ecs::World& world) {
   const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
-  if (frame == nullptr) return;
+  // A design's top view stays put: its canvas is the ground the footprint is drawn on.
+  if (frame == nullptr || world.read_singleton<GroundDesign>() != nullptr) return;
   for (const input::InputEvent& e : frame->events) {
     if (e.kind != input::EventKind::key_down || (e.mods & input::key_mod::ctrl) != 0) continue;
     const std::uint32_t count = viewpoint_count(world);

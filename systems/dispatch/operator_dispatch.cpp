@@ -213,6 +213,12 @@ void dispatch_gestures(ecs::World& world) {
   });
   if (waiting.empty() || camera == nullptr) return;
   std::sort(waiting.begin(), waiting.end());
+  if (mode.state == PresentationState::design) {
+    // The pen shapes the footprint there (the studio's operators): its strokes are no gestures.
+    for (const auto& [sequence, e] : waiting) world.destroy(e);
+    mode.strokes_done = waiting.back().first + 1;
+    return;
+  }
   Dispatch d{world, mode, static_cast<std::uint32_t>(world.tick()), std::nullopt, presentation::ScreenProjection(*camera)};
   for (const auto& [sequence, e] : waiting) {
     d.stroke(world.read<Stroke>(e), world.read<Gesture>(e));

@@ -1,9 +1,11 @@
 #include "systems/dispatch/presentation_keys.hpp"
 
 #include "components/building.hpp"
+#include "components/ground_design.hpp"
 #include "engine/input/edit_keys.hpp"
 #include "engine/input/input_frame.hpp"
 #include "engine/input/keys.hpp"
+#include "systems/dispatch/design_mode.hpp"
 #include "systems/dispatch/presentation_state.hpp"
 #include "systems/history/undo_list.hpp"
 
@@ -48,6 +50,24 @@ void toggle_layout(ecs::World& world, PresentationMode& mode) {
   }
 }
 
+bool designing(const ecs::World& world) {
+  const GroundDesign* design = world.read_singleton<GroundDesign>();
+  return design != nullptr && design->end == DesignEnd::none;
+}
+
+// In design mode the studio's own systems take undo and redo (its operators on the footprint).
+void apply_design_key(ecs::World& world, PresentationMode& mode, const input::InputEvent& e) {
+  const bool ctrl = (e.mods & input::key_mod::ctrl) != 0;
+  if (!ctrl && e.key == 'B') dispatch::leave_design(world, mode, true);
+  else if (input::edit_key(e) == input::EditKey::cancel) dispatch::leave_design(world, mode, false);
+}
+
+void start_design(ecs::World& world, PresentationMode& mode) {
+  if (mode.state == PresentationState::camera_move) dispatch::give_feedback(world, mode, "design: wait for the camera to arrive");
+  else if (mode.state == PresentationState::automatic_layout) dispatch::give_feedback(world, mode, "design: L stops the automatic layout first");
+  else dispatch::enter_design(world, mode);
+}
+
 }  // namespace
 
 void apply_presentation_keys(ecs::World& world) {
@@ -56,6 +76,10 @@ void apply_presentation_keys(ecs::World& world) {
   if (frame == nullptr) return;
   for (const input::InputEvent& e : frame->events) {
     if (e.kind != input::EventKind::key_down) continue;
+    if (designing(world)) {
+      apply_design_key(world, mode, e);
+      continue;
+    }
     const input::EditKey edit = input::edit_key(e);
     const bool ctrl = (e.mods & input::key_mod::ctrl) != 0;
     if (edit == input::EditKey::undo && mode.undone < mode.history.size()) {
@@ -66,6 +90,8 @@ void apply_presentation_keys(ecs::World& world) {
       dispatch::select(world, std::nullopt, 0);
       mode.state = PresentationState::viewing;
       dispatch::give_feedback(world, mode, "nothing selected");
+    } else if (!ctrl && e.key == 'B') {
+      start_design(world, mode);
     } else if (!ctrl && e.key == 'L') {
       toggle_layout(world, mode);
     } else if (!ctrl && e.key == 'I' && dispatch::selected_building(world)) {

@@ -49,7 +49,13 @@ void give_feedback(const ecs::World& world, PresentationMode& mode, std::string 
   mode.feedback_tick = static_cast<std::uint32_t>(world.tick());
 }
 
-void request_camera_move(ecs::World& world, std::uint32_t order) { put_on_mode(world, CameraMoveRequest{order}); }
+void request_camera_move(ecs::World& world, std::uint32_t order) {
+  CameraMoveRequest move;
+  move.viewpoint = order;
+  put_on_mode(world, move);
+}
+
+void request_camera_move(ecs::World& world, const CameraMoveRequest& move) { put_on_mode(world, move); }
 
 bool camera_move_requested(const ecs::World& world) {
   const ecs::Pool<CameraMoveRequest>* pool = world.find_pool<CameraMoveRequest>();

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "components/camera_move_request.hpp"
 #include "components/layout_request.hpp"
 #include "components/presentation_mode.hpp"
 #include "engine/ecs/world.hpp"
@@ -25,8 +26,9 @@ std::string building_name(const ecs::World& world, ecs::Entity e);
 // What the HUD says about the last stroke or key, and when it said it.
 void give_feedback(const ecs::World& world, PresentationMode& mode, std::string text);
 
-// A move to viewpoint `order` (wrapping around), which the walkthrough starts this tick.
+// A move to viewpoint `order` (wrapping around) or to a pose, which the walkthrough starts this tick.
 void request_camera_move(ecs::World& world, std::uint32_t order);
+void request_camera_move(ecs::World& world, const CameraMoveRequest& move);
 bool camera_move_requested(const ecs::World& world);
 
 // A start or stop of the automatic layout, which the layout takes this tick; a later request in

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "components/edit_history.hpp"
+#include "components/ground_design.hpp"
 #include "components/stroke.hpp"
 #include "engine/input/input_frame.hpp"
 #include "engine/input/pen_phase.hpp"
@@ -115,6 +116,8 @@ std::uint64_t strokes_the_eraser_looked_at() { return strokes_looked_at.load(std
 void capture_strokes(ecs::World& world) {
   const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
   if (frame == nullptr || frame->events.empty()) return;
+  // While the presentation designs a footprint the pen is the studio operators': it leaves no ink.
+  if (world.read_singleton<GroundDesign>() != nullptr) return;
   StrokeCapture& capture = world.singleton<StrokeCapture>();
   for (const InputEvent& e : frame->events) {
     if (!input::is_pen(e.kind) && !input::is_mouse(e.kind)) continue;

@@ -51,6 +51,8 @@ bool same(const Tool& a, const Tool& b) {
 }  // namespace
 
 void update_tool(ecs::World& world) {
+  // No shape, no tool: the presentation has one only while it designs a footprint.
+  if (world.read_singleton<Skeleton>() == nullptr) return;
   const Tool next = tool_at(world);
   // Written only when it changes: a pen resting still costs no rehash.
   const Tool* current = world.read_singleton<Tool>();

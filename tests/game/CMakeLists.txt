@@ -19,6 +19,7 @@ sketchstage_test(game_tests
     commands/script_command_test.cpp
     presentation/present_command_test.cpp
     presentation/site_command_test.cpp
+    presentation/presentation_design_test.cpp
     save_reload_property_test.cpp
   LIBS sketchstage_game nlohmann_json::nlohmann_json)
 add_subdirectory(presentation/scene)

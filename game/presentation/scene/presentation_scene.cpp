@@ -14,6 +14,7 @@
 #include "engine/gltf/extras_writer.hpp"
 #include "engine/gltf/gltf_error.hpp"
 #include "engine/gltf/gltf_loader.hpp"
+#include "engine/gltf/scene_files.hpp"
 #include "game/presentation/scene/auto_framing.hpp"
 #include "game/presentation/scene/building_settings.hpp"
 #include "game/presentation/scene/scene_materials.hpp"
@@ -168,7 +169,20 @@ void save_presentation_scene(const PresentationScene& scene, const std::filesyst
     if (loaded.importance == b.building.importance && loaded.deformation == b.building.deformation) continue;
     edits.push_back({b.building.node, "sketchstage", building_settings_json(b.extras_json, b.building.importance, b.building.deformation)});
   }
-  gltf::write_extras(source, target, edits);
+  if (scene.designed.empty()) {
+    gltf::write_extras(source, target, edits);
+    return;
+  }
+  std::vector<std::uint8_t> bytes = gltf::read_scene_file(source);
+  for (std::size_t i = 0; i < scene.designed.size(); ++i) {
+    gltf::AddedNode added = gltf::with_mesh_node(bytes, source.string(), scene.designed[i].mesh);
+    if (added.node != scene.file_node_count + i)
+      gltf::fail(source.string(), "/nodes",
+                 std::to_string(added.node - i) + " nodes, " + std::to_string(scene.file_node_count) +
+                     " when it was opened (saved over since?): its designed buildings would be added twice; save to another file");
+    bytes = std::move(added.bytes);
+  }
+  gltf::write_extras(source, bytes, target, edits);
 }
 
 namespace {

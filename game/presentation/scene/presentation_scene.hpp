@@ -3,7 +3,8 @@
 // scenery, camera nodes the walkthrough's viewpoints in document order (a scene without cameras
 // gets viewpoints framed on its buildings, game/presentation/scene/auto_framing.hpp), the first directional
 // KHR_lights_punctual light the sun (a default sun without one). Saving writes each building's
-// importance and deformation back into the same glTF and leaves everything else as it was.
+// importance and deformation back into the same glTF, adds the buildings designed on the ground,
+// and leaves everything else as it was.
 
 #include <cstddef>
 #include <cstdint>
@@ -18,6 +19,7 @@
 #include "components/sun.hpp"
 #include "components/viewpoint.hpp"
 #include "engine/gltf/gltf_scene.hpp"
+#include "engine/gltf/mesh_adder.hpp"
 #include "game/presentation/scene/site_settings.hpp"
 
 namespace sks::game {
@@ -33,12 +35,19 @@ struct SceneScenery {
   SceneMesh mesh;
 };
 
+// A building the presenter designed on the ground (issue 20), which no file holds yet: saving
+// adds it as a mesh node, its extras from drawn_extras.hpp.
+struct DesignedBuilding {
+  gltf::AddedMesh mesh;
+};
+
 struct PresentationScene {
   std::size_t file_node_count = 0;
   std::size_t shown_node_count = 0;      // the nodes of the shown scene
   std::size_t file_light_count = 0;
   std::vector<SceneBuilding> buildings;  // by node index
   std::vector<SceneScenery> scenery;     // by node index
+  std::vector<DesignedBuilding> designed;  // in the order they were designed (none when loaded)
   std::vector<Viewpoint> viewpoints;     // by node index, `order` 0, 1, ...; framed ones without cameras
   Sun sun;
   std::optional<SiteLocation> site;      // where on Earth, when the scene says
@@ -57,7 +66,9 @@ PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::s
 PresentationScene load_presentation_scene(const std::filesystem::path& path);
 
 // Writes the buildings' importance and deformation into `target` (which may be `source`, the file
-// the scene was loaded from) by temporary file and rename.
+// the scene was loaded from) by temporary file and rename, with the designed buildings added as
+// nodes after the file's. Throws GltfError before writing anything when `source` no longer has
+// the nodes it had when loaded (saved over since: its designed buildings would be added twice).
 void save_presentation_scene(const PresentationScene& scene, const std::filesystem::path& source,
                              const std::filesystem::path& target);
 

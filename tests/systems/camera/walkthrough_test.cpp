@@ -34,7 +34,7 @@ void press(ecs::World& world, std::int32_t key) {
 TEST(Walkthrough, ARequestStartsAMoveThereAndIsTaken) {
   ecs::World world = three_viewpoints();
   const ecs::Entity asker = world.create();
-  world.emplace<CameraMoveRequest>(asker, CameraMoveRequest{2});
+  world.emplace<CameraMoveRequest>(asker, CameraMoveRequest{2, false, {}});
   walk_viewpoints(world);
   const PresentationCamera& camera = *world.read_singleton<PresentationCamera>();
   EXPECT_TRUE(camera.moving());
@@ -46,7 +46,7 @@ TEST(Walkthrough, ARequestStartsAMoveThereAndIsTaken) {
 
 TEST(Walkthrough, ARequestGoesBeforeTheKeysOfItsTick) {
   ecs::World world = three_viewpoints();
-  world.emplace<CameraMoveRequest>(world.create(), CameraMoveRequest{1});
+  world.emplace<CameraMoveRequest>(world.create(), CameraMoveRequest{1, false, {}});
   press(world, input::key::right);
   walk_viewpoints(world);
   EXPECT_EQ(world.read_singleton<PresentationCamera>()->viewpoint, 2u) << "the key goes on from where the request went";

@@ -1,0 +1,339 @@
+// The presentation's design mode end to end, scripted on the demo site (issue 20): B goes to a top
+// view, a touch places the studio's oval on the ground, the studio's operators shape it, B raises
+// it into a building that is selected and deforms like the others; undo there is the studio's;
+// and the whole session's journal verifies bit for bit.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "components/building.hpp"
+#include "components/contour.hpp"
+#include "components/drawn_building.hpp"
+#include "components/ground_design.hpp"
+#include "components/presentation_camera.hpp"
+#include "components/presentation_mode.hpp"
+#include "components/scene_mesh.hpp"
+#include "components/selected.hpp"
+#include "components/skeleton.hpp"
+#include "components/shown_deformation.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/gltf/gltf_error.hpp"
+#include "engine/journal/journal_reader.hpp"
+#include "engine/sim/verify.hpp"
+#include "game/session_input.hpp"
+#include "game/presentation/presentation_session.hpp"
+#include "systems/building/footprint_design_system.hpp"
+#include "systems/building/raised_mesh.hpp"
+#include "systems/camera/camera_system.hpp"
+#include "systems/dispatch/design_mode.hpp"
+#include "systems/presentation/screen_projection.hpp"
+#include "systems/render/presentation_hud.hpp"
+#include "systems/studio/contour_document.hpp"
+#include "tests/engine/journal/journal_test_support.hpp"
+#include "tests/game/presentation_test_support.hpp"
+
+namespace sks::game {
+namespace {
+
+using test::play;
+using test::Script;
+
+Simulation demo() { return test::demo_presentation(); }
+
+PresentationState state_of(const Simulation& s) { return s.world().read_singleton<PresentationMode>()->state; }
+
+std::size_t buildings_in(const Simulation& s) { return s.world().find_pool<Building>()->size(); }
+
+// Into design mode, and waits for the camera to arrive at the top view.
+void enter_design(Simulation& s) {
+  Script script(s);
+  script.key("B");
+  script.wait(static_cast<int>(systems::camera_move_ticks) + 5);
+  play(s, script.done());
+}
+
+TEST(PresentationDesign, BGoesToATopViewOfTheGroundUnderTheViewsCentre) {
+  Simulation s = demo();
+  enter_design(s);
+  EXPECT_EQ(state_of(s), PresentationState::design) << render::presentation_hud_line(s.world());
+  const GroundDesign* design = s.world().read_singleton<GroundDesign>();
+  ASSERT_NE(design, nullptr);
+  const PresentationCamera& camera = *s.world().read_singleton<PresentationCamera>();
+  EXPECT_FALSE(camera.moving());
+  const presentation::ScreenProjection projection(camera);
+  EXPECT_LT(projection.forward().y, -0.9999) << "looks straight down";
+  EXPECT_LT(projection.up().z, -0.9999) << "north up";
+  // Every canvas pixel is the ground point the design says: the footprint's metres are the view's.
+  for (const glm::dvec2 pixel : {glm::dvec2(640, 360), glm::dvec2(100, 80), glm::dvec2(1200, 700)}) {
+    const glm::dvec3 from = projection.ray_origin(pixel), along = projection.ray_direction(pixel);
+    const glm::dvec3 hit = from + along * (-from.y / along.y);
+    const glm::dvec2 said = ground_at(*design, pixel);
+    EXPECT_NEAR(hit.x, said.x, 0.01);
+    EXPECT_NEAR(hit.z, said.y, 0.01);
+  }
+  EXPECT_EQ(s.world().read_singleton<Skeleton>(), nullptr) << "no footprint before the pen touches the ground";
+}
+
+// A pen stroke with pressure, one sample a tick, as a tablet sends it.
+void pen_stroke(Script& script, glm::dvec2 from, glm::dvec2 to, int samples = 20) {
+  for (int i = 0; i <= samples; ++i) {
+    const glm::dvec2 p = from + (to - from) * (static_cast<double>(i) / samples);
+    script.text += "at " + std::to_string(script.tick++) + " pen " + (i == 0 ? "down " : "move ") + std::to_string(p.x) + " " +
+                   std::to_string(p.y) + " pressure 0.8\n";
+  }
+  script.text += "at " + std::to_string(script.tick++) + " pen up " + std::to_string(to.x) + " " + std::to_string(to.y) + "\n";
+  script.tick += 3;
+}
+
+TEST(PresentationDesign, ATouchPlacesTheStudiosOvalSizedInMetresAndAStrokeFromInsideGrowsIt) {
+  Simulation s = demo();
+  enter_design(s);
+  Script place(s);
+  place.tap({600, 360});
+  play(s, place.done());
+  const Skeleton* skeleton = s.world().read_singleton<Skeleton>();
+  ASSERT_NE(skeleton, nullptr);
+  ASSERT_EQ(skeleton->nodes.size(), 2u);
+  const double mpp = s.world().read_singleton<GroundDesign>()->metres_per_pixel;
+  // Sized in metres: the contour, not the skeleton, spans 24 m by 16 m around the touch.
+  const Contour* contour = s.world().read_singleton<Contour>();
+  ASSERT_NE(contour, nullptr);
+  ASSERT_EQ(contour->loops.size(), 1u);
+  glm::dvec2 low(1e9), high(-1e9);
+  for (const glm::vec2 p : contour->loops.front().points) {
+    low = glm::min(low, glm::dvec2(p));
+    high = glm::max(high, glm::dvec2(p));
+  }
+  EXPECT_NEAR((high.x - low.x) * mpp, systems::new_footprint_length, 0.02 * systems::new_footprint_length);
+  EXPECT_NEAR((high.y - low.y) * mpp, systems::new_footprint_width, 0.02 * systems::new_footprint_width);
+  EXPECT_NEAR(0.5 * (low.x + high.x), 600.0, 1.0);
+  EXPECT_NEAR(0.5 * (low.y + high.y), 360.0, 1.0);
+  Script grow(s);
+  pen_stroke(grow, {610, 360}, {610, 160});
+  play(s, grow.done());
+  EXPECT_GT(s.world().read_singleton<Skeleton>()->nodes.size(), 2u) << render::presentation_hud_line(s.world());
+}
+
+// In design mode, an oval placed at the canvas' centre grown by a branch to the north.
+void design_a_footprint(Simulation& s) {
+  enter_design(s);
+  Script shape(s);
+  shape.tap({640, 360});
+  pen_stroke(shape, {650, 360}, {650, 180});
+  play(s, shape.done());
+}
+
+TEST(PresentationDesign, BAgainRaisesItIntoASelectedBuildingWhoseFloorIsTheFootprint) {
+  Simulation s = demo();
+  const std::size_t before = buildings_in(s);
+  design_a_footprint(s);
+  const Contour footprint = *s.world().read_singleton<Contour>();
+  const GroundDesign design = *s.world().read_singleton<GroundDesign>();
+  Script raise(s);
+  raise.key("B");
+  play(s, raise.done());
+  EXPECT_EQ(buildings_in(s), before + 1);
+  EXPECT_EQ(s.world().read_singleton<GroundDesign>(), nullptr);
+  EXPECT_EQ(s.world().read_singleton<Skeleton>(), nullptr) << "the studio's components go with the design";
+  EXPECT_EQ(state_of(s), PresentationState::sketch) << render::presentation_hud_line(s.world());
+  const ecs::Entity raised = s.world().find_pool<DrawnBuilding>()->entities().front();
+  EXPECT_TRUE(s.world().has<Selected>(raised));
+  const Building& building = s.world().read<Building>(raised);
+  EXPECT_EQ(building.node, unsaved_node);
+  EXPECT_EQ(building.name, "designed 1");
+  // The floor: the roof's triangles (normals up) cover the footprint's area in square metres.
+  const SceneMesh& mesh = s.world().read<SceneMesh>(raised);
+  double roof = 0.0;
+  const std::vector<glm::vec3> at = world_positions(mesh);
+  const MeshShape& shape = mesh.geometry();
+  for (std::size_t t = 0; t + 2 < shape.indices.size(); t += 3) {
+    const glm::dvec3 p(at[shape.indices[t]]), q(at[shape.indices[t + 1]]), r(at[shape.indices[t + 2]]);
+    const glm::dvec3 n = glm::cross(q - p, r - p);
+    if (n.y > 0.0 && std::fabs(n.y) > 0.99 * glm::length(n)) roof += 0.5 * n.y;
+  }
+  const double footprint_m2 = building::footprint_area(footprint) * design.metres_per_pixel * design.metres_per_pixel;
+  EXPECT_NEAR(roof, footprint_m2, 0.01 * footprint_m2);
+  // It stands where it was drawn: its box's middle under the footprint's on the design's ground.
+  EXPECT_NEAR(mesh.lo.y, 0.0f, 1e-4f);
+  const glm::dvec2 middle = ground_at(design, glm::dvec2(640, 300));
+  EXPECT_NEAR(0.5 * (mesh.lo.x + mesh.hi.x), middle.x, 4.0);
+}
+
+TEST(PresentationDesign, UndoThereIsTheStudiosAndTheCameraStaysOnTheTopView) {
+  Simulation s = demo();
+  design_a_footprint(s);
+  const PresentationCamera top = *s.world().read_singleton<PresentationCamera>();
+  ASSERT_GT(s.world().read_singleton<Skeleton>()->nodes.size(), 2u);
+  Script keys(s);
+  keys.key("Z ctrl");
+  keys.key("right");
+  keys.key("N");
+  keys.wait(20);
+  play(s, keys.done());
+  EXPECT_EQ(s.world().read_singleton<Skeleton>()->nodes.size(), 2u) << "the branch is undone, back to the oval";
+  EXPECT_EQ(s.world().read_singleton<PresentationMode>()->history.size(), 0u);
+  EXPECT_EQ(s.world().read_singleton<PresentationCamera>()->position, top.position) << "the walkthrough's keys wait";
+  EXPECT_EQ(state_of(s), PresentationState::design);
+  Script redo(s);
+  redo.key("Z ctrl shift");
+  play(s, redo.done());
+  EXPECT_GT(s.world().read_singleton<Skeleton>()->nodes.size(), 2u);
+}
+
+TEST(PresentationDesign, EscapeLeavesWithoutABuildingAndTheCameraGoesBack) {
+  Simulation s = demo();
+  const std::size_t before = buildings_in(s);
+  const PresentationCamera start = *s.world().read_singleton<PresentationCamera>();
+  design_a_footprint(s);
+  Script leave(s);
+  leave.key("escape");
+  leave.wait(static_cast<int>(systems::camera_move_ticks) + 5);
+  play(s, leave.done());
+  EXPECT_EQ(buildings_in(s), before);
+  EXPECT_EQ(s.world().read_singleton<GroundDesign>(), nullptr);
+  EXPECT_EQ(s.world().read_singleton<Contour>(), nullptr);
+  EXPECT_EQ(state_of(s), PresentationState::viewing);
+  EXPECT_EQ(s.world().read_singleton<PresentationCamera>()->position, start.position);
+}
+
+TEST(PresentationDesign, BWithNothingDrawnLeavesAndSaysSo) {
+  Simulation s = demo();
+  const std::size_t before = buildings_in(s);
+  enter_design(s);
+  Script leave(s);
+  leave.key("B");
+  play(s, leave.done());
+  EXPECT_EQ(buildings_in(s), before);
+  EXPECT_EQ(state_of(s), PresentationState::viewing);
+  EXPECT_NE(render::presentation_hud_line(s.world()).find("no footprint"), std::string::npos) << render::presentation_hud_line(s.world());
+}
+
+TEST(PresentationDesign, TheRaisedBuildingStretchesAndBendsLikeTheOthers) {
+  Simulation s = demo();
+  design_a_footprint(s);
+  Script raise(s);
+  raise.key("B");
+  raise.wait(static_cast<int>(systems::camera_move_ticks) + 5);
+  play(s, raise.done());
+  const ecs::Entity raised = s.world().find_pool<DrawnBuilding>()->entities().front();
+  const test::Target t = [&] {
+    const presentation::IdBuffer ids(s.world());
+    test::Target found;
+    found.entity = raised;
+    for (int y = 0; y < ids.height(); ++y)
+      for (int x = 0; x < ids.width(); ++x)
+        if (ids.at(x, y) < ids.buildings().size() && ids.buildings()[ids.at(x, y)].entity == raised) {
+          found.low = glm::min(found.low, glm::dvec2(4 * x + 2, 4 * y + 2));
+          found.high = glm::max(found.high, glm::dvec2(4 * x + 2, 4 * y + 2));
+          ++found.visible;
+        }
+    return found;
+  }();
+  ASSERT_GT(t.visible, 20u) << "the new building is in view from the viewpoint the design started from";
+  Script stretch(s);
+  stretch.line(t.centre() + glm::dvec2(0, 30), t.centre() - glm::dvec2(0, 90));
+  stretch.line(t.centre() - glm::dvec2(60, 0), t.centre() + glm::dvec2(60, 0));
+  play(s, stretch.done());
+  const BuildingDeformation& d = s.world().read<Building>(raised).deformation;
+  EXPECT_GT(d.stretch, 1.1) << render::presentation_hud_line(s.world());
+  EXPECT_GT(d.bend_angle_deg, 10.0) << render::presentation_hud_line(s.world());
+  EXPECT_EQ(s.world().read<ShownDeformation>(raised).deformation, d);
+}
+
+TEST(PresentationDesign, AWholeDesignSessionVerifiesBitForBit) {
+  test::TempDir dir;
+  const std::filesystem::path journal_path = dir / "design.ssrec";
+  Simulation s = demo();
+  Script script(s);
+  script.key("B");
+  script.wait(static_cast<int>(systems::camera_move_ticks) + 5);
+  script.tap({640, 360});
+  pen_stroke(script, {650, 360}, {650, 180});
+  pen_stroke(script, {560, 470}, {700, 470});  // carving from outside
+  script.key("Z ctrl");
+  script.key("B");
+  script.wait(100);
+  test::record_presentation(s, test::demo_site_path(), script.done(), journal_path);
+  ASSERT_NE(s.world().find_pool<DrawnBuilding>()->size(), 0u);
+  const SessionInput input = load_session_input(journal_path.string());
+  Simulation replay = make_session_simulation(input);
+  const VerifyReport report = verify_journal(*input.journal, replay);
+  EXPECT_FALSE(report.divergence.has_value()) << describe(*report.divergence);
+  EXPECT_EQ(report.ticks_verified, input.journal->tick_count());
+}
+
+// Designed, raised and bent: the building the presenter made, as the World holds it.
+ecs::Entity design_raise_and_bend(Simulation& s) {
+  design_a_footprint(s);
+  Script raise(s);
+  raise.key("B");
+  raise.wait(static_cast<int>(systems::camera_move_ticks) + 5);
+  play(s, raise.done());
+  const ecs::Entity raised = s.world().find_pool<DrawnBuilding>()->entities().front();
+  s.world().get<Building>(raised).deformation.bend_angle_deg = 25.0;  // as a sideways stroke leaves it
+  return raised;
+}
+
+const SceneBuilding* named(const PresentationScene& scene, const std::string& name) {
+  for (const SceneBuilding& b : scene.buildings)
+    if (b.building.name == name) return &b;
+  return nullptr;
+}
+
+TEST(PresentationDesign, SavedTheBuildingOpensAgainWithItsFootprintAndDeformation) {
+  test::TempDir dir;
+  Simulation s = demo();
+  const ecs::Entity raised = design_raise_and_bend(s);
+  const PresentationScene loaded = load_presentation_scene(test::demo_site_path());
+  const PresentationScene presented = presented_scene(loaded, s.world());
+  ASSERT_EQ(presented.designed.size(), 1u);
+  save_presentation_scene(presented, test::demo_site_path(), dir / "designed.gltf");
+  const PresentationScene reopened = load_presentation_scene(dir / "designed.gltf");
+  EXPECT_EQ(reopened.buildings.size(), loaded.buildings.size() + 1);
+  const SceneBuilding* building = named(reopened, "designed 1");
+  ASSERT_NE(building, nullptr);
+  EXPECT_EQ(building->building.deformation.bend_angle_deg, 25.0);
+  EXPECT_EQ(building->building.importance, s.world().read<Building>(raised).importance);
+  const SceneMesh& now = s.world().read<SceneMesh>(raised);
+  EXPECT_NEAR(building->mesh.lo.x, now.lo.x, 1e-3f);
+  EXPECT_NEAR(building->mesh.hi.z, now.hi.z, 1e-3f);
+  EXPECT_NEAR(building->mesh.hi.y, now.hi.y, 1e-3f);
+  // Its extras hold the footprint it was raised from, the skeleton the studio's operators made.
+  const nlohmann::json drawn = nlohmann::json::parse(building->extras_json)["sketchstage"]["drawn"];
+  EXPECT_EQ(drawn["kind"], "footprint");
+  const contour::ContourDocument document = contour::parse_document(drawn["document"].dump(), "extras");
+  const Skeleton& designed = s.world().read<DrawnBuilding>(raised).footprint;
+  ASSERT_EQ(document.skeleton.nodes.size(), designed.nodes.size());
+  for (std::size_t i = 0; i < designed.nodes.size(); ++i) EXPECT_EQ(document.skeleton.nodes[i].position, designed.nodes[i].position);
+  // Saved again from the file it was opened from, it is added once, not twice.
+  save_presentation_scene(presented, test::demo_site_path(), dir / "again.gltf");
+  EXPECT_EQ(load_presentation_scene(dir / "again.gltf").buildings.size(), loaded.buildings.size() + 1);
+}
+
+TEST(PresentationDesign, SavingOverAFileThatHasChangedSinceItOpenedIsRefusedAndLeavesItWhole) {
+  test::TempDir dir;
+  std::filesystem::copy_file(test::demo_site_path(), dir / "site.gltf");
+  std::filesystem::copy_file(test::demo_site_path().parent_path() / "demo_site.bin", dir / "demo_site.bin");
+  Simulation s = demo();
+  design_raise_and_bend(s);
+  const PresentationScene loaded = load_presentation_scene(dir / "site.gltf");
+  const PresentationScene presented = presented_scene(loaded, s.world());
+  save_presentation_scene(presented, dir / "site.gltf", dir / "site.gltf");
+  const std::vector<std::uint8_t> once = read_whole_file(dir / "site.gltf");
+  try {
+    save_presentation_scene(presented, dir / "site.gltf", dir / "site.gltf");
+    ADD_FAILURE() << "saved the designed building a second time";
+  } catch (const gltf::GltfError& e) {
+    EXPECT_NE(std::string(e.what()).find("site.gltf: /nodes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("another file"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_whole_file(dir / "site.gltf"), once);
+  EXPECT_EQ(load_presentation_scene(dir / "site.gltf").buildings.size(), loaded.buildings.size() + 1);
+}
+
+}  // namespace
+}  // namespace sks::game
