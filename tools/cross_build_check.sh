@@ -62,4 +62,5 @@ for script in assets/scripts/studio_animal.txt assets/scripts/studio_hand.txt as
   check studio "$script"
 done
 check present assets/scripts/presentation_walkthrough.txt
+check present assets/scripts/presentation_design.txt
 echo "the same hash at every tick across: ${builds[*]}, and glibc without FMA/AVX2"

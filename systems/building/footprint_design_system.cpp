@@ -159,7 +159,7 @@ void place_footprint(ecs::World& world, const GroundDesign& design) {
     if (input::tip_phase(e) == input::PenPhase::press) {
       world.singleton<Skeleton>() = oval_spanning(glm::dvec2(input::pen_position(e)), new_footprint_length / design.metres_per_pixel,
                                                   new_footprint_width / design.metres_per_pixel);
-      say(world, "design: stroke from inside grows, from the outline bends, from outside carves; B raises it");
+      say(world, "design: inside grows, the outline bends, outside carves; B raises it");
       return;
     }
 }

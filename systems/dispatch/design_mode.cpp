@@ -64,7 +64,7 @@ void enter_design(ecs::World& world, PresentationMode& mode) {
   request_camera_move(world, move);
   select(world, std::nullopt, 0);
   mode.state = PresentationState::design;
-  give_feedback(world, mode, "design: touch the ground to start a footprint, shape it as in the studio; B raises it, Esc leaves");
+  give_feedback(world, mode, "design: touch the ground to start a footprint; B raises it, Esc leaves");
 }
 
 void leave_design(ecs::World& world, PresentationMode& mode, bool raise) {
