@@ -256,6 +256,7 @@ set(present_dir ${cli_dir}/present)
 file(MAKE_DIRECTORY ${present_dir})
 file(COPY ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.gltf ${CMAKE_SOURCE_DIR}/assets/scenes/demo_site.bin DESTINATION ${present_dir})
 add_test(NAME cli_present_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${present_dir}/talk.ssrec ${present_dir}/presented.gltf
+         ${present_dir}/design.ssrec ${present_dir}/designed.glb
          ${present_dir}/frames)
 set_tests_properties(cli_present_clean PROPERTIES FIXTURES_SETUP presentation_clean)
 add_test(NAME cli_present_script
@@ -274,6 +275,17 @@ add_test(NAME cli_present_verifies COMMAND ${cli} verify ${present_dir}/talk.ssr
 set_tests_properties(cli_present_verifies PROPERTIES FIXTURES_REQUIRED presentation PASS_REGULAR_EXPRESSION "verified 1081 ticks")
 add_test(NAME cli_present_saved_scene_opens COMMAND ${cli} scene check ${present_dir}/presented.gltf)
 set_tests_properties(cli_present_saved_scene_opens PROPERTIES FIXTURES_REQUIRED presentation PASS_REGULAR_EXPRESSION "16 buildings")
+# The shipped design session (issue 20): a building designed on the ground, raised, deformed,
+# saved as a 17th building, and the journal verified.
+add_test(NAME cli_present_design_script
+         COMMAND ${cli} present ${present_dir}/demo_site.gltf --script ${CMAKE_SOURCE_DIR}/assets/scripts/presentation_design.txt
+                 --headless --record ${present_dir}/design.ssrec --save ${present_dir}/designed.glb)
+set_tests_properties(cli_present_design_script PROPERTIES FIXTURES_SETUP presentation_design FIXTURES_REQUIRED presentation_clean
+                     PASS_REGULAR_EXPRESSION "headless, sketch: designed 1 .*bent designed 1")
+add_test(NAME cli_present_design_verifies COMMAND ${cli} verify ${present_dir}/design.ssrec)
+set_tests_properties(cli_present_design_verifies PROPERTIES FIXTURES_REQUIRED presentation_design PASS_REGULAR_EXPRESSION "verified [0-9]+ ticks")
+add_test(NAME cli_present_designed_scene_opens COMMAND ${cli} scene check ${present_dir}/designed.glb)
+set_tests_properties(cli_present_designed_scene_opens PROPERTIES FIXTURES_REQUIRED presentation_design PASS_REGULAR_EXPRESSION "17 buildings")
 if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices)
   add_test(NAME cli_record_hid_hs610 COMMAND ${cli} record --hid ${CMAKE_SOURCE_DIR}/../shared/data/hid/devices/uclogic_v2_Huion_HS610_if0.hid
            --out ${cli_dir}/hs610.ssrec)
