@@ -2,7 +2,8 @@
 // On a building the presenter designed in the presentation (issue 20), beside its Building and
 // SceneMesh: the footprint it was raised from, as `site add` writes it into a scene's
 // `extras.sketchstage.drawn` (docs/scene-format.md), so that saving keeps it and designing again
-// starts from it.
+// starts from it: the top view centred on `at`, the footprint moved so that `origin_pixel` is the
+// canvas' centre.
 
 #include <cstdint>
 #include <tuple>
@@ -24,10 +25,12 @@ struct DrawnBuilding {
   Skeleton footprint;               // canvas pixels of its design's top view
   double metres_per_pixel = 0.125;
   double height = 30.0;             // metres, before any stretch
-  glm::dvec2 at{0.0};               // world x and z of the mesh's origin (its footprint's centroid)
+  glm::dvec2 at{0.0};               // world x and z of the mesh's origin
+  glm::dvec2 origin_pixel{0.0};     // the footprint's pixel that stands on it (first its centroid)
 
   static constexpr auto fields() {
-    return std::make_tuple(&DrawnBuilding::footprint, &DrawnBuilding::metres_per_pixel, &DrawnBuilding::height, &DrawnBuilding::at);
+    return std::make_tuple(&DrawnBuilding::footprint, &DrawnBuilding::metres_per_pixel, &DrawnBuilding::height, &DrawnBuilding::at,
+                           &DrawnBuilding::origin_pixel);
   }
 };
 

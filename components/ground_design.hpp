@@ -3,7 +3,9 @@
 // ground the presenter shapes a new footprint in, with the contour studio's operators on the
 // studio's own components (Skeleton, Contour, Tool...), in canvas pixels. Seen straight down, the
 // canvas is the ground at one scale: canvas x along world x, canvas y down along world +z (north,
-// -z, at the top), as systems/building/raised_mesh.hpp reads a footprint.
+// -z, at the top), as systems/building/raised_mesh.hpp reads a footprint. A designed building
+// (components/drawn_building.hpp) selected when the design starts is shaped again: its footprint
+// comes back, and raising replaces its rest shape, its deformation applying on top.
 
 #include <cstdint>
 #include <tuple>
@@ -11,6 +13,7 @@
 #include <glm/vec2.hpp>
 
 #include "components/component_ids.hpp"
+#include "engine/ecs/entity.hpp"
 
 namespace sks {
 
@@ -28,16 +31,20 @@ struct GroundDesign {
   double metres_per_pixel = 0.125;
   std::uint32_t return_viewpoint = 0;  // where the camera goes back to when the design ends
   DesignEnd end = DesignEnd::none;     // asked by the keys, done by the footprint system in the same tick
+  ecs::Entity reshaping = ecs::null_entity;  // a designed building whose footprint is shaped again, or none
 
   static constexpr auto fields() {
     return std::make_tuple(&GroundDesign::centre, &GroundDesign::metres_per_pixel, &GroundDesign::return_viewpoint,
-                           &GroundDesign::end);
+                           &GroundDesign::end, &GroundDesign::reshaping);
   }
 };
 
+// The canvas pixel over the design's centre.
+inline constexpr glm::dvec2 canvas_centre{640.0, 360.0};
+
 // The ground point (world x, z) under a canvas pixel of the design's top view.
 inline glm::dvec2 ground_at(const GroundDesign& design, glm::dvec2 pixel) {
-  return design.centre + (pixel - glm::dvec2(640.0, 360.0)) * design.metres_per_pixel;
+  return design.centre + (pixel - canvas_centre) * design.metres_per_pixel;
 }
 
 }  // namespace sks

@@ -53,6 +53,7 @@ add_library(sketchstage_systems STATIC
   building/building_shape_system.cpp
   building/polygon_triangulation.cpp
   building/raised_mesh.cpp
+  building/footprint_oval.cpp
   building/footprint_design_system.cpp
   camera/quaternion_slerp.cpp
   camera/camera_system.cpp

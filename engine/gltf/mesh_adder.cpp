@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <span>
 
 #include <glm/common.hpp>
@@ -123,55 +124,102 @@ std::string in_scene(const std::string& text, std::size_t scene, std::size_t nod
 
 }  // namespace
 
-AddedNode with_mesh_node(std::span<const std::uint8_t> bytes, const std::string& file, const AddedMesh& mesh) {
-  const bool binary = looks_like_glb(bytes);
+namespace {
+
+// A file's JSON, parsed and checked for what adding a mesh needs.
+struct OpenedFile {
+  bool binary = false;
   GlbParts parts;
-  if (binary) parts = split_glb(bytes, file);
-  const std::string text(binary ? unpadded_json(parts.json) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  std::string text;
   ordered root;
+  std::size_t scene = 0;
+};
+
+OpenedFile open_for_mesh(std::span<const std::uint8_t> bytes, const std::string& file, const AddedMesh& mesh) {
+  OpenedFile f;
+  f.binary = looks_like_glb(bytes);
+  if (f.binary) f.parts = split_glb(bytes, file);
+  f.text = std::string(f.binary ? unpadded_json(f.parts.json) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   try {
-    root = ordered::parse(text);
+    f.root = ordered::parse(f.text);
   } catch (const ordered::parse_error& e) {
     fail(file, "byte " + std::to_string(e.byte), "not valid JSON");
   } catch (const ordered::exception& e) {
     fail(file, "", std::string("unreadable JSON: ") + e.what());  // a number too large for a double, for one
   }
-  if (!root.is_object()) fail(file, "", "not a JSON object");
+  if (!f.root.is_object()) fail(file, "", "not a JSON object");
   check_mesh(mesh, file);
-  if (count_of(root, "scenes") == 0) fail(file, "/scenes", "there is no scene to add the building to");
-  const std::size_t scene = root.contains("scene") && root["scene"].is_number_unsigned() ? root["scene"].get<std::size_t>() : 0;
-  if (scene >= count_of(root, "scenes") || !root["scenes"][scene].is_object()) fail(file, "/scene", "names no scene of the file");
+  if (count_of(f.root, "scenes") == 0) fail(file, "/scenes", "there is no scene to add the building to");
+  f.scene = f.root.contains("scene") && f.root["scene"].is_number_unsigned() ? f.root["scene"].get<std::size_t>() : 0;
+  if (f.scene >= count_of(f.root, "scenes") || !f.root["scenes"][f.scene].is_object()) fail(file, "/scene", "names no scene of the file");
   for (const char* list : {"buffers", "bufferViews", "accessors", "materials", "meshes", "nodes"})
-    if (root.contains(list) && !root[list].is_array()) fail(file, std::string("/") + list, "not an array");
+    if (f.root.contains(list) && !f.root[list].is_array()) fail(file, std::string("/") + list, "not an array");
+  return f;
+}
 
-  const std::size_t node = count_of(root, "nodes");
-  const Added a = describe(mesh, count_of(root, "buffers"), count_of(root, "bufferViews"), count_of(root, "accessors"),
-                           count_of(root, "materials"), count_of(root, "meshes"));
-  std::string edited = appended(text, "buffers", {a.buffer.dump()});
+// The file's text with the mesh's buffer, views, accessors, material and mesh appended.
+std::string with_mesh_lists(const OpenedFile& f, const Added& a) {
+  std::string edited = appended(f.text, "buffers", {a.buffer.dump()});
   std::vector<std::string> views, accessors;
   for (const ordered& v : a.views) views.push_back(v.dump());
   for (const ordered& v : a.accessors) accessors.push_back(v.dump());
   edited = appended(edited, "bufferViews", views);
   edited = appended(edited, "accessors", accessors);
   edited = appended(edited, "materials", {a.material.dump()});
-  edited = appended(edited, "meshes", {a.mesh.dump()});
-  edited = appended(edited, "nodes", {a.node.dump()});
-  edited = in_scene(edited, scene, node, file);
-  // What is written must read again as the file with one more node in its scene (a name written
-  // with escapes is not found as written, and such a file is refused rather than written wrong).
-  ordered after;
+  return appended(edited, "meshes", {a.mesh.dump()});
+}
+
+ordered parsed_or_null(const std::string& text) {
   try {
-    after = ordered::parse(edited);
+    return ordered::parse(text);
   } catch (const ordered::exception&) {
+    return nullptr;
   }
-  const bool whole = after.is_object() && count_of(after, "nodes") == node + 1 && count_of(after, "meshes") == count_of(root, "meshes") + 1 &&
-                     after["scenes"][scene].contains("nodes") && after["scenes"][scene]["nodes"].is_array() &&
-                     !after["scenes"][scene]["nodes"].empty() && after["scenes"][scene]["nodes"].back() == node;
-  if (!whole) fail(file, "", "its JSON, as written, cannot take the building (names written with escapes?)");
-  AddedNode out{static_cast<std::uint32_t>(node), {}, external_files(root, file)};
-  if (binary) out.bytes = join_glb(edited, parts.after_json);
+}
+
+AddedNode finished(const OpenedFile& f, const std::string& edited, std::size_t node, const std::string& file) {
+  AddedNode out{static_cast<std::uint32_t>(node), {}, external_files(f.root, file)};
+  if (f.binary) out.bytes = join_glb(edited, f.parts.after_json);
   else out.bytes.assign(edited.begin(), edited.end());
   return out;
+}
+
+Added described(const OpenedFile& f, const AddedMesh& mesh) {
+  return describe(mesh, count_of(f.root, "buffers"), count_of(f.root, "bufferViews"), count_of(f.root, "accessors"),
+                  count_of(f.root, "materials"), count_of(f.root, "meshes"));
+}
+
+}  // namespace
+
+AddedNode with_mesh_node(std::span<const std::uint8_t> bytes, const std::string& file, const AddedMesh& mesh) {
+  const OpenedFile f = open_for_mesh(bytes, file, mesh);
+  const std::size_t node = count_of(f.root, "nodes");
+  const Added a = described(f, mesh);
+  std::string edited = appended(with_mesh_lists(f, a), "nodes", {a.node.dump()});
+  edited = in_scene(edited, f.scene, node, file);
+  // What is written must read again as the file with one more node in its scene (a name written
+  // with escapes is not found as written, and such a file is refused rather than written wrong).
+  const ordered after = parsed_or_null(edited);
+  const bool whole = after.is_object() && count_of(after, "nodes") == node + 1 && count_of(after, "meshes") == count_of(f.root, "meshes") + 1 &&
+                     after["scenes"][f.scene].contains("nodes") && after["scenes"][f.scene]["nodes"].is_array() &&
+                     !after["scenes"][f.scene]["nodes"].empty() && after["scenes"][f.scene]["nodes"].back() == node;
+  if (!whole) fail(file, "", "its JSON, as written, cannot take the building (names written with escapes?)");
+  return finished(f, edited, node, file);
+}
+
+AddedNode with_mesh_replaced(std::span<const std::uint8_t> bytes, const std::string& file, std::uint32_t node, const AddedMesh& mesh) {
+  const OpenedFile f = open_for_mesh(bytes, file, mesh);
+  const std::string pointer = "/nodes/" + std::to_string(node);
+  if (node >= count_of(f.root, "nodes") || !f.root["nodes"][node].is_object()) fail(file, pointer, "no such node to give the new shape");
+  const std::size_t mesh_index = count_of(f.root, "meshes");
+  const std::string lists = with_mesh_lists(f, described(f, mesh));
+  const std::optional<JsonSpan> nodes = find_member(lists, document_span(lists), "nodes");
+  const std::string edited = with_member(lists, array_elements(lists, *nodes)[node], "mesh", std::to_string(mesh_index));
+  const ordered after = parsed_or_null(edited);
+  const bool whole = after.is_object() && count_of(after, "nodes") == count_of(f.root, "nodes") && count_of(after, "meshes") == mesh_index + 1 &&
+                     after["nodes"][node].value("mesh", ordered()) == mesh_index;
+  if (!whole) fail(file, pointer, "its JSON, as written, cannot take the new shape (names written with escapes?)");
+  return finished(f, edited, node, file);
 }
 
 std::uint32_t add_mesh_node(const fs::path& source, const fs::path& target, const AddedMesh& mesh) {

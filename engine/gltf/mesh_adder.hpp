@@ -43,4 +43,10 @@ struct AddedNode {
 // The same in memory: a file's bytes (`file` names it in messages) with `mesh` added.
 AddedNode with_mesh_node(std::span<const std::uint8_t> bytes, const std::string& file, const AddedMesh& mesh);
 
+// The same file with node `node` drawn by `mesh` instead (a building shaped again): the mesh and
+// its data appended as for a new node, and the node's `mesh` member changed to it. The node's
+// transform, extras and everything else stay; `mesh.name`, `translation` and `extras_json` are
+// not used. Refused (GltfError) for a node the file does not have.
+AddedNode with_mesh_replaced(std::span<const std::uint8_t> bytes, const std::string& file, std::uint32_t node, const AddedMesh& mesh);
+
 }  // namespace sks::gltf

@@ -118,17 +118,33 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
 
 namespace {
 
-// A designed building as saving adds it: its rest shape in its own space, placed by translation.
-DesignedBuilding designed_building(const Building& building, const SceneMesh& mesh, const DrawnBuilding& drawn) {
-  DesignedBuilding out;
-  gltf::AddedMesh& m = out.mesh;
-  m.name = building.name;
+DrawnShape drawn_shape(const DrawnBuilding& drawn) {
+  return {false, drawn.metres_per_pixel, drawn.height, drawn.footprint, drawn.origin_pixel};
+}
+
+// A designed building's rest shape in its own space (its node only moves it).
+gltf::AddedMesh added_mesh(const std::string& name, const SceneMesh& mesh) {
+  gltf::AddedMesh m;
+  m.name = name;
   m.positions = mesh.geometry().positions;
   m.normals = mesh.geometry().normals;
   m.indices = mesh.geometry().indices;
-  m.translation = {drawn.at.x, 0.0, drawn.at.y};
   m.base_color = mesh.geometry().first_material().base_color;
-  m.extras_json = drawn_building_extras({false, drawn.metres_per_pixel, drawn.height, drawn.footprint}, building.importance, building.deformation);
+  return m;
+}
+
+// A designed building as saving adds it: placed by translation, its extras made anew.
+DesignedBuilding designed_building(const Building& building, const SceneMesh& mesh, const DrawnBuilding& drawn) {
+  DesignedBuilding out{added_mesh(building.name, mesh), std::nullopt};
+  out.mesh.translation = {drawn.at.x, 0.0, drawn.at.y};
+  out.mesh.extras_json = drawn_building_extras(drawn_shape(drawn), building.importance, building.deformation);
+  return out;
+}
+
+// A file's building shaped again: its node's new mesh, its extras with the new footprint.
+DesignedBuilding reshaped_building(const SceneBuilding& loaded, const SceneMesh& mesh, const DrawnBuilding& drawn) {
+  DesignedBuilding out{added_mesh(loaded.building.name, mesh), loaded.building.node};
+  out.mesh.extras_json = with_drawn_shape(loaded.extras_json, drawn_shape(drawn));
   return out;
 }
 
@@ -151,6 +167,9 @@ PresentationScene presented_scene(const PresentationScene& loaded, const ecs::Wo
       if (b.building.node == now.node) {
         b.building.deformation = now.deformation;
         b.building.importance = now.importance;
+        const SceneMesh* mesh = world.find_read<SceneMesh>(e);
+        const DrawnBuilding* drawn = world.find_read<DrawnBuilding>(e);
+        if (mesh != nullptr && drawn != nullptr && mesh->shape_hash != b.mesh.shape_hash) out.designed.push_back(reshaped_building(b, *mesh, *drawn));
       }
   }
   return out;

@@ -50,7 +50,7 @@ int run_site_add(const SiteAddOptions& options) {
   mesh.base_color = building::raised_building_colour;
   std::optional<double> height;
   if (!options.profile) height = options.height;
-  mesh.extras_json = drawn_building_extras({options.profile, options.metres_per_pixel, height, shape.skeleton},
+  mesh.extras_json = drawn_building_extras({options.profile, options.metres_per_pixel, height, shape.skeleton, raised.centre_pixels},
                                            static_cast<std::uint8_t>(importance), {});
   const std::uint32_t node = gltf::add_mesh_node(options.site_path, options.out_path, mesh);
   // What was saved must open again: read back, it is the site with one more building.

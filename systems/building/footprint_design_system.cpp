@@ -1,6 +1,7 @@
 #include "systems/building/footprint_design_system.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -8,6 +9,7 @@
 
 #include "components/building.hpp"
 #include "components/contour.hpp"
+#include "components/deformed_mesh.hpp"
 #include "components/drawn_building.hpp"
 #include "components/ground_design.hpp"
 #include "components/posturing_gesture.hpp"
@@ -15,58 +17,19 @@
 #include "components/presentation_mode.hpp"
 #include "components/scene_mesh.hpp"
 #include "components/selected.hpp"
+#include "components/shown_deformation.hpp"
 #include "components/skeleton.hpp"
 #include "components/skeleton_history.hpp"
 #include "components/structuring_gesture.hpp"
 #include "components/tool.hpp"
 #include "engine/input/input_frame.hpp"
 #include "engine/input/pen_phase.hpp"
+#include "systems/building/footprint_oval.hpp"
 #include "systems/building/raised_mesh.hpp"
-#include "systems/contour/skeleton_field.hpp"
 
 namespace sks::systems {
 
 namespace {
-
-// The studio's oval (systems/studio/initial_shape.hpp): one segment along x, both nodes of one radius.
-Skeleton oval(glm::dvec2 at, double half_segment, double radius) {
-  Skeleton s;
-  const auto w = static_cast<float>(radius);
-  s.nodes = {{glm::vec2(at - glm::dvec2(half_segment, 0.0)), w}, {glm::vec2(at + glm::dvec2(half_segment, 0.0)), w}};
-  s.edges = {{0, 1, 0}};
-  s.revision = 1;
-  return s;
-}
-
-// Bisection for the x in [low, high] where a rising `f` reaches `target`.
-template <class F>
-double solve_rising(F&& f, double target, double low, double high) {
-  for (int i = 0; i < 40; ++i) {
-    const double middle = 0.5 * (low + high);
-    (f(middle) < target ? low : high) = middle;
-  }
-  return 0.5 * (low + high);
-}
-
-// How far from the oval's middle its contour (F = 1) lies along a unit direction.
-double reach(const Skeleton& s, glm::dvec2 middle, glm::dvec2 direction, double limit) {
-  const contour::SkeletonField field(s);
-  return solve_rising([&](double t) { return -field.value(middle + direction * t); }, -1.0, 0.0, limit);
-}
-
-// The oval around `at` whose contour spans `length` along x and `width` along z (pixels): the
-// field's iso-line lies inside the nodes' radius, by how much depends on the kernel, so the radius
-// and the segment are solved for on the field itself.
-Skeleton oval_spanning(glm::dvec2 at, double length, double width) {
-  const double half_length = 0.5 * length, half_width = 0.5 * width;
-  const auto segment_for = [&](double radius) {
-    return solve_rising([&](double half) { return reach(oval(at, half, radius), at, {1.0, 0.0}, 4.0 * length); }, half_length,
-                        0.5, half_length);
-  };
-  const double radius = solve_rising([&](double r) { return reach(oval(at, segment_for(r), r), at, {0.0, 1.0}, 4.0 * width); },
-                                     half_width, 0.25 * half_width, 4.0 * half_width);
-  return oval(at, segment_for(radius), radius);
-}
 
 // What a typical building of the site is: its mean height and importance (rounded).
 struct Typical {
@@ -107,28 +70,53 @@ void say(ecs::World& world, std::string text) {
   mode.feedback_tick = static_cast<std::uint32_t>(world.tick());
 }
 
-void raise(ecs::World& world, const GroundDesign& design) {
-  const Contour* contour = world.read_singleton<Contour>();
-  const Skeleton* skeleton = world.read_singleton<Skeleton>();
-  if (contour == nullptr || skeleton == nullptr) return;
-  const Typical typical = typical_building(world);
-  building::RaisedMesh raised;
+// The design's footprint raised, centred on its centroid; nothing, and the reason said, when it cannot be.
+std::optional<building::RaisedMesh> raised_footprint(ecs::World& world, const GroundDesign& design, double height) {
   try {
-    raised = building::raise_footprint(*contour, design.metres_per_pixel, typical.height);
+    return building::raise_footprint(*world.read_singleton<Contour>(), design.metres_per_pixel, height);
   } catch (const std::invalid_argument& e) {
     say(world, std::string("the footprint cannot be raised: ") + e.what());
+    return std::nullopt;
+  }
+}
+
+void raise_new(ecs::World& world, const GroundDesign& design) {
+  const Typical typical = typical_building(world);
+  std::optional<building::RaisedMesh> raised = raised_footprint(world, design, typical.height);
+  if (!raised) {
     world.singleton<PresentationMode>().state = PresentationState::viewing;  // nothing to select
     return;
   }
-  const glm::dvec2 at = ground_at(design, raised.centre_pixels);
+  const glm::dvec2 at = ground_at(design, raised->centre_pixels);
   const glm::mat4 placed = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(at.x), 0.0f, static_cast<float>(at.y)));
-  DrawnBuilding drawn{*skeleton, design.metres_per_pixel, typical.height, at};
+  DrawnBuilding drawn{*world.read_singleton<Skeleton>(), design.metres_per_pixel, typical.height, at, raised->centre_pixels};
   Building building{unsaved_node, "designed " + std::to_string(typical.designed + 1), typical.importance, {}};
   const ecs::Entity e = world.create();
-  world.emplace<SceneMesh>(e, place_shape(shape_of(std::move(raised)), placed));
+  world.emplace<SceneMesh>(e, place_shape(shape_of(std::move(*raised)), placed));
   world.emplace<Building>(e, std::move(building));
   world.emplace<DrawnBuilding>(e, std::move(drawn));
   world.emplace<Selected>(e, Selected{static_cast<std::uint32_t>(world.tick())});
+}
+
+// A designed building's new rest shape. Its mesh's origin stays where it stands (a file's node
+// keeps its transform): the new footprint's offset from it goes into the shape. It is shown anew,
+// its deformation applied on top without easing from the old shape.
+void raise_again(ecs::World& world, const GroundDesign& design) {
+  const ecs::Entity e = design.reshaping;
+  const DrawnBuilding* drawn = world.find_read<DrawnBuilding>(e);
+  if (drawn == nullptr || !world.has<SceneMesh>(e)) return;
+  std::optional<building::RaisedMesh> raised = raised_footprint(world, design, drawn->height);
+  if (!raised) return;
+  const glm::dvec2 centre = ground_at(design, raised->centre_pixels);
+  const glm::vec3 offset(static_cast<float>(centre.x - drawn->at.x), 0.0f, static_cast<float>(centre.y - drawn->at.y));
+  for (glm::vec3& p : raised->positions) p += offset;
+  const glm::mat4 placed = world.read<SceneMesh>(e).transform;
+  world.get<SceneMesh>(e) = place_shape(shape_of(std::move(*raised)), placed);
+  DrawnBuilding& now = world.get<DrawnBuilding>(e);
+  now.footprint = *world.read_singleton<Skeleton>();
+  now.origin_pixel = canvas_centre;
+  world.remove<ShownDeformation>(e);
+  world.remove<DeformedMesh>(e);
 }
 
 // A singleton lives on an entity of its own: dropping it drops the entity.
@@ -139,7 +127,10 @@ void drop(ecs::World& world) {
 }
 
 void end_design(ecs::World& world, const GroundDesign& design) {
-  if (design.end == DesignEnd::raise) raise(world, design);
+  if (design.end == DesignEnd::raise && world.read_singleton<Contour>() != nullptr && world.read_singleton<Skeleton>() != nullptr) {
+    if (design.reshaping.is_null()) raise_new(world, design);
+    else raise_again(world, design);
+  }
   drop<Skeleton>(world);
   drop<Contour>(world);
   drop<SkeletonHistory>(world);
@@ -150,15 +141,24 @@ void end_design(ecs::World& world, const GroundDesign& design) {
   drop<GroundDesign>(world);
 }
 
-// The first touch on the ground, once the camera has arrived at the top view.
+// The footprint to shape, once the camera has arrived at the top view: a designed building's
+// again, its origin at the canvas' centre; or the studio's oval where the pen first touches.
 void place_footprint(ecs::World& world, const GroundDesign& design) {
   const PresentationCamera* camera = world.read_singleton<PresentationCamera>();
   const input::InputFrame* frame = world.read_singleton<input::InputFrame>();
   if (frame == nullptr || (camera != nullptr && camera->moving())) return;
+  if (const DrawnBuilding* drawn = design.reshaping.is_null() ? nullptr : world.find_read<DrawnBuilding>(design.reshaping)) {
+    Skeleton again = drawn->footprint;
+    const glm::vec2 shift(canvas_centre - drawn->origin_pixel);
+    for (SkeletonNode& n : again.nodes) n.position += shift;
+    again.revision = 1;
+    world.singleton<Skeleton>() = std::move(again);
+    return;
+  }
   for (const input::InputEvent& e : frame->events)
     if (input::tip_phase(e) == input::PenPhase::press) {
-      world.singleton<Skeleton>() = oval_spanning(glm::dvec2(input::pen_position(e)), new_footprint_length / design.metres_per_pixel,
-                                                  new_footprint_width / design.metres_per_pixel);
+      world.singleton<Skeleton>() = building::oval_spanning(glm::dvec2(input::pen_position(e)), new_footprint_length / design.metres_per_pixel,
+                                                            new_footprint_width / design.metres_per_pixel);
       say(world, "design: inside grows, the outline bends, outside carves; B raises it");
       return;
     }

@@ -190,6 +190,12 @@ double footprint_area(const Contour& footprint) {
   return area;
 }
 
+glm::dvec2 footprint_centroid(const Contour& footprint) {
+  const std::vector<Part> parts = parts_of(footprint);
+  if (parts.empty()) throw std::invalid_argument("the shape has no outline of three points or more");
+  return centroid(parts);
+}
+
 RaisedMesh raise_footprint(const Contour& footprint, double metres_per_pixel, double height_metres) {
   const std::vector<Part> parts = parts_of(footprint);
   check(parts, metres_per_pixel, height_metres, "the height");

@@ -40,6 +40,10 @@ RaisedMesh raise_footprint(const Contour& footprint, double metres_per_pixel, do
 // middle (its height is the loop's): `segments` around. Same refusals.
 RaisedMesh revolve_profile(const Contour& profile, double metres_per_pixel, int segments = 48);
 
+// The canvas point a raised footprint's mesh is centred on (RaisedMesh::centre_pixels): the
+// centroid of its area, holes counting against it. Same refusal as raise_footprint.
+glm::dvec2 footprint_centroid(const Contour& footprint);
+
 // The area the footprint covers, square pixels: outer loops less their holes.
 double footprint_area(const Contour& footprint);
 

@@ -4,6 +4,7 @@
 
 #include "components/camera_move_request.hpp"
 #include "components/contour.hpp"
+#include "components/drawn_building.hpp"
 #include "components/ground_design.hpp"
 #include "engine/core/portable_math.hpp"
 #include "systems/dispatch/presentation_state.hpp"
@@ -57,6 +58,14 @@ void enter_design(ecs::World& world, PresentationMode& mode) {
   design.centre = ground_under_view(*camera);
   design.metres_per_pixel = design_metres_per_pixel;
   design.return_viewpoint = camera->viewpoint;
+  const std::optional<ecs::Entity> selected = selected_building(world);
+  const DrawnBuilding* drawn = selected ? world.find_read<DrawnBuilding>(*selected) : nullptr;
+  if (drawn != nullptr) {
+    // Its footprint again, at the scale it was drawn at, centred where its mesh stands.
+    design.centre = drawn->at;
+    design.metres_per_pixel = drawn->metres_per_pixel;
+    design.reshaping = *selected;
+  }
   CameraMoveRequest move;
   move.to_pose = true;
   move.pose = top_view(design.centre, design.metres_per_pixel, camera->yfov);
@@ -64,14 +73,23 @@ void enter_design(ecs::World& world, PresentationMode& mode) {
   request_camera_move(world, move);
   select(world, std::nullopt, 0);
   mode.state = PresentationState::design;
-  give_feedback(world, mode, "design: touch the ground to start a footprint; B raises it, Esc leaves");
+  give_feedback(world, mode, drawn != nullptr ? "design: reshaping " + building_name(world, design.reshaping) + "; B raises it again, Esc leaves"
+                                              : "design: touch the ground to start a footprint; B raises it, Esc leaves");
 }
 
 void leave_design(ecs::World& world, PresentationMode& mode, bool raise) {
   GroundDesign& design = world.singleton<GroundDesign>();
   const bool raised = raise && has_footprint(world);
+  const ecs::Entity reshaped = design.reshaping;
   design.end = raised ? DesignEnd::raise : DesignEnd::cancel;
   request_camera_move(world, design.return_viewpoint);
+  if (!reshaped.is_null()) {
+    // The building it reshaped is selected again, whether raised anew or left as it was.
+    select(world, reshaped, static_cast<std::uint32_t>(world.tick()));
+    mode.state = PresentationState::sketch;
+    give_feedback(world, mode, (raised ? "raised " : "left as it was: ") + building_name(world, reshaped));
+    return;
+  }
   mode.state = raised ? PresentationState::sketch : PresentationState::viewing;
   give_feedback(world, mode, raised ? "raised the footprint into a building" : raise ? "design left: no footprint was drawn" : "design left");
 }

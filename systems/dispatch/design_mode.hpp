@@ -19,7 +19,8 @@ inline constexpr double design_metres_per_pixel = 0.125;
 // The top view that shows the ground around `centre` (world x, z) at `metres_per_pixel`, north up.
 CameraPose top_view(glm::dvec2 centre, double metres_per_pixel, float yfov);
 
-// From viewing, sketch or inflation: to the design's top view, nothing selected.
+// From viewing, sketch or inflation: to the design's top view, nothing selected; with a designed
+// building selected, to its footprint's, to shape it again.
 void enter_design(ecs::World& world, PresentationMode& mode);
 // Raises the footprint (if one was drawn) or drops it, and goes back.
 void leave_design(ecs::World& world, PresentationMode& mode, bool raise);

@@ -20,6 +20,7 @@ sketchstage_test(game_tests
     presentation/present_command_test.cpp
     presentation/site_command_test.cpp
     presentation/presentation_design_test.cpp
+    presentation/presentation_design_save_test.cpp
     save_reload_property_test.cpp
   LIBS sketchstage_game nlohmann_json::nlohmann_json)
 add_subdirectory(presentation/scene)

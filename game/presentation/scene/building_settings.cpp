@@ -62,6 +62,7 @@ BuildingSettings read_building_settings(const std::string& extras_json, const st
   if (importance != std::floor(importance)) r.fail(sp + "/importance", "must be a whole number 1 to 10");
   out.importance = static_cast<std::uint8_t>(importance);
   if (const ordered_json* d = r.optional_object(*s, sp, "deformation")) out.deformation = read_deformation(r, *d, sp + "/deformation");
+  if (const ordered_json* d = r.optional_object(*s, sp, "drawn")) out.drawn = read_drawn_shape(r, *d, sp + "/drawn");
   return out;
 }
 

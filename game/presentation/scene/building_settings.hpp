@@ -1,6 +1,6 @@
 #pragma once
 // The `extras.sketchstage` object of a glTF node (docs/scene-format.md): whether the node is a
-// building or scenery, its importance and its deformation. Read with every value range-checked
+// building or scenery, its importance, its deformation and the shape it was drawn as. Read with every value range-checked
 // (faults name the file and the JSON pointer); written back merged into what was there, so
 // members this version does not know survive a save.
 
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "components/building.hpp"
+#include "game/presentation/scene/drawn_extras.hpp"
 
 namespace sks::game {
 
@@ -19,6 +20,7 @@ struct BuildingSettings {
   std::optional<NodeRole> role;    // `role`, when given
   std::uint8_t importance = 5;
   BuildingDeformation deformation;
+  std::optional<DrawnShape> drawn;  // `drawn`: the shape it was made from (drawn_extras.hpp)
 };
 
 // `extras_json` is the node's `extras` as JSON text (empty: none); `node_pointer` is "/nodes/N".

@@ -136,6 +136,7 @@ PresentationScene make_presentation_scene(const gltf::Scene& scene, const std::s
         b.building.deformation = settings.deformation;
         b.mesh = shapes.placed(node);
         b.extras_json = node.extras_json;
+        b.drawn = settings.drawn;
         out.buildings.push_back(std::move(b));
       } else {
         out.scenery.push_back(SceneScenery{Scenery{node.index, node.name}, shapes.placed(node)});
@@ -159,30 +160,54 @@ PresentationScene load_presentation_scene(const std::filesystem::path& path) {
   return make_presentation_scene(gltf::load_gltf(path), path.string());
 }
 
+namespace {
+
+const DesignedBuilding* replacement_of(const PresentationScene& scene, std::uint32_t node) {
+  for (const DesignedBuilding& d : scene.designed)
+    if (d.replaces_node == node) return &d;
+  return nullptr;
+}
+
+// The file's bytes with the designed buildings in: new ones as nodes after the file's, shaped
+// again ones as their nodes' new meshes.
+std::vector<std::uint8_t> with_designed(const PresentationScene& scene, const std::filesystem::path& source) {
+  std::vector<std::uint8_t> bytes = gltf::read_scene_file(source);
+  std::size_t added = 0;
+  for (const DesignedBuilding& d : scene.designed) {
+    if (d.replaces_node) {
+      bytes = gltf::with_mesh_replaced(bytes, source.string(), *d.replaces_node, d.mesh).bytes;
+      continue;
+    }
+    gltf::AddedNode node = gltf::with_mesh_node(bytes, source.string(), d.mesh);
+    if (node.node != scene.file_node_count + added)
+      gltf::fail(source.string(), "/nodes",
+                 std::to_string(node.node - added) + " nodes, " + std::to_string(scene.file_node_count) +
+                     " when it was opened (saved over since?): its designed buildings would be added twice; save to another file");
+    bytes = std::move(node.bytes);
+    ++added;
+  }
+  return bytes;
+}
+
+}  // namespace
+
 void save_presentation_scene(const PresentationScene& scene, const std::filesystem::path& source,
                              const std::filesystem::path& target) {
   // Only what the presenter changed is written: an untouched building keeps its node as it was,
   // without a block of ours added to it.
   std::vector<gltf::ExtrasEdit> edits;
   for (const SceneBuilding& b : scene.buildings) {
-    const BuildingSettings loaded = read_building_settings(b.extras_json, node_pointer(b.building.node), source.string());
-    if (loaded.importance == b.building.importance && loaded.deformation == b.building.deformation) continue;
-    edits.push_back({b.building.node, "sketchstage", building_settings_json(b.extras_json, b.building.importance, b.building.deformation)});
+    const Building& now = b.building;
+    if (const DesignedBuilding* reshaped = replacement_of(scene, now.node)) {
+      edits.push_back({now.node, "sketchstage", building_settings_json(reshaped->mesh.extras_json, now.importance, now.deformation)});
+      continue;
+    }
+    const BuildingSettings loaded = read_building_settings(b.extras_json, node_pointer(now.node), source.string());
+    if (loaded.importance == now.importance && loaded.deformation == now.deformation) continue;
+    edits.push_back({now.node, "sketchstage", building_settings_json(b.extras_json, now.importance, now.deformation)});
   }
-  if (scene.designed.empty()) {
-    gltf::write_extras(source, target, edits);
-    return;
-  }
-  std::vector<std::uint8_t> bytes = gltf::read_scene_file(source);
-  for (std::size_t i = 0; i < scene.designed.size(); ++i) {
-    gltf::AddedNode added = gltf::with_mesh_node(bytes, source.string(), scene.designed[i].mesh);
-    if (added.node != scene.file_node_count + i)
-      gltf::fail(source.string(), "/nodes",
-                 std::to_string(added.node - i) + " nodes, " + std::to_string(scene.file_node_count) +
-                     " when it was opened (saved over since?): its designed buildings would be added twice; save to another file");
-    bytes = std::move(added.bytes);
-  }
-  gltf::write_extras(source, bytes, target, edits);
+  if (scene.designed.empty()) gltf::write_extras(source, target, edits);
+  else gltf::write_extras(source, with_designed(scene, source), target, edits);
 }
 
 namespace {

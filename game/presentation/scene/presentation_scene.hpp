@@ -20,6 +20,7 @@
 #include "components/viewpoint.hpp"
 #include "engine/gltf/gltf_scene.hpp"
 #include "engine/gltf/mesh_adder.hpp"
+#include "game/presentation/scene/drawn_extras.hpp"
 #include "game/presentation/scene/site_settings.hpp"
 
 namespace sks::game {
@@ -28,6 +29,7 @@ struct SceneBuilding {
   Building building;
   SceneMesh mesh;
   std::string extras_json;  // the node's extras as loaded, so that saving keeps foreign members
+  std::optional<DrawnShape> drawn;  // what it was drawn as (`site add`, design mode), if it says
 };
 
 struct SceneScenery {
@@ -36,9 +38,12 @@ struct SceneScenery {
 };
 
 // A building the presenter designed on the ground (issue 20), which no file holds yet: saving
-// adds it as a mesh node, its extras from drawn_extras.hpp.
+// adds it as a mesh node, its extras from drawn_extras.hpp. Or a building of the file whose
+// footprint was shaped again: saving gives its node the new mesh, and `mesh.extras_json` the
+// node's extras with the new `drawn`.
 struct DesignedBuilding {
   gltf::AddedMesh mesh;
+  std::optional<std::uint32_t> replaces_node;
 };
 
 struct PresentationScene {

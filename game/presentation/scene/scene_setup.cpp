@@ -1,15 +1,34 @@
 #include "game/presentation/scene/scene_setup.hpp"
 
+#include <glm/mat3x3.hpp>
+
+#include "components/drawn_building.hpp"
 #include "components/site_clock.hpp"
 #include "systems/sun/sun_clock_system.hpp"
 
 namespace sks::game {
+
+namespace {
+
+bool only_moves(const glm::mat4& m) { return glm::mat3(m) == glm::mat3(1.0f); }
+
+// A footprint drawn in the studio or designed on the ground can be shaped again in design mode
+// where its node only moves it: its drawing's pixels are the ground's at its scale.
+void add_drawn_footprint(ecs::World& world, ecs::Entity e, const SceneBuilding& b) {
+  if (!b.drawn || b.drawn->profile || !b.drawn->height || !only_moves(b.mesh.transform)) return;
+  const glm::vec4 origin = b.mesh.transform[3];
+  world.emplace<DrawnBuilding>(e, DrawnBuilding{b.drawn->skeleton, b.drawn->metres_per_pixel, *b.drawn->height,
+                                                glm::dvec2(origin.x, origin.z), b.drawn->origin_pixel});
+}
+
+}  // namespace
 
 void add_scene_to_world(ecs::World& world, const PresentationScene& scene) {
   for (const SceneBuilding& b : scene.buildings) {
     const ecs::Entity e = world.create();
     world.emplace<Building>(e, b.building);
     world.emplace<SceneMesh>(e, b.mesh);
+    add_drawn_footprint(world, e, b);
   }
   for (const SceneScenery& s : scene.scenery) {
     const ecs::Entity e = world.create();

@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <string>
 
@@ -20,41 +18,30 @@
 #include "components/selected.hpp"
 #include "components/skeleton.hpp"
 #include "components/shown_deformation.hpp"
-#include "engine/core/atomic_file.hpp"
-#include "engine/gltf/gltf_error.hpp"
 #include "engine/journal/journal_reader.hpp"
 #include "engine/sim/verify.hpp"
-#include "game/session_input.hpp"
 #include "game/presentation/presentation_session.hpp"
+#include "game/session_input.hpp"
 #include "systems/building/footprint_design_system.hpp"
 #include "systems/building/raised_mesh.hpp"
 #include "systems/camera/camera_system.hpp"
-#include "systems/dispatch/design_mode.hpp"
 #include "systems/presentation/screen_projection.hpp"
 #include "systems/render/presentation_hud.hpp"
-#include "systems/studio/contour_document.hpp"
 #include "tests/engine/journal/journal_test_support.hpp"
-#include "tests/game/presentation_test_support.hpp"
+#include "tests/game/presentation/design_test_support.hpp"
 
 namespace sks::game {
 namespace {
 
+using test::buildings_in;
+using test::demo;
+using test::design_a_footprint;
+using test::enter_design;
+using test::pen_stroke;
 using test::play;
+using test::roof_area;
 using test::Script;
-
-Simulation demo() { return test::demo_presentation(); }
-
-PresentationState state_of(const Simulation& s) { return s.world().read_singleton<PresentationMode>()->state; }
-
-std::size_t buildings_in(const Simulation& s) { return s.world().find_pool<Building>()->size(); }
-
-// Into design mode, and waits for the camera to arrive at the top view.
-void enter_design(Simulation& s) {
-  Script script(s);
-  script.key("B");
-  script.wait(static_cast<int>(systems::camera_move_ticks) + 5);
-  play(s, script.done());
-}
+using test::state_of;
 
 TEST(PresentationDesign, BGoesToATopViewOfTheGroundUnderTheViewsCentre) {
   Simulation s = demo();
@@ -76,17 +63,6 @@ TEST(PresentationDesign, BGoesToATopViewOfTheGroundUnderTheViewsCentre) {
     EXPECT_NEAR(hit.z, said.y, 0.01);
   }
   EXPECT_EQ(s.world().read_singleton<Skeleton>(), nullptr) << "no footprint before the pen touches the ground";
-}
-
-// A pen stroke with pressure, one sample a tick, as a tablet sends it.
-void pen_stroke(Script& script, glm::dvec2 from, glm::dvec2 to, int samples = 20) {
-  for (int i = 0; i <= samples; ++i) {
-    const glm::dvec2 p = from + (to - from) * (static_cast<double>(i) / samples);
-    script.text += "at " + std::to_string(script.tick++) + " pen " + (i == 0 ? "down " : "move ") + std::to_string(p.x) + " " +
-                   std::to_string(p.y) + " pressure 0.8\n";
-  }
-  script.text += "at " + std::to_string(script.tick++) + " pen up " + std::to_string(to.x) + " " + std::to_string(to.y) + "\n";
-  script.tick += 3;
 }
 
 TEST(PresentationDesign, ATouchPlacesTheStudiosOvalSizedInMetresAndAStrokeFromInsideGrowsIt) {
@@ -118,15 +94,6 @@ TEST(PresentationDesign, ATouchPlacesTheStudiosOvalSizedInMetresAndAStrokeFromIn
   EXPECT_GT(s.world().read_singleton<Skeleton>()->nodes.size(), 2u) << render::presentation_hud_line(s.world());
 }
 
-// In design mode, an oval placed at the canvas' centre grown by a branch to the north.
-void design_a_footprint(Simulation& s) {
-  enter_design(s);
-  Script shape(s);
-  shape.tap({640, 360});
-  pen_stroke(shape, {650, 360}, {650, 180});
-  play(s, shape.done());
-}
-
 TEST(PresentationDesign, BAgainRaisesItIntoASelectedBuildingWhoseFloorIsTheFootprint) {
   Simulation s = demo();
   const std::size_t before = buildings_in(s);
@@ -147,14 +114,7 @@ TEST(PresentationDesign, BAgainRaisesItIntoASelectedBuildingWhoseFloorIsTheFootp
   EXPECT_EQ(building.name, "designed 1");
   // The floor: the roof's triangles (normals up) cover the footprint's area in square metres.
   const SceneMesh& mesh = s.world().read<SceneMesh>(raised);
-  double roof = 0.0;
-  const std::vector<glm::vec3> at = world_positions(mesh);
-  const MeshShape& shape = mesh.geometry();
-  for (std::size_t t = 0; t + 2 < shape.indices.size(); t += 3) {
-    const glm::dvec3 p(at[shape.indices[t]]), q(at[shape.indices[t + 1]]), r(at[shape.indices[t + 2]]);
-    const glm::dvec3 n = glm::cross(q - p, r - p);
-    if (n.y > 0.0 && std::fabs(n.y) > 0.99 * glm::length(n)) roof += 0.5 * n.y;
-  }
+  const double roof = roof_area(mesh);
   const double footprint_m2 = building::footprint_area(footprint) * design.metres_per_pixel * design.metres_per_pixel;
   EXPECT_NEAR(roof, footprint_m2, 0.01 * footprint_m2);
   // It stands where it was drawn: its box's middle under the footprint's on the design's ground.
@@ -264,75 +224,6 @@ TEST(PresentationDesign, AWholeDesignSessionVerifiesBitForBit) {
   const VerifyReport report = verify_journal(*input.journal, replay);
   EXPECT_FALSE(report.divergence.has_value()) << describe(*report.divergence);
   EXPECT_EQ(report.ticks_verified, input.journal->tick_count());
-}
-
-// Designed, raised and bent: the building the presenter made, as the World holds it.
-ecs::Entity design_raise_and_bend(Simulation& s) {
-  design_a_footprint(s);
-  Script raise(s);
-  raise.key("B");
-  raise.wait(static_cast<int>(systems::camera_move_ticks) + 5);
-  play(s, raise.done());
-  const ecs::Entity raised = s.world().find_pool<DrawnBuilding>()->entities().front();
-  s.world().get<Building>(raised).deformation.bend_angle_deg = 25.0;  // as a sideways stroke leaves it
-  return raised;
-}
-
-const SceneBuilding* named(const PresentationScene& scene, const std::string& name) {
-  for (const SceneBuilding& b : scene.buildings)
-    if (b.building.name == name) return &b;
-  return nullptr;
-}
-
-TEST(PresentationDesign, SavedTheBuildingOpensAgainWithItsFootprintAndDeformation) {
-  test::TempDir dir;
-  Simulation s = demo();
-  const ecs::Entity raised = design_raise_and_bend(s);
-  const PresentationScene loaded = load_presentation_scene(test::demo_site_path());
-  const PresentationScene presented = presented_scene(loaded, s.world());
-  ASSERT_EQ(presented.designed.size(), 1u);
-  save_presentation_scene(presented, test::demo_site_path(), dir / "designed.gltf");
-  const PresentationScene reopened = load_presentation_scene(dir / "designed.gltf");
-  EXPECT_EQ(reopened.buildings.size(), loaded.buildings.size() + 1);
-  const SceneBuilding* building = named(reopened, "designed 1");
-  ASSERT_NE(building, nullptr);
-  EXPECT_EQ(building->building.deformation.bend_angle_deg, 25.0);
-  EXPECT_EQ(building->building.importance, s.world().read<Building>(raised).importance);
-  const SceneMesh& now = s.world().read<SceneMesh>(raised);
-  EXPECT_NEAR(building->mesh.lo.x, now.lo.x, 1e-3f);
-  EXPECT_NEAR(building->mesh.hi.z, now.hi.z, 1e-3f);
-  EXPECT_NEAR(building->mesh.hi.y, now.hi.y, 1e-3f);
-  // Its extras hold the footprint it was raised from, the skeleton the studio's operators made.
-  const nlohmann::json drawn = nlohmann::json::parse(building->extras_json)["sketchstage"]["drawn"];
-  EXPECT_EQ(drawn["kind"], "footprint");
-  const contour::ContourDocument document = contour::parse_document(drawn["document"].dump(), "extras");
-  const Skeleton& designed = s.world().read<DrawnBuilding>(raised).footprint;
-  ASSERT_EQ(document.skeleton.nodes.size(), designed.nodes.size());
-  for (std::size_t i = 0; i < designed.nodes.size(); ++i) EXPECT_EQ(document.skeleton.nodes[i].position, designed.nodes[i].position);
-  // Saved again from the file it was opened from, it is added once, not twice.
-  save_presentation_scene(presented, test::demo_site_path(), dir / "again.gltf");
-  EXPECT_EQ(load_presentation_scene(dir / "again.gltf").buildings.size(), loaded.buildings.size() + 1);
-}
-
-TEST(PresentationDesign, SavingOverAFileThatHasChangedSinceItOpenedIsRefusedAndLeavesItWhole) {
-  test::TempDir dir;
-  std::filesystem::copy_file(test::demo_site_path(), dir / "site.gltf");
-  std::filesystem::copy_file(test::demo_site_path().parent_path() / "demo_site.bin", dir / "demo_site.bin");
-  Simulation s = demo();
-  design_raise_and_bend(s);
-  const PresentationScene loaded = load_presentation_scene(dir / "site.gltf");
-  const PresentationScene presented = presented_scene(loaded, s.world());
-  save_presentation_scene(presented, dir / "site.gltf", dir / "site.gltf");
-  const std::vector<std::uint8_t> once = read_whole_file(dir / "site.gltf");
-  try {
-    save_presentation_scene(presented, dir / "site.gltf", dir / "site.gltf");
-    ADD_FAILURE() << "saved the designed building a second time";
-  } catch (const gltf::GltfError& e) {
-    EXPECT_NE(std::string(e.what()).find("site.gltf: /nodes"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("another file"), std::string::npos) << e.what();
-  }
-  EXPECT_EQ(read_whole_file(dir / "site.gltf"), once);
-  EXPECT_EQ(load_presentation_scene(dir / "site.gltf").buildings.size(), loaded.buildings.size() + 1);
 }
 
 }  // namespace
