@@ -55,7 +55,9 @@ cp assets/tablets/devices.txt "$work/device_table/"
 # JSON (its buffer is refused).
 cat > "$work/scene/quad.gltf" <<SCENE
 {"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1,2],"extras":{"sketchstage":{"site":{"latitude":48.85,"longitude":2.35,"utc_offset_hours":2,"north_deg":10,"time":"2026-06-21T15:00"}}}}],
- "nodes":[{"name":"tower","mesh":0,"translation":[10,0,0],"extras":{"sketchstage":{"importance":7,"deformation":{"stretch":1.2,"bumps":[{"height":0.5,"extent":0.2,"amount":0.3}]}}}},
+ "nodes":[{"name":"tower","mesh":0,"translation":[10,0,0],"extras":{"sketchstage":{"importance":7,"deformation":{"stretch":1.2,"bumps":[{"height":0.5,"extent":0.2,"amount":0.3}]},
+   "drawn":{"kind":"footprint","metres_per_pixel":0.125,"height":30,"origin_pixel":[640,360],"document":{"format":"sketchstage-contour","version":1,
+   "skeleton":{"nodes":[{"x":600,"y":360,"w":60},{"x":680,"y":360,"w":60}],"edges":[{"a":0,"b":1,"rank":0}]},"contours":[]}}}}},
   {"name":"view","camera":0,"rotation":[0,0.38268343,0,0.92387953]},
   {"name":"sun","rotation":[-0.70710678,0,0,0.70710678],"extensions":{"KHR_lights_punctual":{"light":0}}}],
  "cameras":[{"type":"perspective","perspective":{"yfov":0.8,"znear":0.1}}],
