@@ -2,7 +2,8 @@
 // driven by real X pointer and key events from xdotool. A tap selects condominium_5 and an upward
 // drag stretches it, Right walks to the next viewpoint, Ctrl+S saves the presented scene, and the
 // journal verifies; --viewpoint starts the recorded presentation elsewhere; a presentation killed
-// mid-talk (SIGKILL) is recovered from its journal, headless and in the window, and goes on.
+// mid-talk (SIGKILL) is recovered from its journal, headless and in the window, and goes on; design
+// mode raises a building there that Ctrl+S saves.
 
 #include <chrono>
 #include <csignal>
@@ -177,6 +178,44 @@ TEST(PresentWindow, AKilledPresentationIsRecoveredFromItsJournalAndGoesOn) {
   EXPECT_GT(replay.next_tick(), ticks);
   EXPECT_EQ(replay.world().read_singleton<PresentationCamera>()->viewpoint, 1u) << "the key pressed after recovery";
   EXPECT_EQ(journal::load_journal(journal_path).tick_count(), ticks) << "the original journal is left as it was";
+}
+
+// Design mode in the window (issue 20): B, a touch on the ground, a drag from inside that grows a
+// wing, B raises it, Ctrl+S saves a site of 17 buildings; the journal verifies. At full speed and
+// with every frame 60 ms late (a slow, busy machine: every due tick still runs).
+void design_in_the_window(std::uint32_t frame_delay_ms) {
+  test::TempDir dir;
+  const std::string journal = (dir / "talk.ssrec").string();
+  const std::string saved = (dir / "designed.gltf").string();
+  ASSERT_TRUE(run("cp " + site + " " + std::string(SKETCHSTAGE_SOURCE_DIR) + "/assets/scenes/demo_site.bin " + dir.path().string()));
+  std::vector<std::string> args = {(dir / "demo_site.gltf").string(), "--record", journal, "--save", saved};
+  if (frame_delay_ms > 0) args.insert(args.end(), {"--frame-delay-ms", std::to_string(frame_delay_ms)});
+  const pid_t pid = start_present(dir.path().string(), args);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(window_shows());
+  ASSERT_TRUE(run("sleep 0.5 && xdotool key b && sleep 2.5"));  // the camera's move to the top view: 1.5 s
+  ASSERT_TRUE(run("xdotool mousemove --sync 640 360 && xdotool mousedown 1 && sleep 0.05 && xdotool mouseup 1 && sleep 0.3"));
+  ASSERT_TRUE(test::drag_vertically(650, 360, 190, 14, 0.03));
+  ASSERT_TRUE(run("sleep 0.5 && xdotool key b && sleep 2.5 && xdotool key ctrl+s && sleep 1"));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  ASSERT_EQ(wait_exit(pid), 0);
+  ASSERT_TRUE(std::filesystem::exists(saved)) << "Ctrl+S saved nothing";
+  const PresentationScene designed = load_presentation_scene(saved);
+  EXPECT_EQ(designed.buildings.size(), 17u);
+  bool found = false;
+  for (const SceneBuilding& b : designed.buildings) found = found || (b.building.name == "designed 1" && b.drawn.has_value());
+  EXPECT_TRUE(found) << "the designed building, with its footprint";
+  verified(journal);
+}
+
+TEST(PresentWindow, DesignModeRaisesABuildingThatCtrlSSaves) {
+  if (skip_without_display()) GTEST_SKIP() << "needs DISPLAY and xdotool: run through ctest, which starts Xvfb";
+  design_in_the_window(0);
+}
+
+TEST(PresentWindow, DesignModeHoldsUpWhenEveryFrameIsLate) {
+  if (skip_without_display()) GTEST_SKIP() << "needs DISPLAY and xdotool: run through ctest, which starts Xvfb";
+  design_in_the_window(60);
 }
 
 TEST(PresentWindow, AViewpointTheSceneLacksIsRefusedBeforeAnyWindowOrJournal) {
