@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "components/automatic_layout.hpp"
 #include "components/building.hpp"
 #include "components/contour.hpp"
 #include "components/drawn_building.hpp"
@@ -202,6 +203,16 @@ TEST(PresentationDesign, TheRaisedBuildingStretchesAndBendsLikeTheOthers) {
   EXPECT_GT(d.stretch, 1.1) << render::presentation_hud_line(s.world());
   EXPECT_GT(d.bend_angle_deg, 10.0) << render::presentation_hud_line(s.world());
   EXPECT_EQ(s.world().read<ShownDeformation>(raised).deformation, d);
+  // The automatic layout measures it and moves it like the others.
+  Script layout(s);
+  layout.key("L");
+  layout.wait(10);
+  play(s, layout.done());
+  const AutomaticLayout* running = s.world().read_singleton<AutomaticLayout>();
+  ASSERT_NE(running, nullptr);
+  bool measured = false;
+  for (const LayoutBody& body : running->bodies) measured = measured || body.entity == raised;
+  EXPECT_TRUE(measured) << "the raised building is one of the layout's bodies";
 }
 
 TEST(PresentationDesign, AWholeDesignSessionVerifiesBitForBit) {
