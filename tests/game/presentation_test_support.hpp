@@ -3,6 +3,8 @@
 // and keys written against what is on screen, and a scripted presentation recorded to a journal as
 // the live loop records it (each tick closed by its state hash).
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -14,8 +16,10 @@
 #include "engine/input/script.hpp"
 #include "engine/journal/journal_writer.hpp"
 #include "engine/sim/track_player.hpp"
+#include "engine/sim/verify.hpp"
 #include "game/presentation/presentation_session.hpp"
 #include "game/draw/drawing_session.hpp"
+#include "game/session_input.hpp"
 #include "systems/presentation/id_buffer.hpp"
 
 namespace sks::test {
@@ -109,6 +113,23 @@ inline void record_presentation(Simulation& simulation, const std::filesystem::p
     writer.end_tick(tick, simulation.world().state_hash());
   }
   writer.close();
+}
+
+// Replays the journal at `journal_path` from its own header and checks every tick's hash.
+inline void expect_verifies(const std::filesystem::path& journal_path) {
+  const game::SessionInput input = game::load_session_input(journal_path.string());
+  ASSERT_TRUE(input.journal.has_value());
+  Simulation replay = game::make_session_simulation(input);
+  const VerifyReport report = verify_journal(*input.journal, replay);
+  EXPECT_FALSE(report.divergence.has_value()) << describe(*report.divergence);
+  EXPECT_EQ(report.ticks_verified, input.journal->tick_count());
+}
+
+// The scene's building of that name, or null.
+inline const game::SceneBuilding* building_named(const game::PresentationScene& scene, const std::string& name) {
+  for (const game::SceneBuilding& b : scene.buildings)
+    if (b.building.name == name) return &b;
+  return nullptr;
 }
 
 }  // namespace sks::test

@@ -47,12 +47,6 @@ ecs::Entity design_raise_and_bend(Simulation& s) {
   return raised;
 }
 
-const SceneBuilding* named(const PresentationScene& scene, const std::string& name) {
-  for (const SceneBuilding& b : scene.buildings)
-    if (b.building.name == name) return &b;
-  return nullptr;
-}
-
 TEST(PresentationDesign, SavedTheBuildingOpensAgainWithItsFootprintAndDeformation) {
   test::TempDir dir;
   Simulation s = demo();
@@ -63,7 +57,7 @@ TEST(PresentationDesign, SavedTheBuildingOpensAgainWithItsFootprintAndDeformatio
   save_presentation_scene(presented, test::demo_site_path(), dir / "designed.gltf");
   const PresentationScene reopened = load_presentation_scene(dir / "designed.gltf");
   EXPECT_EQ(reopened.buildings.size(), loaded.buildings.size() + 1);
-  const SceneBuilding* building = named(reopened, "designed 1");
+  const SceneBuilding* building = test::building_named(reopened, "designed 1");
   ASSERT_NE(building, nullptr);
   EXPECT_EQ(building->building.deformation.bend_angle_deg, 25.0);
   EXPECT_EQ(building->building.importance, s.world().read<Building>(raised).importance);
@@ -168,7 +162,7 @@ TEST(PresentationDesign, ASavedDesignedBuildingIsShapedAgainWhenTheSiteIsOpenedA
   const PresentationScene again = load_presentation_scene(dir / "again.gltf");
   EXPECT_EQ(again.buildings.size(), saved.buildings.size());
   EXPECT_EQ(again.file_node_count, saved.file_node_count);
-  const SceneBuilding* reshaped = named(again, "designed 1");
+  const SceneBuilding* reshaped = test::building_named(again, "designed 1");
   ASSERT_NE(reshaped, nullptr);
   EXPECT_NEAR(roof_area(reshaped->mesh), floor_after, 1e-3 * floor_after);
   EXPECT_EQ(reshaped->building.deformation.bend_angle_deg, 25.0);

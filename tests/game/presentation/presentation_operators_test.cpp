@@ -163,11 +163,7 @@ TEST(PresentationOperators, AWholePresentationVerifiesBitForBit) {
   script.key("right");
   script.wait(100);
   test::record_presentation(s, site, script.done(), journal_path);
-  const SessionInput input = load_session_input(journal_path.string());
-  Simulation replay = make_session_simulation(input);
-  const VerifyReport report = verify_journal(*input.journal, replay);
-  EXPECT_FALSE(report.divergence.has_value()) << describe(*report.divergence);
-  EXPECT_EQ(report.ticks_verified, input.journal->tick_count());
+  test::expect_verifies(journal_path);
 }
 
 }  // namespace

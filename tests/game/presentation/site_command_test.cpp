@@ -58,18 +58,12 @@ class SiteAdd : public ::testing::Test {
   Skeleton saved_;
 };
 
-const SceneBuilding* named(const PresentationScene& scene, const std::string& name) {
-  for (const SceneBuilding& b : scene.buildings)
-    if (b.building.name == name) return &b;
-  return nullptr;
-}
-
 TEST_F(SiteAdd, TheSiteHasOneMoreBuildingThatHoldsItsShape) {
   const std::size_t before = load_presentation_scene(dir_ / "demo_site.gltf").buildings.size();
   ASSERT_EQ(run_site_add(options("with_wing.gltf")), 0);
   const PresentationScene site = load_presentation_scene(dir_ / "with_wing.gltf");
   EXPECT_EQ(site.buildings.size(), before + 1);
-  const SceneBuilding* wing = named(site, "wing");
+  const SceneBuilding* wing = test::building_named(site, "wing");
   ASSERT_NE(wing, nullptr);
   EXPECT_NEAR(wing->mesh.lo.y, 0.0f, 1e-4f) << "it stands on the ground";
   EXPECT_NEAR(wing->mesh.hi.y, 30.0f, 1e-3f) << "at the default height";
