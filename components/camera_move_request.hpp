@@ -1,7 +1,7 @@
 #pragma once
-// A move of the presentation camera to another viewpoint or a pose, asked for by a system that is not the
-// camera (the presentation's gesture dispatch): it lives on the asker's entity until the camera
-// takes it, in the same tick (systems/camera/walkthrough.hpp), so no tick's state ever holds one.
+// A move of the presentation camera to another viewpoint or a pose, asked for by a system that is
+// not the camera (the presentation's gesture dispatch and keys): it lives on the asker's entity
+// until the camera takes it, in the same tick (systems/camera/walkthrough.hpp), so no tick's state ever holds one.
 
 #include <cstdint>
 #include <tuple>

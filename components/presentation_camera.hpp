@@ -1,7 +1,7 @@
 #pragma once
 // The presentation's camera, a singleton: where it is now, and the move to a viewpoint (or to a
-// design's top view) it may be making (position swung around the site's centre, orientation by slerp, eased in and
-// out).
+// design's top view) it may be making (position swung around the site's centre, orientation by
+// slerp, eased in and out).
 // Looks down its local -z with +y up, as glTF cameras do.
 
 #include <cstdint>

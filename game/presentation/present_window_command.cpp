@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/content_hash.hpp"
 #include "engine/core/hex.hpp"
 #include "engine/gltf/scene_files.hpp"
 #include "engine/input/input_gate.hpp"
@@ -41,10 +42,16 @@ std::filesystem::path save_target(const PresentOptions& options) {
   return target;
 }
 
-// What a save keeps of the presentation: each building's settings as they would be written.
+// What a save keeps of the presentation: each building's settings as they would be written, and
+// each designed building's extras and shape.
 std::string presented_state(const PresentationScene& scene) {
   std::string state;
   for (const SceneBuilding& b : scene.buildings) state += building_settings_json(b.extras_json, b.building.importance, b.building.deformation);
+  for (const DesignedBuilding& d : scene.designed) {
+    const std::vector<glm::vec3>& p = d.mesh.positions;
+    const std::span<const std::uint8_t> shape(reinterpret_cast<const std::uint8_t*>(p.data()), p.size() * sizeof(glm::vec3));
+    state += d.mesh.extras_json + hex64(content_hash(shape));
+  }
   return state;
 }
 

@@ -169,7 +169,9 @@ PresentationScene presented_scene(const PresentationScene& loaded, const ecs::Wo
         b.building.importance = now.importance;
         const SceneMesh* mesh = world.find_read<SceneMesh>(e);
         const DrawnBuilding* drawn = world.find_read<DrawnBuilding>(e);
-        if (mesh != nullptr && drawn != nullptr && mesh->shape_hash != b.mesh.shape_hash) out.designed.push_back(reshaped_building(b, *mesh, *drawn));
+        // Its footprint shaped again: a rest shape of its own, not the file's.
+        if (mesh != nullptr && drawn != nullptr && mesh->shape_hash != b.mesh.shape_hash)
+          out.designed.push_back(reshaped_building(b, *mesh, *drawn));
       }
   }
   return out;

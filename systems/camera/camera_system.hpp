@@ -2,7 +2,8 @@
 // The presentation camera (components/presentation_camera.hpp): it starts at the first viewpoint,
 // and a move to another viewpoint runs over camera_move_ticks, the position along a straight line
 // and the orientation by slerp, both eased in and out (smoothstep), ending exactly on the target
-// viewpoint's pose (or a pose asked for). A move asked for during a move starts from where the camera is.
+// viewpoint's pose (or a pose asked for). A move asked for during a move starts from where the
+// camera is.
 
 #include <cstdint>
 

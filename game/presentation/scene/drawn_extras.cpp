@@ -31,7 +31,8 @@ std::string drawn_building_extras(const DrawnShape& shape, std::uint8_t importan
   ours["drawn"] = drawn_block(shape);
   ordered_json extras;
   extras["sketchstage"] = std::move(ours);
-  if (deformation != BuildingDeformation{}) extras["sketchstage"] = ordered_json::parse(building_settings_json(extras.dump(), importance, deformation));
+  if (deformation != BuildingDeformation{})
+    extras["sketchstage"] = ordered_json::parse(building_settings_json(extras.dump(), importance, deformation));
   return extras.dump();
 }
 
