@@ -5,7 +5,9 @@
 // canvas is the ground at one scale: canvas x along world x, canvas y down along world +z (north,
 // -z, at the top), as systems/building/raised_mesh.hpp reads a footprint. A designed building
 // (components/drawn_building.hpp) selected when the design starts is shaped again: its footprint
-// comes back, and raising replaces its rest shape, its deformation applying on top.
+// comes back, and raising replaces its rest shape, its deformation applying on top. R makes the
+// shape a side profile instead, revolved into a round tower standing where its axis meets the
+// ground (systems/building/raised_mesh.hpp).
 
 #include <cstdint>
 #include <tuple>
@@ -32,10 +34,11 @@ struct GroundDesign {
   std::uint32_t return_viewpoint = 0;  // where the camera goes back to when the design ends
   DesignEnd end = DesignEnd::none;     // asked by the keys, done by the footprint system in the same tick
   ecs::Entity reshaping = ecs::null_entity;  // a designed building whose footprint is shaped again, or none
+  bool profile = false;  // the shape is a side profile (canvas y down is height down), revolved into a round tower
 
   static constexpr auto fields() {
     return std::make_tuple(&GroundDesign::centre, &GroundDesign::metres_per_pixel, &GroundDesign::return_viewpoint,
-                           &GroundDesign::end, &GroundDesign::reshaping);
+                           &GroundDesign::end, &GroundDesign::reshaping, &GroundDesign::profile);
   }
 };
 

@@ -29,7 +29,7 @@ inline std::vector<std::string> presentation_help() {
           "I: inflation mode: a stroke from inside across the outline inflates, from outside deflates",
           "> and < chevrons, or the Right and Left keys: next and previous viewpoint",
           "L: automatic layout   Ctrl+Z undo   Ctrl+Shift+Z redo   Ctrl+S save",
-          "B: design a building on the ground as in the studio; B again raises it, Escape drops it",
+          "B: design a building on the ground as in the studio (R: a round tower); B raises it, Escape drops it",
           "T / Shift+T: the sun an hour later / earlier (a site that says where it stands)",
           "V: the next drawing style: shaded, outlined, sketch",
           "H or F1: hide this help"};

@@ -119,7 +119,8 @@ Simulation make_presentation_simulation(std::uint64_t seed, const PresentationSc
 namespace {
 
 DrawnShape drawn_shape(const DrawnBuilding& drawn) {
-  return {false, drawn.metres_per_pixel, drawn.height, drawn.footprint, drawn.origin_pixel};
+  return {drawn.profile, drawn.metres_per_pixel, drawn.profile ? std::nullopt : std::optional<double>(drawn.height), drawn.footprint,
+          drawn.origin_pixel};
 }
 
 // A designed building's rest shape in its own space (its node only moves it).

@@ -70,12 +70,15 @@ void say(ecs::World& world, std::string text) {
   mode.feedback_tick = static_cast<std::uint32_t>(world.tick());
 }
 
-// The design's footprint raised, centred on its centroid; nothing, and the reason said, when it cannot be.
+// The design's footprint raised (centred on its centroid) or its profile revolved (on its axis'
+// foot); nothing, and the reason said, when it cannot be.
 std::optional<building::RaisedMesh> raised_footprint(ecs::World& world, const GroundDesign& design, double height) {
+  const Contour& shape = *world.read_singleton<Contour>();
   try {
-    return building::raise_footprint(*world.read_singleton<Contour>(), design.metres_per_pixel, height);
+    return design.profile ? building::revolve_profile(shape, design.metres_per_pixel)
+                          : building::raise_footprint(shape, design.metres_per_pixel, height);
   } catch (const std::invalid_argument& e) {
-    say(world, std::string("the footprint cannot be raised: ") + e.what());
+    say(world, std::string(design.profile ? "the profile cannot be revolved: " : "the footprint cannot be raised: ") + e.what());
     return std::nullopt;
   }
 }
@@ -89,7 +92,7 @@ void raise_new(ecs::World& world, const GroundDesign& design) {
   }
   const glm::dvec2 at = ground_at(design, raised->centre_pixels);
   const glm::mat4 placed = glm::translate(glm::mat4(1.0f), glm::vec3(static_cast<float>(at.x), 0.0f, static_cast<float>(at.y)));
-  DrawnBuilding drawn{*world.read_singleton<Skeleton>(), design.metres_per_pixel, typical.height, at, raised->centre_pixels};
+  DrawnBuilding drawn{*world.read_singleton<Skeleton>(), design.metres_per_pixel, typical.height, at, raised->centre_pixels, design.profile};
   Building building{unsaved_node, "designed " + std::to_string(typical.designed + 1), typical.importance, {}};
   const ecs::Entity e = world.create();
   world.emplace<SceneMesh>(e, place_shape(shape_of(std::move(*raised)), placed));

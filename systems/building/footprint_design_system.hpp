@@ -3,8 +3,9 @@
 // first touch on the ground places the studio's oval there, 24 m by 16 m; from then on the studio's
 // own systems shape it (structuring from inside, posturing from the contour, carving from outside,
 // their undo). When the keys end the design, this raises the contour into a building (walls and a
-// flat roof, systems/building/raised_mesh.hpp) at the site's typical height and importance, selects
-// it, and clears the studio's components; or only clears them when the design is dropped.
+// flat roof, systems/building/raised_mesh.hpp) at the site's typical height and importance (or
+// revolves it, a side profile, into a round tower), selects it, and clears the studio's
+// components; or only clears them when the design is dropped.
 
 #include "engine/ecs/world.hpp"
 

@@ -65,6 +65,7 @@ void enter_design(ecs::World& world, PresentationMode& mode) {
     design.centre = drawn->at;
     design.metres_per_pixel = drawn->metres_per_pixel;
     design.reshaping = *selected;
+    design.profile = drawn->profile;
   }
   CameraMoveRequest move;
   move.to_pose = true;
@@ -92,6 +93,13 @@ void leave_design(ecs::World& world, PresentationMode& mode, bool raise) {
   }
   mode.state = raised ? PresentationState::sketch : PresentationState::viewing;
   give_feedback(world, mode, raised ? "raised the footprint into a building" : raise ? "design left: no footprint was drawn" : "design left");
+}
+
+void toggle_profile(ecs::World& world, PresentationMode& mode) {
+  GroundDesign& design = world.singleton<GroundDesign>();
+  design.profile = !design.profile;
+  give_feedback(world, mode, design.profile ? "design: a side profile, revolved into a round tower (R: a footprint)"
+                                            : "design: a footprint, raised into walls (R: a side profile)");
 }
 
 }  // namespace sks::dispatch

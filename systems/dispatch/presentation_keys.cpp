@@ -59,6 +59,7 @@ bool designing(const ecs::World& world) {
 void apply_design_key(ecs::World& world, PresentationMode& mode, const input::InputEvent& e) {
   const bool ctrl = (e.mods & input::key_mod::ctrl) != 0;
   if (!ctrl && e.key == 'B') dispatch::leave_design(world, mode, true);
+  else if (!ctrl && e.key == 'R') dispatch::toggle_profile(world, mode);
   else if (input::edit_key(e) == input::EditKey::cancel) dispatch::leave_design(world, mode, false);
 }
 

@@ -65,10 +65,11 @@ DrawnShape read_drawn_shape(const ExtrasReader& r, const ordered_json& drawn, co
     r.fail(at + "/document", e.what());
   }
   out.skeleton = std::move(shape.skeleton);
-  // Written before origin_pixel was: a footprint's mesh stands on its centroid.
-  if (drawn.find("origin_pixel") == drawn.end() && !out.profile) {
+  // Written before origin_pixel was: a footprint's mesh stands on its centroid, a profile's on its axis' foot.
+  if (drawn.find("origin_pixel") == drawn.end()) {
     try {
-      out.origin_pixel = building::footprint_centroid(shape.contour);
+      out.origin_pixel = out.profile ? building::revolve_profile(shape.contour, out.metres_per_pixel).centre_pixels
+                                     : building::footprint_centroid(shape.contour);
     } catch (const std::invalid_argument& e) {
       r.fail(at + "/document", e.what());
     }

@@ -12,13 +12,13 @@ namespace {
 
 bool only_moves(const glm::mat4& m) { return glm::mat3(m) == glm::mat3(1.0f); }
 
-// A footprint drawn in the studio or designed on the ground can be shaped again in design mode
-// where its node only moves it: its drawing's pixels are the ground's at its scale.
-void add_drawn_footprint(ecs::World& world, ecs::Entity e, const SceneBuilding& b) {
-  if (!b.drawn || b.drawn->profile || !b.drawn->height || !only_moves(b.mesh.transform)) return;
+// A shape drawn in the studio or designed on the ground can be shaped again in design mode where
+// its node only moves it: a footprint's pixels are the ground's at its scale.
+void add_drawn_shape(ecs::World& world, ecs::Entity e, const SceneBuilding& b) {
+  if (!b.drawn || !only_moves(b.mesh.transform)) return;
   const glm::vec4 origin = b.mesh.transform[3];
-  world.emplace<DrawnBuilding>(e, DrawnBuilding{b.drawn->skeleton, b.drawn->metres_per_pixel, *b.drawn->height,
-                                                glm::dvec2(origin.x, origin.z), b.drawn->origin_pixel});
+  world.emplace<DrawnBuilding>(e, DrawnBuilding{b.drawn->skeleton, b.drawn->metres_per_pixel, b.drawn->height.value_or(0.0),
+                                                glm::dvec2(origin.x, origin.z), b.drawn->origin_pixel, b.drawn->profile});
 }
 
 }  // namespace
@@ -28,7 +28,7 @@ void add_scene_to_world(ecs::World& world, const PresentationScene& scene) {
     const ecs::Entity e = world.create();
     world.emplace<Building>(e, b.building);
     world.emplace<SceneMesh>(e, b.mesh);
-    add_drawn_footprint(world, e, b);
+    add_drawn_shape(world, e, b);
   }
   for (const SceneScenery& s : scene.scenery) {
     const ecs::Entity e = world.create();

@@ -16,6 +16,7 @@
 #include "engine/gltf/gltf_error.hpp"
 #include "game/commands/commands.hpp"
 #include "systems/building/raised_mesh.hpp"
+#include "systems/camera/camera_system.hpp"
 #include "systems/render/presentation_hud.hpp"
 #include "systems/studio/contour_document.hpp"
 #include "systems/studio/initial_shape.hpp"
@@ -168,6 +169,39 @@ TEST(PresentationDesign, ASavedDesignedBuildingIsShapedAgainWhenTheSiteIsOpenedA
   EXPECT_EQ(reshaped->building.deformation.bend_angle_deg, 25.0);
   ASSERT_TRUE(reshaped->drawn.has_value());
   EXPECT_EQ(reshaped->drawn->skeleton.nodes.size(), s.world().read<DrawnBuilding>(building).footprint.nodes.size());
+}
+
+TEST(PresentationDesign, ASavedRoundTowerOpensAsAProfileAndIsShapedAgainAsOne) {
+  test::TempDir dir;
+  Simulation first = demo();
+  enter_design(first);
+  Script shape(first);
+  shape.key("R");
+  shape.tap({640, 360});
+  pen_stroke(shape, {640, 350}, {640, 250});
+  shape.key("B");
+  shape.wait(static_cast<int>(systems::camera_move_ticks) + 5);
+  play(first, shape.done());
+  save_presentation_scene(presented_scene(load_presentation_scene(test::demo_site_path()), first.world()), test::demo_site_path(),
+                          dir / "tower.gltf");
+  const PresentationScene saved = load_presentation_scene(dir / "tower.gltf");
+  const SceneBuilding* tower = test::building_named(saved, "designed 1");
+  ASSERT_NE(tower, nullptr);
+  ASSERT_TRUE(tower->drawn.has_value());
+  EXPECT_TRUE(tower->drawn->profile);
+  EXPECT_FALSE(tower->drawn->height.has_value()) << "a profile's height is its own";
+  Simulation s = make_presentation_simulation(0, saved, test::shipped_gestures());
+  const ecs::Entity building = s.world().find_pool<DrawnBuilding>()->entities().front();
+  const float tall_before = s.world().read<SceneMesh>(building).hi.y;
+  s.world().emplace<Selected>(building, Selected{0});
+  enter_design(s);
+  EXPECT_TRUE(s.world().read_singleton<GroundDesign>()->profile) << "shaped again as what it was drawn as";
+  Script taller(s);
+  pen_stroke(taller, {640, 250}, {640, 60});  // from inside its top, upward
+  taller.key("B");
+  taller.wait(static_cast<int>(systems::camera_move_ticks) + 5);
+  play(s, taller.done());
+  EXPECT_GT(s.world().read<SceneMesh>(building).hi.y, tall_before + 5.0f) << render::presentation_hud_line(s.world());
 }
 
 TEST(PresentationDesign, ABuildingAddedBySiteAddIsShapedAgainInDesignMode) {

@@ -124,6 +124,25 @@ TEST(PresentationDesign, BAgainRaisesItIntoASelectedBuildingWhoseFloorIsTheFootp
   EXPECT_NEAR(0.5 * (mesh.lo.x + mesh.hi.x), middle.x, 4.0);
 }
 
+TEST(PresentationDesign, RMakesTheShapeASideProfileRevolvedIntoARoundTower) {
+  Simulation s = demo();
+  enter_design(s);
+  Script shape(s);
+  shape.key("R");
+  shape.tap({640, 360});
+  pen_stroke(shape, {640, 350}, {640, 120});  // the profile grown upward: a tower
+  shape.key("B");
+  play(s, shape.done());
+  ASSERT_EQ(s.world().find_pool<DrawnBuilding>()->size(), 1u);
+  const ecs::Entity tower = s.world().find_pool<DrawnBuilding>()->entities().front();
+  EXPECT_TRUE(s.world().read<DrawnBuilding>(tower).profile);
+  const SceneMesh& mesh = s.world().read<SceneMesh>(tower);
+  // Round: as wide along x as along z; as tall as the profile drawn (the oval's 8 m below the touch, the stroke's 230 px up).
+  EXPECT_NEAR(mesh.hi.x - mesh.lo.x, mesh.hi.z - mesh.lo.z, 0.02 * (mesh.hi.x - mesh.lo.x));
+  EXPECT_GT(mesh.hi.y - mesh.lo.y, 35.0);
+  EXPECT_NEAR(mesh.lo.y, 0.0f, 1e-4f);
+}
+
 TEST(PresentationDesign, UndoThereIsTheStudiosAndTheCameraStaysOnTheTopView) {
   Simulation s = demo();
   design_a_footprint(s);
