@@ -92,7 +92,8 @@ void leave_design(ecs::World& world, PresentationMode& mode, bool raise) {
     return;
   }
   mode.state = raised ? PresentationState::sketch : PresentationState::viewing;
-  give_feedback(world, mode, raised ? "raised the footprint into a building" : raise ? "design left: no footprint was drawn" : "design left");
+  const char* made = design.profile ? "revolved the profile into a round tower" : "raised the footprint into a building";
+  give_feedback(world, mode, raised ? made : raise ? "design left: no footprint was drawn" : "design left");
 }
 
 void toggle_profile(ecs::World& world, PresentationMode& mode) {
