@@ -108,7 +108,9 @@ void raise_again(ecs::World& world, const GroundDesign& design) {
   const ecs::Entity e = design.reshaping;
   const DrawnBuilding* drawn = world.find_read<DrawnBuilding>(e);
   if (drawn == nullptr || !world.has<SceneMesh>(e)) return;
-  std::optional<building::RaisedMesh> raised = raised_footprint(world, design, drawn->height);
+  // A profile has no height of its own to raise a footprint to (R turned it into one): the site's.
+  const double height = drawn->height > 0.0 ? drawn->height : typical_building(world).height;
+  std::optional<building::RaisedMesh> raised = raised_footprint(world, design, height);
   if (!raised) return;
   const glm::dvec2 centre = ground_at(design, raised->centre_pixels);
   const glm::vec3 offset(static_cast<float>(centre.x - drawn->at.x), 0.0f, static_cast<float>(centre.y - drawn->at.y));
@@ -118,6 +120,8 @@ void raise_again(ecs::World& world, const GroundDesign& design) {
   DrawnBuilding& now = world.get<DrawnBuilding>(e);
   now.footprint = *world.read_singleton<Skeleton>();
   now.origin_pixel = canvas_centre;
+  now.height = height;
+  now.profile = design.profile;
   world.remove<ShownDeformation>(e);
   world.remove<DeformedMesh>(e);
 }

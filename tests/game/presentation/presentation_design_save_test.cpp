@@ -202,6 +202,16 @@ TEST(PresentationDesign, ASavedRoundTowerOpensAsAProfileAndIsShapedAgainAsOne) {
   taller.wait(static_cast<int>(systems::camera_move_ticks) + 5);
   play(s, taller.done());
   EXPECT_GT(s.world().read<SceneMesh>(building).hi.y, tall_before + 5.0f) << render::presentation_hud_line(s.world());
+  // R in design mode turns it into a footprint, raised to the site's height: it is one from then on.
+  ASSERT_TRUE(s.world().has<Selected>(building)) << "selected again after it was raised";
+  enter_design(s);
+  Script footprint(s);
+  footprint.key("R");
+  footprint.key("B");
+  play(s, footprint.done());
+  EXPECT_FALSE(s.world().read<DrawnBuilding>(building).profile);
+  EXPECT_GT(s.world().read<DrawnBuilding>(building).height, 0.0);
+  EXPECT_NEAR(s.world().read<SceneMesh>(building).hi.y, s.world().read<DrawnBuilding>(building).height, 1e-3);
 }
 
 TEST(PresentationDesign, ABuildingAddedBySiteAddIsShapedAgainInDesignMode) {
