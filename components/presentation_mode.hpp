@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "components/component_ids.hpp"
@@ -53,6 +54,12 @@ struct PresentationMode {
                            &PresentationMode::history, &PresentationMode::undone);
   }
 };
+
+// What the HUD says about the last stroke or key, and when (tick) it said it: it shows it a few seconds.
+inline void give_feedback(PresentationMode& mode, std::string text, std::uint64_t tick) {
+  mode.feedback = std::move(text);
+  mode.feedback_tick = static_cast<std::uint32_t>(tick);
+}
 
 inline const char* state_name(PresentationState state) {
   switch (state) {

@@ -64,11 +64,7 @@ MeshShape shape_of(building::RaisedMesh raised) {
   return shape;
 }
 
-void say(ecs::World& world, std::string text) {
-  PresentationMode& mode = world.singleton<PresentationMode>();
-  mode.feedback = std::move(text);
-  mode.feedback_tick = static_cast<std::uint32_t>(world.tick());
-}
+void say(ecs::World& world, std::string text) { give_feedback(world.singleton<PresentationMode>(), std::move(text), world.tick()); }
 
 // The design's footprint raised (centred on its centroid) or its profile revolved (on its axis'
 // foot); nothing, and the reason said, when it cannot be.

@@ -16,10 +16,15 @@ Skeleton oval(glm::dvec2 at, double half_segment, double radius) {
   return s;
 }
 
+// Steps of each bisection: the bracket cut to 2^-24 of itself, finer than a float canvas position.
+// The solves nest (a radius, each with its segment, each with its reaches), so this is paid cubed
+// in the tick the first touch places the oval.
+constexpr int bisection_steps = 24;
+
 // Bisection for the x in [low, high] where a rising `f` reaches `target`.
 template <class F>
 double solve_rising(F&& f, double target, double low, double high) {
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < bisection_steps; ++i) {
     const double middle = 0.5 * (low + high);
     (f(middle) < target ? low : high) = middle;
   }

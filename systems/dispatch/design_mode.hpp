@@ -2,10 +2,10 @@
 // The presentation's design mode (issue 20; docs/presentation.md): B goes to a top view of the
 // ground under the view's centre (slerped like any camera move), where the pen shapes a new
 // footprint with the contour studio's operators (R: a side profile, revolved into a round tower);
-// B again raises it into a building, Escape leaves
-// without one, and the camera goes back to the viewpoint it came from. What happens to the
-// footprint is the footprint system's (systems/footprint/); this only asks for it, through the
-// GroundDesign component and a camera-move request.
+// B again raises it into a building, Escape leaves without one, and the camera goes back to the
+// viewpoint it came from. What happens to the footprint is the footprint system's
+// (systems/building/footprint_design_system.hpp); this only asks for it, through the GroundDesign
+// component and a camera-move request.
 
 #include "components/presentation_camera.hpp"
 #include "components/presentation_mode.hpp"

@@ -214,7 +214,8 @@ void dispatch_gestures(ecs::World& world) {
   if (waiting.empty() || camera == nullptr) return;
   std::sort(waiting.begin(), waiting.end());
   if (mode.state == PresentationState::design) {
-    // The pen shapes the footprint there (the studio's operators): its strokes are no gestures.
+    // Capture makes no strokes while a footprint is designed; one finished in the tick B was
+    // pressed is dropped, not read as a gesture on the top view.
     for (const auto& [sequence, e] : waiting) world.destroy(e);
     mode.strokes_done = waiting.back().first + 1;
     return;

@@ -45,15 +45,10 @@ std::string building_name(const ecs::World& world, ecs::Entity e) {
 }
 
 void give_feedback(const ecs::World& world, PresentationMode& mode, std::string text) {
-  mode.feedback = std::move(text);
-  mode.feedback_tick = static_cast<std::uint32_t>(world.tick());
+  sks::give_feedback(mode, std::move(text), world.tick());
 }
 
-void request_camera_move(ecs::World& world, std::uint32_t order) {
-  CameraMoveRequest move;
-  move.viewpoint = order;
-  put_on_mode(world, move);
-}
+void request_camera_move(ecs::World& world, std::uint32_t order) { put_on_mode(world, CameraMoveRequest{order, false, {}}); }
 
 void request_camera_move(ecs::World& world, const CameraMoveRequest& move) { put_on_mode(world, move); }
 

@@ -110,7 +110,7 @@ void append_subpath(std::string& d, const std::vector<glm::vec2>& points) {
 
 }  // namespace
 
-ContourDocument parse_document(std::string_view json_text, const std::string& name) {
+Skeleton parse_document_skeleton(std::string_view json_text, const std::string& name) {
   // Refused before it is parsed: a JSON tree takes ten times its text or more.
   if (const std::string fault = json_over_limits(json_text, max_document_bytes, max_document_values, "a contour document");
       !fault.empty())
@@ -135,14 +135,23 @@ ContourDocument parse_document(std::string_view json_text, const std::string& na
   if (!format.is_string() || format.get<std::string>() != format_name)
     r.fail("/format", std::string("expected \"") + format_name + "\"");
   r.integer_in(r.member(root, "", "version"), "/version", format_version, format_version);
-  ContourDocument document;
-  document.skeleton = read_skeleton(r, root);
+  Skeleton skeleton = read_skeleton(r, root);
   check_contours(r, root);
+  return skeleton;
+}
+
+ContourDocument with_contour(Skeleton skeleton) {
+  ContourDocument document;
+  document.skeleton = std::move(skeleton);
   const SkeletonField field(document.skeleton);
   document.contour.loops = extract_contour(field, document.contour.spacing);
   document.contour.skeleton_revision = document.skeleton.revision;
   document.contour.source_edges = source_edges(document.skeleton);
   return document;
+}
+
+ContourDocument parse_document(std::string_view json_text, const std::string& name) {
+  return with_contour(parse_document_skeleton(json_text, name));
 }
 
 std::string document_to_json(const ContourDocument& document) {

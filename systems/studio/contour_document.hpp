@@ -25,6 +25,10 @@ struct ContourDocument {
 
 // A document's text; `name` names it in messages.
 ContourDocument parse_document(std::string_view json_text, const std::string& name);
+// The same checks, the skeleton only: no contour extracted (a scene's `drawn` blocks, read at load).
+Skeleton parse_document_skeleton(std::string_view json_text, const std::string& name);
+// A skeleton with its contour extracted, as opening a document gives it.
+ContourDocument with_contour(Skeleton skeleton);
 std::string document_to_json(const ContourDocument& document);
 
 ContourDocument open_document(const std::string& path);

@@ -58,18 +58,18 @@ DrawnShape read_drawn_shape(const ExtrasReader& r, const ordered_json& drawn, co
   }
   const ordered_json& document = r.member(drawn, at, "document");
   if (!document.is_object()) r.fail(at + "/document", "expected an object (a contour document)");
-  contour::ContourDocument shape;
   try {
-    shape = contour::parse_document(document.dump(), "document");
+    out.skeleton = contour::parse_document_skeleton(document.dump(), "document");
   } catch (const std::exception& e) {
     r.fail(at + "/document", e.what());
   }
-  out.skeleton = std::move(shape.skeleton);
-  // Written before origin_pixel was: a footprint's mesh stands on its centroid, a profile's on its axis' foot.
+  // Written before origin_pixel was: a footprint's mesh stands on its centroid, a profile's on its
+  // axis' foot. Only then is the contour extracted: a scene opens without extracting its shapes.
   if (drawn.find("origin_pixel") == drawn.end()) {
+    const Contour shape = contour::with_contour(out.skeleton).contour;
     try {
-      out.origin_pixel = out.profile ? building::revolve_profile(shape.contour, out.metres_per_pixel).centre_pixels
-                                     : building::footprint_centroid(shape.contour);
+      out.origin_pixel = out.profile ? building::revolve_profile(shape, out.metres_per_pixel).centre_pixels
+                                     : building::footprint_centroid(shape);
     } catch (const std::invalid_argument& e) {
       r.fail(at + "/document", e.what());
     }
